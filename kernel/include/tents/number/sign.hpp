@@ -1,0 +1,36 @@
+#pragma once
+// Signs of exact numbers, so that a predicate template can end with the same call for
+// every number type.
+
+#include "tents/number/filtered.hpp"
+#include "tents/number/rational.hpp"
+
+namespace tents {
+
+inline int exact_sign(const Rational& x) { return x.sign(); }
+
+// Lifting a double input into a predicate's number type.
+template <class Number>
+Number lift(double v);
+template <>
+inline double lift<double>(double v) {
+  return v;
+}
+template <>
+inline Filtered lift<Filtered>(double v) {
+  return Filtered(v);
+}
+template <>
+inline Rational lift<Rational>(double v) {
+  return to_rational(v);
+}
+
+// Statistics of the filter, for benchmarks and reports: how many decisions needed the
+// exact fallback. Thread-local counters, cheap to bump.
+struct FilterStats {
+  unsigned long long decided_by_filter = 0;
+  unsigned long long needed_exact = 0;
+};
+FilterStats& filter_stats();
+
+}  // namespace tents

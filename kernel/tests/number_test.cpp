@@ -1,0 +1,67 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "tents/number/filtered.hpp"
+#include "tents/number/format.hpp"
+#include "tents/number/parse.hpp"
+#include "tents/number/rational.hpp"
+
+namespace tents {
+namespace {
+
+TEST(ParseRational, DecimalIsTheRationalItSpells) {
+  EXPECT_EQ(*parse_rational("0.1"), Rational(1, 10));
+  EXPECT_EQ(*parse_rational("-2.5e-3"), Rational(-1, 400));
+  EXPECT_EQ(*parse_rational("12E2"), Rational(1200));
+  EXPECT_EQ(*parse_rational(".5"), Rational(1, 2));
+  EXPECT_EQ(*parse_rational("3/6"), Rational(1, 2));
+  EXPECT_EQ(*parse_rational("-7/3"), Rational(-7, 3));
+}
+
+TEST(ParseRational, RejectsGarbageNanInfinityAndZeroDenominator) {
+  for (const char* bad : {"", "nan", "inf", "-inf", "1e", "1.2.3", "0x10", "1/0", "/2", "1/",
+                          "1/-2", "+", "e5", "1 ", " 1", "1e999999"}) {
+    EXPECT_FALSE(parse_rational(bad).has_value()) << bad;
+  }
+}
+
+TEST(ParseDouble, NearestDoubleAndOverflowRejected) {
+  EXPECT_EQ(*parse_double("0.1"), 0.1);
+  EXPECT_EQ(*parse_double("1/3"), 1.0 / 3.0);
+  EXPECT_FALSE(parse_double("1e400").has_value());
+  EXPECT_EQ(*parse_double("4.9406564584124654e-324"), std::nextafter(0.0, 1.0));
+}
+
+TEST(NearestDouble, RoundsToNearestWithTiesToEven) {
+  // 1 + 2^-53 is exactly halfway between 1 and 1 + 2^-52: ties go to the even mantissa, 1.
+  const Rational half_ulp = Rational(1) + Rational(1) / Rational(Integer(1) << 53);
+  EXPECT_EQ(nearest_double(half_ulp), 1.0);
+  const Rational three_halves_ulp = Rational(1) + Rational(3) / Rational(Integer(1) << 53);
+  EXPECT_EQ(nearest_double(three_halves_ulp), 1.0 + 0x1p-51);
+  EXPECT_EQ(nearest_double(Rational(1, 3)), 1.0 / 3.0);
+  EXPECT_EQ(nearest_double(Rational(-2, 3)), -2.0 / 3.0);
+}
+
+TEST(ExactDecimal, ShortestWhenExactOtherwiseFullExpansion) {
+  EXPECT_EQ(exact_decimal(0.5), "0.5");
+  EXPECT_EQ(exact_decimal(3.0), "3");
+  EXPECT_EQ(exact_decimal(0.375), "0.375");
+  EXPECT_EQ(exact_decimal(0.1), "0.1000000000000000055511151231257827021181583404541015625");
+  for (double v : {0.1, 1.0 / 3.0, -2.0 / 7.0, 1e-300, 1e300, 4.9406564584124654e-324, 123.456}) {
+    EXPECT_EQ(*parse_rational(exact_decimal(v)), to_rational(v)) << v;
+  }
+}
+
+TEST(Filtered, ErrorBoundContainsTheExactValue) {
+  // (0.1 + 0.2) - 0.3 in doubles is 5.55e-17, not 0: the bound must cover the exact value
+  // of the double expression, which here is 2^-54 - ... ; check containment exactly.
+  const Filtered a(0.1), b(0.2), c(0.3);
+  const Filtered r = (a + b) * (a - c) - c * c;
+  const Rational exact = (to_rational(0.1) + to_rational(0.2)) * (to_rational(0.1) - to_rational(0.3)) -
+                         to_rational(0.3) * to_rational(0.3);
+  EXPECT_LE(abs(exact - to_rational(r.value)), to_rational(r.error));
+}
+
+}  // namespace
+}  // namespace tents

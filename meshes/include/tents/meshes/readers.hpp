@@ -1,0 +1,39 @@
+#pragma once
+// Readers of space meshes (input of `tents pitch`) and space-time meshes (input of
+// `tents certify`). Every reader throws tents::InputError (file, line, message) on bad
+// input: truncated files, garbage numbers, NaN or infinite values, wrong element types,
+// indices out of range, counts that do not match. They never crash or hang.
+
+#include <istream>
+#include <string>
+#include <vector>
+
+#include "tents/meshes/mesh_data.hpp"
+#include "tents/number/rational.hpp"
+
+namespace tents {
+
+// Chooses the reader from the file extension: .msh (Gmsh 2.2 or 4.1, detected from
+// $MeshFormat), .sm (native), .off/.obj/.ply (OpenMesh; z must be 0).
+SpaceMeshData read_space_mesh(const std::string& path);
+
+// .msh (Gmsh 2.2 / 4.1: triangles for 1D x TIME, tetrahedra for 2D x TIME), .vtk (legacy
+// ASCII unstructured grid), .vtu (VTK XML ASCII), .stm (native, any n).
+SpaceTimeMeshData read_spacetime_mesh(const std::string& path);
+
+// Individual readers, on a stream; `name` is used in error messages.
+SpaceMeshData read_space_gmsh(std::istream& in, const std::string& name);
+SpaceMeshData read_space_native(std::istream& in, const std::string& name);
+SpaceMeshData read_space_openmesh(const std::string& path);
+SpaceTimeMeshData read_spacetime_gmsh(std::istream& in, const std::string& name);
+SpaceTimeMeshData read_spacetime_vtk_legacy(std::istream& in, const std::string& name);
+SpaceTimeMeshData read_spacetime_vtu(std::istream& in, const std::string& name);
+SpaceTimeMeshData read_spacetime_native(std::istream& in, const std::string& name);
+
+// A slope file: one number (decimal or p/q) per line, blank lines and lines starting with
+// '#' ignored; exactly `expected_count` values; each must be finite and > 0.
+std::vector<Rational> read_slope_file(const std::string& path, std::size_t expected_count);
+std::vector<Rational> read_slope_stream(std::istream& in, const std::string& name,
+                                        std::size_t expected_count);
+
+}  // namespace tents

@@ -1,0 +1,35 @@
+#pragma once
+// Streaming writers of space-time meshes. Vertices and simplices are handed over as the
+// pitcher makes them; memory stays bounded (they go to temporary files beside the output),
+// and `finish()` assembles the final file and renames it into place atomically, so a run
+// that fails or is interrupted never leaves a file that looks complete. Every number is
+// written as exactly the double it is (tents/number/format.hpp).
+
+#include <memory>
+#include <span>
+#include <string>
+
+namespace tents {
+
+class SpaceTimeWriter {
+ public:
+  virtual ~SpaceTimeWriter() = default;
+  // Coordinates: n space coordinates then the time. Returns the vertex id (0-based, in order).
+  // `slope` is the isotropic slope used at that vertex (written when the format can hold it).
+  virtual long add_vertex(std::span<const double> space_and_time, double slope) = 0;
+  // n + 2 vertex ids, positively oriented; the tent it belongs to and that tent's level.
+  virtual void add_simplex(std::span<const long> vertex_ids, long tent, long level) = 0;
+  // Writes the final file. Before finish() the output path is untouched.
+  virtual void finish() = 0;
+  // Removes temporary files; the output path is left untouched. Called by the destructor if
+  // finish() was never called.
+  virtual void abort() = 0;
+};
+
+// Chooses the format from the extension of `path`: .msh (Gmsh 4.1 ASCII, n <= 2), .vtu
+// (VTK XML ASCII with tent id and level as cell data, n <= 2), .stm (native, any n).
+// Throws tents::InputError for an unknown extension or a dimension the format cannot hold.
+std::unique_ptr<SpaceTimeWriter> make_spacetime_writer(const std::string& path,
+                                                       int space_dimension);
+
+}  // namespace tents
