@@ -1,0 +1,55 @@
+#pragma once
+// Cone fields: the constraint at a space-time point. The kernel evaluates a field once for
+// every front vertex it creates (at the vertex's own position and time) and never again;
+// the value is then part of the mesh (written with it), so that a certifier re-checks
+// exactly the constraints the kernel decided on.
+
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "tents/predicates/cone.hpp"
+
+namespace tents {
+
+class ConeField {
+ public:
+  virtual ~ConeField() = default;
+  // The cone at space vertex `vertex` (position x) and time t. Throws tents::FieldError when
+  // the field gives a slope that is not finite and positive there.
+  virtual Cone at(int vertex, std::span<const double> x, double t) const = 0;
+  // A Lipschitz constant of the slope tan(alpha) in space, when the field knows one.
+  virtual std::optional<double> slope_lipschitz() const { return std::nullopt; }
+  // Bounds of the slope (tan(alpha_0), tan(alpha_1)) when known.
+  virtual std::optional<std::pair<double, double>> slope_bounds() const { return std::nullopt; }
+  virtual std::string description() const = 0;
+};
+
+class FieldError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Slope s everywhere (faces may rise at most s per unit length).
+std::unique_ptr<ConeField> constant_slope_field(double slope);
+// Wave speed c everywhere: slope 1/c, kept exact as the cone {speed c, slope 1}.
+std::unique_ptr<ConeField> wave_speed_field(double speed);
+// One slope per space vertex (the apex above vertex v uses slope[v]).
+std::unique_ptr<ConeField> per_vertex_slope_field(std::vector<double> slopes);
+
+// Parses a named field: "ramp:S0,K" (slope S0 + K*x), "layered:S1,S2,X0,W" (S1 left of
+// X0, S2 right, smooth step of width W), "sine:S0,A,K" (S0*(1 + A sin(2 pi K x))),
+// "pulse:S0,A,W" (time-dependent S0*(1 + A sin(W t))), "aniso:S,R,THETA" (slope S along
+// direction THETA (radians, in the x-y plane), slope S*R across it). Throws FieldError with
+// the reason for a malformed spec or a field that is not positive on [lo, hi]^n.
+std::unique_ptr<ConeField> named_field(const std::string& spec);
+// The names and parameter lists accepted by named_field, one per line, for --help.
+std::string named_field_help();
+
+// Throws FieldError unless the cone is usable: speed and slope finite and > 0, metric
+// finite and positive definite (decided exactly).
+void validate_cone(const Cone& cone, int dimension);
+
+}  // namespace tents

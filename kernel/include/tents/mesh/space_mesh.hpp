@@ -1,0 +1,83 @@
+#pragma once
+// The space mesh: vertices in R^n (n = 1, 2, 3), simplices, vertex stars, neighbours and
+// boundary vertices. Built from reader output and validated exactly; every simplex is
+// stored positively oriented (tents/predicates/orientation.hpp).
+
+#include <span>
+#include <string>
+#include <vector>
+
+#include "tents/mesh/mesh_data.hpp"
+#include "tents/number/rational.hpp"
+
+namespace tents {
+
+struct MeshOptions {
+  // The paper's mode: every element must be acute (all dihedral angles < 90 degrees).
+  bool require_acute = true;
+};
+
+class SpaceMesh {
+ public:
+  // Validates and builds; throws tents::InputError naming the file and the line of the
+  // offending vertex or simplex for: a dimension other than 1-3, indices out of range,
+  // coordinates outside the double range, duplicate vertices, degenerate simplices, a facet
+  // in more than two simplices or two simplices on the same side of a facet
+  // (non-conforming), a vertex whose star is not connected through facets (non-manifold),
+  // and, with require_acute, every non-acute simplex (listed with its largest angle).
+  static SpaceMesh build(const SpaceMeshData& data, const MeshOptions& options);
+
+  int dimension() const { return dimension_; }
+  int vertex_count() const { return static_cast<int>(coordinates_.size()) / dimension_; }
+  int simplex_count() const { return static_cast<int>(simplices_.size()) / (dimension_ + 1); }
+  std::span<const double> point(int v) const {
+    return {coordinates_.data() + static_cast<std::size_t>(v) * dimension_,
+            static_cast<std::size_t>(dimension_)};
+  }
+  std::span<const int> simplex(int s) const {
+    return {simplices_.data() + static_cast<std::size_t>(s) * (dimension_ + 1),
+            static_cast<std::size_t>(dimension_ + 1)};
+  }
+  // Simplices that contain v.
+  std::span<const int> star(int v) const { return slice(star_offsets_, star_, v); }
+  // Vertices that share an edge with v.
+  std::span<const int> neighbours(int v) const { return slice(neighbour_offsets_, neighbours_, v); }
+  bool on_boundary(int v) const { return boundary_[v] != 0; }
+  // A vertex in no simplex (allowed in Gmsh files): it gets no tent.
+  bool active(int v) const { return !star(v).empty(); }
+  int local_index(int s, int v) const;
+  // Exact measure (length, area, volume) of the whole mesh.
+  const Rational& measure() const { return measure_; }
+  // Smallest height of a simplex over its facets, largest edge length (doubles, for bounds).
+  double smallest_height() const { return smallest_height_; }
+  double largest_edge() const { return largest_edge_; }
+  int largest_star() const { return largest_star_; }
+  const std::string& file() const { return file_; }
+
+ private:
+  static std::span<const int> slice(const std::vector<int>& offsets, const std::vector<int>& items,
+                                    int v) {
+    return {items.data() + offsets[v], static_cast<std::size_t>(offsets[v + 1] - offsets[v])};
+  }
+  void build_adjacency();
+  void check_facets(const SpaceMeshData& data);
+  void check_stars(const SpaceMeshData& data);
+  void compute_sizes();
+
+  std::string file_;
+  int dimension_ = 0;
+  std::vector<double> coordinates_;
+  std::vector<int> simplices_;
+  std::vector<int> star_offsets_, star_;
+  std::vector<int> neighbour_offsets_, neighbours_;
+  std::vector<char> boundary_;
+  Rational measure_;
+  double smallest_height_ = 0.0;
+  double largest_edge_ = 0.0;
+  int largest_star_ = 0;
+};
+
+// The largest dihedral angle of simplex s, in degrees (doubles; for messages and reports).
+double largest_dihedral_angle_degrees(const SpaceMesh& mesh, int s);
+
+}  // namespace tents

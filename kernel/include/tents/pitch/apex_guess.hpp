@@ -1,0 +1,52 @@
+#pragma once
+// Constructions for the apex (never trusted: every result is confirmed or corrected by the
+// exact predicate in the pitcher).
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <span>
+
+#include "tents/predicates/cone.hpp"
+
+namespace tents {
+
+// On the face (e, p') with p' = (x_p, t) the front gradient is g(t) = a + t b (a from the
+// times on e, b = grad lambda_p). Returns the largest t with
+// speed^2 g^T M g <= slope^2 (tent-pitching.md: T_e = phi_e(F) + w_p sqrt(s^2 - |grad phi_e|^2)),
+// or NaN when no t qualifies. Plain doubles.
+template <int Dim>
+double guess_apex_time(std::span<const double, Dim> a, std::span<const double, Dim> b,
+                       const Cone& cone) {
+  auto form = [&](std::span<const double, Dim> u, std::span<const double, Dim> v) {
+    double sum = 0.0;
+    for (int i = 0; i < Dim; ++i) {
+      for (int j = 0; j < Dim; ++j) {
+        const double m = cone.isotropic ? (i == j ? 1.0 : 0.0) : cone.metric[packed_index(i, j)];
+        sum += u[i] * m * v[j];
+      }
+    }
+    return sum;
+  };
+  const double radius = cone.slope / cone.speed;
+  const double quadratic = form(b, b);
+  const double linear = form(a, b);
+  const double constant = form(a, a) - radius * radius;
+  const double discriminant = linear * linear - quadratic * constant;
+  if (!(discriminant >= 0.0) || !(quadratic > 0.0)) return NAN;
+  return (-linear + std::sqrt(discriminant)) / quadratic;
+}
+
+// Doubles in their numeric order as integers (both zeros map to 0), so that the pitcher can
+// bisect over representable times.
+inline std::int64_t ordered_bits(double x) {
+  if (x == 0.0) return 0;
+  const auto bits = std::bit_cast<std::int64_t>(std::fabs(x));
+  return x < 0 ? -bits : bits;
+}
+inline double from_ordered_bits(std::int64_t k) {
+  const double magnitude = std::bit_cast<double>(k < 0 ? -k : k);
+  return k < 0 ? -magnitude : magnitude;
+}
+
+}  // namespace tents

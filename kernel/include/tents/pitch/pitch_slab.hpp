@@ -1,0 +1,23 @@
+#pragma once
+// The whole-slab loop: pitch until every front vertex reaches T, evaluating a known field at
+// each new apex (the advancing-front loop of Fig. 5 with the field as the "solver").
+
+#include <span>
+
+#include "tents/field/cone_field.hpp"
+#include "tents/pitch/pitcher.hpp"
+
+namespace tents {
+
+struct SlabResult {
+  bool completed = false;  // false: the front got stuck before T
+  PitchStats stats;
+  int stuck_vertex = -1;   // a vertex below T when not completed
+};
+
+// initial_times empty: flat front at start_time. Throws InputError / FieldError on bad input.
+SlabResult pitch_slab(const SpaceMesh& mesh, const ConeField& field,
+                      std::span<const double> initial_times, double start_time,
+                      const PitchOptions& options, TentSink& sink);
+
+}  // namespace tents

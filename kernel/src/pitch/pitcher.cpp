@@ -1,0 +1,492 @@
+#include "tents/pitch/pitcher.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <vector>
+
+#include "indexed_heap.hpp"
+#include "tents/mesh/dimension.hpp"
+#include "tents/number/error.hpp"
+#include "tents/pitch/apex_guess.hpp"
+#include "tents/predicates/acute.hpp"
+#include "tents/predicates/causal_face.hpp"
+#include "tents/predicates/orientation.hpp"
+
+namespace tents {
+
+std::optional<Heuristic> heuristic_from_name(const std::string& name) {
+  if (name == "lowest-apex") return Heuristic::lowest_apex;
+  if (name == "face-angle") return Heuristic::optimal_face_angle;
+  if (name == "max-volume") return Heuristic::max_volume;
+  if (name == "lowest-node") return Heuristic::lowest_node;
+  return std::nullopt;
+}
+
+const char* heuristic_name(Heuristic heuristic) {
+  switch (heuristic) {
+    case Heuristic::lowest_apex:
+      return "lowest-apex";
+    case Heuristic::optimal_face_angle:
+      return "face-angle";
+    case Heuristic::max_volume:
+      return "max-volume";
+    case Heuristic::lowest_node:
+      return "lowest-node";
+  }
+  return "?";
+}
+
+namespace {
+
+constexpr int kMaxExtraCones = 2;
+
+template <int Dim>
+class PitcherImpl final : public Pitcher {
+ public:
+  PitcherImpl(const SpaceMesh& mesh, std::span<const double> times, std::span<const Cone> cones,
+              const PitchOptions& options, TentSink& sink)
+      : mesh_(mesh),
+        options_(options),
+        sink_(sink),
+        time_(times.begin(), times.end()),
+        cone_(cones.begin(), cones.end()),
+        vertex_id_(mesh.vertex_count(), -1),
+        last_tent_(mesh.vertex_count(), -1),
+        last_level_(mesh.vertex_count(), -1),
+        heap_(mesh.vertex_count()) {
+    precompute_gradients();
+    check_initial_front();
+    for (int v = 0; v < mesh_.vertex_count(); ++v) {
+      if (mesh_.active(v)) vertex_id_[v] = sink_.add_vertex(mesh_.point(v), time_[v], cone_[v]);
+    }
+    stats_.min_height = HUGE_VAL;
+    for (int v = 0; v < mesh_.vertex_count(); ++v) refresh(v);
+  }
+
+  std::optional<TentProposal> propose() override {
+    while (!heap_.empty()) {
+      const int p = heap_.top();
+      TentProposal tent;
+      tent.base = p;
+      tent.bottom = time_[p];
+      if (!legal(p)) {
+        heap_.remove(p);
+        continue;
+      }
+      const std::optional<double> apex = highest_apex(p, options_.end_time, {});
+      if (!apex || *apex <= time_[p]) {
+        heap_.remove(p);  // stuck for now; a neighbour's tent may free it (refresh)
+        continue;
+      }
+      tent.apex = *apex;
+      tent.capped = tent.apex == options_.end_time;
+      return tent;
+    }
+    return std::nullopt;
+  }
+
+  bool satisfies(const TentProposal& tent, const Cone& apex_cone) const override {
+    const Cone extra[1] = {apex_cone};
+    return all_faces_causal(tent.base, tent.apex, extra);
+  }
+
+  bool adjust(TentProposal& tent, const Cone& apex_cone) override {
+    const Cone extra[1] = {apex_cone};
+    const std::optional<double> apex = highest_apex(tent.base, tent.apex, extra);
+    if (!apex || *apex <= tent.bottom) return false;
+    tent.apex = *apex;
+    tent.capped = tent.apex == options_.end_time;
+    ++tent.adjustments;
+    return true;
+  }
+
+  void commit(const TentProposal& tent, const Cone& apex_cone) override {
+    const int p = tent.base;
+    if (p < 0 || tent.bottom != time_[p] || !(tent.apex > tent.bottom) ||
+        tent.apex > options_.end_time || !satisfies(tent, apex_cone)) {
+      throw std::logic_error("commit: the tent is stale or not causal at its apex cone");
+    }
+    const auto star = mesh_.star(p);
+    const long top = sink_.add_vertex(mesh_.point(p), tent.apex, apex_cone);
+    const long bottom = vertex_id_[p];
+
+    dependencies_.clear();
+    long level = 0;
+    for (int element : star) {
+      long below = -1;
+      int below_vertex = -1;
+      for (int v : mesh_.simplex(element)) {
+        if (last_tent_[v] > below) {
+          below = last_tent_[v];
+          below_vertex = v;
+        }
+      }
+      if (below >= 0) {
+        if (std::find(dependencies_.begin(), dependencies_.end(), below) == dependencies_.end()) {
+          dependencies_.push_back(below);
+        }
+        level = std::max(level, last_level_[below_vertex] + 1);
+      }
+    }
+
+    simplices_.clear();
+    int groups = 1;
+    if (Dim == 1 && options_.split_1d && star.size() == 2 && try_split(p, tent.apex, top)) {
+      groups = 2;
+      ++stats_.split_tents;
+    } else {
+      for (int element : star) {
+        for (int v : mesh_.simplex(element)) simplices_.push_back(v == p ? bottom : vertex_id_[v]);
+        simplices_.push_back(top);
+      }
+    }
+
+    TentView view;
+    view.id = stats_.tents;
+    view.base = p;
+    view.bottom = tent.bottom;
+    view.top = tent.apex;
+    view.level = level;
+    view.elements = star;
+    view.dependencies = dependencies_;
+    view.bottom_vertex = bottom;
+    view.top_vertex = top;
+    view.simplex_size = Dim + 2;
+    view.simplices = simplices_;
+    view.groups = groups;
+    sink_.add_tent(view);
+
+    const double height = tent.apex - tent.bottom;
+    const long count = static_cast<long>(simplices_.size()) / (Dim + 2);
+    ++stats_.tents;
+    stats_.simplices += count;
+    stats_.largest_group = std::max<int>(stats_.largest_group, groups == 1 ? static_cast<int>(count) : 1);
+    stats_.levels = std::max(stats_.levels, level + 1);
+    stats_.adjustments += tent.adjustments;
+    stats_.capped += tent.capped ? 1 : 0;
+    stats_.min_height = std::min(stats_.min_height, height);
+    stats_.total_height += height;
+
+    time_[p] = tent.apex;
+    cone_[p] = apex_cone;
+    vertex_id_[p] = top;
+    last_tent_[p] = view.id;
+    last_level_[p] = level;
+    refresh(p);
+    for (int q : mesh_.neighbours(p)) refresh(q);
+  }
+
+  bool finished() const override {
+    for (int v = 0; v < mesh_.vertex_count(); ++v) {
+      if (mesh_.active(v) && time_[v] < options_.end_time) return false;
+    }
+    return true;
+  }
+  double front_time(int vertex) const override { return time_[vertex]; }
+  const PitchStats& stats() const override { return stats_; }
+
+ private:
+  using Gradient = std::array<double, Dim>;
+
+  void precompute_gradients() {
+    gradient_.resize(static_cast<std::size_t>(mesh_.simplex_count()) * (Dim + 1));
+    for (int s = 0; s < mesh_.simplex_count(); ++s) {
+      SimplexPoints<Dim, double> points{};
+      for (int i = 0; i <= Dim; ++i) {
+        const auto x = mesh_.point(mesh_.simplex(s)[i]);
+        for (int j = 0; j < Dim; ++j) points[i][j] = x[j];
+      }
+      const auto scaled = scaled_barycentric_gradients<double, Dim>(points);
+      const double det = orientation_determinant<double, Dim>(points);
+      for (int i = 0; i <= Dim; ++i) {
+        for (int j = 0; j < Dim; ++j) gradient_[s * (Dim + 1) + i][j] = scaled[i][j] / det;
+      }
+    }
+  }
+
+  void check_initial_front() {
+    const int nv = mesh_.vertex_count();
+    if (static_cast<int>(time_.size()) != nv || static_cast<int>(cone_.size()) != nv) {
+      throw std::logic_error("make_pitcher: one time and one cone per vertex");
+    }
+    for (int v = 0; v < nv; ++v) {
+      if (!std::isfinite(time_[v]) || time_[v] > options_.end_time) {
+        throw InputError(mesh_.file(), 0,
+                         "initial time of vertex " + std::to_string(v) +
+                             " is not finite or lies above the slab end");
+      }
+    }
+    for (int s = 0; s < mesh_.simplex_count(); ++s) {
+      FaceCoordinates<Dim, double> face{};
+      std::array<Cone, Dim + 1> cones{};
+      for (int i = 0; i <= Dim; ++i) {
+        const int v = mesh_.simplex(s)[i];
+        for (int j = 0; j < Dim; ++j) face.space[i][j] = mesh_.point(v)[j];
+        face.time[i] = time_[v];
+        cones[i] = cone_[v];
+      }
+      if (!face_is_causal<Dim, double, double>(face, cones)) {
+        throw InputError(mesh_.file(), 0,
+                         "the initial front is not causal on simplex " + std::to_string(s));
+      }
+    }
+  }
+
+  // Def. 6: no neighbour is lower; and the vertex has not reached T.
+  bool legal(int p) const {
+    if (!mesh_.active(p) || time_[p] >= options_.end_time) return false;
+    for (int q : mesh_.neighbours(p)) {
+      if (time_[q] < time_[p]) return false;
+    }
+    return true;
+  }
+
+  // Every new face (e, (x_p, t)) of the tent at p is causal at the cones of e's vertices and
+  // at the extra (apex) cones. Exact.
+  bool all_faces_causal(int p, double t, std::span<const Cone> extra) const {
+    for (int element : mesh_.star(p)) {
+      FaceCoordinates<Dim, double> face{};
+      std::array<Cone, Dim + 1 + kMaxExtraCones> cones{};
+      int count = 0;
+      const auto ids = mesh_.simplex(element);
+      for (int i = 0; i <= Dim; ++i) {
+        const int v = ids[i];
+        for (int j = 0; j < Dim; ++j) face.space[i][j] = mesh_.point(v)[j];
+        if (v == p) {
+          face.time[i] = t;
+        } else {
+          face.time[i] = time_[v];
+          cones[count++] = cone_[v];
+        }
+      }
+      for (const Cone& c : extra) cones[count++] = c;
+      if (!face_is_causal<Dim, double, double>(face, std::span<const Cone>(cones.data(), count))) {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  // The lowest over the star of the per-face largest causal times (a construction).
+  double guess(int p, std::span<const Cone> extra) const {
+    double best = HUGE_VAL;
+    for (int element : mesh_.star(p)) {
+      const auto ids = mesh_.simplex(element);
+      Gradient a{};
+      Gradient b{};
+      for (int i = 0; i <= Dim; ++i) {
+        const Gradient& g = gradient_[element * (Dim + 1) + i];
+        const int v = ids[i];
+        for (int j = 0; j < Dim; ++j) {
+          if (v == p) {
+            b[j] = g[j];
+          } else {
+            a[j] += time_[v] * g[j];
+          }
+        }
+      }
+      auto consider = [&](const Cone& c) {
+        const double t = guess_apex_time<Dim>(std::span<const double, Dim>(a), std::span<const double, Dim>(b), c);
+        best = std::isnan(t) ? -HUGE_VAL : std::min(best, t);
+      };
+      for (int v : ids) {
+        if (v != p) consider(cone_[v]);
+      }
+      for (const Cone& c : extra) consider(c);
+    }
+    return best;
+  }
+
+  // The largest double t in [time(p), ceiling] at which every new face is causal (exact),
+  // or nullopt when not even t = time(p) is. The guess only decides where the search starts.
+  std::optional<double> highest_apex(int p, double ceiling, std::span<const Cone> extra) const {
+    const double floor = time_[p];
+    ceiling = std::min(ceiling, options_.end_time);
+    double start = guess(p, extra);
+    if (!(start >= floor)) start = floor;
+    if (start > ceiling) start = ceiling;
+    std::int64_t lo;  // feasible
+    std::int64_t hi;  // infeasible, or one past the ceiling
+    const std::int64_t top = ordered_bits(ceiling);
+    if (all_faces_causal(p, start, extra)) {
+      lo = ordered_bits(start);
+      if (lo == top) return start;
+      std::int64_t step = 1;
+      for (;;) {
+        const std::int64_t probe = std::min(lo + step, top);
+        if (all_faces_causal(p, from_ordered_bits(probe), extra)) {
+          lo = probe;
+          if (probe == top) return ceiling;
+          step *= 2;
+        } else {
+          hi = probe;
+          break;
+        }
+      }
+    } else {
+      hi = ordered_bits(start);
+      const std::int64_t bottom = ordered_bits(floor);
+      std::int64_t step = 1;
+      for (;;) {
+        const std::int64_t probe = std::max(hi - step, bottom);
+        if (all_faces_causal(p, from_ordered_bits(probe), extra)) {
+          lo = probe;
+          break;
+        }
+        if (probe == bottom) return std::nullopt;
+        hi = probe;
+        step *= 2;
+      }
+    }
+    while (hi - lo > 1) {
+      const std::int64_t mid = lo + (hi - lo) / 2;
+      if (all_faces_causal(p, from_ordered_bits(mid), extra)) {
+        lo = mid;
+      } else {
+        hi = mid;
+      }
+    }
+    return from_ordered_bits(lo);
+  }
+
+  // Re-keys vertex v after a change in its neighbourhood.
+  void refresh(int v) {
+    if (!legal(v)) {
+      heap_.remove(v);
+      return;
+    }
+    if (options_.heuristic == Heuristic::lowest_node) {
+      heap_.set(v, time_[v]);
+      return;
+    }
+    const std::optional<double> apex = highest_apex(v, options_.end_time, {});
+    if (!apex || *apex <= time_[v]) {
+      heap_.remove(v);
+      return;
+    }
+    heap_.set(v, key(v, *apex));
+  }
+
+  double key(int p, double apex) const {
+    switch (options_.heuristic) {
+      case Heuristic::lowest_apex:
+        return apex;
+      case Heuristic::optimal_face_angle:
+        return face_angle_deficit(p, apex);
+      case Heuristic::max_volume:
+        return -normalised_volume(p, apex);
+      case Heuristic::lowest_node:
+        return time_[p];
+    }
+    return apex;
+  }
+
+  // V(p) = sum over the star of (alpha_p(e) - beta_p(e)): the steepest angle the cones of e
+  // allow minus the angle of the face built (doubles: a heuristic, not a decision).
+  double face_angle_deficit(int p, double apex) const {
+    double deficit = 0.0;
+    for (int element : mesh_.star(p)) {
+      const auto ids = mesh_.simplex(element);
+      Gradient g{};
+      double steepest = HUGE_VAL;
+      for (int i = 0; i <= Dim; ++i) {
+        const int v = ids[i];
+        const double t = v == p ? apex : time_[v];
+        for (int j = 0; j < Dim; ++j) g[j] += t * gradient_[element * (Dim + 1) + i][j];
+        if (v != p) steepest = std::min(steepest, cone_[v].slope / cone_[v].speed);
+      }
+      double norm2 = 0.0;
+      for (double gj : g) norm2 += gj * gj;
+      deficit += std::atan(steepest) - std::atan(std::sqrt(norm2));
+    }
+    return deficit;
+  }
+
+  // Tent volume over (mean star element measure)^((n+1)/n): favours tall tents without
+  // favouring large elements.
+  double normalised_volume(int p, double apex) const {
+    double measure = 0.0;
+    for (int element : mesh_.star(p)) measure += element_measure(element);
+    const double mean = measure / static_cast<double>(mesh_.star(p).size());
+    const double volume = measure * (apex - time_[p]) / (Dim + 1);
+    return volume / std::pow(mean, (Dim + 1.0) / Dim);
+  }
+
+  double element_measure(int s) const {
+    SimplexPoints<Dim, double> points{};
+    for (int i = 0; i <= Dim; ++i) {
+      for (int j = 0; j < Dim; ++j) points[i][j] = mesh_.point(mesh_.simplex(s)[i])[j];
+    }
+    const double factorial = Dim == 1 ? 1.0 : Dim == 2 ? 2.0 : 6.0;
+    return std::fabs(orientation_determinant<double, Dim>(points)) / factorial;
+  }
+
+  // 1D: triangles (q1, q2, p) below and (q1, q2, p') above, when both are positive and the
+  // diagonal q1 q2 is causal at both its vertices (exact). Fills simplices_.
+  bool try_split(int p, double apex, long top) {
+    if constexpr (Dim != 1) {
+      (void)p, (void)apex, (void)top;
+      return false;
+    } else {
+      const auto nb = mesh_.neighbours(p);
+      if (nb.size() != 2) return false;
+      const int q1 = nb[0], q2 = nb[1];
+      FaceCoordinates<1, double> diagonal{};
+      diagonal.space = {{{mesh_.point(q1)[0]}, {mesh_.point(q2)[0]}}};
+      diagonal.time = {time_[q1], time_[q2]};
+      const Cone cones[2] = {cone_[q1], cone_[q2]};
+      if (!face_is_causal<1, double, double>(diagonal, cones)) return false;
+      auto triangle = [&](double t) {
+        SimplexPoints<2, double> tri{};
+        tri[0] = {mesh_.point(q1)[0], time_[q1]};
+        tri[1] = {mesh_.point(q2)[0], time_[q2]};
+        tri[2] = {mesh_.point(p)[0], t};
+        return orientation_sign<2>(tri);
+      };
+      const int below = triangle(time_[p]);
+      const int above = triangle(apex);
+      if (below == 0 || above == 0 || below == above) return false;
+      auto emit = [&](long third, int sign) {
+        const long a = vertex_id_[q1], b = vertex_id_[q2];
+        simplices_.push_back(sign > 0 ? a : b);
+        simplices_.push_back(sign > 0 ? b : a);
+        simplices_.push_back(third);
+      };
+      emit(vertex_id_[p], below);
+      emit(top, above);
+      return true;
+    }
+  }
+
+  const SpaceMesh& mesh_;
+  PitchOptions options_;
+  TentSink& sink_;
+  std::vector<double> time_;
+  std::vector<Cone> cone_;
+  std::vector<long> vertex_id_;
+  std::vector<long> last_tent_;
+  std::vector<long> last_level_;
+  std::vector<Gradient> gradient_;
+  IndexedHeap heap_;
+  PitchStats stats_;
+  std::vector<long> dependencies_;
+  std::vector<long> simplices_;
+};
+
+}  // namespace
+
+std::unique_ptr<Pitcher> make_pitcher(const SpaceMesh& mesh, std::span<const double> initial_times,
+                                      std::span<const Cone> initial_cones,
+                                      const PitchOptions& options, TentSink& sink) {
+  if (!std::isfinite(options.end_time)) {
+    throw InputError(mesh.file(), 0, "the slab end time must be finite");
+  }
+  return with_dimension(mesh.dimension(), [&](auto d) -> std::unique_ptr<Pitcher> {
+    constexpr int Dim = decltype(d)::value;
+    return std::make_unique<PitcherImpl<Dim>>(mesh, initial_times, initial_cones, options, sink);
+  });
+}
+
+}  // namespace tents

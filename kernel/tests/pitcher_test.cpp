@@ -1,0 +1,221 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+#include "tents/field/cone_field.hpp"
+#include "tents/number/error.hpp"
+#include "tents/pitch/pitch_slab.hpp"
+#include "tents/pitch/pitcher.hpp"
+#include "test_meshes.hpp"
+
+namespace tents {
+namespace {
+
+using testing::CollectingSink;
+
+// Exact checks of a pitched slab: every simplex positively oriented (non-zero volume) and
+// every face between a tent and the rest (its top and bottom faces) causal at every vertex.
+template <int Dim>
+void expect_valid_slab(const CollectingSink& sink) {
+  ASSERT_FALSE(sink.simplices.empty());
+  for (const auto& s : sink.simplices) {
+    EXPECT_EQ(sink.orientation<Dim>(s), 1);
+    // The face without the last vertex (the apex or the top of a split) and the one
+    // without the vertex below it: the tent's outer faces.
+    for (int drop = 0; drop <= Dim + 1; ++drop) {
+      std::vector<long> face;
+      for (int i = 0; i <= Dim + 1; ++i)
+        if (i != drop) face.push_back(s[i]);
+      // Vertical faces (same space point twice) are inside tents; skip them.
+      bool vertical = false;
+      for (std::size_t a = 0; a < face.size(); ++a)
+        for (std::size_t b = a + 1; b < face.size(); ++b) {
+          bool same = true;
+          for (int j = 0; j < Dim; ++j) same &= sink.vertices[face[a]][j] == sink.vertices[face[b]][j];
+          vertical |= same;
+        }
+      if (!vertical) {
+        EXPECT_TRUE(sink.causal<Dim>(face));
+      }
+    }
+  }
+}
+
+SlabResult pitch(const SpaceMeshData& data, const ConeField& field, double until,
+                 CollectingSink& sink, Heuristic heuristic = Heuristic::lowest_apex,
+                 bool split = false) {
+  const SpaceMesh mesh = SpaceMesh::build(data, {});
+  sink.dimension = mesh.dimension();
+  PitchOptions options;
+  options.end_time = until;
+  options.heuristic = heuristic;
+  options.split_1d = split;
+  return pitch_slab(mesh, field, {}, 0.0, options, sink);
+}
+
+TEST(Pitcher, OneDimensionConstantSlope) {
+  CollectingSink sink;
+  const auto field = constant_slope_field(1.0);
+  const SlabResult r = pitch(testing::interval(10), *field, 1.0, sink);
+  ASSERT_TRUE(r.completed);
+  expect_valid_slab<1>(sink);
+  EXPECT_EQ(r.stats.largest_group, 2);
+  EXPECT_EQ(r.stats.adjustments, 0);
+}
+
+TEST(Pitcher, OneDimensionEveryHeuristic) {
+  for (Heuristic h : {Heuristic::lowest_apex, Heuristic::optimal_face_angle, Heuristic::max_volume,
+                      Heuristic::lowest_node}) {
+    CollectingSink sink;
+    const auto field = wave_speed_field(3.0);
+    const SlabResult r = pitch(testing::interval(7), *field, 0.5, sink, h);
+    ASSERT_TRUE(r.completed) << heuristic_name(h);
+    expect_valid_slab<1>(sink);
+  }
+}
+
+TEST(Pitcher, OneDimensionRampNeedsApexAdjustment) {
+  // Slope falls to the right: the cone at the apex is stricter than on its right-hand
+  // neighbour's side, the case where the paper's Lemma 2 fails; the kernel lowers the apex.
+  CollectingSink sink;
+  const auto field = named_field("ramp:1.5,-1");
+  const SlabResult r = pitch(testing::interval(10), *field, 1.0, sink);
+  ASSERT_TRUE(r.completed);
+  expect_valid_slab<1>(sink);
+  EXPECT_GT(r.stats.adjustments, 0);
+}
+
+TEST(Pitcher, OneDimensionSplitGivesSingleSimplexGroups) {
+  CollectingSink sink;
+  const auto field = constant_slope_field(1.0);
+  const SlabResult r = pitch(testing::interval(10), *field, 2.0, sink, Heuristic::lowest_node, true);
+  ASSERT_TRUE(r.completed);
+  expect_valid_slab<1>(sink);
+  EXPECT_GT(r.stats.split_tents, 0);
+}
+
+TEST(Pitcher, ApexIsTheLargestCausalDouble) {
+  // Flat front, slope 1, unit spacing: every first apex sits on the cone exactly.
+  CollectingSink sink;
+  const SpaceMesh mesh = SpaceMesh::build(testing::interval(4), {});
+  const std::vector<double> times(mesh.vertex_count(), 0.0);
+  const std::vector<Cone> cones(mesh.vertex_count(), Cone::from_wave_speed(3.0));
+  PitchOptions options;
+  options.end_time = 10.0;
+  auto pitcher = make_pitcher(mesh, times, cones, options, sink);
+  auto tent = pitcher->propose();
+  ASSERT_TRUE(tent);
+  EXPECT_TRUE(pitcher->satisfies(*tent, cones[0]));
+  TentProposal higher = *tent;
+  higher.apex = std::nextafter(tent->apex, HUGE_VAL);
+  EXPECT_FALSE(pitcher->satisfies(higher, cones[0]));
+}
+
+TEST(Pitcher, TwoDimensionConstantAndNonUniform) {
+  for (const char* spec : {"", "sine:0.8,0.3,1", "layered:0.5,1.0,2.0,1.0"}) {
+    CollectingSink sink;
+    const auto field = *spec ? named_field(spec) : constant_slope_field(1.0);
+    const SlabResult r = pitch(testing::equilateral_patch(4, 4), *field, 1.0, sink);
+    ASSERT_TRUE(r.completed) << spec;
+    expect_valid_slab<2>(sink);
+    EXPECT_LE(r.stats.largest_group, 6);
+    for (std::size_t t = 0; t < sink.tents.size(); ++t) {
+      EXPECT_EQ(sink.tent_size[t], static_cast<int>(SpaceMesh::build(testing::equilateral_patch(4, 4), {})
+                                                          .star(sink.tents[t].base)
+                                                          .size()));
+    }
+  }
+}
+
+TEST(Pitcher, TwoDimensionAnisotropic) {
+  CollectingSink sink;
+  const auto field = named_field("aniso:1.0,0.5,0.3");
+  const SlabResult r = pitch(testing::equilateral_patch(3, 3), *field, 1.0, sink);
+  ASSERT_TRUE(r.completed);
+  expect_valid_slab<2>(sink);
+}
+
+TEST(Pitcher, ThreeDimensionIcosahedralStar) {
+  CollectingSink sink;
+  const auto field = constant_slope_field(1.0);
+  const SlabResult r = pitch(testing::icosahedral_star(), *field, 2.0, sink);
+  ASSERT_TRUE(r.completed);
+  expect_valid_slab<3>(sink);
+  EXPECT_EQ(r.stats.largest_group, 20);  // the centre's star
+}
+
+TEST(Pitcher, LevelsFollowDependencies) {
+  CollectingSink sink;
+  const auto field = constant_slope_field(1.0);
+  pitch(testing::interval(6), *field, 1.0, sink);
+  ASSERT_FALSE(sink.tents.empty());
+  EXPECT_EQ(sink.tents.front().level, 0);
+  for (const auto& t : sink.tents) EXPECT_GE(t.level, 0);
+}
+
+// Fig. 5 with no field known ahead: the "solver" computes the cone at each apex from the
+// exact solution of Burgers' equation u_t + u u_x = 0, u(x, 0) = 0.5 + 0.25 sin(2 pi x),
+// only once the tent exists; characteristic speed |u| gives the cone {speed |u|, slope 1}.
+double burgers(double x, double t) {
+  double u = 0.5;
+  for (int i = 0; i < 100; ++i) {  // u = u0(x - u t), a contraction for t < 1 / (0.5 pi)
+    const double next = 0.5 + 0.25 * std::sin(2 * M_PI * (x - u * t));
+    if (next == u) break;
+    u = next;
+  }
+  return u;
+}
+
+TEST(AdvancingFront, BurgersConeComputedAfterEachTent) {
+  CollectingSink sink;
+  const SpaceMesh mesh = SpaceMesh::build(testing::interval(20), {});
+  std::vector<double> times(mesh.vertex_count(), 0.0);
+  std::vector<Cone> cones;
+  for (int v = 0; v < mesh.vertex_count(); ++v)
+    cones.push_back(Cone::from_wave_speed(burgers(mesh.point(v)[0], 0.0)));
+  PitchOptions options;
+  options.end_time = 0.4;
+  auto pitcher = make_pitcher(mesh, times, cones, options, sink);
+  long solves = 0, adjustments = 0;
+  while (auto tent = pitcher->propose()) {
+    // "solve the numerical problem on the new element(s)" and read the cone at the apex.
+    Cone at_apex = Cone::from_wave_speed(burgers(mesh.point(tent->base)[0], tent->apex));
+    ++solves;
+    while (!pitcher->satisfies(*tent, at_apex)) {
+      ASSERT_TRUE(pitcher->adjust(*tent, at_apex));
+      at_apex = Cone::from_wave_speed(burgers(mesh.point(tent->base)[0], tent->apex));
+      ++adjustments;
+    }
+    pitcher->commit(*tent, at_apex);
+  }
+  EXPECT_TRUE(pitcher->finished());
+  expect_valid_slab<1>(sink);
+  EXPECT_EQ(solves, pitcher->stats().tents);
+  EXPECT_GT(adjustments, 0);
+}
+
+TEST(Pitcher, RejectsNonCausalInitialFront) {
+  CollectingSink sink;
+  const SpaceMesh mesh = SpaceMesh::build(testing::interval(2), {});
+  const std::vector<double> times = {0.0, 5.0, 0.0};
+  const std::vector<Cone> cones(3, Cone::from_slope(1.0));
+  PitchOptions options;
+  EXPECT_THROW(make_pitcher(mesh, times, cones, options, sink), InputError);
+}
+
+TEST(Fields, RejectNonPositiveOrNonFiniteSlopes) {
+  EXPECT_THROW(constant_slope_field(0.0), FieldError);
+  EXPECT_THROW(constant_slope_field(-1.0), FieldError);
+  EXPECT_THROW(constant_slope_field(NAN), FieldError);
+  EXPECT_THROW(wave_speed_field(HUGE_VAL), FieldError);
+  EXPECT_THROW(per_vertex_slope_field({1.0, 0.0}), FieldError);
+  EXPECT_THROW(named_field("ramp:1"), FieldError);
+  EXPECT_THROW(named_field("nonsense:1"), FieldError);
+  const auto ramp = named_field("ramp:0.5,-1");
+  const double x[1] = {1.0};
+  EXPECT_THROW(ramp->at(0, x, 0.0), FieldError);
+}
+
+}  // namespace
+}  // namespace tents
