@@ -90,7 +90,12 @@ Proof.
     assert (0 <= l * (1 - l) * ((Ax - Bx) ^ 2 + (Ay - By) ^ 2)).
     { apply Rmult_le_pos; [nra|].
       apply Rplus_le_le_0_compat; apply pow2_ge_0. }
-    nra.
+    assert (HA : Ax ^ 2 + Ay ^ 2 <= s2) by (unfold Ax, Ay; exact Ha).
+    assert (HB : Bx ^ 2 + By ^ 2 <= s2) by (unfold Bx, By; exact Hb).
+    assert ((1 - l) * (Ax ^ 2 + Ay ^ 2) <= (1 - l) * s2)
+      by (apply Rmult_le_compat_l; lra).
+    assert (l * (Bx ^ 2 + By ^ 2) <= l * s2) by (apply Rmult_le_compat_l; lra).
+    lra.
 Qed.
 
 (** The same in 1D (a scalar affine function a + t b). *)
@@ -171,8 +176,7 @@ Section OneD.
     intro t. unfold slope1, w1.
     assert (xp - xq <> 0) by lra.
     assert (Rabs (xp - xq) <> 0) by (apply Rabs_no_R0; auto).
-    rewrite <- (pow2_abs (xp - xq)) at 1.
-    unfold Rdiv. rewrite !Rpow_mult_distr, !pow_inv; [reflexivity| |]; auto.
+    unfold Rdiv. rewrite !Rpow_mult_distr, !pow_inv, pow2_abs. reflexivity.
   Qed.
 
   Theorem causal_window_1d :
@@ -190,9 +194,9 @@ Section OneD.
   Theorem apex1_largest_causal :
     causal1 apex1 /\ forall t, causal1 t -> t <= apex1.
   Proof.
-    pose proof w1_pos. split.
+    pose proof w1_pos as Hw. split.
     - apply causal_window_1d. unfold apex1. nra.
-    - intros t H. apply causal_window_1d in H. unfold apex1. lra.
+    - intros t Ht. apply causal_window_1d in Ht. unfold apex1. lra.
   Qed.
 
   Theorem causal1_convex :
@@ -254,7 +258,7 @@ Section TwoD.
   Proof.
     pose proof L2_pos. unfold w.
     assert (sqrt L2 <> 0) by (apply Rgt_not_eq, sqrt_lt_R0; lra).
-    unfold Rdiv. rewrite Rpow_mult_distr, pow2_abs, pow_inv by auto.
+    unfold Rdiv. rewrite Rpow_mult_distr, pow2_abs, pow_inv.
     rewrite <- Rsqr_pow2 with (x := sqrt L2), Rsqr_sqrt by lra. reflexivity.
   Qed.
 
@@ -276,7 +280,7 @@ Section TwoD.
 
   Lemma phi_at_vertices : phi x1 y1 = t1 /\ phi x2 y2 = t2.
   Proof.
-    pose proof L2_pos. unfold phi, ux, uy, L2 in *. split; field; lra.
+    pose proof L2_pos. unfold phi, L2, ux, uy in *. split; field; lra.
   Qed.
 
   Lemma phi_affine : forall X Y, phi X Y = t1 + gphix * (X - x1) + gphiy * (Y - y1).
@@ -307,8 +311,7 @@ Section TwoD.
       hx = gx t /\ hy = gy t.
   Proof.
     intros t hx hy E1 E2. unfold gx, gy.
-    split; apply (Rmult_eq_reg_r det); auto; unfold Rdiv;
-      rewrite Rmult_assoc, Rinv_l, Rmult_1_r by auto; unfold det; nra.
+    rewrite <- E1, <- E2. unfold det in *. split; field; auto.
   Qed.
 
   (** the gradient is affine in the apex time t *)
@@ -322,10 +325,10 @@ Section TwoD.
   Proof.
     intro t. pose proof L2_pos as HL. pose proof w_pos as Hw.
     assert (Hq : ((t - phiF) / w) ^ 2 = (t - phiF) ^ 2 * L2 / det ^ 2).
-    { unfold Rdiv. rewrite Rpow_mult_distr, pow_inv by lra.
-      rewrite w_sq. field. split; [lra|]. auto. }
+    { unfold Rdiv. rewrite Rpow_mult_distr, pow_inv.
+      rewrite w_sq. field; repeat split; auto; lra. }
     rewrite Hq. unfold gx, gy, gradphi2, phiF, a1, a2, det, vx, vy in *.
-    unfold L2, ux, uy in *. field. split; [auto|lra].
+    unfold L2, ux, uy in *. field; repeat split; auto; lra.
   Qed.
 
   Definition causal2 (s t : R) := gx t ^ 2 + gy t ^ 2 <= s ^ 2.
@@ -338,7 +341,7 @@ Section TwoD.
   Proof.
     intros s t Hs. unfold causal2. rewrite apex_formula_2d.
     apply window; [apply w_pos| |exact Hs].
-    unfold gradphi2. pose proof L2_pos. apply Rdiv_le_0_compat; [nra|lra].
+    unfold gradphi2. pose proof L2_pos. apply Rdiv_le_0_compat; [apply pow2_ge_0|lra].
   Qed.
 
   (** the per-facet apex time *)
@@ -351,8 +354,8 @@ Section TwoD.
     intros s Hs HG. pose proof w_pos.
     assert (0 <= w * sqrt (s ^ 2 - gradphi2)) by (pose proof (sqrt_pos (s ^ 2 - gradphi2)); nra).
     split.
-    - apply causal_window_2d; [exact Hs|]. unfold T_e. lra.
-    - intros t H. apply causal_window_2d in H; [|exact Hs]. unfold T_e. lra.
+    - apply causal_window_2d; [exact Hs|]. unfold T_e. split; [exact HG|lra].
+    - intros t Ht. apply causal_window_2d in Ht; [|exact Hs]. unfold T_e. lra.
   Qed.
 
   Theorem causal2_convex :
@@ -362,7 +365,7 @@ Section TwoD.
     destruct (grad2_affine ta) as [Ea1 Ea2]. destruct (grad2_affine tb) as [Eb1 Eb2].
     destruct (grad2_affine t) as [E1 E2].
     rewrite Ea1, Ea2 in Ha. rewrite Eb1, Eb2 in Hb. rewrite E1, E2.
-    eapply affine_sq_convex; eauto.
+    apply (affine_sq_convex (gx 0) (gy 0) (- uy / det) (ux / det) (s ^ 2) ta tb t); assumption.
   Qed.
 
   (** The face is causal at ALL its vertices (constraints s1, s2 at q1, q2
