@@ -40,6 +40,7 @@ if(TENTS_BUILD_TESTS)
 endif()
 
 add_subdirectory(kernel)
+add_subdirectory(verify/support)
 option(TENTS_KERNEL_ONLY "Build only the kernel (for work on it alone)" OFF)
 if(NOT TENTS_KERNEL_ONLY)
   add_subdirectory(meshes)

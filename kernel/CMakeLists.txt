@@ -2,6 +2,7 @@ add_library(tents_kernel STATIC
   src/number/rational.cpp
   src/number/parse.cpp
   src/number/format.cpp
+  src/number/dyadic.cpp
   src/mesh/space_mesh.cpp
   src/field/cone_field.cpp
   src/pitch/pitcher.cpp

@@ -4,5 +4,5 @@ add_executable(kernel_tests
   space_mesh_test.cpp
   pitcher_test.cpp
 )
-target_link_libraries(kernel_tests PRIVATE tents_kernel GTest::gtest_main)
+target_link_libraries(kernel_tests PRIVATE tents_kernel tents_support GTest::gtest_main)
 gtest_discover_tests(kernel_tests TEST_PREFIX "kernel." PROPERTIES LABELS kernel)

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "tents/number/dyadic.hpp"
 #include "tents/number/filtered.hpp"
 #include "tents/number/format.hpp"
 #include "tents/number/parse.hpp"
@@ -58,9 +59,52 @@ TEST(Filtered, ErrorBoundContainsTheExactValue) {
   // of the double expression, which here is 2^-54 - ... ; check containment exactly.
   const Filtered a(0.1), b(0.2), c(0.3);
   const Filtered r = (a + b) * (a - c) - c * c;
-  const Rational exact = (to_rational(0.1) + to_rational(0.2)) * (to_rational(0.1) - to_rational(0.3)) -
-                         to_rational(0.3) * to_rational(0.3);
+  const Rational exact =
+      (to_rational(0.1) + to_rational(0.2)) * (to_rational(0.1) - to_rational(0.3)) -
+      to_rational(0.3) * to_rational(0.3);
   EXPECT_LE(abs(exact - to_rational(r.value)), to_rational(r.error));
+}
+
+}  // namespace
+}  // namespace tents
+
+namespace tents {
+namespace {
+
+// The dyadic stage against rationals on random expressions of doubles of mixed magnitude.
+TEST(Dyadic, AgreesWithRationalsOnRandomExpressions) {
+  std::uint64_t state = 88172645463325252ull;
+  auto next = [&] {
+    state ^= state << 13;
+    state ^= state >> 7;
+    state ^= state << 17;
+    return state;
+  };
+  auto random_double = [&] {
+    const double mantissa = static_cast<double>(next() >> 11) * 0x1p-53;
+    const int exponent = static_cast<int>(next() % 200) - 100;
+    return ((next() & 1) ? -1.0 : 1.0) * std::ldexp(mantissa, exponent);
+  };
+  for (int trial = 0; trial < 2000; ++trial) {
+    const double a = random_double(), b = random_double(), c = random_double(), d = random_double();
+    const Dyadic dy =
+        (Dyadic(a) * Dyadic(b) - Dyadic(c)) * (Dyadic(d) + Dyadic(a)) - Dyadic(b) * Dyadic(c);
+    const Rational q =
+        (to_rational(a) * to_rational(b) - to_rational(c)) * (to_rational(d) + to_rational(a)) -
+        to_rational(b) * to_rational(c);
+    ASSERT_FALSE(dy.overflow());
+    EXPECT_EQ(dy.sign(), q.sign()) << a << " " << b << " " << c << " " << d;
+    // Cancellation to exactly zero is decided as zero.
+    const Dyadic zero = Dyadic(a) * Dyadic(b) - Dyadic(b) * Dyadic(a);
+    EXPECT_EQ(zero.sign(), 0);
+  }
+}
+
+TEST(Dyadic, OverflowsInsteadOfGuessing) {
+  const Dyadic spread = Dyadic(0x1p1000) + Dyadic(0x1p-1000);  // 2000 bits
+  EXPECT_TRUE(spread.overflow() || (spread * spread).overflow());
+  EXPECT_FALSE((Dyadic(0x1p100) + Dyadic(0x1p-100)).overflow());
+  EXPECT_TRUE(Dyadic(NAN).overflow());
 }
 
 }  // namespace

@@ -1,3 +1,5 @@
+#include "tents/pitch/pitcher.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -6,7 +8,6 @@
 #include "tents/field/cone_field.hpp"
 #include "tents/number/error.hpp"
 #include "tents/pitch/pitch_slab.hpp"
-#include "tents/pitch/pitcher.hpp"
 #include "test_meshes.hpp"
 
 namespace tents {
@@ -32,7 +33,8 @@ void expect_valid_slab(const CollectingSink& sink) {
       for (std::size_t a = 0; a < face.size(); ++a)
         for (std::size_t b = a + 1; b < face.size(); ++b) {
           bool same = true;
-          for (int j = 0; j < Dim; ++j) same &= sink.vertices[face[a]][j] == sink.vertices[face[b]][j];
+          for (int j = 0; j < Dim; ++j)
+            same &= sink.vertices[face[a]][j] == sink.vertices[face[b]][j];
           vertical |= same;
         }
       if (!vertical) {
@@ -89,7 +91,8 @@ TEST(Pitcher, OneDimensionRampNeedsApexAdjustment) {
 TEST(Pitcher, OneDimensionSplitGivesSingleSimplexGroups) {
   CollectingSink sink;
   const auto field = constant_slope_field(1.0);
-  const SlabResult r = pitch(testing::interval(10), *field, 2.0, sink, Heuristic::lowest_node, true);
+  const SlabResult r =
+      pitch(testing::interval(10), *field, 2.0, sink, Heuristic::lowest_node, true);
   ASSERT_TRUE(r.completed);
   expect_valid_slab<1>(sink);
   EXPECT_GT(r.stats.split_tents, 0);
@@ -121,9 +124,10 @@ TEST(Pitcher, TwoDimensionConstantAndNonUniform) {
     expect_valid_slab<2>(sink);
     EXPECT_LE(r.stats.largest_group, 6);
     for (std::size_t t = 0; t < sink.tents.size(); ++t) {
-      EXPECT_EQ(sink.tent_size[t], static_cast<int>(SpaceMesh::build(testing::equilateral_patch(4, 4), {})
-                                                          .star(sink.tents[t].base)
-                                                          .size()));
+      EXPECT_EQ(sink.tent_size[t],
+                static_cast<int>(SpaceMesh::build(testing::equilateral_patch(4, 4), {})
+                                     .star(sink.tents[t].base)
+                                     .size()));
     }
   }
 }

@@ -18,7 +18,9 @@ TEST(Orientation, BasicSigns) {
   EXPECT_EQ(orientation_sign<2>(SimplexPoints<2, double>{{{0, 0}, {0, 1}, {1, 0}}}), -1);
   EXPECT_EQ(orientation_sign<2>(SimplexPoints<2, double>{{{0, 0}, {1, 1}, {2, 2}}}), 0);
   EXPECT_EQ(orientation_sign<1>(SimplexPoints<1, double>{{{3}, {2}}}), -1);
-  EXPECT_EQ(orientation_sign<3>(SimplexPoints<3, double>{{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}}), 1);
+  EXPECT_EQ(
+      orientation_sign<3>(SimplexPoints<3, double>{{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}}),
+      1);
   EXPECT_EQ(orientation_sign<4>(SimplexPoints<4, double>{
                 {{0, 0, 0, 0}, {1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}}}),
             1);
@@ -69,11 +71,13 @@ TEST(CausalFace, ExactAtTheConeWhereDoublesAreWrong) {
     const double p[2] = {0.1 * j + 0.3, -0.5};
     const double t1 = 0.3, t2 = 0.5;
     auto face = [&](double t) {
-      return FaceCoordinates<2, double>{{{{q1[0], q1[1]}, {q2[0], q2[1]}, {p[0], p[1]}}}, {t1, t2, t}};
+      return FaceCoordinates<2, double>{{{{q1[0], q1[1]}, {q2[0], q2[1]}, {p[0], p[1]}}},
+                                        {t1, t2, t}};
     };
     auto exact = [&](double t) {
       const auto g = face_gradient<Rational, 2>(face(t));
-      return !g.det.is_zero() && cone_margin(g, BasicCone<Rational>::from_slope(to_rational(s))) >= 0;
+      return !g.det.is_zero() &&
+             cone_margin(g, BasicCone<Rational>::from_slope(to_rational(s))) >= 0;
     };
     auto naive = [&](double t) {
       const double a = q2[0] - q1[0], b = q2[1] - q1[1], cc = p[0] - q1[0], d = p[1] - q1[1];
@@ -113,7 +117,8 @@ TEST(CausalFace, TwoDimensionalAnisotropic) {
 TEST(CausalFace, RationalInputsAreExact) {
   const BasicCone<Rational> third = BasicCone<Rational>::from_slope(Rational(1, 3));
   const BasicCone<Rational> cones[2] = {third, third};
-  FaceCoordinates<1, Rational> face{{{{Rational(0)}, {Rational(1, 10)}}}, {Rational(0), Rational(1, 30)}};
+  FaceCoordinates<1, Rational> face{{{{Rational(0)}, {Rational(1, 10)}}},
+                                    {Rational(0), Rational(1, 30)}};
   EXPECT_TRUE((face_is_causal<1, Rational, Rational>(face, cones)));
   face.time[1] = Rational(1, 30) + Rational(1, 1000000000);
   EXPECT_FALSE((face_is_causal<1, Rational, Rational>(face, cones)));
@@ -130,7 +135,8 @@ TEST(Acute, TrianglesAndTetrahedra) {
                                                         {Rational(-3, 10), Rational(1, 10)}}})));
   EXPECT_TRUE((is_acute<3>(SimplexPoints<3, double>{
       {{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}}})));  // regular tetrahedron
-  EXPECT_FALSE((is_acute<3>(SimplexPoints<3, double>{{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}})));
+  EXPECT_FALSE(
+      (is_acute<3>(SimplexPoints<3, double>{{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}})));
 }
 
 }  // namespace

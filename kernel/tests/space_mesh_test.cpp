@@ -1,6 +1,7 @@
+#include "tents/mesh/space_mesh.hpp"
+
 #include <gtest/gtest.h>
 
-#include "tents/mesh/space_mesh.hpp"
 #include "tents/number/error.hpp"
 #include "test_meshes.hpp"
 
@@ -28,7 +29,8 @@ TEST(SpaceMesh, StarsNeighboursAndBoundary) {
   EXPECT_FALSE(mesh.on_boundary(interior));
   EXPECT_TRUE(mesh.on_boundary(0));
   EXPECT_EQ(mesh.largest_star(), 6);
-  for (int s = 0; s < mesh.simplex_count(); ++s) EXPECT_GE(mesh.local_index(s, mesh.simplex(s)[0]), 0);
+  for (int s = 0; s < mesh.simplex_count(); ++s)
+    EXPECT_GE(mesh.local_index(s, mesh.simplex(s)[0]), 0);
 }
 
 TEST(SpaceMesh, ExactMeasure) {
@@ -45,7 +47,8 @@ TEST(SpaceMesh, NegativeSimplicesAreFlipped) {
 }
 
 TEST(SpaceMeshErrors, DegenerateSimplex) {
-  EXPECT_NE(build_error(mesh_data(2, {0, 0, 1, 0, 2, 0}, {0, 1, 2})).find("degenerate"), std::string::npos);
+  EXPECT_NE(build_error(mesh_data(2, {0, 0, 1, 0, 2, 0}, {0, 1, 2})).find("degenerate"),
+            std::string::npos);
 }
 TEST(SpaceMeshErrors, DuplicateVertices) {
   EXPECT_NE(build_error(mesh_data(1, {0, 1, 1, 2}, {0, 1, 2, 3})).find("duplicates vertex 1"),

@@ -9,77 +9,14 @@
 #include "tents/pitch/pitcher.hpp"
 #include "tents/predicates/causal_face.hpp"
 #include "tents/predicates/orientation.hpp"
+#include "tents/support/acute_meshes.hpp"
 
 namespace tents::testing {
 
-inline SpaceMeshData mesh_data(int dimension, const std::vector<double>& coordinates,
-                               const std::vector<int>& simplices) {
-  SpaceMeshData data;
-  data.file = "test";
-  data.dimension = dimension;
-  for (double x : coordinates) data.coordinates.push_back(to_rational(x));
-  data.simplices = simplices;
-  data.vertex_lines.assign(coordinates.size() / dimension, 0);
-  data.simplex_lines.assign(simplices.size() / (dimension + 1), 0);
-  return data;
-}
-
-inline SpaceMeshData interval(int cells, double length = 1.0) {
-  std::vector<double> x;
-  std::vector<int> s;
-  for (int i = 0; i <= cells; ++i) x.push_back(length * i / cells);
-  for (int i = 0; i < cells; ++i) s.insert(s.end(), {i, i + 1});
-  return mesh_data(1, x, s);
-}
-
-// A parallelogram patch of the equilateral lattice: every triangle is equilateral.
-inline SpaceMeshData equilateral_patch(int nx, int ny, double h = 1.0) {
-  std::vector<double> x;
-  std::vector<int> s;
-  for (int j = 0; j <= ny; ++j) {
-    for (int i = 0; i <= nx; ++i) {
-      x.push_back(h * (i + 0.5 * j));
-      x.push_back(h * j * std::sqrt(3.0) / 2.0);
-    }
-  }
-  auto id = [&](int i, int j) { return j * (nx + 1) + i; };
-  for (int j = 0; j < ny; ++j) {
-    for (int i = 0; i < nx; ++i) {
-      s.insert(s.end(), {id(i, j), id(i + 1, j), id(i, j + 1)});
-      s.insert(s.end(), {id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)});
-    }
-  }
-  return mesh_data(2, x, s);
-}
-
-// The 20 tetrahedra joining the centre of a regular icosahedron to its faces (all acute).
-inline SpaceMeshData icosahedral_star() {
-  const double phi = (1.0 + std::sqrt(5.0)) / 2.0;
-  std::vector<double> x = {0, 0, 0};
-  std::vector<std::array<double, 3>> v;
-  for (double a : {-1.0, 1.0}) {
-    for (double b : {-phi, phi}) {
-      v.push_back({0, a, b});
-      v.push_back({a, b, 0});
-      v.push_back({b, 0, a});
-    }
-  }
-  for (const auto& p : v) x.insert(x.end(), p.begin(), p.end());
-  // Faces: triples of mutually adjacent vertices (edge length 2).
-  std::vector<int> s;
-  auto d2 = [&](int i, int j) {
-    double sum = 0;
-    for (int k = 0; k < 3; ++k) sum += (v[i][k] - v[j][k]) * (v[i][k] - v[j][k]);
-    return sum;
-  };
-  for (int i = 0; i < 12; ++i)
-    for (int j = i + 1; j < 12; ++j)
-      for (int k = j + 1; k < 12; ++k)
-        if (std::fabs(d2(i, j) - 4) < 1e-9 && std::fabs(d2(j, k) - 4) < 1e-9 &&
-            std::fabs(d2(i, k) - 4) < 1e-9)
-          s.insert(s.end(), {0, i + 1, j + 1, k + 1});
-  return mesh_data(3, x, s);
-}
+using support::equilateral_patch;
+using support::icosahedral_star;
+using support::interval;
+using support::mesh_data;
 
 // Keeps the whole space-time mesh in memory and lets a test check it exactly.
 struct CollectingSink : TentSink {

@@ -107,7 +107,9 @@ std::vector<double> parse_parameters(const std::string& list, std::size_t count,
   return values;
 }
 
-double ramp(const double* p, std::span<const double> x, double) { return p[0] + p[1] * x[0]; }
+double ramp(const double* p, std::span<const double> x, double) {
+  return p[0] + p[1] * x[0];
+}
 double layered(const double* p, std::span<const double> x, double) {
   const double s = std::clamp((x[0] - p[2]) / p[3] + 0.5, 0.0, 1.0);
   return p[0] + (p[1] - p[0]) * s * s * (3.0 - 2.0 * s);
@@ -178,8 +180,8 @@ std::unique_ptr<ConeField> named_field(const std::string& spec) {
     const double across = 1.0 / (p[1] * p[1]);
     Cone cone = Cone::from_slope(p[0]);
     cone.isotropic = false;
-    cone.metric = {c * c + across * s * s, c * s * (1.0 - across), s * s + across * c * c,
-                   0.0, 0.0, 1.0};
+    cone.metric = {
+        c * c + across * s * s, c * s * (1.0 - across), s * s + across * c * c, 0.0, 0.0, 1.0};
     validate_cone(cone, 3);
     return std::make_unique<AnisotropicField>(cone, spec);
   }

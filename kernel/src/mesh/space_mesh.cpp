@@ -81,7 +81,11 @@ SpaceMesh SpaceMesh::build(const SpaceMeshData& data, const MeshOptions& options
   if (data.coordinates.size() != nv * dim || data.simplices.size() != ns * (dim + 1)) {
     throw InputError(data.file, 0, "internal: reader produced inconsistent array sizes");
   }
-  if (ns == 0) throw InputError(data.file, 0, "the mesh has no " + std::string(dim == 1 ? "segments" : dim == 2 ? "triangles" : "tetrahedra"));
+  if (ns == 0)
+    throw InputError(data.file, 0,
+                     "the mesh has no " + std::string(dim == 1   ? "segments"
+                                                      : dim == 2 ? "triangles"
+                                                                 : "tetrahedra"));
 
   mesh.coordinates_.resize(nv * dim);
   for (std::size_t i = 0; i < nv * dim; ++i) {
@@ -112,7 +116,10 @@ SpaceMesh SpaceMesh::build(const SpaceMeshData& data, const MeshOptions& options
       if (sign == 0) {
         throw InputError(data.file, line_of(data.simplex_lines, s),
                          "simplex " + std::to_string(s) + " is degenerate (zero " +
-                             (Dim == 1 ? "length" : Dim == 2 ? "area" : "volume") + ")");
+                             (Dim == 1   ? "length"
+                              : Dim == 2 ? "area"
+                                         : "volume") +
+                             ")");
       }
       if (sign < 0) std::swap(mesh.simplices_[s * (dim + 1)], mesh.simplices_[s * (dim + 1) + 1]);
     }
@@ -152,7 +159,8 @@ SpaceMesh SpaceMesh::build(const SpaceMeshData& data, const MeshOptions& options
     with_dimension(dim, [&](auto d) {
       constexpr int Dim = decltype(d)::value;
       for (std::size_t s = 0; s < ns; ++s) {
-        if (!is_acute<Dim>(points_of<Dim>(mesh, static_cast<int>(s)))) bad.push_back(static_cast<int>(s));
+        if (!is_acute<Dim>(points_of<Dim>(mesh, static_cast<int>(s))))
+          bad.push_back(static_cast<int>(s));
       }
     });
     if (!bad.empty()) {

@@ -33,8 +33,7 @@ std::string exact_decimal(double value) {
   }
   Integer scaled(mantissa);
   Integer five(1);
-  mpz_ui_pow_ui(five.backend().data(), 5,
-                                       static_cast<unsigned long>(-exponent));
+  mpz_ui_pow_ui(five.backend().data(), 5, static_cast<unsigned long>(-exponent));
   scaled *= five;
   std::string digits = scaled.str();
   const auto places = static_cast<std::size_t>(-exponent);

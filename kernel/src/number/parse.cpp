@@ -9,7 +9,9 @@ namespace {
 
 constexpr long kMaxExponent = 5000;
 
-bool is_digit(char c) { return c >= '0' && c <= '9'; }
+bool is_digit(char c) {
+  return c >= '0' && c <= '9';
+}
 
 // Boost reads a leading 0 as an octal prefix: digits are passed on without leading zeros.
 Integer integer_from_digits(const std::string& digits) {
@@ -59,8 +61,7 @@ bool scan_decimal(std::string_view text, std::string* digits, long* exponent, bo
   }
   if (i != text.size()) return false;
   *exponent = exp - fraction_digits;
-  return *exponent >= -kMaxExponent - static_cast<long>(text.size()) &&
-         *exponent <= kMaxExponent;
+  return *exponent >= -kMaxExponent - static_cast<long>(text.size()) && *exponent <= kMaxExponent;
 }
 
 bool scan_integer(std::string_view text, bool allow_sign, std::string* digits) {
@@ -98,8 +99,7 @@ std::optional<Rational> parse_rational(std::string_view text) {
   if (negative) mantissa = -mantissa;
   if (mantissa.is_zero()) return Rational(0);
   Integer power(1);
-  mpz_ui_pow_ui(power.backend().data(), 10,
-                                       static_cast<unsigned long>(std::labs(exponent)));
+  mpz_ui_pow_ui(power.backend().data(), 10, static_cast<unsigned long>(std::labs(exponent)));
   if (exponent >= 0) return Rational(mantissa * power);
   return Rational(mantissa, power);
 }

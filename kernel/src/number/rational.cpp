@@ -8,7 +8,9 @@
 
 namespace tents {
 
-Rational to_rational(double value) { return Rational(value); }  // mpq_set_d is exact
+Rational to_rational(double value) {
+  return Rational(value);
+}  // mpq_set_d is exact
 
 double nearest_double(const Rational& value) {
   if (value.is_zero()) return 0.0;
@@ -49,7 +51,9 @@ std::string approximate_decimal(const Rational& value, int digits) {
   return approx.str(digits, std::ios_base::fmtflags(0));
 }
 
-std::string exact_text(const Rational& value) { return value.str(); }
+std::string exact_text(const Rational& value) {
+  return value.str();
+}
 
 FilterStats& filter_stats() {
   thread_local FilterStats stats;

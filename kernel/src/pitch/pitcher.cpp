@@ -82,12 +82,14 @@ class PitcherImpl final : public Pitcher {
       }
       tent.apex = *apex;
       tent.capped = tent.apex == options_.end_time;
+      remember(tent);
       return tent;
     }
     return std::nullopt;
   }
 
   bool satisfies(const TentProposal& tent, const Cone& apex_cone) const override {
+    if (built_here(tent) && adds_no_constraint(tent.base, apex_cone)) return true;
     const Cone extra[1] = {apex_cone};
     return all_faces_causal(tent.base, tent.apex, extra);
   }
@@ -99,6 +101,7 @@ class PitcherImpl final : public Pitcher {
     tent.apex = *apex;
     tent.capped = tent.apex == options_.end_time;
     ++tent.adjustments;
+    remember(tent);
     return true;
   }
 
@@ -162,13 +165,15 @@ class PitcherImpl final : public Pitcher {
     const long count = static_cast<long>(simplices_.size()) / (Dim + 2);
     ++stats_.tents;
     stats_.simplices += count;
-    stats_.largest_group = std::max<int>(stats_.largest_group, groups == 1 ? static_cast<int>(count) : 1);
+    stats_.largest_group =
+        std::max<int>(stats_.largest_group, groups == 1 ? static_cast<int>(count) : 1);
     stats_.levels = std::max(stats_.levels, level + 1);
     stats_.adjustments += tent.adjustments;
     stats_.capped += tent.capped ? 1 : 0;
     stats_.min_height = std::min(stats_.min_height, height);
     stats_.total_height += height;
 
+    ++front_version_;
     time_[p] = tent.apex;
     cone_[p] = apex_cone;
     vertex_id_[p] = top;
@@ -188,6 +193,21 @@ class PitcherImpl final : public Pitcher {
   const PitchStats& stats() const override { return stats_; }
 
  private:
+  // The apex of the last proposal or adjustment is known causal at e's cones for the front
+  // as it was then; the front changes only in commit, which bumps the version.
+  void remember(const TentProposal& tent) { built_ = {tent.base, tent.apex, front_version_}; }
+  bool built_here(const TentProposal& tent) const {
+    return built_.base == tent.base && built_.apex == tent.apex &&
+           built_.version == front_version_ && tent.bottom == time_[tent.base];
+  }
+  struct BuiltApex {
+    int base = -1;
+    double apex = 0.0;
+    unsigned long version = 0;
+  };
+  BuiltApex built_;
+  unsigned long front_version_ = 0;
+
   using Gradient = std::array<double, Dim>;
 
   void precompute_gradients() {
@@ -258,13 +278,40 @@ class PitcherImpl final : public Pitcher {
           face.time[i] = t;
         } else {
           face.time[i] = time_[v];
-          cones[count++] = cone_[v];
+          add_distinct(cones, count, cone_[v]);
         }
       }
-      for (const Cone& c : extra) cones[count++] = c;
+      for (const Cone& c : extra) add_distinct(cones, count, c);
       if (!face_is_causal<Dim, double, double>(face, std::span<const Cone>(cones.data(), count))) {
         return false;
       }
+    }
+    return true;
+  }
+
+  // Equal cones give equal margins: each distinct cone of a face is decided once.
+  template <std::size_t Capacity>
+  static void add_distinct(std::array<Cone, Capacity>& cones, int& count, const Cone& cone) {
+    for (int i = 0; i < count; ++i) {
+      if (same_cone(cones[i], cone)) return;
+    }
+    if (count < static_cast<int>(Capacity)) cones[count++] = cone;
+  }
+  static bool same_cone(const Cone& a, const Cone& b) {
+    if (a.speed != b.speed || a.slope != b.slope || a.isotropic != b.isotropic) return false;
+    for (std::size_t i = 0; i < a.metric.size() && !a.isotropic; ++i) {
+      if (a.metric[i] != b.metric[i]) return false;
+    }
+    return true;
+  }
+
+  // True when, on every face of the tent, the cone equals the cone of one of e's vertices:
+  // then it adds no constraint to those the apex was built with.
+  bool adds_no_constraint(int p, const Cone& cone) const {
+    for (int element : mesh_.star(p)) {
+      bool found = false;
+      for (int v : mesh_.simplex(element)) found = found || (v != p && same_cone(cone_[v], cone));
+      if (!found) return false;
     }
     return true;
   }
@@ -288,7 +335,8 @@ class PitcherImpl final : public Pitcher {
         }
       }
       auto consider = [&](const Cone& c) {
-        const double t = guess_apex_time<Dim>(std::span<const double, Dim>(a), std::span<const double, Dim>(b), c);
+        const double t = guess_apex_time<Dim>(std::span<const double, Dim>(a),
+                                              std::span<const double, Dim>(b), c);
         best = std::isnan(t) ? -HUGE_VAL : std::min(best, t);
       };
       for (int v : ids) {
@@ -351,7 +399,8 @@ class PitcherImpl final : public Pitcher {
     return from_ordered_bits(lo);
   }
 
-  // Re-keys vertex v after a change in its neighbourhood.
+  // Re-keys vertex v after a change in its neighbourhood. Keys are heuristics, so they come
+  // from the apex construction alone; the exact apex is worked out when v is chosen.
   void refresh(int v) {
     if (!legal(v)) {
       heap_.remove(v);
@@ -361,12 +410,9 @@ class PitcherImpl final : public Pitcher {
       heap_.set(v, time_[v]);
       return;
     }
-    const std::optional<double> apex = highest_apex(v, options_.end_time, {});
-    if (!apex || *apex <= time_[v]) {
-      heap_.remove(v);
-      return;
-    }
-    heap_.set(v, key(v, *apex));
+    double apex = guess(v, {});
+    if (!(apex > time_[v])) apex = time_[v];
+    heap_.set(v, key(v, std::min(apex, options_.end_time)));
   }
 
   double key(int p, double apex) const {

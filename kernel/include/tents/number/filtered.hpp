@@ -44,7 +44,9 @@ inline Filtered operator-(const Filtered& a, const Filtered& b) {
   const double v = a.value - b.value;
   return {v, ((a.error + b.error) + kUnitRoundoff * std::fabs(v)) * kInflate};
 }
-inline Filtered operator-(const Filtered& a) { return {-a.value, a.error}; }
+inline Filtered operator-(const Filtered& a) {
+  return {-a.value, a.error};
+}
 inline Filtered operator*(const Filtered& a, const Filtered& b) {
   using namespace filtered_detail;
   const double v = a.value * b.value;
@@ -52,9 +54,15 @@ inline Filtered operator*(const Filtered& a, const Filtered& b) {
       std::fabs(a.value) * b.error + std::fabs(b.value) * a.error + a.error * b.error;
   return {v, (propagated + (kUnitRoundoff * std::fabs(v) + 8 * kUnderflow)) * kInflate};
 }
-inline Filtered& operator+=(Filtered& a, const Filtered& b) { return a = a + b; }
-inline Filtered& operator-=(Filtered& a, const Filtered& b) { return a = a - b; }
-inline Filtered& operator*=(Filtered& a, const Filtered& b) { return a = a * b; }
+inline Filtered& operator+=(Filtered& a, const Filtered& b) {
+  return a = a + b;
+}
+inline Filtered& operator-=(Filtered& a, const Filtered& b) {
+  return a = a - b;
+}
+inline Filtered& operator*=(Filtered& a, const Filtered& b) {
+  return a = a * b;
+}
 
 // The sign of the exact value when the filter is sure of it; nullopt when it is not
 // (including overflow, NaN and infinite inputs). A value computed without any rounding

@@ -2,12 +2,15 @@
 // Signs of exact numbers, so that a predicate template can end with the same call for
 // every number type.
 
+#include "tents/number/dyadic.hpp"
 #include "tents/number/filtered.hpp"
 #include "tents/number/rational.hpp"
 
 namespace tents {
 
-inline int exact_sign(const Rational& x) { return x.sign(); }
+inline int exact_sign(const Rational& x) {
+  return x.sign();
+}
 
 // Lifting a double input into a predicate's number type.
 template <class Number>
@@ -21,6 +24,10 @@ inline Filtered lift<Filtered>(double v) {
   return Filtered(v);
 }
 template <>
+inline Dyadic lift<Dyadic>(double v) {
+  return Dyadic(v);
+}
+template <>
 inline Rational lift<Rational>(double v) {
   return to_rational(v);
 }
@@ -29,7 +36,8 @@ inline Rational lift<Rational>(double v) {
 // exact fallback. Thread-local counters, cheap to bump.
 struct FilterStats {
   unsigned long long decided_by_filter = 0;
-  unsigned long long needed_exact = 0;
+  unsigned long long needed_exact = 0;     // decided by the exact stages (dyadic or rational)
+  unsigned long long needed_rational = 0;  // of those, the dyadic stage overflowed
 };
 FilterStats& filter_stats();
 

@@ -15,26 +15,30 @@ namespace tents {
 // times on e, b = grad lambda_p). Returns the largest t with
 // speed^2 g^T M g <= slope^2 (tent-pitching.md: T_e = phi_e(F) + w_p sqrt(s^2 - |grad phi_e|^2)),
 // or NaN when no t qualifies. Plain doubles.
+// The arithmetic is done in long double (x87 extended on x86-64): a guess a few ulps closer
+// saves exact evaluations in the search that follows.
 template <int Dim>
 double guess_apex_time(std::span<const double, Dim> a, std::span<const double, Dim> b,
                        const Cone& cone) {
+  using Wide = long double;
   auto form = [&](std::span<const double, Dim> u, std::span<const double, Dim> v) {
-    double sum = 0.0;
+    Wide sum = 0.0L;
     for (int i = 0; i < Dim; ++i) {
       for (int j = 0; j < Dim; ++j) {
-        const double m = cone.isotropic ? (i == j ? 1.0 : 0.0) : cone.metric[packed_index(i, j)];
-        sum += u[i] * m * v[j];
+        const Wide m =
+            cone.isotropic ? (i == j ? 1.0L : 0.0L) : Wide(cone.metric[packed_index(i, j)]);
+        sum += Wide(u[i]) * m * Wide(v[j]);
       }
     }
     return sum;
   };
-  const double radius = cone.slope / cone.speed;
-  const double quadratic = form(b, b);
-  const double linear = form(a, b);
-  const double constant = form(a, a) - radius * radius;
-  const double discriminant = linear * linear - quadratic * constant;
-  if (!(discriminant >= 0.0) || !(quadratic > 0.0)) return NAN;
-  return (-linear + std::sqrt(discriminant)) / quadratic;
+  const Wide radius = Wide(cone.slope) / Wide(cone.speed);
+  const Wide quadratic = form(b, b);
+  const Wide linear = form(a, b);
+  const Wide constant = form(a, a) - radius * radius;
+  const Wide discriminant = linear * linear - quadratic * constant;
+  if (!(discriminant >= 0.0L) || !(quadratic > 0.0L)) return NAN;
+  return static_cast<double>((-linear + std::sqrt(discriminant)) / quadratic);
 }
 
 // Doubles in their numeric order as integers (both zeros map to 0), so that the pitcher can

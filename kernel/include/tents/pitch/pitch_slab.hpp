@@ -12,7 +12,7 @@ namespace tents {
 struct SlabResult {
   bool completed = false;  // false: the front got stuck before T
   PitchStats stats;
-  int stuck_vertex = -1;   // a vertex below T when not completed
+  int stuck_vertex = -1;  // a vertex below T when not completed
 };
 
 // initial_times empty: flat front at start_time. Throws InputError / FieldError on bad input.

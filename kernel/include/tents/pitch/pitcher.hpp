@@ -47,8 +47,8 @@ struct TentProposal {
   int base = -1;
   double bottom = 0.0;
   double apex = 0.0;
-  bool capped = false;   // apex == T
-  int adjustments = 0;   // how many times the apex was lowered for its own cone
+  bool capped = false;  // apex == T
+  int adjustments = 0;  // how many times the apex was lowered for its own cone
 };
 
 // A committed tent, as handed to the sink. Spans are valid during the call only.
@@ -62,9 +62,9 @@ struct TentView {
   std::span<const long> dependencies;  // tents right below this one's bottom faces
   long bottom_vertex = -1;             // space-time vertex ids
   long top_vertex = -1;
-  int simplex_size = 0;                // n + 2
-  std::span<const long> simplices;     // simplex_size ids each, positively oriented
-  int groups = 1;                      // coupled groups in the tent (2 with the 1D split)
+  int simplex_size = 0;             // n + 2
+  std::span<const long> simplices;  // simplex_size ids each, positively oriented
+  int groups = 1;                   // coupled groups in the tent (2 with the 1D split)
 };
 
 class TentSink {

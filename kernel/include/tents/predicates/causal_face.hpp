@@ -22,13 +22,13 @@ namespace tents {
 template <int Dim, class Input>
 struct FaceCoordinates {
   std::array<std::array<Input, Dim>, Dim + 1> space;  // projected vertices y_i
-  std::array<Input, Dim + 1> time;                     // t_i
+  std::array<Input, Dim + 1> time;                    // t_i
 };
 
 template <class Number, int Dim>
 struct FaceGradient {
-  Number det;                   // det(Dm): zero iff the projection is degenerate
-  std::array<Number, Dim> w;    // adj(Dm) b = det(Dm) * g
+  Number det;                 // det(Dm): zero iff the projection is degenerate
+  std::array<Number, Dim> w;  // adj(Dm) b = det(Dm) * g
 };
 
 template <class Number, int Dim, class Input>
@@ -59,9 +59,11 @@ Number cone_margin(const FaceGradient<Number, Dim>& gradient, const BasicCone<Sc
   } else {
     quadratic = quadratic * as_number<Number>(cone.metric[0]);
     for (int j = 1; j < Dim; ++j) {
-      quadratic += gradient.w[j] * gradient.w[j] * as_number<Number>(cone.metric[packed_index(j, j)]);
+      quadratic +=
+          gradient.w[j] * gradient.w[j] * as_number<Number>(cone.metric[packed_index(j, j)]);
       for (int i = 0; i < j; ++i) {
-        const Number cross = gradient.w[i] * gradient.w[j] * as_number<Number>(cone.metric[packed_index(i, j)]);
+        const Number cross =
+            gradient.w[i] * gradient.w[j] * as_number<Number>(cone.metric[packed_index(i, j)]);
         quadratic += cross + cross;
       }
     }
@@ -100,6 +102,23 @@ bool face_is_causal(const FaceCoordinates<Dim, Input>& face,
       }
     }
     ++filter_stats().needed_exact;
+    const FaceGradient<Dyadic, Dim> dyadic = face_gradient<Dyadic, Dim>(face);
+    bool overflow = dyadic.det.overflow();
+    for (const Dyadic& wi : dyadic.w) overflow = overflow || wi.overflow();
+    if (!overflow) {
+      if (dyadic.det.sign() == 0) return false;
+      bool causal = true;
+      for (const auto& cone : cones) {
+        const Dyadic margin = cone_margin(dyadic, cone);
+        if (margin.overflow()) {
+          overflow = true;
+          break;
+        }
+        if (margin.sign() < 0) causal = false;
+      }
+      if (!overflow) return causal;
+    }
+    ++filter_stats().needed_rational;
   }
   const FaceGradient<Rational, Dim> exact = face_gradient<Rational, Dim>(face);
   if (exact.det.is_zero()) return false;

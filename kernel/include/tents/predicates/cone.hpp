@@ -34,6 +34,8 @@ struct BasicCone {
 
 using Cone = BasicCone<double>;
 
-constexpr int packed_index(int i, int j) { return i <= j ? j * (j + 1) / 2 + i : i * (i + 1) / 2 + j; }
+constexpr int packed_index(int i, int j) {
+  return i <= j ? j * (j + 1) / 2 + i : i * (i + 1) / 2 + j;
+}
 
 }  // namespace tents

@@ -39,6 +39,9 @@ int decide_sign(const Formula& formula) {
       return *quick;
     }
     ++filter_stats().needed_exact;
+    const Dyadic exact = formula(NumberTag<Dyadic>{});
+    if (!exact.overflow()) return exact.sign();
+    ++filter_stats().needed_rational;
   }
   return exact_sign(formula(NumberTag<Rational>{}));
 }
