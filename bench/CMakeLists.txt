@@ -1,1 +1,6 @@
-# filled in later
+add_executable(bench_pitch bench_pitch.cpp)
+target_link_libraries(bench_pitch PRIVATE tents_kernel tents_support benchmark::benchmark)
+if(TARGET tents_certify AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_certify.cpp)
+  add_executable(bench_certify bench_certify.cpp)
+  target_link_libraries(bench_certify PRIVATE tents_certify tents_support benchmark::benchmark)
+endif()

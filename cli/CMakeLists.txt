@@ -1,1 +1,11 @@
-# filled in later
+find_package(nlohmann_json 3 REQUIRED)
+add_executable(tents
+  main.cpp
+  field_options.cpp
+  pitch_command.cpp
+  certify_command.cpp
+)
+target_compile_definitions(tents PRIVATE TENTS_VERSION="${PROJECT_VERSION}")
+target_link_libraries(tents PRIVATE tents_kernel tents_meshes tents_certify CLI11::CLI11
+                                    nlohmann_json::nlohmann_json)
+set_target_properties(tents PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

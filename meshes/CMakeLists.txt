@@ -1,1 +1,33 @@
-# filled in later
+# Mesh input and output: readers of space and space-time meshes (Gmsh, VTK, native, OFF/OBJ,
+# PLY through OpenMesh) and streaming writers of space-time meshes.
+add_library(tents_meshes STATIC
+  src/text_scanner.cpp
+  src/numbers.cpp
+  src/gmsh_reader.cpp
+  src/native_reader.cpp
+  src/vtk_cells.cpp
+  src/vtk_legacy_reader.cpp
+  src/xml_scanner.cpp
+  src/vtu_reader.cpp
+  src/off_obj_reader.cpp
+  src/openmesh_reader.cpp
+  src/slope_file.cpp
+  src/read_mesh.cpp
+  src/temp_part.cpp
+  src/spacetime_writer.cpp
+  src/gmsh_writer.cpp
+  src/vtu_writer.cpp
+  src/native_writer.cpp
+)
+target_include_directories(tents_meshes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(tents_meshes PUBLIC tents_kernel PRIVATE OpenMeshCore)
+
+if(TENTS_BUILD_TESTS)
+  file(GLOB MESHES_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*.cpp)
+  add_executable(meshes_tests ${MESHES_TEST_SOURCES})
+  target_include_directories(meshes_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  target_compile_definitions(meshes_tests PRIVATE
+    TENTS_MESHES_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  target_link_libraries(meshes_tests PRIVATE tents_meshes GTest::gtest_main)
+  gtest_discover_tests(meshes_tests TEST_PREFIX "meshes." PROPERTIES LABELS meshes)
+endif()

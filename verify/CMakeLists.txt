@@ -1,1 +1,4 @@
-# filled in later
+add_subdirectory(certify)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/properties/CMakeLists.txt AND TENTS_BUILD_TESTS)
+  add_subdirectory(properties)
+endif()

@@ -14,7 +14,7 @@
 namespace tents {
 
 // Chooses the reader from the file extension: .msh (Gmsh 2.2 or 4.1, detected from
-// $MeshFormat), .sm (native), .off/.obj/.ply (OpenMesh; z must be 0).
+// $MeshFormat), .sm (native), .off/.obj (read exactly), .ply (OpenMesh); z must be 0.
 SpaceMeshData read_space_mesh(const std::string& path);
 
 // .msh (Gmsh 2.2 / 4.1: triangles for 1D x TIME, tetrahedra for 2D x TIME), .vtk (legacy
@@ -24,7 +24,12 @@ SpaceTimeMeshData read_spacetime_mesh(const std::string& path);
 // Individual readers, on a stream; `name` is used in error messages.
 SpaceMeshData read_space_gmsh(std::istream& in, const std::string& name);
 SpaceMeshData read_space_native(std::istream& in, const std::string& name);
+// Through OpenMesh (any format it reads; used for .ply). OpenMesh stores coordinates as
+// floats on the way, so values like 0.1 do not come back exactly: prefer .off/.obj/.sm.
 SpaceMeshData read_space_openmesh(const std::string& path);
+// ASCII OFF and OBJ triangle meshes read directly, so that every number is exact.
+SpaceMeshData read_space_off(std::istream& in, const std::string& name);
+SpaceMeshData read_space_obj(std::istream& in, const std::string& name);
 SpaceTimeMeshData read_spacetime_gmsh(std::istream& in, const std::string& name);
 SpaceTimeMeshData read_spacetime_vtk_legacy(std::istream& in, const std::string& name);
 SpaceTimeMeshData read_spacetime_vtu(std::istream& in, const std::string& name);

@@ -15,8 +15,12 @@ class SpaceTimeWriter {
  public:
   virtual ~SpaceTimeWriter() = default;
   // Coordinates: n space coordinates then the time. Returns the vertex id (0-based, in order).
-  // `slope` is the isotropic slope used at that vertex (written when the format can hold it).
-  virtual long add_vertex(std::span<const double> space_and_time, double slope) = 0;
+  // The vertex's isotropic cone is |g| <= slope / speed (tents/predicates/cone.hpp): a slope
+  // cone has speed 1, a wave-speed cone slope 1. The native format writes slope / speed
+  // exactly (p/q when it is not a double); Gmsh and VTU, whose readers expect floats, write
+  // the nearest double, so certify those files with the field option when speed != 1.
+  virtual long add_vertex(std::span<const double> space_and_time, double slope,
+                          double speed = 1.0) = 0;
   // n + 2 vertex ids, positively oriented; the tent it belongs to and that tent's level.
   virtual void add_simplex(std::span<const long> vertex_ids, long tent, long level) = 0;
   // Writes the final file. Before finish() the output path is untouched.

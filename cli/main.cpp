@@ -1,0 +1,54 @@
+// The `tents` program: pitch space-time meshes and certify them (formats.md).
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "certify_command.hpp"
+#include "exit_codes.hpp"
+#include "pitch_command.hpp"
+#include "tents/field/cone_field.hpp"
+#include "tents/number/error.hpp"
+#include "version.hpp"
+
+int main(int argc, char** argv) {
+  using namespace tents::cli;
+  CLI::App app{
+      "tents: exact tent pitching (Üngör and Sheffer) and exact certificates for space-time "
+      "meshes"};
+  app.set_version_flag("--version", std::string("tents ") + kVersion);
+  app.require_subcommand(1);
+  app.footer(
+      "Examples:\n"
+      "  tents pitch meshes/data/strip-equilateral.sm --until 1 --wave-speed 2 -o slab.vtu "
+      "--certify\n"
+      "  tents pitch interval.sm --until 2 --field ramp:1.5,-1 -o slab.stm --report pitch.json\n"
+      "  tents certify slab.stm --report certificate.json --order schedule.txt\n"
+      "  tents certify ngstents-out.vtk --wave-speed 1 --k 12\n"
+      "\nExit codes: 0 success (CERTIFIED), 1 not completed / NOT CERTIFIED, 2 bad input or "
+      "usage.");
+  int exit_code = kSuccess;
+  add_pitch_command(app, &exit_code);
+  add_certify_command(app, &exit_code);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "error: usage: " << e.what() << " (see tents --help)\n";
+    return kBadInput;
+  } catch (const tents::InputError& e) {
+    std::cerr << "error: " << e.located() << "\n";
+    return kBadInput;
+  } catch (const tents::FieldError& e) {
+    std::cerr << "error: field: " << e.what() << "\n";
+    return kBadInput;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "error: out of memory\n";
+    return kBadInput;
+  }
+  return exit_code;
+}

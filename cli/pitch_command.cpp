@@ -1,0 +1,233 @@
+#include "pitch_command.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "exit_codes.hpp"
+#include "field_options.hpp"
+#include "progress.hpp"
+#include "report_file.hpp"
+#include "tents/mesh/space_mesh.hpp"
+#include "tents/meshes/readers.hpp"
+#include "tents/meshes/spacetime_writer.hpp"
+#include "tents/number/error.hpp"
+#include "tents/number/format.hpp"
+#include "tents/number/parse.hpp"
+#include "tents/number/sign.hpp"
+#include "tents/pitch/pitch_slab.hpp"
+#include "tents/verify/certify.hpp"
+
+namespace tents::cli {
+namespace {
+
+struct PitchArguments {
+  std::string mesh;
+  std::string until;
+  std::string output;
+  std::string start = "0";
+  std::string heuristic = "lowest-apex";
+  std::string report;
+  std::string tents_file;
+  bool certify = false;
+  bool split = false;
+  bool allow_non_acute = false;
+  bool quiet = false;
+  FieldOptions field;
+};
+
+// Streams the pitcher's vertices and simplices into the writer, and tent records into the
+// optional tents file; shows progress.
+class WriterSink final : public TentSink {
+ public:
+  WriterSink(SpaceTimeWriter& writer, std::ostream* tents, int dimension, Progress& progress)
+      : writer_(writer), tents_(tents), dimension_(dimension), progress_(progress) {}
+
+  long add_vertex(std::span<const double> x, double t, const Cone& cone) override {
+    double point[4] = {};
+    for (int i = 0; i < dimension_; ++i) point[i] = x[i];
+    point[dimension_] = t;
+    return writer_.add_vertex(std::span<const double>(point, dimension_ + 1), cone.slope,
+                              cone.speed);
+  }
+
+  void add_tent(const TentView& tent) override {
+    for (std::size_t i = 0; i < tent.simplices.size(); i += tent.simplex_size) {
+      writer_.add_simplex(tent.simplices.subspan(i, tent.simplex_size), tent.id, tent.level);
+    }
+    if (tents_ != nullptr) {
+      *tents_ << tent.id << ' ' << tent.base << ' ' << exact_decimal(tent.bottom) << ' '
+              << exact_decimal(tent.top) << ' ' << tent.level << ' '
+              << tent.simplices.size() / tent.simplex_size << ' ' << tent.dependencies.size();
+      for (long d : tent.dependencies) *tents_ << ' ' << d;
+      *tents_ << '\n';
+    }
+    last_top_ = tent.top;
+    progress_.tick(tent.id + 1, [&] {
+      std::ostringstream line;
+      line << "pitching: " << tent.id + 1 << " tents, last apex t = " << last_top_;
+      return line.str();
+    });
+  }
+
+ private:
+  SpaceTimeWriter& writer_;
+  std::ostream* tents_;
+  int dimension_;
+  Progress& progress_;
+  double last_top_ = 0.0;
+};
+
+double parse_time(const std::string& text, const char* option) {
+  const auto value = parse_double(text);
+  if (!value) throw InputError(option, 0, "'" + text + "' is not a finite number");
+  return *value;
+}
+
+int run_pitch(const PitchArguments& args) {
+  const auto started = std::chrono::steady_clock::now();
+  const SpaceMeshData data = read_space_mesh(args.mesh);
+  const SpaceMesh mesh = SpaceMesh::build(data, MeshOptions{!args.allow_non_acute});
+  const auto heuristic = heuristic_from_name(args.heuristic);
+  if (!heuristic) {
+    throw InputError("--heuristic", 0,
+                     "unknown heuristic '" + args.heuristic +
+                         "' (lowest-apex, face-angle, max-volume, lowest-node)");
+  }
+  PitchOptions options;
+  options.end_time = parse_time(args.until, "--until");
+  options.heuristic = *heuristic;
+  options.split_1d = args.split;
+  if (args.split && mesh.dimension() != 1) {
+    throw InputError("--split", 0, "the diagonal split is for 1D x TIME meshes only");
+  }
+  const double start = parse_time(args.start, "--start");
+  std::vector<double> times;
+  if (data.times) {
+    for (const auto& t : *data.times) times.push_back(nearest_double(t));
+  }
+  if (times.empty() && !(options.end_time > start)) {
+    throw InputError("--until", 0, "the slab end must lie above the start time");
+  }
+  const auto field = pitch_field(args.field, data.vertex_count(), data.slopes, args.mesh);
+
+  auto writer = make_spacetime_writer(args.output, mesh.dimension());
+  TempOutput tents_output(args.tents_file);
+  Progress progress(args.quiet);
+  WriterSink sink(*writer, tents_output.stream(), mesh.dimension(), progress);
+  filter_stats() = {};
+  const SlabResult result = pitch_slab(mesh, *field, times, start, options, sink);
+  progress.clear();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  const FilterStats filter = filter_stats();
+
+  if (!result.completed) {
+    writer->abort();
+    std::cerr << "error: " << args.mesh << ": the front got stuck at vertex " << result.stuck_vertex
+              << " before t = " << args.until
+              << " (no apex above it keeps every new face causal)\n";
+    return kNotCompleted;
+  }
+  writer->finish();
+  tents_output.commit();
+
+  nlohmann::ordered_json report;
+  const PitchStats& s = result.stats;
+  int active = 0;
+  for (int v = 0; v < mesh.vertex_count(); ++v) active += mesh.active(v) ? 1 : 0;
+  const double slab = options.end_time - start;
+  report["mesh"] = args.mesh;
+  report["output"] = args.output;
+  report["dimension"] = mesh.dimension();
+  report["field"] = field->description();
+  report["heuristic"] = heuristic_name(options.heuristic);
+  report["until"] = exact_decimal(options.end_time);
+  report["space_vertices"] = active;
+  report["space_simplices"] = mesh.simplex_count();
+  report["space_measure"] = exact_text(mesh.measure());
+  report["largest_star"] = mesh.largest_star();
+  report["tents"] = s.tents;
+  report["simplices"] = s.simplices;
+  report["k"] = s.largest_group;
+  report["levels"] = s.levels;
+  report["adjustments"] = s.adjustments;
+  report["capped_at_end"] = s.capped;
+  report["split_tents"] = s.split_tents;
+  report["min_tent_height"] = s.tents ? s.min_height : 0.0;
+  report["mean_tent_height"] = s.tents ? s.total_height / static_cast<double>(s.tents) : 0.0;
+  report["tents_per_vertex_per_unit_time"] =
+      slab > 0 && active > 0 ? s.tents / (active * slab) : 0.0;
+  report["filter_decisions"] = filter.decided_by_filter;
+  report["exact_fallbacks"] = filter.needed_exact;
+  report["wall_seconds"] = seconds;
+  report["tents_per_second"] = seconds > 0 ? s.tents / seconds : 0.0;
+
+  int code = kSuccess;
+  if (args.certify) {
+    verify::CertifyOptions certify_options;
+    certify_options.cones = certify_cones(args.field, data.vertex_count());
+    if (certify_options.cones.size() != 1)
+      certify_options.cones.clear();  // per-vertex: from the file
+    certify_options.max_group = s.largest_group;
+    certify_options.domain_volume = mesh.measure();
+    const verify::Certificate certificate =
+        verify::certify(read_spacetime_mesh(args.output), certify_options);
+    report["certified"] = certificate.certified;
+    report["certificate"] = {{"k", certificate.k},
+                             {"groups", certificate.groups},
+                             {"levels", certificate.levels},
+                             {"total_volume", exact_text(certificate.total_volume)}};
+    if (!certificate.certified) {
+      std::cerr << "error: " << args.output << ": the pitched mesh does not certify:\n";
+      verify::write_summary(certificate, std::cerr);
+      code = kNotCompleted;
+    }
+  }
+  if (!args.report.empty()) write_report_file(args.report, report);
+  if (!args.quiet) {
+    std::cerr << "pitched " << s.tents << " tents (" << s.simplices
+              << " simplices, k = " << s.largest_group << ", " << s.levels << " levels, "
+              << s.adjustments << " apex adjustments) in " << seconds << " s -> " << args.output
+              << (args.certify ? (code == kSuccess ? " [certified]" : " [NOT certified]") : "")
+              << "\n";
+  }
+  return code;
+}
+
+}  // namespace
+
+void add_pitch_command(CLI::App& app, int* exit_code) {
+  auto args = std::make_shared<PitchArguments>();
+  CLI::App* pitch = app.add_subcommand("pitch", "Pitch tents on a space mesh up to time T");
+  pitch->add_option("SPACE_MESH", args->mesh, "Space mesh (.msh, .sm, .off, .obj, .ply)")
+      ->required();
+  pitch->add_option("--until", args->until, "Slab end time T (apexes are capped there)")
+      ->required();
+  pitch->add_option("-o,--output", args->output, "Output (.msh, .vtu, .stm by extension)")
+      ->required();
+  pitch->add_option("--start", args->start, "Start time of a flat initial front (default 0)");
+  args->field.add_to(*pitch, true);
+  pitch->add_option("--heuristic", args->heuristic,
+                    "Base choice: lowest-apex (default), face-angle, max-volume, lowest-node");
+  pitch->add_option("--report", args->report, "Write a JSON report");
+  pitch->add_option("--tents", args->tents_file,
+                    "Write one line per tent: id base bottom top level simplices ndeps deps...");
+  pitch->add_flag("--certify", args->certify, "Certify the output with the independent certifier");
+  pitch->add_flag("--split", args->split, "1D: split tents along the causal diagonal (k = 1)");
+  pitch->add_flag("--allow-non-acute", args->allow_non_acute,
+                  "Do not reject non-acute elements (the paper's guarantees then do not hold)");
+  pitch->add_flag("-q,--quiet", args->quiet, "No summary or progress on stderr");
+  pitch->footer(
+      "Examples:\n"
+      "  tents pitch meshes/data/interval-10.sm --until 1 --slope 1 -o slab.msh\n"
+      "  tents pitch meshes/data/strip-equilateral.sm --until 2 --field sine:0.8,0.3,1 -o slab.vtu "
+      "--certify");
+  pitch->callback([args, exit_code] { *exit_code = run_pitch(*args); });
+}
+
+}  // namespace tents::cli

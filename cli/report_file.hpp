@@ -1,0 +1,57 @@
+#pragma once
+// Output files written whole or not at all: text goes to a temporary file beside the target
+// and is renamed into place when complete.
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "tents/number/error.hpp"
+
+namespace tents::cli {
+
+class TempOutput {
+ public:
+  explicit TempOutput(std::string path) : path_(std::move(path)) {
+    if (path_.empty()) return;
+    temp_ = path_ + ".tents-tmp-" + std::to_string(getpid());
+    stream_ = std::make_unique<std::ofstream>(temp_);
+    if (!*stream_) throw InputError(path_, 0, "cannot write file");
+  }
+  ~TempOutput() {
+    if (stream_) {
+      stream_.reset();
+      std::remove(temp_.c_str());
+    }
+  }
+  TempOutput(const TempOutput&) = delete;
+  TempOutput& operator=(const TempOutput&) = delete;
+  std::ostream* stream() { return stream_.get(); }
+  void commit() {
+    if (!stream_) return;
+    stream_->close();
+    const bool ok = !stream_->fail();
+    stream_.reset();
+    if (!ok || std::rename(temp_.c_str(), path_.c_str()) != 0) {
+      std::remove(temp_.c_str());
+      throw InputError(path_, 0, "cannot write file");
+    }
+  }
+
+ private:
+  std::string path_;
+  std::string temp_;
+  std::unique_ptr<std::ofstream> stream_;
+};
+
+inline void write_report_file(const std::string& path, const nlohmann::ordered_json& report) {
+  TempOutput out(path);
+  *out.stream() << report.dump(2) << "\n";
+  out.commit();
+}
+
+}  // namespace tents::cli

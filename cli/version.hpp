@@ -1,0 +1,4 @@
+#pragma once
+namespace tents::cli {
+inline constexpr const char* kVersion = TENTS_VERSION;
+}  // namespace tents::cli

@@ -1,0 +1,587 @@
+// Gmsh ASCII meshes, versions 2.2 and 4.1, as space meshes (line / triangle / tetrahedron
+// elements) and as space-time meshes (triangles for 1D x TIME, tetrahedra for 2D x TIME).
+// The file is first read into a neutral form (all nodes with 3 coordinates, simplices of
+// every dimension, node and element views); the dimension is known only once every element
+// has been seen, and node tags are resolved at the end so that section order does not
+// matter.
+
+#include <array>
+#include <optional>
+#include <unordered_map>
+
+#include "numbers.hpp"
+#include "tents/meshes/readers.hpp"
+#include "tents/number/error.hpp"
+#include "text_scanner.hpp"
+
+namespace tents {
+namespace {
+
+using detail::capped_reserve;
+using detail::TextScanner;
+
+struct ElementType {
+  int dimension;
+  int nodes;
+  const char* name;
+};
+
+// Gmsh element types 1..31 (the complete first-to-fifth order families). Only types 1, 2
+// and 4 are simplices we can use; the others are known so that lines can be checked and
+// messages can name them.
+std::optional<ElementType> element_type(long long type) {
+  static const ElementType kTypes[] = {
+      {1, 2, "line"},
+      {2, 3, "triangle"},
+      {2, 4, "quadrangle"},
+      {3, 4, "tetrahedron"},
+      {3, 8, "hexahedron"},
+      {3, 6, "prism"},
+      {3, 5, "pyramid"},
+      {1, 3, "second-order line"},
+      {2, 6, "second-order triangle"},
+      {2, 9, "second-order quadrangle"},
+      {3, 10, "second-order tetrahedron"},
+      {3, 27, "second-order hexahedron"},
+      {3, 18, "second-order prism"},
+      {3, 14, "second-order pyramid"},
+      {0, 1, "point"},
+      {2, 8, "8-node quadrangle"},
+      {3, 20, "20-node hexahedron"},
+      {3, 15, "15-node prism"},
+      {3, 13, "13-node pyramid"},
+      {2, 9, "9-node triangle"},
+      {2, 10, "third-order triangle"},
+      {2, 12, "12-node triangle"},
+      {2, 15, "fourth-order triangle"},
+      {2, 15, "15-node triangle"},
+      {2, 21, "fifth-order triangle"},
+      {1, 4, "third-order line"},
+      {1, 5, "fourth-order line"},
+      {1, 6, "fifth-order line"},
+      {3, 20, "third-order tetrahedron"},
+      {3, 35, "fourth-order tetrahedron"},
+      {3, 56, "fifth-order tetrahedron"},
+  };
+  if (type < 1 || type > static_cast<long long>(std::size(kTypes))) return std::nullopt;
+  return kTypes[type - 1];
+}
+
+bool is_simplex_type(long long type) {
+  return type == 1 || type == 2 || type == 4;
+}
+
+// Simplices of one dimension, with node tags still unresolved.
+struct RawSimplices {
+  std::vector<long long> node_tags;
+  std::vector<long long> element_tags;
+  std::vector<long> lines;
+};
+
+// The first element of some dimension that is not a simplex, for the error message.
+struct NonSimplex {
+  long long type = 0;
+  long line = 0;
+};
+
+// A $NodeData or $ElementData view with one component.
+struct View {
+  std::string name;
+  long line = 0;
+  std::vector<long long> tags;
+  std::vector<Rational> values;
+  std::vector<long> lines;
+};
+
+struct GmshContent {
+  std::vector<std::array<Rational, 3>> points;
+  std::vector<long> node_lines;
+  std::unordered_map<long long, int> node_index;
+  std::array<RawSimplices, 4> simplices;  // by dimension 1..3
+  std::array<std::optional<NonSimplex>, 4> non_simplices;
+  int top_dimension = 0;
+  bool has_nodes = false;
+  bool has_elements = false;
+  std::vector<View> node_views;
+  std::vector<View> element_views;
+};
+
+enum class Version { v2, v41 };
+
+class GmshParser {
+ public:
+  GmshParser(std::istream& in, const std::string& name) : scan_(in, name, false) {}
+
+  GmshContent parse() {
+    if (!scan_.next_line() || scan_.tokens().front() != "$MeshFormat") {
+      scan_.fail("not a Gmsh file: expected $MeshFormat");
+    }
+    parse_format();
+    while (scan_.next_line()) {
+      const std::string section(scan_.tokens().front());
+      if (section.empty() || section.front() != '$' || scan_.tokens().size() != 1) {
+        scan_.fail("expected a section such as $Nodes, got " + detail::quoted(scan_.text()));
+      }
+      if (section == "$Nodes") {
+        if (content_.has_nodes) scan_.fail("more than one $Nodes section");
+        content_.has_nodes = true;
+        version_ == Version::v2 ? parse_nodes_v2() : parse_nodes_v41();
+      } else if (section == "$Elements") {
+        if (content_.has_elements) scan_.fail("more than one $Elements section");
+        content_.has_elements = true;
+        version_ == Version::v2 ? parse_elements_v2() : parse_elements_v41();
+      } else if (section == "$NodeData") {
+        parse_view("$NodeData", "slope", &content_.node_views);
+      } else if (section == "$ElementData") {
+        parse_view("$ElementData", "tent", &content_.element_views);
+      } else {
+        skip_section(section);
+      }
+    }
+    if (!content_.has_nodes) scan_.fail("no $Nodes section");
+    if (!content_.has_elements) scan_.fail("no $Elements section");
+    return std::move(content_);
+  }
+
+ private:
+  const std::string& file() const { return scan_.name(); }
+
+  void parse_format() {
+    scan_.expect_line("$MeshFormat");
+    const auto& tokens = scan_.tokens();
+    if (tokens.size() != 3) scan_.fail("expected 'version file-type data-size' in $MeshFormat");
+    const std::string version(tokens[0]);
+    if (tokens[1] != "0") scan_.fail("binary Gmsh files are not supported; save as ASCII");
+    if (version == "4.1") {
+      version_ = Version::v41;
+    } else if (version == "2" || version.rfind("2.", 0) == 0) {
+      version_ = Version::v2;
+    } else {
+      scan_.fail("Gmsh format version " + detail::quoted(version) +
+                 " is not supported (expected 2.2 or 4.1)");
+    }
+    expect_end("$MeshFormat");
+  }
+
+  void expect_end(const std::string& section) {
+    const std::string end = "$End" + section.substr(1);
+    scan_.expect_line(section);
+    if (scan_.tokens().front() != end) {
+      scan_.fail("expected " + end + ", got " + detail::quoted(scan_.text()));
+    }
+  }
+
+  void skip_section(const std::string& section) {
+    const std::string end = "$End" + section.substr(1);
+    do {
+      scan_.expect_line(section);
+    } while (scan_.tokens().front() != end);
+  }
+
+  // The line of one entry of a section. A section marker there means the header announced
+  // more entries than the section holds.
+  void entry_line(const char* section) {
+    scan_.expect_line(section);
+    const std::string_view first = scan_.tokens().front();
+    if (!first.empty() && first.front() == '$') {
+      scan_.fail("unexpected " + std::string(first) + " in " + section +
+                 ": fewer entries than its header announces");
+    }
+  }
+
+  // One line with exactly `count` tokens.
+  void expect_tokens(std::size_t count, const char* what, const char* section) {
+    scan_.expect_line(section);
+    if (scan_.tokens().size() != count) {
+      scan_.fail("expected " + std::string(what) + " (" + std::to_string(count) +
+                 " numbers), got " + std::to_string(scan_.tokens().size()));
+    }
+  }
+
+  std::size_t count(std::string_view token, const char* what) {
+    return detail::parse_count(token, what, file(), scan_.line());
+  }
+
+  long long tag(std::string_view token, const char* what) {
+    return detail::parse_integer(token, what, 1, std::numeric_limits<long long>::max(), file(),
+                                 scan_.line());
+  }
+
+  void add_node(long long node_tag, std::size_t first_coordinate) {
+    const auto& tokens = scan_.tokens();
+    std::array<Rational, 3> point;
+    for (int axis = 0; axis < 3; ++axis) {
+      point[axis] =
+          detail::parse_number(tokens[first_coordinate + axis], "coordinate", file(), scan_.line());
+    }
+    if (content_.points.size() >= static_cast<std::size_t>(detail::kMaxVertices)) {
+      scan_.fail("too many nodes");
+    }
+    const auto [it, inserted] =
+        content_.node_index.emplace(node_tag, static_cast<int>(content_.points.size()));
+    if (!inserted) scan_.fail("duplicate node tag " + std::to_string(node_tag));
+    content_.points.push_back(std::move(point));
+    content_.node_lines.push_back(scan_.line());
+  }
+
+  void check_coordinate_count(std::size_t got, std::size_t expected) {
+    if (got != expected) {
+      scan_.fail("expected " + std::to_string(expected) + " coordinates, got " +
+                 std::to_string(got));
+    }
+  }
+
+  void parse_nodes_v2() {
+    expect_tokens(1, "the number of nodes", "$Nodes");
+    const std::size_t n = count(scan_.tokens()[0], "number of nodes");
+    reserve_nodes(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      entry_line("$Nodes");
+      const auto& tokens = scan_.tokens();
+      const long long node_tag = tag(tokens[0], "node tag");
+      check_coordinate_count(tokens.size() - 1, 3);
+      add_node(node_tag, 1);
+    }
+    expect_end("$Nodes");
+  }
+
+  void parse_nodes_v41() {
+    expect_tokens(4, "'numEntityBlocks numNodes minNodeTag maxNodeTag'", "$Nodes");
+    const std::size_t blocks = count(scan_.tokens()[0], "number of entity blocks");
+    const std::size_t total = count(scan_.tokens()[1], "number of nodes");
+    reserve_nodes(total);
+    std::vector<long long> block_tags;
+    for (std::size_t block = 0; block < blocks; ++block) {
+      expect_tokens(4, "'entityDim entityTag parametric numNodesInBlock'", "$Nodes");
+      const auto& header = scan_.tokens();
+      const auto entity_dim =
+          detail::parse_integer(header[0], "entity dimension", 0, 3, file(), scan_.line());
+      const auto parametric =
+          detail::parse_integer(header[2], "parametric flag", 0, 1, file(), scan_.line());
+      const std::size_t in_block = count(header[3], "number of nodes in block");
+      const std::size_t coordinates = 3 + (parametric ? static_cast<std::size_t>(entity_dim) : 0);
+      block_tags.clear();
+      block_tags.reserve(capped_reserve(in_block));
+      for (std::size_t i = 0; i < in_block; ++i) {
+        entry_line("$Nodes");
+        if (scan_.tokens().size() != 1) {
+          scan_.fail("expected one node tag, got " + std::to_string(scan_.tokens().size()) +
+                     " numbers");
+        }
+        block_tags.push_back(tag(scan_.tokens()[0], "node tag"));
+      }
+      for (const long long node_tag : block_tags) {
+        entry_line("$Nodes");
+        check_coordinate_count(scan_.tokens().size(), coordinates);
+        add_node(node_tag, 0);
+      }
+    }
+    if (content_.points.size() != total) {
+      scan_.fail("the node blocks hold " + std::to_string(content_.points.size()) +
+                 " nodes, the $Nodes header says " + std::to_string(total));
+    }
+    expect_end("$Nodes");
+  }
+
+  void reserve_nodes(std::size_t n) {
+    content_.points.reserve(capped_reserve(n));
+    content_.node_lines.reserve(capped_reserve(n));
+  }
+
+  // Records one element whose node tags are tokens [first, end) of the current line.
+  void add_element(long long element_tag, long long type, std::size_t first) {
+    const auto& tokens = scan_.tokens();
+    const auto known = element_type(type);
+    if (!known) scan_.fail("unknown element type " + std::to_string(type));
+    const std::size_t nodes = tokens.size() - first;
+    if (nodes != static_cast<std::size_t>(known->nodes)) {
+      scan_.fail("element type " + std::to_string(type) + " (" + known->name + ") needs " +
+                 std::to_string(known->nodes) + " nodes, got " + std::to_string(nodes));
+    }
+    if (known->dimension == 0) return;
+    content_.top_dimension = std::max(content_.top_dimension, known->dimension);
+    if (!is_simplex_type(type)) {
+      auto& first_seen = content_.non_simplices[known->dimension];
+      if (!first_seen) first_seen = NonSimplex{type, scan_.line()};
+      return;
+    }
+    RawSimplices& simplices = content_.simplices[known->dimension];
+    for (std::size_t i = first; i < tokens.size(); ++i) {
+      simplices.node_tags.push_back(tag(tokens[i], "node tag"));
+    }
+    simplices.element_tags.push_back(element_tag);
+    simplices.lines.push_back(scan_.line());
+  }
+
+  void parse_elements_v2() {
+    expect_tokens(1, "the number of elements", "$Elements");
+    const std::size_t n = count(scan_.tokens()[0], "number of elements");
+    for (std::size_t i = 0; i < n; ++i) {
+      entry_line("$Elements");
+      const auto& tokens = scan_.tokens();
+      if (tokens.size() < 3) scan_.fail("expected 'tag type numTags tags... nodes...'");
+      const long long element_tag = tag(tokens[0], "element tag");
+      const long long type =
+          detail::parse_integer(tokens[1], "element type", 1, 1000000, file(), scan_.line());
+      const auto tag_count =
+          detail::parse_integer(tokens[2], "number of tags", 0,
+                                static_cast<long long>(tokens.size()) - 3, file(), scan_.line());
+      add_element(element_tag, type, 3 + static_cast<std::size_t>(tag_count));
+    }
+    expect_end("$Elements");
+  }
+
+  void parse_elements_v41() {
+    expect_tokens(4, "'numEntityBlocks numElements minElementTag maxElementTag'", "$Elements");
+    const std::size_t blocks = count(scan_.tokens()[0], "number of entity blocks");
+    const std::size_t total = count(scan_.tokens()[1], "number of elements");
+    std::size_t seen = 0;
+    for (std::size_t block = 0; block < blocks; ++block) {
+      expect_tokens(4, "'entityDim entityTag elementType numElementsInBlock'", "$Elements");
+      const auto& header = scan_.tokens();
+      const long long type =
+          detail::parse_integer(header[2], "element type", 1, 1000000, file(), scan_.line());
+      const std::size_t in_block = count(header[3], "number of elements in block");
+      for (std::size_t i = 0; i < in_block; ++i) {
+        entry_line("$Elements");
+        add_element(tag(scan_.tokens()[0], "element tag"), type, 1);
+        ++seen;
+      }
+    }
+    if (seen != total) {
+      scan_.fail("the element blocks hold " + std::to_string(seen) +
+                 " elements, the $Elements header says " + std::to_string(total));
+    }
+    expect_end("$Elements");
+  }
+
+  // $NodeData / $ElementData: string tags (the first is the view name), real tags, integer
+  // tags (time step, number of components, number of entities, ...), then one line per
+  // entity. Only the view named `wanted` is kept; others are skipped.
+  void parse_view(const char* section, const char* wanted, std::vector<View>* views) {
+    View view;
+    view.line = scan_.line();
+    expect_tokens(1, "the number of string tags", section);
+    const std::size_t strings = count(scan_.tokens()[0], "number of string tags");
+    for (std::size_t i = 0; i < strings; ++i) {
+      scan_.expect_line(section);
+      if (i == 0) {
+        std::string_view text = scan_.text();
+        if (text.size() >= 2 && text.front() == '"' && text.back() == '"') {
+          text = text.substr(1, text.size() - 2);
+        }
+        view.name = std::string(text);
+      }
+    }
+    if (view.name != wanted) {
+      skip_section(section);
+      return;
+    }
+    expect_tokens(1, "the number of real tags", section);
+    const std::size_t reals = count(scan_.tokens()[0], "number of real tags");
+    for (std::size_t i = 0; i < reals; ++i) scan_.expect_line(section);
+    expect_tokens(1, "the number of integer tags", section);
+    const std::size_t integers = count(scan_.tokens()[0], "number of integer tags");
+    if (integers < 3) scan_.fail("expected at least 3 integer tags in " + std::string(section));
+    std::size_t components = 0;
+    std::size_t entries = 0;
+    for (std::size_t i = 0; i < integers; ++i) {
+      expect_tokens(1, "an integer tag", section);
+      if (i == 1) components = count(scan_.tokens()[0], "number of components");
+      if (i == 2) entries = count(scan_.tokens()[0], "number of entries");
+    }
+    if (components != 1) {
+      scan_.fail(std::string(section) + " \"" + wanted + "\" must have 1 component, not " +
+                 std::to_string(components));
+    }
+    for (std::size_t i = 0; i < entries; ++i) {
+      entry_line(section);
+      if (scan_.tokens().size() != 2) scan_.fail("expected 'tag value'");
+      view.tags.push_back(tag(scan_.tokens()[0], "tag"));
+      view.values.push_back(detail::parse_number(scan_.tokens()[1], wanted, file(), scan_.line()));
+      view.lines.push_back(scan_.line());
+    }
+    expect_end(section);
+    views->push_back(std::move(view));
+  }
+
+  TextScanner scan_;
+  Version version_ = Version::v2;
+  GmshContent content_;
+};
+
+// The single view of `kind` named like the quantity, or nothing.
+const View* single_view(const std::vector<View>& views, const std::string& file, const char* kind) {
+  if (views.empty()) return nullptr;
+  if (views.size() > 1) {
+    throw InputError(file, views[1].line,
+                     "more than one " + std::string(kind) + " \"" + views[0].name + "\"");
+  }
+  return &views[0];
+}
+
+// Spreads a view's values over items looked up by tag; every item needs exactly one value.
+// `index_of` returns -1 for tags that do not name an item (they are ignored).
+template <typename IndexOf>
+std::vector<Rational> spread_view(const View& view, std::size_t item_count, IndexOf index_of,
+                                  const std::string& file, const char* section, const char* items) {
+  std::vector<Rational> values(item_count);
+  std::vector<bool> seen(item_count, false);
+  std::size_t covered = 0;
+  for (std::size_t i = 0; i < view.tags.size(); ++i) {
+    const long long index = index_of(view.tags[i]);
+    if (index < 0) continue;
+    if (seen[index]) {
+      throw InputError(file, view.lines[i],
+                       "tag " + std::to_string(view.tags[i]) + " appears twice in " + section);
+    }
+    seen[index] = true;
+    values[index] = view.values[i];
+    ++covered;
+  }
+  if (covered != item_count) {
+    throw InputError(file, view.line,
+                     std::string(section) + " \"" + view.name + "\" has " +
+                         std::to_string(covered) + " values, the mesh has " +
+                         std::to_string(item_count) + " " + items);
+  }
+  return values;
+}
+
+// Resolves node tags of the simplices of `dimension` into 0-based vertex ids.
+void resolve_simplices(const GmshContent& content, int dimension, const std::string& file,
+                       std::vector<int>* simplices, std::vector<long>* lines) {
+  const RawSimplices& raw = content.simplices[dimension];
+  const std::size_t per_simplex = static_cast<std::size_t>(dimension) + 1;
+  simplices->reserve(raw.node_tags.size());
+  for (std::size_t i = 0; i < raw.node_tags.size(); ++i) {
+    const auto found = content.node_index.find(raw.node_tags[i]);
+    if (found == content.node_index.end()) {
+      throw InputError(
+          file, raw.lines[i / per_simplex],
+          "node tag " + std::to_string(raw.node_tags[i]) + " out of range (no such node)");
+    }
+    simplices->push_back(found->second);
+  }
+  *lines = raw.lines;
+}
+
+void check_top_dimension(const GmshContent& content, const std::string& file,
+                         const std::string& mesh_kind) {
+  const auto& non_simplex = content.non_simplices[content.top_dimension];
+  if (non_simplex) {
+    throw InputError(file, non_simplex->line,
+                     "element type " + std::to_string(non_simplex->type) + " (" +
+                         element_type(non_simplex->type)->name + ") is not supported for a " +
+                         mesh_kind + " mesh");
+  }
+}
+
+std::optional<std::vector<Rational>> node_slopes(const GmshContent& content,
+                                                 const std::string& file) {
+  const View* view = single_view(content.node_views, file, "$NodeData");
+  if (view == nullptr) return std::nullopt;
+  for (std::size_t i = 0; i < view->values.size(); ++i) {
+    detail::require_positive_slope(view->values[i], file, view->lines[i]);
+  }
+  auto slopes = spread_view(
+      *view, content.points.size(),
+      [&](long long tag) -> long long {
+        const auto found = content.node_index.find(tag);
+        if (found == content.node_index.end()) {
+          throw InputError(file, view->line,
+                           "node tag " + std::to_string(tag) + " out of range (no such node)");
+        }
+        return found->second;
+      },
+      file, "$NodeData", "nodes");
+  return slopes;
+}
+
+}  // namespace
+
+SpaceMeshData read_space_gmsh(std::istream& in, const std::string& name) {
+  GmshContent content = GmshParser(in, name).parse();
+  SpaceMeshData mesh;
+  mesh.file = name;
+  const int dimension = content.top_dimension;
+  if (dimension == 0) {
+    throw InputError(name, 0, "no line, triangle or tetrahedron elements");
+  }
+  check_top_dimension(content, name, std::to_string(dimension) + "D space");
+  mesh.dimension = dimension;
+  const std::string kind = std::to_string(dimension) + "D";
+  static const char* kAxes[] = {"x", "y", "z"};
+  mesh.coordinates.reserve(content.points.size() * static_cast<std::size_t>(dimension));
+  for (std::size_t i = 0; i < content.points.size(); ++i) {
+    for (int axis = 0; axis < 3; ++axis) {
+      if (axis < dimension) {
+        mesh.coordinates.push_back(std::move(content.points[i][axis]));
+      } else {
+        detail::require_zero_coordinate(content.points[i][axis], kAxes[axis], kind, name,
+                                        content.node_lines[i]);
+      }
+    }
+  }
+  resolve_simplices(content, dimension, name, &mesh.simplices, &mesh.simplex_lines);
+  mesh.slopes = node_slopes(content, name);
+  mesh.vertex_lines = std::move(content.node_lines);
+  return mesh;
+}
+
+SpaceTimeMeshData read_spacetime_gmsh(std::istream& in, const std::string& name) {
+  GmshContent content = GmshParser(in, name).parse();
+  SpaceTimeMeshData mesh;
+  mesh.file = name;
+  const int top = content.top_dimension;
+  if (top < 2) {
+    throw InputError(name, 0,
+                     "no triangles (1D x TIME) or tetrahedra (2D x TIME) in this space-time mesh");
+  }
+  const int n = top - 1;
+  check_top_dimension(content, name, std::to_string(n) + "D x TIME space-time");
+  mesh.space_dimension = n;
+  mesh.coordinates.reserve(content.points.size() * static_cast<std::size_t>(n + 1));
+  for (std::size_t i = 0; i < content.points.size(); ++i) {
+    auto& point = content.points[i];
+    if (n == 1) {
+      // (x, t, 0)
+      detail::require_zero_coordinate(point[2], "z", "1D x TIME", name, content.node_lines[i]);
+      mesh.coordinates.push_back(std::move(point[0]));
+      mesh.coordinates.push_back(std::move(point[1]));
+    } else {
+      for (auto& value : point) mesh.coordinates.push_back(std::move(value));
+    }
+  }
+  resolve_simplices(content, top, name, &mesh.simplices, &mesh.simplex_lines);
+  mesh.slopes = node_slopes(content, name);
+
+  if (const View* view = single_view(content.element_views, name, "$ElementData")) {
+    const RawSimplices& raw = content.simplices[top];
+    std::unordered_map<long long, long long> simplex_of_tag;
+    for (std::size_t i = 0; i < raw.element_tags.size(); ++i) {
+      simplex_of_tag.emplace(raw.element_tags[i], static_cast<long long>(i));
+    }
+    const auto values = spread_view(
+        *view, raw.element_tags.size(),
+        [&](long long tag) -> long long {
+          const auto found = simplex_of_tag.find(tag);
+          return found == simplex_of_tag.end() ? -1 : found->second;
+        },
+        name, "$ElementData", "simplices");
+    std::vector<long> tents;
+    tents.reserve(values.size());
+    for (const Rational& value : values) {
+      if (denominator(value) != 1 || value < 0 || value > std::numeric_limits<long>::max()) {
+        throw InputError(name, view->line,
+                         "tent id " + exact_text(value) + " is not a non-negative integer");
+      }
+      tents.push_back(static_cast<long>(numerator(value)));
+    }
+    mesh.tents = std::move(tents);
+  }
+  mesh.vertex_lines = std::move(content.node_lines);
+  return mesh;
+}
+
+}  // namespace tents

@@ -1,0 +1,94 @@
+// Gmsh 4.1 ASCII space-time meshes: one node entity block and one element block (triangles
+// for 1D x TIME with nodes (x, t, 0), tetrahedra for 2D x TIME with (x, y, t)), then views
+// "slope" per node and "tent" and "level" per element, so the certifier reads slopes back.
+
+#include <ostream>
+
+#include "streaming_writer.hpp"
+#include "tents/number/format.hpp"
+
+namespace tents::detail {
+namespace {
+
+enum Part { kCoordinates, kElements, kSlopes, kTents, kLevels };
+
+class GmshWriter final : public StreamingWriter {
+ public:
+  GmshWriter(const std::string& path, int space_dimension)
+      : StreamingWriter(path, space_dimension,
+                        {"coordinates", "elements", "slopes", "tents", "levels"}) {}
+
+ private:
+  void write_vertex(long id, std::span<const double> space_and_time, double slope,
+                    double speed) override {
+    std::ostream& out = part(kCoordinates);
+    for (std::size_t i = 0; i < space_and_time.size(); ++i) {
+      if (i > 0) out << ' ';
+      out << exact_decimal(space_and_time[i]);
+    }
+    if (space_and_time.size() < 3) out << " 0";  // (x, t) becomes (x, t, 0)
+    out << '\n';
+    part(kSlopes) << id + 1 << ' ' << slope_text(slope, speed, false) << '\n';
+  }
+
+  void write_simplex(long id, std::span<const long> vertex_ids, long tent, long level) override {
+    std::ostream& out = part(kElements);
+    out << id + 1;
+    for (const long vertex : vertex_ids) out << ' ' << vertex + 1;
+    out << '\n';
+    part(kTents) << id + 1 << ' ' << tent << '\n';
+    part(kLevels) << id + 1 << ' ' << level << '\n';
+  }
+
+  void write_file(std::ostream& out) override {
+    const long nodes = vertex_count();
+    const long elements = simplex_count();
+    const int entity_dimension = space_dimension() + 1;
+    const int element_type = space_dimension() == 1 ? 2 : 4;  // triangle, tetrahedron
+    out << "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n";
+
+    out << "$Nodes\n";
+    if (nodes == 0) {
+      out << "0 0 0 0\n";
+    } else {
+      out << "1 " << nodes << " 1 " << nodes << '\n';
+      out << entity_dimension << " 1 0 " << nodes << '\n';
+      for (long tag = 1; tag <= nodes; ++tag) out << tag << '\n';
+      append_part(kCoordinates, out);
+    }
+    out << "$EndNodes\n";
+
+    out << "$Elements\n";
+    if (elements == 0) {
+      out << "0 0 0 0\n";
+    } else {
+      out << "1 " << elements << " 1 " << elements << '\n';
+      out << entity_dimension << " 1 " << element_type << ' ' << elements << '\n';
+      append_part(kElements, out);
+    }
+    out << "$EndElements\n";
+
+    if (nodes > 0) write_view(out, "NodeData", "slope", nodes, kSlopes);
+    if (elements > 0) {
+      write_view(out, "ElementData", "tent", elements, kTents);
+      write_view(out, "ElementData", "level", elements, kLevels);
+    }
+  }
+
+  // One string tag (the name), one real tag (time 0), three integer tags (time step 0, one
+  // component, the number of entries).
+  void write_view(std::ostream& out, const char* section, const char* name, long entries,
+                  Part values) {
+    out << '$' << section << "\n1\n\"" << name << "\"\n1\n0\n3\n0\n1\n" << entries << '\n';
+    append_part(values, out);
+    out << "$End" << section << '\n';
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<SpaceTimeWriter> make_gmsh_writer(const std::string& path, int space_dimension) {
+  return std::make_unique<GmshWriter>(path, space_dimension);
+}
+
+}  // namespace tents::detail

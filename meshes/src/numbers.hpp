@@ -1,0 +1,46 @@
+#pragma once
+// Turning one token into an exact number or an integer, with short specific messages
+// ("not a number: 'abc'", "NaN is not a coordinate"). Shared by all text readers.
+
+#include <string>
+#include <string_view>
+
+#include "tents/number/rational.hpp"
+
+namespace tents::detail {
+
+// The token quoted for a message, shortened and with unprintable characters escaped.
+std::string quoted(std::string_view token);
+
+// The exact value of `token`; `what` names the quantity for messages ("coordinate",
+// "slope"). Throws InputError(file, line, ...).
+Rational parse_number(std::string_view token, std::string_view what, const std::string& file,
+                      long line);
+
+// An integer in [min, max]; `what` names it ("node tag", "vertex index").
+long long parse_integer(std::string_view token, std::string_view what, long long min, long long max,
+                        const std::string& file, long line);
+
+// A count of items: an integer in [0, max_count].
+std::size_t parse_count(std::string_view token, std::string_view what, const std::string& file,
+                        long line);
+
+// Counts come from headers and may lie: reserve at most this many items in advance and let
+// the vectors grow as items actually arrive.
+constexpr std::size_t kMaxReserve = std::size_t{1} << 20;
+inline std::size_t capped_reserve(std::size_t count) {
+  return count < kMaxReserve ? count : kMaxReserve;
+}
+
+// Vertex ids are stored as int: larger meshes are rejected up front.
+constexpr long long kMaxVertices = 2147483647;
+
+// Slopes bound |grad t|: zero or negative values make no cone.
+void require_positive_slope(const Rational& slope, const std::string& file, long line);
+
+// Coordinates beyond the mesh dimension (z of a 2D mesh, ...) must be exactly zero.
+// `axis` is the coordinate's name for the message ("z").
+void require_zero_coordinate(const Rational& value, std::string_view axis,
+                             std::string_view mesh_kind, const std::string& file, long line);
+
+}  // namespace tents::detail

@@ -1,0 +1,43 @@
+// Per-vertex slope files: one exact number per line, in the mesh's vertex order.
+
+#include <fstream>
+
+#include "numbers.hpp"
+#include "tents/meshes/readers.hpp"
+#include "tents/number/error.hpp"
+#include "text_scanner.hpp"
+
+namespace tents {
+
+std::vector<Rational> read_slope_stream(std::istream& in, const std::string& name,
+                                        std::size_t expected_count) {
+  detail::TextScanner scan(in, name, true);
+  std::vector<Rational> slopes;
+  slopes.reserve(detail::capped_reserve(expected_count));
+  while (scan.next_line()) {
+    if (scan.tokens().size() != 1) {
+      scan.fail("expected one slope per line, got " + std::to_string(scan.tokens().size()) +
+                " numbers");
+    }
+    if (slopes.size() == expected_count) {
+      scan.fail("slope file has more than " + std::to_string(expected_count) +
+                " values, the mesh has " + std::to_string(expected_count) + " vertices");
+    }
+    Rational slope = detail::parse_number(scan.tokens()[0], "slope", name, scan.line());
+    detail::require_positive_slope(slope, name, scan.line());
+    slopes.push_back(std::move(slope));
+  }
+  if (slopes.size() != expected_count) {
+    scan.fail("slope file has " + std::to_string(slopes.size()) + " values, the mesh has " +
+              std::to_string(expected_count) + " vertices");
+  }
+  return slopes;
+}
+
+std::vector<Rational> read_slope_file(const std::string& path, std::size_t expected_count) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, 0, "cannot open file");
+  return read_slope_stream(in, path, expected_count);
+}
+
+}  // namespace tents

@@ -1,0 +1,155 @@
+#include "tents/meshes/spacetime_writer.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+#include "streaming_writer.hpp"
+#include "tents/number/format.hpp"
+#include "tents/number/rational.hpp"
+#include "tents/number/error.hpp"
+
+namespace tents {
+namespace detail {
+namespace {
+
+// Temporary names carry the process id so that two runs writing the same output cannot
+// interfere.
+std::string temp_name(const std::string& path, const std::string& part) {
+  return path + ".tents-tmp-" + (part.empty() ? "" : part + "-") + std::to_string(getpid());
+}
+
+}  // namespace
+
+StreamingWriter::StreamingWriter(std::string path, int space_dimension,
+                                 const std::vector<std::string>& parts)
+    : path_(std::move(path)),
+      assembly_path_(temp_name(path_, "")),
+      space_dimension_(space_dimension) {
+  for (const auto& name : parts) {
+    parts_.push_back(std::make_unique<TempPart>(temp_name(path_, name), path_));
+  }
+}
+
+StreamingWriter::~StreamingWriter() {
+  if (!closed_) abort();
+}
+
+void StreamingWriter::require_open(const char* operation) const {
+  if (closed_) {
+    throw std::logic_error(std::string("SpaceTimeWriter::") + operation +
+                           " after finish() or abort()");
+  }
+}
+
+std::string slope_text(double slope, double speed, bool exact) {
+  if (speed == 1.0) return exact_decimal(slope);
+  const Rational ratio = Rational(slope) / Rational(speed);
+  double as_double = 0.0;
+  if (exactly_double(ratio, &as_double)) return exact_decimal(as_double);
+  return exact ? exact_text(ratio) : exact_decimal(nearest_double(ratio));
+}
+
+long StreamingWriter::add_vertex(std::span<const double> space_and_time, double slope,
+                                 double speed) {
+  require_open("add_vertex");
+  if (space_and_time.size() != static_cast<std::size_t>(space_dimension_) + 1) {
+    throw std::invalid_argument("add_vertex: expected " + std::to_string(space_dimension_ + 1) +
+                                " numbers");
+  }
+  if (!std::all_of(space_and_time.begin(), space_and_time.end(),
+                   [](double x) { return std::isfinite(x); }) ||
+      !std::isfinite(slope) || !std::isfinite(speed) || !(speed > 0)) {
+    throw std::invalid_argument("add_vertex: coordinates and slope must be finite");
+  }
+  write_vertex(vertex_count_, space_and_time, slope, speed);
+  return vertex_count_++;
+}
+
+void StreamingWriter::add_simplex(std::span<const long> vertex_ids, long tent, long level) {
+  require_open("add_simplex");
+  if (vertex_ids.size() != static_cast<std::size_t>(space_dimension_) + 2) {
+    throw std::invalid_argument("add_simplex: expected " + std::to_string(space_dimension_ + 2) +
+                                " vertex ids");
+  }
+  if (tent < 0 || level < 0) {
+    throw std::invalid_argument("add_simplex: tent and level must be non-negative");
+  }
+  for (const long id : vertex_ids) {
+    if (id < 0 || id >= vertex_count_) {
+      throw std::invalid_argument("add_simplex: vertex id " + std::to_string(id) +
+                                  " was never added");
+    }
+  }
+  write_simplex(simplex_count_, vertex_ids, tent, level);
+  ++simplex_count_;
+}
+
+void StreamingWriter::finish() {
+  require_open("finish");
+  try {
+    for (auto& part : parts_) part->close();
+    {
+      std::ofstream out(assembly_path_, std::ios::binary | std::ios::trunc);
+      if (!out) throw InputError(path_, 0, "cannot create the temporary file " + assembly_path_);
+      write_file(out);
+      out.close();
+      if (out.fail()) throw InputError(path_, 0, "cannot write the output file");
+    }
+    // rename() replaces the output atomically: readers see the old file or the complete
+    // new one, never a partial one.
+    if (std::rename(assembly_path_.c_str(), path_.c_str()) != 0) {
+      throw InputError(path_, 0, "cannot move the finished file into place");
+    }
+  } catch (...) {
+    abort();
+    throw;
+  }
+  closed_ = true;
+  for (auto& part : parts_) part->remove();
+}
+
+void StreamingWriter::abort() {
+  closed_ = true;
+  for (auto& part : parts_) part->remove();
+  std::remove(assembly_path_.c_str());
+}
+
+namespace {
+
+std::string lowercase_extension(const std::string& path) {
+  std::string extension = std::filesystem::path(path).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return extension;
+}
+
+}  // namespace
+}  // namespace detail
+
+std::unique_ptr<SpaceTimeWriter> make_spacetime_writer(const std::string& path,
+                                                       int space_dimension) {
+  const std::string extension = detail::lowercase_extension(path);
+  if (extension != ".msh" && extension != ".vtu" && extension != ".stm") {
+    throw InputError(
+        path, 0, "unknown space-time mesh format '" + extension + "' (expected .msh, .vtu, .stm)");
+  }
+  if (space_dimension < 1 || space_dimension > 3) {
+    throw InputError(path, 0,
+                     "space dimension must be 1, 2 or 3, not " + std::to_string(space_dimension));
+  }
+  if (extension == ".stm") return detail::make_native_writer(path, space_dimension);
+  if (space_dimension > 2) {
+    throw InputError(path, 0, "format " + extension + " holds at most 2D x TIME; use .stm");
+  }
+  if (extension == ".msh") return detail::make_gmsh_writer(path, space_dimension);
+  return detail::make_vtu_writer(path, space_dimension);
+}
+
+}  // namespace tents

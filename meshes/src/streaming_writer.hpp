@@ -1,0 +1,63 @@
+#pragma once
+// The machinery every space-time writer shares: checking what is handed over, streaming the
+// lines of each part of the file to a temporary file beside the output, and assembling the
+// final file under a temporary name that is renamed into place only once it is complete.
+// A format says which parts it has, how a vertex and a simplex become lines, and how the
+// parts and the headers are laid out (write_file).
+
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "temp_part.hpp"
+#include "tents/meshes/spacetime_writer.hpp"
+
+namespace tents::detail {
+
+// slope / speed as text: the exact double when speed is 1; otherwise p/q when `exact`
+// (the native format), or the nearest double (Gmsh and VTU readers expect floats).
+std::string slope_text(double slope, double speed, bool exact);
+
+class StreamingWriter : public SpaceTimeWriter {
+ public:
+  StreamingWriter(std::string path, int space_dimension, const std::vector<std::string>& parts);
+  ~StreamingWriter() override;
+
+  long add_vertex(std::span<const double> space_and_time, double slope, double speed) final;
+  void add_simplex(std::span<const long> vertex_ids, long tent, long level) final;
+  void finish() final;
+  void abort() final;
+
+ protected:
+  virtual void write_vertex(long id, std::span<const double> space_and_time, double slope,
+                            double speed) = 0;
+  virtual void write_simplex(long id, std::span<const long> vertex_ids, long tent, long level) = 0;
+  // Writes the whole file to `out`, copying the parts with append_part.
+  virtual void write_file(std::ostream& out) = 0;
+
+  std::ostream& part(std::size_t index) { return parts_[index]->out(); }
+  void append_part(std::size_t index, std::ostream& out) const { parts_[index]->append_to(out); }
+
+  int space_dimension() const { return space_dimension_; }
+  long vertex_count() const { return vertex_count_; }
+  long simplex_count() const { return simplex_count_; }
+
+ private:
+  void require_open(const char* operation) const;
+
+  std::string path_;
+  std::string assembly_path_;
+  int space_dimension_;
+  std::vector<std::unique_ptr<TempPart>> parts_;
+  long vertex_count_ = 0;
+  long simplex_count_ = 0;
+  bool closed_ = false;  // finished or aborted
+};
+
+// The formats; `path` has been checked to have the right extension and dimension.
+std::unique_ptr<SpaceTimeWriter> make_gmsh_writer(const std::string& path, int space_dimension);
+std::unique_ptr<SpaceTimeWriter> make_vtu_writer(const std::string& path, int space_dimension);
+std::unique_ptr<SpaceTimeWriter> make_native_writer(const std::string& path, int space_dimension);
+
+}  // namespace tents::detail

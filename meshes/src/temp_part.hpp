@@ -1,0 +1,37 @@
+#pragma once
+// A temporary file beside an output file that collects one part of it (vertex lines,
+// simplex lines, ...), so that memory stays bounded while a mesh streams out. The file is
+// removed when the part is destroyed.
+
+#include <fstream>
+#include <string>
+
+namespace tents::detail {
+
+class TempPart {
+ public:
+  // Creates (truncates) `path`; `output` names the final file in error messages.
+  TempPart(std::string path, std::string output);
+  ~TempPart();
+  TempPart(const TempPart&) = delete;
+  TempPart& operator=(const TempPart&) = delete;
+
+  std::ofstream& out() { return stream_; }
+  // Flushes and closes; throws InputError if anything could not be written.
+  void close();
+  // Appends the closed part's content to `target`.
+  void append_to(std::ostream& target) const;
+  // Closes and deletes the file (never throws).
+  void remove() noexcept;
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+  std::string output_;
+  std::ofstream stream_;
+};
+
+// Copies a whole file into `target`; throws InputError naming `output` on failure.
+void append_file(const std::string& path, std::ostream& target, const std::string& output);
+
+}  // namespace tents::detail

@@ -1,0 +1,220 @@
+// VTK XML unstructured grids (.vtu) with ASCII data arrays as space-time meshes: Points,
+// Cells (connectivity, offsets, types), optional PointData "slope" and CellData "tent".
+// Binary and appended data are rejected: their numbers are not text we can read exactly.
+
+#include <limits>
+#include <optional>
+#include <vector>
+
+#include "numbers.hpp"
+#include "tents/meshes/readers.hpp"
+#include "tents/number/error.hpp"
+#include "vtk_cells.hpp"
+#include "xml_scanner.hpp"
+
+namespace tents {
+namespace {
+
+using detail::XmlScanner;
+using detail::XmlTag;
+
+class VtuParser {
+ public:
+  VtuParser(std::istream& in, const std::string& name) : scan_(in, name) {}
+
+  SpaceTimeMeshData parse() {
+    XmlTag tag;
+    bool seen_file = false;
+    while (scan_.next_tag(&tag)) {
+      if (tag.closing) {
+        if (open_.empty() || open_.back() != tag.name) {
+          scan_.fail("unexpected </" + tag.name + ">");
+        }
+        open_.pop_back();
+        continue;
+      }
+      if (tag.name == "VTKFile") {
+        const std::string type = tag.attribute("type");
+        if (type != "UnstructuredGrid") {
+          scan_.fail("VTK XML type " + detail::quoted(type) +
+                     " is not supported (expected UnstructuredGrid)");
+        }
+        seen_file = true;
+      } else if (tag.name == "AppendedData") {
+        scan_.fail("appended VTU data is not supported; write ASCII data arrays");
+      } else if (tag.name == "Piece") {
+        piece(tag);
+      } else if (tag.name == "DataArray") {
+        data_array(tag);
+        continue;
+      }
+      if (!tag.self_closing) open_.push_back(tag.name);
+    }
+    if (!seen_file) scan_.fail("not a VTK XML file: no <VTKFile> element");
+    if (!open_.empty()) scan_.fail("unexpected end of file in <" + open_.back() + ">");
+    return assemble();
+  }
+
+ private:
+  const std::string& file() const { return scan_.name(); }
+
+  void piece(const XmlTag& tag) {
+    if (point_count_) scan_.fail("more than one Piece is not supported");
+    point_count_ = count_attribute(tag, "NumberOfPoints");
+    cell_count_ = count_attribute(tag, "NumberOfCells");
+    if (*point_count_ > static_cast<std::size_t>(detail::kMaxVertices)) {
+      scan_.fail("too many points");
+    }
+  }
+
+  std::size_t count_attribute(const XmlTag& tag, const std::string& key) {
+    const auto found = tag.attributes.find(key);
+    if (found == tag.attributes.end()) scan_.fail("<" + tag.name + "> needs " + key);
+    return detail::parse_count(found->second, key, file(), tag.line);
+  }
+
+  // Reads one DataArray according to where it sits; unknown arrays are skipped.
+  void data_array(const XmlTag& tag) {
+    const std::string format = tag.attribute("format", "ascii");
+    if (format != "ascii") {
+      scan_.fail("DataArray format " + detail::quoted(format) +
+                 " is not supported; write ASCII (format=\"ascii\")");
+    }
+    const std::string parent = open_.empty() ? "" : open_.back();
+    const std::string name = tag.attribute("Name");
+    if (!point_count_ && (parent == "Points" || parent == "Cells" || parent == "PointData" ||
+                          parent == "CellData")) {
+      scan_.fail("DataArray outside a <Piece>");
+    }
+    if (!tag.self_closing) {
+      if (parent == "Points") {
+        points(tag);
+      } else if (parent == "Cells" && name == "connectivity") {
+        integers(&cells_.connectivity, &cells_.connectivity_lines, &has_connectivity_);
+      } else if (parent == "Cells" && name == "offsets") {
+        integers(&offsets_, nullptr, &has_offsets_);
+      } else if (parent == "Cells" && name == "types") {
+        integers(&cells_.types, &cells_.type_lines, &has_types_);
+      } else if (parent == "PointData" && name == "slope") {
+        values(name, tag, &slopes_);
+      } else if (parent == "CellData" && (name == "tent" || name == "tentnumber")) {
+        values(name, tag, &tents_);
+      }
+      XmlTag end;
+      if (!scan_.next_tag(&end) || !end.closing || end.name != "DataArray") {
+        scan_.fail("expected </DataArray>");
+      }
+    } else if (parent == "Points" || parent == "Cells") {
+      scan_.fail("empty DataArray in <" + parent + ">");
+    }
+  }
+
+  void points(const XmlTag& tag) {
+    if (!points_.points.empty()) scan_.fail("more than one Points array");
+    if (tag.attribute("NumberOfComponents", "1") != "3") {
+      scan_.fail("Points must have NumberOfComponents=\"3\"");
+    }
+    points_.points.reserve(detail::capped_reserve(*point_count_));
+    std::string token;
+    std::array<Rational, 3> point;
+    int axis = 0;
+    while (scan_.next_text_token(&token)) {
+      point[axis] = detail::parse_number(token, "coordinate", file(), scan_.line());
+      if (axis == 0) points_.lines.push_back(scan_.line());
+      if (++axis == 3) {
+        points_.points.push_back(std::move(point));
+        axis = 0;
+      }
+    }
+    if (axis != 0 || points_.points.size() != *point_count_) {
+      scan_.fail("Points holds " + std::to_string(3 * points_.points.size() + axis) +
+                 " numbers, expected " + std::to_string(3 * *point_count_));
+    }
+  }
+
+  void integers(std::vector<long long>* out, std::vector<long>* lines, bool* seen) {
+    if (*seen) scan_.fail("duplicate Cells array");
+    *seen = true;
+    std::string token;
+    while (scan_.next_text_token(&token)) {
+      out->push_back(detail::parse_integer(
+          token, "integer", 0, std::numeric_limits<long long>::max(), file(), scan_.line()));
+      if (lines != nullptr) lines->push_back(scan_.line());
+    }
+  }
+
+  void values(const std::string& name, const XmlTag& tag, std::optional<detail::VtkValues>* out) {
+    if (*out) scan_.fail("more than one array " + detail::quoted(name));
+    if (tag.attribute("NumberOfComponents", "1") != "1") {
+      scan_.fail("array " + detail::quoted(name) + " must have 1 component");
+    }
+    detail::VtkValues array;
+    std::string token;
+    while (scan_.next_text_token(&token)) {
+      array.values.push_back(detail::parse_number(token, name, file(), scan_.line()));
+      array.lines.push_back(scan_.line());
+    }
+    *out = std::move(array);
+  }
+
+  void check_size(std::size_t got, std::size_t expected, const char* what) {
+    if (got != expected) {
+      throw InputError(file(), 0,
+                       std::string(what) + " has " + std::to_string(got) + " values, expected " +
+                           std::to_string(expected));
+    }
+  }
+
+  SpaceTimeMeshData assemble() {
+    if (!point_count_) scan_.fail("no <Piece> in the file");
+    if (points_.points.empty() && *point_count_ > 0) scan_.fail("no Points array");
+    if (!has_connectivity_ || !has_offsets_ || !has_types_) {
+      scan_.fail("<Cells> needs connectivity, offsets and types arrays");
+    }
+    check_size(offsets_.size(), *cell_count_, "Cells offsets");
+    check_size(cells_.types.size(), *cell_count_, "Cells types");
+    // VTU offsets are the cell ends; VtkCells wants the starts too.
+    for (const long long end : offsets_) {
+      const auto offset = static_cast<std::size_t>(end);
+      if (offset < cells_.offsets.back() || offset > cells_.connectivity.size()) {
+        throw InputError(file(), 0, "Cells offsets must increase up to the connectivity size");
+      }
+      cells_.offsets.push_back(offset);
+    }
+    if (cells_.offsets.back() != cells_.connectivity.size()) {
+      throw InputError(file(), 0, "the last offset must equal the connectivity size");
+    }
+    SpaceTimeMeshData mesh;
+    const auto kept = detail::assemble_vtk_mesh(std::move(points_), cells_, file(), &mesh);
+    if (slopes_) {
+      check_size(slopes_->values.size(), *point_count_, "PointData \"slope\"");
+      mesh.slopes = detail::vtk_slopes(std::move(*slopes_), file());
+    }
+    if (tents_) {
+      check_size(tents_->values.size(), *cell_count_, "CellData \"tent\"");
+      mesh.tents = detail::vtk_tents(*tents_, kept, file());
+    }
+    return mesh;
+  }
+
+  XmlScanner scan_;
+  std::vector<std::string> open_;  // the elements enclosing the current position
+  std::optional<std::size_t> point_count_;
+  std::optional<std::size_t> cell_count_;
+  detail::VtkPoints points_;
+  detail::VtkCells cells_;
+  std::vector<long long> offsets_;
+  bool has_connectivity_ = false;
+  bool has_offsets_ = false;
+  bool has_types_ = false;
+  std::optional<detail::VtkValues> slopes_;
+  std::optional<detail::VtkValues> tents_;
+};
+
+}  // namespace
+
+SpaceTimeMeshData read_spacetime_vtu(std::istream& in, const std::string& name) {
+  return VtuParser(in, name).parse();
+}
+
+}  // namespace tents

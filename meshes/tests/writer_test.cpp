@@ -1,0 +1,210 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "tents/meshes/readers.hpp"
+#include "tents/meshes/spacetime_writer.hpp"
+#include "test_support.hpp"
+
+namespace tents {
+namespace {
+
+using testing::expect_input_error;
+using testing::ScratchDir;
+
+// A small space-time mesh as the pitcher would hand it over.
+struct Slab {
+  int n;
+  std::vector<std::vector<double>> vertices;
+  std::vector<double> slopes;
+  std::vector<std::vector<long>> simplices;
+  std::vector<long> tents;
+  std::vector<long> levels;
+};
+
+// 1D x TIME: two triangles; 0.1 and 1/3 are not decimals, so the writer must print them
+// exactly.
+Slab slab_1d() {
+  return {1,
+          {{0.0, 0.0}, {0.1, 0.0}, {0.05, 1.0 / 3.0}, {0.1, 0.2}},
+          {1.0, 0.5, 0.1, 3.0},
+          {{0, 1, 2}, {1, 3, 2}},
+          {0, 1},
+          {0, 1}};
+}
+
+// 2D x TIME: two tetrahedra over one triangle.
+Slab slab_2d() {
+  return {2,
+          {{0.0, 0.0, 0.0}, {0.1, 0.0, 0.0}, {0.0, 0.1, 0.0}, {0.0, 0.0, 0.3}, {0.1, 0.1, 0.7}},
+          {1.0, 1.0, 0.25, 1e-300, 5e300},
+          {{0, 1, 2, 3}, {1, 2, 3, 4}},
+          {4, 4},
+          {2, 3}};
+}
+
+Slab slab_3d() {
+  return {3,
+          {{0.0, 0.0, 0.0, 0.0},
+           {0.1, 0.0, 0.0, 0.0},
+           {0.0, 0.1, 0.0, 0.0},
+           {0.0, 0.0, 0.1, 0.0},
+           {0.0, 0.0, 0.0, 0.3}},
+          {1.0, 1.0, 1.0, 1.0, 0.5},
+          {{0, 1, 2, 3, 4}},
+          {0},
+          {0}};
+}
+
+void write(const Slab& slab, const std::string& path) {
+  auto writer = make_spacetime_writer(path, slab.n);
+  for (std::size_t i = 0; i < slab.vertices.size(); ++i) {
+    EXPECT_EQ(writer->add_vertex(slab.vertices[i], slab.slopes[i]), static_cast<long>(i));
+  }
+  for (std::size_t i = 0; i < slab.simplices.size(); ++i) {
+    writer->add_simplex(slab.simplices[i], slab.tents[i], slab.levels[i]);
+  }
+  EXPECT_FALSE(std::filesystem::exists(path)) << "the output appeared before finish()";
+  writer->finish();
+  EXPECT_TRUE(std::filesystem::exists(path));
+}
+
+// Every coordinate and slope must come back as exactly the double that was written.
+void expect_same(const Slab& slab, const SpaceTimeMeshData& mesh) {
+  ASSERT_EQ(mesh.space_dimension, slab.n);
+  ASSERT_EQ(mesh.vertex_count(), slab.vertices.size());
+  const std::size_t per_vertex = static_cast<std::size_t>(slab.n) + 1;
+  for (std::size_t i = 0; i < slab.vertices.size(); ++i) {
+    for (std::size_t k = 0; k < per_vertex; ++k) {
+      EXPECT_EQ(mesh.coordinates[i * per_vertex + k], to_rational(slab.vertices[i][k]))
+          << "vertex " << i << " coordinate " << k;
+    }
+  }
+  ASSERT_TRUE(mesh.slopes.has_value());
+  for (std::size_t i = 0; i < slab.slopes.size(); ++i) {
+    EXPECT_EQ((*mesh.slopes)[i], to_rational(slab.slopes[i])) << "slope " << i;
+  }
+  std::vector<int> ids;
+  for (const auto& simplex : slab.simplices) {
+    for (const long id : simplex) ids.push_back(static_cast<int>(id));
+  }
+  EXPECT_EQ(mesh.simplices, ids);
+  ASSERT_TRUE(mesh.tents.has_value());
+  EXPECT_EQ(*mesh.tents, slab.tents);
+}
+
+class WriterRoundTrip : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(WriterRoundTrip, OneAndTwoDimensionsTimesTime) {
+  ScratchDir dir;
+  for (const Slab& slab : {slab_1d(), slab_2d()}) {
+    const std::string path = dir.file("slab" + std::to_string(slab.n) + GetParam());
+    write(slab, path);
+    expect_same(slab, read_spacetime_mesh(path));
+  }
+  // Only the outputs are left: the temporary parts are gone.
+  EXPECT_EQ(dir.listing().size(), 2u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Formats, WriterRoundTrip, ::testing::Values(".msh", ".vtu", ".stm"),
+                         [](const auto& info) { return info.param.substr(1); });
+
+TEST(Writer, NativeHoldsThreeDimensionsTimesTime) {
+  ScratchDir dir;
+  const std::string path = dir.file("slab3.stm");
+  write(slab_3d(), path);
+  expect_same(slab_3d(), read_spacetime_mesh(path));
+}
+
+TEST(Writer, CoordinatesAreExactDecimals) {
+  ScratchDir dir;
+  const std::string path = dir.file("slab.stm");
+  write(slab_1d(), path);
+  std::ifstream in(path);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("0.1000000000000000055511151231257827021181583404541015625 0\n"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("\n0.5\n"), std::string::npos) << text;  // shortest when exact
+}
+
+TEST(Writer, GmshFileHasLevelsView) {
+  ScratchDir dir;
+  const std::string path = dir.file("slab.msh");
+  write(slab_2d(), path);
+  std::ifstream in(path);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text.rfind("$MeshFormat\n4.1 0 8\n", 0), 0u);
+  EXPECT_NE(text.find("\"level\"\n1\n0\n3\n0\n1\n2\n1 2\n2 3\n$EndElementData"), std::string::npos)
+      << text;
+}
+
+TEST(Writer, AbortLeavesNothing) {
+  ScratchDir dir;
+  for (const char* name : {"a.msh", "a.vtu", "a.stm"}) {
+    const std::string path = dir.file(name);
+    auto writer = make_spacetime_writer(path, 1);
+    writer->add_vertex(std::vector<double>{0.0, 0.0}, 1.0);
+    writer->abort();
+    EXPECT_FALSE(std::filesystem::exists(path));
+  }
+  EXPECT_TRUE(dir.listing().empty());
+}
+
+TEST(Writer, DestructorWithoutFinishLeavesNothingAndKeepsAnOldOutput) {
+  ScratchDir dir;
+  const std::string path = dir.write("old.stm", "previous content\n");
+  {
+    auto writer = make_spacetime_writer(path, 1);
+    writer->add_vertex(std::vector<double>{0.0, 0.0}, 1.0);
+  }
+  EXPECT_EQ(dir.listing(), std::vector<std::string>{"old.stm"});
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "previous content");
+}
+
+TEST(Writer, EmptyMeshIsReadableAsAnEmptyFile) {
+  ScratchDir dir;
+  const std::string path = dir.file("empty.stm");
+  make_spacetime_writer(path, 2)->finish();
+  const SpaceTimeMeshData mesh = read_spacetime_mesh(path);
+  EXPECT_EQ(mesh.vertex_count(), 0u);
+  EXPECT_EQ(mesh.simplex_count(), 0u);
+}
+
+TEST(WriterErrors, FormatsThatCannotHoldTheDimension) {
+  expect_input_error([] { make_spacetime_writer("out.msh", 3); }, 0,
+                     "format .msh holds at most 2D x TIME; use .stm");
+  expect_input_error([] { make_spacetime_writer("out.vtu", 3); }, 0,
+                     "format .vtu holds at most 2D x TIME; use .stm");
+  expect_input_error([] { make_spacetime_writer("out.stm", 4); }, 0,
+                     "space dimension must be 1, 2 or 3");
+}
+
+TEST(WriterErrors, UnknownExtension) {
+  expect_input_error([] { make_spacetime_writer("out.vtk", 2); }, 0,
+                     "unknown space-time mesh format '.vtk' (expected .msh, .vtu, .stm)");
+}
+
+TEST(WriterErrors, DirectoryThatDoesNotExist) {
+  ScratchDir dir;
+  expect_input_error([&] { make_spacetime_writer(dir.file("no/such/dir/out.stm"), 1); }, 0,
+                     "cannot create the temporary file");
+}
+
+TEST(WriterErrors, MisuseIsAProgrammingError) {
+  ScratchDir dir;
+  auto writer = make_spacetime_writer(dir.file("x.stm"), 1);
+  EXPECT_THROW(writer->add_vertex(std::vector<double>{0.0}, 1.0), std::invalid_argument);
+  EXPECT_THROW(writer->add_vertex(std::vector<double>{0.0, NAN}, 1.0), std::invalid_argument);
+  writer->add_vertex(std::vector<double>{0.0, 0.0}, 1.0);
+  EXPECT_THROW(writer->add_simplex(std::vector<long>{0, 0, 1}, 0, 0), std::invalid_argument);
+  writer->finish();
+  EXPECT_THROW(writer->finish(), std::logic_error);
+}
+
+}  // namespace
+}  // namespace tents

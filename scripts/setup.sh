@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Installs what tents needs to build and test, from Debian packages. Idempotent: when every
+# package is already there it does nothing (no network).
+set -euo pipefail
+
+packages=(
+  cmake ninja-build g++ make python3
+  libboost-dev libgmp-dev
+  libgtest-dev libgmock-dev librapidcheck-dev libbenchmark-dev
+  libopenmesh-dev libcli11-dev nlohmann-json3-dev
+  clang libclang-rt-14-dev
+  coq
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+echo "setup: installing ${missing[*]}" >&2
+sudo=""
+[ "$(id -u)" -eq 0 ] || sudo="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$sudo apt-get update -q
+$sudo apt-get install -y -q --no-install-recommends "${missing[@]}"

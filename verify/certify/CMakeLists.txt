@@ -1,0 +1,32 @@
+# The certifier: the trusted base. It uses the kernel's number layer and exact predicates
+# only (never kernel/pitch, never the space mesh), so that it judges the pitcher's output
+# independently of the code that built it.
+add_library(tents_certify STATIC
+  src/prepare.cpp
+  src/weld.cpp
+  src/volumes.cpp
+  src/face_table.cpp
+  src/causality.cpp
+  src/groups.cpp
+  src/order.cpp
+  src/report.cpp
+  src/certify.cpp
+)
+target_include_directories(tents_certify PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(tents_certify PUBLIC tents_kernel)
+
+if(TENTS_BUILD_TESTS)
+  add_executable(certify_tests
+    tests/tent_mesh_test.cpp
+    tests/mutation_test.cpp
+    tests/rational_test.cpp
+    tests/dimensions_test.cpp
+    tests/report_test.cpp
+    tests/gmsh_box_test.cpp
+  )
+  target_include_directories(certify_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  target_compile_definitions(certify_tests PRIVATE
+    TENTS_CERTIFY_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  target_link_libraries(certify_tests PRIVATE tents_certify tents_meshes GTest::gtest_main)
+  gtest_discover_tests(certify_tests TEST_PREFIX "certify." PROPERTIES LABELS certify)
+endif()

@@ -1,0 +1,140 @@
+// The driver: checks the shape of the input, resolves the cones, chooses the number type,
+// welds, and runs the six decisions (formats.md, "What certify decides") in order.
+
+#include "tents/verify/certify.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <string>
+
+#include "internal.hpp"
+#include "tents/number/error.hpp"
+#include "tents/number/sign.hpp"
+
+namespace tents::verify {
+namespace {
+
+using namespace detail;
+
+std::string shortest(double x) {
+  char buffer[32];
+  return std::string(buffer, std::to_chars(buffer, buffer + sizeof buffer, x).ptr);
+}
+
+long reported(const Certificate& out, const std::string& kind) {
+  return std::count_if(out.violations.begin(), out.violations.end(),
+                       [&](const Violation& v) { return v.kind == kind; });
+}
+
+// The readers check all this; the certifier is the trusted base and checks it again.
+void check_shape(const SpaceTimeMeshData& mesh) {
+  const int n = mesh.space_dimension;
+  if (n < 1 || n > 3) {
+    throw InputError(mesh.file, 0, "space dimension " + std::to_string(n) + " is not 1, 2 or 3");
+  }
+  const std::size_t vertices = mesh.vertex_count(), simplices = mesh.simplex_count();
+  if (mesh.coordinates.size() != vertices * (n + 1) ||
+      mesh.simplices.size() != simplices * (n + 2)) {
+    throw InputError(mesh.file, 0, "the coordinate or simplex arrays do not match the counts");
+  }
+  for (std::size_t i = 0; i < mesh.simplices.size(); ++i) {
+    if (mesh.simplices[i] < 0 || static_cast<std::size_t>(mesh.simplices[i]) >= vertices) {
+      throw InputError(mesh.file, mesh.simplex_lines[i / (n + 2)],
+                       "vertex id " + std::to_string(mesh.simplices[i]) + " out of range");
+    }
+  }
+}
+
+template <int N, class Input>
+void decide(const Work<Input>& work, const CertifyOptions& options, Certificate& out) {
+  decide_volumes<N>(work, options, out);  // 1 and 6
+  const FaceTable table = build_face_table(work.simplices, N, options, out);
+  const std::vector<FaceDecision> decisions = decide_faces<N>(work, table);  // 2 and 3
+  for (std::size_t f = 0; f < decisions.size(); ++f) {
+    const FaceDecision& d = decisions[f];
+    const SharedFace& face = table.interior[f];
+    if (!d.conforming) {
+      ++out.nonconforming_faces;
+      if (reported(out, "non-conforming") < options.max_reported) {
+        out.violations.push_back({"non-conforming", face.simplex[0], face.simplex[1],
+                                  std::vector<long>(face.key.begin(), face.key.begin() + N + 1),
+                                  "the opposite vertices are not strictly on opposite sides"});
+      }
+    }
+    ++(d.causal ? out.causal_faces : out.noncausal_faces);
+    // Tent poles are vertical (ratio infinite): the figure is about faces that miss the cone.
+    if (std::isfinite(d.ratio))
+      out.largest_slope_ratio = std::max(out.largest_slope_ratio, d.ratio);
+  }
+  const std::vector<long> root = group_simplices(work.simplex_count(), table, decisions, out);  // 4
+  order_groups(root, table, decisions, options, out);                                           // 5
+  // The non-causal faces that built the largest group: what to fix when k is too large.
+  // (Otherwise they are the normal tent poles and are not listed.)
+  const bool too_large = options.max_group && out.k > *options.max_group;
+  for (std::size_t f = 0; too_large && f < decisions.size(); ++f) {
+    const SharedFace& face = table.interior[f];
+    if (decisions[f].causal || out.group_of[face.simplex[0]] != out.largest_group) continue;
+    if (reported(out, "non-causal") >= options.max_reported) break;
+    out.violations.push_back({"non-causal", face.simplex[0], face.simplex[1],
+                              std::vector<long>(face.key.begin(), face.key.begin() + N + 1),
+                              std::isfinite(decisions[f].ratio)
+                                  ? "slope ratio " + shortest(decisions[f].ratio)
+                                  : "vertical (degenerate projection)"});
+  }
+}
+
+template <class Input>
+void run(Work<Input>& work, const CertifyOptions& options, Certificate& out) {
+  if (options.weld) out.welded_points = weld(work);
+  switch (work.n) {
+    case 1:
+      return decide<1>(work, options, out);
+    case 2:
+      return decide<2>(work, options, out);
+    default:
+      return decide<3>(work, options, out);
+  }
+}
+
+}  // namespace
+
+Certificate certify(const SpaceTimeMeshData& mesh, const CertifyOptions& options) {
+  check_shape(mesh);
+  const std::vector<ExactCone> cones = resolve_cones(mesh, options);
+  Certificate out;
+  out.vertices = static_cast<long>(mesh.vertex_count());
+  out.simplices = static_cast<long>(mesh.simplex_count());
+  out.max_group = options.max_group;
+  out.domain_volume = options.domain_volume;
+  out.numbers = options.numbers_as_doubles ? "double" : "exact";
+  const FilterStats before = filter_stats();
+  // Fast path: exact doubles in, filtered predicates with exact fallback. Either path
+  // decides exactly the same; only the cost differs.
+  if (options.numbers_as_doubles || all_exact_doubles(mesh, cones)) {
+    out.arithmetic = "filtered doubles";
+    Work<double> work = prepare_doubles(mesh, cones);
+    run(work, options, out);
+  } else {
+    out.arithmetic = "rationals";
+    Work<Rational> work = prepare_exact(mesh, cones);
+    run(work, options, out);
+  }
+  const FilterStats& after = filter_stats();
+  out.filter_decisions = after.decided_by_filter - before.decided_by_filter;
+  out.exact_decisions = after.needed_exact - before.needed_exact;
+  out.k_ok = !options.max_group || out.k <= *options.max_group;
+  if (!out.k_ok) {
+    out.violations.push_back(
+        {"group-too-large",
+         -1,
+         -1,
+         {},
+         "k = " + std::to_string(out.k) + " > K = " + std::to_string(*options.max_group)});
+  }
+  out.certified = out.zero_volume == 0 && out.nonconforming_faces == 0 && out.acyclic && out.k_ok &&
+                  out.volume_ok;
+  return out;
+}
+
+}  // namespace tents::verify

@@ -1,0 +1,96 @@
+#pragma once
+// The certifier's private pieces. Every decision step is a function template over the space
+// dimension N (1..3; simplices live in R^(N+1), time last) and the input number type
+// (double on the fast path, when every number read is exactly a double; Rational
+// otherwise). Each .cpp instantiates its templates for the six combinations.
+
+#include <array>
+#include <vector>
+
+#include "tents/number/rational.hpp"
+#include "tents/predicates/cone.hpp"
+#include "tents/verify/certify.hpp"
+
+namespace tents::verify::detail {
+
+// The mesh as the certifier decides on it: numbers of one type, cones resolved, welded.
+template <class Input>
+struct Work {
+  int n = 0;                            // space dimension
+  std::vector<Input> coordinates;       // (n + 1) per vertex, time last
+  std::vector<int> simplices;           // (n + 2) per simplex
+  std::vector<BasicCone<Input>> cones;  // one for every vertex, or one per vertex
+
+  long vertex_count() const { return static_cast<long>(coordinates.size()) / (n + 1); }
+  long simplex_count() const { return static_cast<long>(simplices.size()) / (n + 2); }
+  const Input& coordinate(int vertex, int j) const { return coordinates[vertex * (n + 1) + j]; }
+  const BasicCone<Input>& cone(int vertex) const {
+    return cones.size() == 1 ? cones[0] : cones[vertex];
+  }
+};
+
+// A face (N + 1 vertex ids, sorted ascending; unused entries -1) shared by exactly two
+// simplices; local[i] is the index in simplex[i] of the vertex opposite the face.
+using FaceKey = std::array<int, 4>;
+struct SharedFace {
+  FaceKey key;
+  std::array<int, 2> simplex;
+  std::array<int, 2> local;
+};
+
+struct FaceTable {
+  std::vector<SharedFace> interior;  // faces in exactly two simplices
+  long boundary = 0;                 // faces in one simplex
+};
+
+// What is decided about one interior face.
+struct FaceDecision {
+  bool conforming = false;  // the opposite vertices lie strictly on opposite sides
+  bool causal = false;
+  int below = -1;      // 0 or 1: the side whose simplex lies below the face
+  double ratio = 0.0;  // face slope / cone bound (largest over the face's vertices)
+};
+
+// An edge of the group graph: from the group below a causal face to the group above it.
+struct GroupEdge {
+  long from = 0;
+  long to = 0;
+  long face = 0;  // index in FaceTable::interior, a witness for messages
+};
+
+// Rounds every exact number to its nearest double (--numbers double), or keeps them.
+Work<double> prepare_doubles(const SpaceTimeMeshData& mesh, const std::vector<ExactCone>& cones);
+Work<Rational> prepare_exact(const SpaceTimeMeshData& mesh, const std::vector<ExactCone>& cones);
+// True when every coordinate and every cone entry is exactly a double.
+bool all_exact_doubles(const SpaceTimeMeshData& mesh, const std::vector<ExactCone>& cones);
+// The cones the run decides with: options.cones, or the file's slopes and metrics.
+std::vector<ExactCone> resolve_cones(const SpaceTimeMeshData& mesh, const CertifyOptions& options);
+
+// Merges vertices with exactly equal coordinates; returns how many points were merged.
+template <class Input>
+long weld(Work<Input>& work);
+
+// Per-simplex volume sign, smallest and total volume, slab height, zero-volume violations.
+// Fills bad[s] = 1 for a simplex with zero volume.
+template <int N, class Input>
+void decide_volumes(const Work<Input>& work, const CertifyOptions& options, Certificate& out);
+
+// Faces as sorted vertex-id tuples: sort and scan. Faces in more than two simplices are
+// non-conforming violations here; simplices listing a vertex twice (welded) are skipped.
+FaceTable build_face_table(const std::vector<int>& simplices, int n, const CertifyOptions& options,
+                           Certificate& out);
+
+// Conformity and causality of every interior face.
+template <int N, class Input>
+std::vector<FaceDecision> decide_faces(const Work<Input>& work, const FaceTable& table);
+
+// Union-find over non-causal faces: root per simplex and the group count / largest size.
+std::vector<long> group_simplices(long simplex_count, const FaceTable& table,
+                                  const std::vector<FaceDecision>& decisions, Certificate& out);
+
+// The group graph, Kahn's algorithm, levels, renumbering in solve order, cycle report.
+void order_groups(const std::vector<long>& root, const FaceTable& table,
+                  const std::vector<FaceDecision>& decisions, const CertifyOptions& options,
+                  Certificate& out);
+
+}  // namespace tents::verify::detail

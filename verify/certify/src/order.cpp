@@ -1,0 +1,133 @@
+// Decision 5: the group graph. Across every conforming causal face between two groups an
+// edge runs from the group below the face to the group above it (the one that must be
+// solved later). Kahn's algorithm orders it; the level of a group is the longest path that
+// ends in it, and levels = the longest path + 1. If Kahn stops early, a cycle is found by
+// walking backwards through the unordered groups (each still has an unordered predecessor)
+// until a group repeats, and the faces on that cycle are reported.
+
+#include <algorithm>
+#include <limits>
+
+#include "internal.hpp"
+
+namespace tents::verify::detail {
+
+void order_groups(const std::vector<long>& root, const FaceTable& table,
+                  const std::vector<FaceDecision>& decisions, const CertifyOptions& options,
+                  Certificate& out) {
+  const long simplices = static_cast<long>(root.size());
+  // Dense group ids in order of their smallest simplex.
+  std::vector<long> dense(root.size(), -1), group(root.size()), smallest, size;
+  for (long s = 0; s < simplices; ++s) {
+    if (dense[root[s]] < 0) {
+      dense[root[s]] = static_cast<long>(smallest.size());
+      smallest.push_back(s);
+      size.push_back(0);
+    }
+    group[s] = dense[root[s]];
+    ++size[group[s]];
+  }
+  const long groups = static_cast<long>(smallest.size());
+
+  std::vector<GroupEdge> edges;
+  for (std::size_t f = 0; f < decisions.size(); ++f) {
+    const FaceDecision& d = decisions[f];
+    if (!d.causal || d.below < 0) continue;
+    const long from = group[table.interior[f].simplex[d.below]];
+    const long to = group[table.interior[f].simplex[1 - d.below]];
+    if (from != to) edges.push_back({from, to, static_cast<long>(f)});
+  }
+  std::sort(edges.begin(), edges.end(), [](const GroupEdge& a, const GroupEdge& b) {
+    return a.from != b.from ? a.from < b.from : a.to != b.to ? a.to < b.to : a.face < b.face;
+  });
+  edges.erase(std::unique(edges.begin(), edges.end(),
+                          [](const GroupEdge& a, const GroupEdge& b) {
+                            return a.from == b.from && a.to == b.to;
+                          }),
+              edges.end());
+
+  // Out-edges of g are edges[first[g] .. first[g + 1]) (sorted by `from`).
+  std::vector<long> first(groups + 1, 0), indegree(groups, 0), level(groups, 0), ready;
+  for (const GroupEdge& e : edges) {
+    ++first[e.from + 1];
+    ++indegree[e.to];
+  }
+  for (long g = 0; g < groups; ++g) first[g + 1] += first[g];
+  for (long g = 0; g < groups; ++g) {
+    if (indegree[g] == 0) ready.push_back(g);
+  }
+  std::vector<char> done(groups, 0);
+  for (std::size_t i = 0; i < ready.size(); ++i) {
+    const long g = ready[i];
+    done[g] = 1;
+    for (long e = first[g]; e < first[g + 1]; ++e) {
+      const long to = edges[e].to;
+      level[to] = std::max(level[to], level[g] + 1);
+      if (--indegree[to] == 0) ready.push_back(to);
+    }
+  }
+  out.acyclic = static_cast<long>(ready.size()) == groups;
+  out.levels = 0;
+  if (out.acyclic) {
+    for (long g = 0; g < groups; ++g) out.levels = std::max(out.levels, level[g] + 1);
+  } else {
+    long u = 0;
+    while (done[u]) ++u;
+    // In-edges of g: into[in_first[g] .. in_first[g + 1]) (edge indices).
+    std::vector<long> in_first(groups + 1, 0), into(edges.size());
+    for (const GroupEdge& e : edges) ++in_first[e.to + 1];
+    for (long g = 0; g < groups; ++g) in_first[g + 1] += in_first[g];
+    std::vector<long> fill(in_first.begin(), in_first.end() - 1);
+    for (std::size_t e = 0; e < edges.size(); ++e) into[fill[edges[e].to]++] = static_cast<long>(e);
+    std::vector<long> seen_at(groups, -1), path;  // path[i]: the edge into the i-th group
+    while (seen_at[u] < 0) {
+      seen_at[u] = static_cast<long>(path.size());
+      for (long i = in_first[u]; i < in_first[u + 1]; ++i) {
+        if (!done[edges[into[i]].from]) {
+          path.push_back(into[i]);
+          u = edges[into[i]].from;
+          break;
+        }
+      }
+    }
+    const std::vector<long> cycle(path.begin() + seen_at[u], path.end());
+    for (auto it = cycle.rbegin(); it != cycle.rend() && it - cycle.rbegin() < options.max_reported;
+         ++it) {
+      const GroupEdge& e = edges[*it];
+      const SharedFace& face = table.interior[e.face];
+      const int below = decisions[e.face].below;
+      std::vector<long> vertices;
+      for (const int v : face.key) {
+        if (v >= 0) vertices.push_back(v);
+      }
+      out.violations.push_back({"cycle", face.simplex[below], face.simplex[1 - below], vertices,
+                                "the group of simplex " + std::to_string(face.simplex[below]) +
+                                    " lies below that of simplex " +
+                                    std::to_string(face.simplex[1 - below]) + " on a cycle of " +
+                                    std::to_string(cycle.size()) + " groups"});
+    }
+  }
+
+  // Solve order: by level, then by smallest simplex; unordered groups (cycle) last.
+  constexpr long kUnordered = std::numeric_limits<long>::max();
+  std::vector<long> rank(groups);
+  for (long g = 0; g < groups; ++g) rank[g] = g;
+  const auto key = [&](long g) { return std::make_pair(done[g] ? level[g] : kUnordered, g); };
+  std::sort(rank.begin(), rank.end(), [&](long a, long b) { return key(a) < key(b); });
+  std::vector<long> renamed(groups);
+  for (long i = 0; i < groups; ++i) renamed[rank[i]] = i;
+  out.group_of.resize(root.size());
+  out.level_of.resize(root.size());
+  for (long s = 0; s < simplices; ++s) {
+    out.group_of[s] = renamed[group[s]];
+    out.level_of[s] = done[group[s]] ? level[group[s]] : -1;
+  }
+  out.largest_group = -1;
+  for (long g = 0; g < groups; ++g) {
+    if (size[g] == out.k && (out.largest_group < 0 || renamed[g] < out.largest_group)) {
+      out.largest_group = renamed[g];
+    }
+  }
+}
+
+}  // namespace tents::verify::detail

@@ -1,0 +1,142 @@
+// From the reader's exact numbers to the numbers the decisions run on, and the cone field.
+
+#include <gmp.h>
+
+#include <cmath>
+#include <string>
+
+#include "internal.hpp"
+#include "tents/number/error.hpp"
+
+namespace tents::verify::detail {
+namespace {
+
+// True when x is exactly a finite double (then *out is it). Same answer as
+// tents::exactly_double, without temporaries: a dyadic p / 2^k whose odd part of p has at
+// most 53 bits and whose bits lie within the double range (subnormals included). This runs
+// once per number read, so on a million-simplex mesh it must be cheap.
+bool fast_exact_double(const Rational& x, double* out) {
+  if (x.is_zero()) {
+    *out = 0.0;
+    return true;
+  }
+  const mpq_srcptr q = x.backend().data();
+  const mpz_srcptr num = mpq_numref(q);
+  const mpz_srcptr den = mpq_denref(q);
+  const long den_bits = static_cast<long>(mpz_sizeinbase(den, 2));
+  if (static_cast<long>(mpz_scan1(den, 0)) != den_bits - 1) return false;  // not 2^k
+  const long k = den_bits - 1;
+  // The lowest set bit of a negative number in two's complement is that of its magnitude.
+  const long low = static_cast<long>(mpz_scan1(num, 0)) - k;
+  const long high = static_cast<long>(mpz_sizeinbase(num, 2)) - 1 - k;
+  if (high - low >= 53 || low < -1074 || high > 1023) return false;
+  *out = mpq_get_d(q);  // truncation, exact here
+  return true;
+}
+
+double to_double(const Rational& x) {
+  double d = 0.0;
+  return fast_exact_double(x, &d) ? d : nearest_double(x);
+}
+
+bool cone_is_double(const ExactCone& c) {
+  double d = 0.0;
+  if (!fast_exact_double(c.speed, &d) || !fast_exact_double(c.slope, &d)) return false;
+  for (const Rational& m : c.metric) {
+    if (!fast_exact_double(m, &d)) return false;
+  }
+  return true;
+}
+
+Cone cone_to_double(const ExactCone& c) {
+  Cone out;
+  out.speed = to_double(c.speed);
+  out.slope = to_double(c.slope);
+  out.isotropic = c.isotropic;
+  for (std::size_t i = 0; i < c.metric.size(); ++i) out.metric[i] = to_double(c.metric[i]);
+  return out;
+}
+
+}  // namespace
+
+std::vector<ExactCone> resolve_cones(const SpaceTimeMeshData& mesh, const CertifyOptions& options) {
+  const std::size_t vertices = mesh.vertex_count();
+  const int n = mesh.space_dimension;
+  std::vector<ExactCone> cones;
+  if (!options.cones.empty()) {
+    if (options.cones.size() != 1 && options.cones.size() != vertices) {
+      throw InputError(mesh.file, 0,
+                       "the cone field has " + std::to_string(options.cones.size()) +
+                           " entries for " + std::to_string(vertices) + " vertices");
+    }
+    cones = options.cones;
+  } else if (mesh.slopes) {
+    const std::size_t packed = static_cast<std::size_t>(n * (n + 1) / 2);
+    if (mesh.slopes->size() != vertices ||
+        (mesh.metrics && mesh.metrics->size() != packed * vertices)) {
+      throw InputError(mesh.file, 0, "the per-vertex slopes or metrics do not match the vertices");
+    }
+    cones.resize(vertices);
+    for (std::size_t v = 0; v < vertices; ++v) {
+      cones[v].slope = (*mesh.slopes)[v];
+      if (mesh.metrics) {
+        cones[v].isotropic = false;
+        for (std::size_t i = 0; i < packed; ++i)
+          cones[v].metric[i] = (*mesh.metrics)[v * packed + i];
+      }
+    }
+  } else {
+    throw InputError(mesh.file, 0,
+                     "no cone: give --wave-speed, --slope or --slope-file, or a file with "
+                     "per-vertex slopes");
+  }
+  for (std::size_t v = 0; v < cones.size(); ++v) {
+    if (cones[v].slope.sign() <= 0 || cones[v].speed.sign() <= 0) {
+      const bool per_vertex = cones.size() == vertices && vertices > 1;
+      const long line = per_vertex && v < mesh.vertex_lines.size() ? mesh.vertex_lines[v] : 0;
+      throw InputError(mesh.file, line,
+                       "the cone at vertex " + std::to_string(v) + " has slope " +
+                           exact_text(cones[v].slope) + " and speed " + exact_text(cones[v].speed) +
+                           ": both must be > 0");
+    }
+  }
+  return cones;
+}
+
+bool all_exact_doubles(const SpaceTimeMeshData& mesh, const std::vector<ExactCone>& cones) {
+  double d = 0.0;
+  for (const Rational& x : mesh.coordinates) {
+    if (!fast_exact_double(x, &d)) return false;
+  }
+  for (const ExactCone& c : cones) {
+    if (!cone_is_double(c)) return false;
+  }
+  return true;
+}
+
+Work<double> prepare_doubles(const SpaceTimeMeshData& mesh, const std::vector<ExactCone>& cones) {
+  Work<double> work;
+  work.n = mesh.space_dimension;
+  work.simplices = mesh.simplices;
+  work.coordinates.reserve(mesh.coordinates.size());
+  for (const Rational& x : mesh.coordinates) work.coordinates.push_back(to_double(x));
+  work.cones.reserve(cones.size());
+  for (const ExactCone& c : cones) work.cones.push_back(cone_to_double(c));
+  // Only --numbers double can round a number out of range; no predicate can take infinity.
+  for (const double x : work.coordinates) {
+    if (!std::isfinite(x))
+      throw InputError(mesh.file, 0, "a coordinate is beyond the double range");
+  }
+  return work;
+}
+
+Work<Rational> prepare_exact(const SpaceTimeMeshData& mesh, const std::vector<ExactCone>& cones) {
+  Work<Rational> work;
+  work.n = mesh.space_dimension;
+  work.simplices = mesh.simplices;
+  work.coordinates = mesh.coordinates;
+  work.cones = cones;
+  return work;
+}
+
+}  // namespace tents::verify::detail
