@@ -51,7 +51,9 @@ if(TENTS_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
 endif()
-if(TENTS_BUILD_FUZZ)
+# fuzz/ builds the libFuzzer targets with TENTS_BUILD_FUZZ (clang), and otherwise only the
+# replay programs that run the stored regressions and corpora as ordinary tests.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt AND NOT TENTS_KERNEL_ONLY)
   add_subdirectory(fuzz)
 endif()
 if(TENTS_BUILD_TESTS)

@@ -1,0 +1,86 @@
+#!/usr/bin/env bash
+# End-to-end: every bad input gives exit code 2, exactly one `error: FILE:LINE: ...` line on
+# stderr, and no output file. Usage: cli_errors_test.sh TENTS_BINARY
+set -u
+tents=$1
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+failures=0
+passes=0
+
+# expect_error NAME EXPECTED_SUBSTRING -- ARGS...
+expect_error() {
+  local name=$1 expected=$2
+  shift 3
+  rm -f "$work/out.stm" "$work/out.msh"
+  "$tents" "$@" >"$work/stdout" 2>"$work/stderr"
+  local code=$?
+  local lines
+  lines=$(wc -l <"$work/stderr")
+  if [ "$code" -ne 2 ] || [ "$lines" -ne 1 ] || ! grep -q "^error: " "$work/stderr" ||
+     ! grep -qF -- "$expected" "$work/stderr" || [ -e "$work/out.stm" ] || [ -e "$work/out.msh" ]; then
+    echo "FAIL $name: exit $code, $lines stderr lines, expected '$expected':"
+    sed 's/^/    /' "$work/stderr"
+    failures=$((failures + 1))
+  else
+    passes=$((passes + 1))
+  fi
+}
+
+sm() {  # writes a native space mesh from the arguments (one line each) to $work/$1
+  local file=$1
+  shift
+  printf '%s\n' "$@" >"$work/$file"
+}
+
+sm segment.sm "tents-space 1" "dimension 1" "vertices 2" "0" "1" "simplices 1" "0 1"
+sm degenerate.sm "tents-space 1" "dimension 2" "vertices 3" "0 0" "1 0" "2 0" "simplices 1" "0 1 2"
+sm duplicate.sm "tents-space 1" "dimension 1" "vertices 4" "0" "1" "1" "2" "simplices 2" "0 1" "2 3"
+sm nonmanifold.sm "tents-space 1" "dimension 1" "vertices 4" "0" "1" "2" "3" "simplices 3" "0 1" "1 2" "1 3"
+sm range.sm "tents-space 1" "dimension 1" "vertices 2" "0" "1" "simplices 1" "0 5"
+sm nan.sm "tents-space 1" "dimension 1" "vertices 2" "0" "nan" "simplices 1" "0 1"
+sm inf.sm "tents-space 1" "dimension 1" "vertices 2" "0" "inf" "simplices 1" "0 1"
+sm right.sm "tents-space 1" "dimension 2" "vertices 3" "0 0" "1 0" "0 1" "simplices 1" "0 1 2"
+sm truncated.sm "tents-space 1" "dimension 1" "vertices 3" "0" "1"
+sm garbage.sm "tents-space 1" "dimension 1" "vertices 2" "0" "1.2.3" "simplices 1" "0 1"
+sm badslope.sm "tents-space 1" "dimension 1" "vertices 2" "0" "1" "simplices 1" "0 1" "slopes 2" "1" "-1"
+printf '1\n2\n3\n' >"$work/three.slopes"
+printf '1\n0\n' >"$work/zero.slopes"
+printf '$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n1 4 1 4\n2 1 0 4\n1\n2\n3\n4\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n$EndNodes\n$Elements\n1 1 1 1\n2 1 3 1\n1 1 2 3 4\n$EndElements\n' >"$work/quads.msh"
+touch "$work/mesh.xyz"
+
+expect_error degenerate "degenerate" -- pitch "$work/degenerate.sm" --until 1 --slope 1 -o "$work/out.stm"
+expect_error duplicate "duplicates vertex" -- pitch "$work/duplicate.sm" --until 1 --slope 1 -o "$work/out.stm"
+expect_error non-manifold "non-manifold" -- pitch "$work/nonmanifold.sm" --until 1 --slope 1 -o "$work/out.stm"
+expect_error index-out-of-range "out of range" -- pitch "$work/range.sm" --until 1 --slope 1 -o "$work/out.stm"
+expect_error nan-coordinate "nan.sm:5" -- pitch "$work/nan.sm" --until 1 --slope 1 -o "$work/out.stm"
+expect_error infinite-coordinate "inf.sm:5" -- pitch "$work/inf.sm" --until 1 --slope 1 -o "$work/out.stm"
+expect_error non-acute "not acute" -- pitch "$work/right.sm" --until 1 --slope 1 -o "$work/out.stm"
+expect_error truncated "truncated.sm" -- pitch "$work/truncated.sm" --until 1 --slope 1 -o "$work/out.stm"
+expect_error garbage-number "garbage.sm:5" -- pitch "$work/garbage.sm" --until 1 --slope 1 -o "$work/out.stm"
+expect_error wrong-element-type "quads.msh" -- pitch "$work/quads.msh" --until 1 --slope 1 -o "$work/out.stm"
+expect_error negative-slope-in-file "badslope.sm" -- pitch "$work/badslope.sm" --until 1 -o "$work/out.stm"
+expect_error negative-slope-option "--slope" -- pitch "$work/segment.sm" --until 1 --slope -2 -o "$work/out.stm"
+expect_error zero-wave-speed "--wave-speed" -- pitch "$work/segment.sm" --until 1 --wave-speed 0 -o "$work/out.stm"
+expect_error slope-file-length "the mesh has 2 vertices" -- pitch "$work/segment.sm" --until 1 --slope-file "$work/three.slopes" -o "$work/out.stm"
+expect_error slope-file-zero "zero.slopes:2" -- pitch "$work/segment.sm" --until 1 --slope-file "$work/zero.slopes" -o "$work/out.stm"
+expect_error unknown-field "unknown field" -- pitch "$work/segment.sm" --until 1 --field nope:1 -o "$work/out.stm"
+expect_error unknown-extension "unknown mesh format" -- pitch "$work/mesh.xyz" --until 1 --slope 1 -o "$work/out.stm"
+expect_error missing-file "cannot open" -- pitch "$work/absent.sm" --until 1 --slope 1 -o "$work/out.stm"
+expect_error no-field "no cone field" -- pitch "$work/segment.sm" --until 1 -o "$work/out.stm"
+expect_error bad-until "--until" -- pitch "$work/segment.sm" --until abc --slope 1 -o "$work/out.stm"
+expect_error unknown-option "usage" -- pitch "$work/segment.sm" --until 1 --slope 1 -o "$work/out.stm" --frobnicate
+expect_error output-format "unknown" -- pitch "$work/segment.sm" --until 1 --slope 1 -o "$work/out.txt"
+expect_error certify-truncated "truncated.sm" -- certify "$work/truncated.sm"
+expect_error certify-garbage "garbage.sm" -- certify "$work/garbage.sm" --slope 1
+
+# Success paths: exit 0, and the certificate agrees.
+"$tents" pitch "$work/segment.sm" --until 1 --slope 1 -o "$work/ok.stm" --quiet --certify &&
+  "$tents" certify "$work/ok.stm" --quiet --k 2 --domain-volume 1
+code=$?
+if [ "$code" -ne 0 ]; then echo "FAIL success-path: exit $code"; failures=$((failures + 1)); else passes=$((passes + 1)); fi
+"$tents" --version | grep -q "^tents " && passes=$((passes + 1)) || { echo "FAIL version"; failures=$((failures + 1)); }
+"$tents" --help | grep -q "Examples" && passes=$((passes + 1)) || { echo "FAIL help"; failures=$((failures + 1)); }
+
+echo "cli: $passes passed, $failures failed"
+[ "$failures" -eq 0 ]
