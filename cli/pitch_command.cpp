@@ -44,28 +44,43 @@ struct PitchArguments {
 // optional tents file; shows progress.
 class WriterSink final : public TentSink {
  public:
-  WriterSink(SpaceTimeWriter& writer, std::ostream* tents, int dimension, Progress& progress)
-      : writer_(writer), tents_(tents), dimension_(dimension), progress_(progress) {}
+  // keep_cones: remember every vertex's cone exactly, for the in-process certificate.
+  WriterSink(SpaceTimeWriter& writer, std::ostream* tents, int dimension, Progress& progress,
+             bool keep_cones)
+      : writer_(writer),
+        tents_(tents),
+        dimension_(dimension),
+        progress_(progress),
+        keep_cones_(keep_cones) {}
 
   long add_vertex(std::span<const double> x, double t, const Cone& cone) override {
     double point[4] = {};
     for (int i = 0; i < dimension_; ++i) point[i] = x[i];
     point[dimension_] = t;
+    const auto packed = static_cast<std::size_t>(dimension_ * (dimension_ + 1) / 2);
+    const std::span<const double> metric =
+        cone.isotropic ? std::span<const double>()
+                       : std::span<const double>(cone.metric.data(), packed);
+    if (keep_cones_) cones_.push_back(cone);
     return writer_.add_vertex(std::span<const double>(point, dimension_ + 1), cone.slope,
-                              cone.speed);
+                              cone.speed, metric);
   }
 
   void add_tent(const TentView& tent) override {
     for (std::size_t i = 0; i < tent.simplices.size(); i += tent.simplex_size) {
       writer_.add_simplex(tent.simplices.subspan(i, tent.simplex_size), tent.id, tent.level);
     }
+    const long count = static_cast<long>(tent.simplices.size()) / tent.simplex_size;
     if (tents_ != nullptr) {
-      *tents_ << tent.id << ' ' << tent.base << ' ' << exact_decimal(tent.bottom) << ' '
-              << exact_decimal(tent.top) << ' ' << tent.level << ' '
-              << tent.simplices.size() / tent.simplex_size << ' ' << tent.dependencies.size();
+      *tents_ << "tent " << tent.id << " base " << tent.base << " bottom "
+              << exact_decimal(tent.bottom) << " top " << exact_decimal(tent.top) << " level "
+              << tent.level << " simplices " << simplices_written_ << ' ' << count << " elements";
+      for (int e : tent.elements) *tents_ << ' ' << e;
+      *tents_ << " depends";
       for (long d : tent.dependencies) *tents_ << ' ' << d;
       *tents_ << '\n';
     }
+    simplices_written_ += count;
     last_top_ = tent.top;
     progress_.tick(tent.id + 1, [&] {
       std::ostringstream line;
@@ -74,11 +89,29 @@ class WriterSink final : public TentSink {
     });
   }
 
+  // The cones of all vertices, exactly as the kernel used them.
+  std::vector<verify::ExactCone> exact_cones() const {
+    std::vector<verify::ExactCone> out;
+    out.reserve(cones_.size());
+    for (const Cone& c : cones_) {
+      verify::ExactCone e;
+      e.speed = to_rational(c.speed);
+      e.slope = to_rational(c.slope);
+      e.isotropic = c.isotropic;
+      for (std::size_t i = 0; i < c.metric.size(); ++i) e.metric[i] = to_rational(c.metric[i]);
+      out.push_back(e);
+    }
+    return out;
+  }
+
  private:
   SpaceTimeWriter& writer_;
   std::ostream* tents_;
   int dimension_;
   Progress& progress_;
+  bool keep_cones_;
+  std::vector<Cone> cones_;
+  long simplices_written_ = 0;
   double last_top_ = 0.0;
 };
 
@@ -118,7 +151,7 @@ int run_pitch(const PitchArguments& args) {
   auto writer = make_spacetime_writer(args.output, mesh.dimension());
   TempOutput tents_output(args.tents_file);
   Progress progress(args.quiet);
-  WriterSink sink(*writer, tents_output.stream(), mesh.dimension(), progress);
+  WriterSink sink(*writer, tents_output.stream(), mesh.dimension(), progress, args.certify);
   filter_stats() = {};
   const SlabResult result = pitch_slab(mesh, *field, times, start, options, sink);
   progress.clear();
@@ -170,9 +203,9 @@ int run_pitch(const PitchArguments& args) {
   int code = kSuccess;
   if (args.certify) {
     verify::CertifyOptions certify_options;
-    certify_options.cones = certify_cones(args.field, data.vertex_count());
-    if (certify_options.cones.size() != 1)
-      certify_options.cones.clear();  // per-vertex: from the file
+    // The exact cones the kernel used, vertex by vertex: the formats other than .stm cannot
+    // hold anisotropic or wave-speed cones exactly.
+    certify_options.cones = sink.exact_cones();
     certify_options.max_group = s.largest_group;
     certify_options.domain_volume = mesh.measure();
     const verify::Certificate certificate =
@@ -215,8 +248,10 @@ void add_pitch_command(CLI::App& app, int* exit_code) {
   pitch->add_option("--heuristic", args->heuristic,
                     "Base choice: lowest-apex (default), face-angle, max-volume, lowest-node");
   pitch->add_option("--report", args->report, "Write a JSON report");
-  pitch->add_option("--tents", args->tents_file,
-                    "Write one line per tent: id base bottom top level simplices ndeps deps...");
+  pitch->add_option(
+      "--tents", args->tents_file,
+      "One line per tent: tent ID base V bottom T0 top T1 level L simplices FIRST COUNT "
+      "elements E... depends TENT...");
   pitch->add_flag("--certify", args->certify, "Certify the output with the independent certifier");
   pitch->add_flag("--split", args->split, "1D: split tents along the causal diagonal (k = 1)");
   pitch->add_flag("--allow-non-acute", args->allow_non_acute,

@@ -9,16 +9,16 @@
 namespace tents::detail {
 namespace {
 
-enum Part { kVertices, kSimplices, kSlopes, kTents };
+enum Part { kVertices, kSimplices, kSlopes, kMetrics, kTents };
 
 class NativeWriter final : public StreamingWriter {
  public:
   NativeWriter(const std::string& path, int space_dimension)
-      : StreamingWriter(path, space_dimension, {"vertices", "simplices", "slopes", "tents"}) {}
+      : StreamingWriter(path, space_dimension, {"vertices", "simplices", "slopes", "metrics", "tents"}) {}
 
  private:
   void write_vertex(long, std::span<const double> space_and_time, double slope,
-                    double speed) override {
+                    double speed, std::span<const double> metric) override {
     std::ostream& out = part(kVertices);
     for (std::size_t i = 0; i < space_and_time.size(); ++i) {
       if (i > 0) out << ' ';
@@ -26,7 +26,19 @@ class NativeWriter final : public StreamingWriter {
     }
     out << '\n';
     part(kSlopes) << slope_text(slope, speed, true) << '\n';
+    // Isotropic vertices of a mesh that has anisotropic ones get the identity metric.
+    std::ostream& metrics = part(kMetrics);
+    const int n = space_dimension();
+    for (int j = 0; j < n; ++j) {
+      for (int i = 0; i <= j; ++i) {
+        const std::size_t k = static_cast<std::size_t>(j * (j + 1) / 2 + i);
+        metrics << (k > 0 ? " " : "") << (metric.empty() ? (i == j ? "1" : "0") : exact_decimal(metric[k]));
+      }
+    }
+    metrics << '\n';
+    any_metric_ = any_metric_ || !metric.empty();
   }
+  bool any_metric_ = false;
 
   void write_simplex(long, std::span<const long> vertex_ids, long tent, long) override {
     std::ostream& out = part(kSimplices);
@@ -46,6 +58,10 @@ class NativeWriter final : public StreamingWriter {
     append_part(kSimplices, out);
     out << "slopes " << vertex_count() << '\n';
     append_part(kSlopes, out);
+    if (any_metric_) {
+      out << "metrics " << vertex_count() << '\n';
+      append_part(kMetrics, out);
+    }
     out << "tents " << simplex_count() << '\n';
     append_part(kTents, out);
   }

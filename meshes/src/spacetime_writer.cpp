@@ -57,7 +57,7 @@ std::string slope_text(double slope, double speed, bool exact) {
 }
 
 long StreamingWriter::add_vertex(std::span<const double> space_and_time, double slope,
-                                 double speed) {
+                                 double speed, std::span<const double> metric) {
   require_open("add_vertex");
   if (space_and_time.size() != static_cast<std::size_t>(space_dimension_) + 1) {
     throw std::invalid_argument("add_vertex: expected " + std::to_string(space_dimension_ + 1) +
@@ -68,7 +68,13 @@ long StreamingWriter::add_vertex(std::span<const double> space_and_time, double 
       !std::isfinite(slope) || !std::isfinite(speed) || !(speed > 0)) {
     throw std::invalid_argument("add_vertex: coordinates and slope must be finite");
   }
-  write_vertex(vertex_count_, space_and_time, slope, speed);
+  const std::size_t packed = static_cast<std::size_t>(space_dimension_) * (space_dimension_ + 1) / 2;
+  if (!metric.empty() && (metric.size() != packed || !std::all_of(metric.begin(), metric.end(),
+                                                                  [](double m) { return std::isfinite(m); }))) {
+    throw std::invalid_argument("add_vertex: the metric needs " + std::to_string(packed) +
+                                " finite entries");
+  }
+  write_vertex(vertex_count_, space_and_time, slope, speed, metric);
   return vertex_count_++;
 }
 

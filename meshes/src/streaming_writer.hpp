@@ -24,14 +24,15 @@ class StreamingWriter : public SpaceTimeWriter {
   StreamingWriter(std::string path, int space_dimension, const std::vector<std::string>& parts);
   ~StreamingWriter() override;
 
-  long add_vertex(std::span<const double> space_and_time, double slope, double speed) final;
+  long add_vertex(std::span<const double> space_and_time, double slope, double speed,
+                  std::span<const double> metric) final;
   void add_simplex(std::span<const long> vertex_ids, long tent, long level) final;
   void finish() final;
   void abort() final;
 
  protected:
   virtual void write_vertex(long id, std::span<const double> space_and_time, double slope,
-                            double speed) = 0;
+                            double speed, std::span<const double> metric) = 0;
   virtual void write_simplex(long id, std::span<const long> vertex_ids, long tent, long level) = 0;
   // Writes the whole file to `out`, copying the parts with append_part.
   virtual void write_file(std::ostream& out) = 0;

@@ -20,7 +20,7 @@ class VtuWriter final : public StreamingWriter {
 
  private:
   void write_vertex(long, std::span<const double> space_and_time, double slope,
-                    double speed) override {
+                    double speed, std::span<const double>) override {
     std::ostream& out = part(kPoints);
     for (std::size_t i = 0; i < space_and_time.size(); ++i) {
       if (i > 0) out << ' ';

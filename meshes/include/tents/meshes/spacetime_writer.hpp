@@ -19,8 +19,10 @@ class SpaceTimeWriter {
   // cone has speed 1, a wave-speed cone slope 1. The native format writes slope / speed
   // exactly (p/q when it is not a double); Gmsh and VTU, whose readers expect floats, write
   // the nearest double, so certify those files with the field option when speed != 1.
+  // `metric`: empty for an isotropic cone, else the n(n+1)/2 packed entries of M in the
+  // anisotropic cone g^T M g <= (slope / speed)^2; only the native format stores it.
   virtual long add_vertex(std::span<const double> space_and_time, double slope,
-                          double speed = 1.0) = 0;
+                          double speed = 1.0, std::span<const double> metric = {}) = 0;
   // n + 2 vertex ids, positively oriented; the tent it belongs to and that tent's level.
   virtual void add_simplex(std::span<const long> vertex_ids, long tent, long level) = 0;
   // Writes the final file. Before finish() the output path is untouched.
