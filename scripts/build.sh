@@ -22,5 +22,5 @@ case "$flavour" in
     echo "usage: scripts/build.sh [release|san|fuzz]" >&2
     exit 2 ;;
 esac
-cmake --build "$dir" -j "$jobs"
+cmake --build "$dir" -j "$jobs" >&2  # the log on stderr; stdout names the build folder
 echo "$dir"

@@ -5,7 +5,7 @@
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 bash "$top/scripts/setup.sh"
-release=$(bash "$top/scripts/build.sh" release | tail -n 1)
+release=$(bash "$top/scripts/build.sh" release)
 tents="$release/bin/tents"
 out="$top/demo-out"
 mkdir -p "$out"

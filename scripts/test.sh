@@ -5,8 +5,8 @@ set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 bash "$top/scripts/setup.sh"
 
-release=$(bash "$top/scripts/build.sh" release | tail -n 1)
+release=$(bash "$top/scripts/build.sh" release)
 (cd "$release" && ctest --output-on-failure -j 2)
 
-san=$(bash "$top/scripts/build.sh" san | tail -n 1)
+san=$(bash "$top/scripts/build.sh" san)
 (cd "$san" && ctest --output-on-failure -j 2 -L 'kernel|meshes|certify|cli')

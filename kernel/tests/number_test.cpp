@@ -109,3 +109,20 @@ TEST(Dyadic, OverflowsInsteadOfGuessing) {
 
 }  // namespace
 }  // namespace tents
+
+namespace tents {
+namespace {
+
+TEST(ApproximateDecimal, RoundsToTheGivenDigits) {
+  EXPECT_EQ(approximate_decimal(Rational(1, 3), 5), "0.33333");
+  EXPECT_EQ(approximate_decimal(Rational(2, 3), 5), "0.66667");
+  EXPECT_EQ(approximate_decimal(Rational(-22, 7), 4), "-3.143");
+  EXPECT_EQ(approximate_decimal(Rational(12345), 20), "12345");
+  EXPECT_EQ(approximate_decimal(Rational(1, 1000000), 3), "1e-6");
+  EXPECT_EQ(approximate_decimal(Rational(99999, 100000), 3), "1");
+  EXPECT_EQ(approximate_decimal(Rational(Integer(10) * Integer("100000000000000000000000000")), 3), "1e27");
+  EXPECT_EQ(approximate_decimal(Rational(0), 3), "0");
+}
+
+}  // namespace
+}  // namespace tents

@@ -42,13 +42,44 @@ bool exactly_double(const Rational& value, double* out) {
 }
 
 std::string approximate_decimal(const Rational& value, int digits) {
-  double as_double = 0.0;
-  if (exactly_double(value, &as_double) && std::fabs(as_double) < 1e15 &&
-      as_double == std::floor(as_double)) {
-    return Integer(numerator(value)).str();
+  if (value.is_zero()) return "0";
+  // Integer arithmetic only: Boost's float-to-string trips GCC 12's -Wrestrict at -O3.
+  const Integer num = abs(numerator(value));
+  const Integer den = denominator(value);
+  // Decimal exponent estimate from the bit lengths, corrected below.
+  const long bits = static_cast<long>(msb(num)) - static_cast<long>(msb(den));
+  long exponent = static_cast<long>(std::floor(static_cast<double>(bits) * 0.30102999566398120));
+  auto scaled_digits = [&](long e) {
+    // round(|value| * 10^(digits - 1 - e)) as an integer
+    const long shift = digits - 1 - e;
+    Integer ten(1);
+    mpz_ui_pow_ui(ten.backend().data(), 10, static_cast<unsigned long>(std::labs(shift)));
+    Integer n = shift >= 0 ? Integer(num * ten) : num;
+    Integer d = shift >= 0 ? den : Integer(den * ten);
+    return Integer((2 * n + d) / (2 * d));
+  };
+  Integer mantissa = scaled_digits(exponent);
+  Integer limit(1);
+  mpz_ui_pow_ui(limit.backend().data(), 10, static_cast<unsigned long>(digits));
+  while (mantissa >= limit) mantissa = scaled_digits(++exponent);
+  while (mantissa * 10 < limit) mantissa = scaled_digits(--exponent);
+  std::string text = mantissa.str();
+  while (text.size() > 1 && text.back() == '0') text.pop_back();
+  std::string out = value.sign() < 0 ? "-" : "";
+  if (exponent >= 0 && exponent < digits) {
+    // plain notation: ddd.ddd
+    if (static_cast<long>(text.size()) <= exponent + 1) {
+      return out + text + std::string(static_cast<std::size_t>(exponent + 1 - static_cast<long>(text.size())), '0');
+    }
+    return out + text.substr(0, static_cast<std::size_t>(exponent + 1)) + "." +
+           text.substr(static_cast<std::size_t>(exponent + 1));
   }
-  const boost::multiprecision::mpf_float_100 approx(value);
-  return approx.str(digits, std::ios_base::fmtflags(0));
+  if (exponent < 0 && exponent > -5) {
+    return out + "0." + std::string(static_cast<std::size_t>(-exponent - 1), '0') + text;
+  }
+  out += text.substr(0, 1);
+  if (text.size() > 1) out += "." + text.substr(1);
+  return out + "e" + std::to_string(exponent);
 }
 
 std::string exact_text(const Rational& value) {
