@@ -14,3 +14,8 @@ if(TENTS_BUILD_TESTS)
   add_test(NAME cli.errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_errors_test.sh $<TARGET_FILE:tents>)
   set_tests_properties(cli.errors PROPERTIES LABELS cli)
 endif()
+if(TENTS_BUILD_TESTS)
+  add_test(NAME cli.pitch_certifies COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_pitch_certify_test.sh
+                                            $<TARGET_FILE:tents> ${PROJECT_SOURCE_DIR}/meshes/data)
+  set_tests_properties(cli.pitch_certifies PROPERTIES LABELS cli)
+endif()

@@ -206,7 +206,7 @@ int run_pitch(const PitchArguments& args) {
     // The exact cones the kernel used, vertex by vertex: the formats other than .stm cannot
     // hold anisotropic or wave-speed cones exactly.
     certify_options.cones = sink.exact_cones();
-    certify_options.max_group = s.largest_group;
+    certify_options.max_group = mesh.largest_star();  // Lemma 3: k <= the largest star
     certify_options.domain_volume = mesh.measure();
     const verify::Certificate certificate =
         verify::certify(read_spacetime_mesh(args.output), certify_options);
