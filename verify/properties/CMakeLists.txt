@@ -1,0 +1,26 @@
+# Property-based verification of the paper's lemmas on the kernel's output (issue 4). One
+# source per lemma; RapidCheck is linked here only (its static library is not PIC).
+add_executable(property_tests
+  property_support.cpp
+  definition5_apex.cpp
+  lemma1_validity.cpp
+  lemma2_cone_satisfaction.cpp
+  lemma3_k_bound.cpp
+  lemma4_degree.cpp
+  theorem1_termination.cpp
+  exactness.cpp
+  certifier_order.cpp
+)
+target_link_libraries(property_tests PRIVATE
+  tents_support tents_certify tents_kernel rapidcheck rapidcheck_gtest GTest::gtest_main)
+
+# 200 cases per property in ctest (RapidCheck's default is 100); a long campaign overrides
+# RC_PARAMS on the command line (README.md). Counterexamples go to the build tree.
+set(TENTS_PROPERTY_CASES 200 CACHE STRING "RapidCheck cases per property under ctest")
+gtest_discover_tests(property_tests
+  TEST_PREFIX "properties."
+  DISCOVERY_TIMEOUT 60
+  PROPERTIES
+    LABELS properties
+    TIMEOUT 600
+    ENVIRONMENT "RC_PARAMS=max_success=${TENTS_PROPERTY_CASES};TENTS_COUNTEREXAMPLES=${CMAKE_CURRENT_BINARY_DIR}/counterexamples")
