@@ -14,6 +14,8 @@ option(TENTS_WERROR "Treat warnings as errors" OFF)
 option(TENTS_BUILD_TESTS "Build the test suites" ON)
 option(TENTS_BUILD_BENCH "Build the benchmarks" ON)
 option(TENTS_BUILD_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+option(TENTS_BUILD_FUZZ_REPLAY "Build the fuzz replay programs and their tests" ON)
+option(TENTS_BUILD_PROPERTIES "Build the RapidCheck property tests" ON)
 
 # Exact predicates rely on IEEE round-to-nearest and on every operation being rounded
 # separately: no fast-math, no FMA contraction anywhere in the project.
@@ -57,7 +59,8 @@ if(TENTS_BUILD_BENCH)
 endif()
 # fuzz/ builds the libFuzzer targets with TENTS_BUILD_FUZZ (clang), and otherwise only the
 # replay programs that run the stored regressions and corpora as ordinary tests.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt AND NOT TENTS_KERNEL_ONLY)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt AND NOT TENTS_KERNEL_ONLY
+   AND (TENTS_BUILD_FUZZ OR TENTS_BUILD_FUZZ_REPLAY))
   add_subdirectory(fuzz)
 endif()
 if(TENTS_BUILD_TESTS)

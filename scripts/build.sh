@@ -13,7 +13,8 @@ case "$flavour" in
   san)
     dir="$top/build/san"
     cmake -S "$top" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DTENTS_SANITIZE=ON \
-      -DTENTS_BUILD_BENCH=OFF -DTENTS_WERROR=ON "$@" >/dev/null ;;
+      -DTENTS_BUILD_BENCH=OFF -DTENTS_BUILD_PROPERTIES=OFF -DTENTS_BUILD_FUZZ_REPLAY=OFF \
+      -DTENTS_WERROR=ON "$@" >/dev/null ;;
   fuzz)
     dir="$top/build/fuzz"
     CC=clang CXX=clang++ cmake -S "$top" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
