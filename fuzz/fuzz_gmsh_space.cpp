@@ -1,0 +1,6 @@
+// Gmsh 2.2 / 4.1 space meshes (input of pitch), then SpaceMesh::build.
+#include "reader_target.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  return tents::fuzz::fuzz_space_reader(data, size, tents::read_space_gmsh);
+}

@@ -1,0 +1,258 @@
+// End-to-end target for the pitcher: a small acute mesh (1D: 2..12 points; 2D: a jittered
+// equilateral patch; 3D: a jittered icosahedral star), a valid cone field and a slab end
+// from the bytes; pitch_slab must complete, and its output must certify (non-zero volumes,
+// conforming, acyclic, k <= the largest star, volume = measure x height on a flat front).
+// A mesh the jitter made non-acute is rejected by SpaceMesh::build (InputError): skipped;
+// a non-causal initial front is rejected by make_pitcher (InputError): skipped. With an
+// anisotropic cone the front may legally get stuck; the partial mesh must still certify.
+#include <charconv>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "check.hpp"
+#include "fuzz_input.hpp"
+#include "tents/field/cone_field.hpp"
+#include "tents/mesh/space_mesh.hpp"
+#include "tents/number/error.hpp"
+#include "tents/pitch/pitch_slab.hpp"
+#include "tents/predicates/orientation.hpp"
+#include "tents/support/acute_meshes.hpp"
+#include "tents/verify/certify.hpp"
+
+namespace {
+
+using namespace tents;
+using tents::fuzz::require;
+
+// More tents than this for the slab heights chosen below means the front is not advancing.
+constexpr long kTentBudget = 4000;
+
+struct TooManyTents {};
+
+// Keeps the space-time mesh (written here rather than taken from verify/support, so that
+// the conversion to certifier input is a second, independent implementation).
+struct Sink final : TentSink {
+  int n = 0;
+  std::vector<double> points;  // n + 1 per vertex
+  std::vector<Cone> cones;
+  std::vector<long> simplices;
+  long tents = 0;
+  long add_vertex(std::span<const double> x, double t, const Cone& cone) override {
+    n = static_cast<int>(x.size());
+    points.insert(points.end(), x.begin(), x.end());
+    points.push_back(t);
+    cones.push_back(cone);
+    return static_cast<long>(cones.size()) - 1;
+  }
+  void add_tent(const TentView& tent) override {
+    if (++tents > kTentBudget) throw TooManyTents{};
+    require(tent.simplex_size == n + 2, "sink: wrong simplex size");
+    simplices.insert(simplices.end(), tent.simplices.begin(), tent.simplices.end());
+  }
+  SpaceTimeMeshData data() const {
+    SpaceTimeMeshData out;
+    out.file = "pitched";
+    out.space_dimension = n;
+    for (const double x : points) out.coordinates.push_back(to_rational(x));
+    out.vertex_lines.assign(cones.size(), 0);
+    for (const long id : simplices) out.simplices.push_back(static_cast<int>(id));
+    out.simplex_lines.assign(simplices.size() / (n + 2), 0);
+    std::vector<Rational> slopes, metrics;
+    bool anisotropic = false;
+    for (const Cone& c : cones) {
+      // speed^2 g^T M g <= slope^2  <=>  g^T M g <= (slope / speed)^2, exactly.
+      slopes.push_back(to_rational(c.slope) / to_rational(c.speed));
+      anisotropic = anisotropic || !c.isotropic;
+      for (int i = 0; i < n * (n + 1) / 2; ++i) {
+        metrics.push_back(to_rational(c.isotropic ? Cone().metric[i] : c.metric[i]));
+      }
+    }
+    out.slopes = std::move(slopes);
+    if (anisotropic) out.metrics = std::move(metrics);
+    return out;
+  }
+};
+
+std::string text(double v) {
+  char buffer[32];
+  return std::string(buffer, std::to_chars(buffer, buffer + sizeof buffer, v).ptr);
+}
+
+SpaceMeshData fuzz_mesh(fuzz::FuzzInput& in) {
+  const int kind = in.byte() % 4;
+  const double h = std::ldexp(1.0, in.range(-8, 8));
+  std::vector<double> x;
+  std::vector<int> simplices;
+  int dim = 1;
+  if (kind <= 1) {  // 1D: increasing points, steps from 1/16 to 4 (times h)
+    const int count = in.range(2, 12);
+    double at = in.unit_range(-2, 2) * h;
+    for (int i = 0; i < count; ++i) {
+      x.push_back(at);
+      at += h * (1 + in.byte() % 64) / 16.0;
+      if (i > 0) simplices.insert(simplices.end(), {i - 1, i});
+    }
+  } else {
+    SpaceMeshData base;
+    if (kind == 2) {
+      const int nx = in.range(1, 3);
+      const int ny = in.range(1, 3);
+      base = support::equilateral_patch(nx, ny, h);
+    } else {
+      base = support::icosahedral_star();
+    }
+    dim = base.dimension;
+    const double jitter = (in.byte() % 4) * 0.02 * h;
+    for (const Rational& c : base.coordinates) {
+      x.push_back(nearest_double(c) * (kind == 3 ? h : 1.0) + jitter * (in.byte() - 127.5) / 128);
+    }
+    simplices = base.simplices;
+  }
+  const double offset = in.flag() ? in.unit_range(-100, 100) : 0.0;
+  for (double& c : x) c += offset;
+  return support::mesh_data(dim, x, simplices);
+}
+
+struct FieldChoice {
+  std::unique_ptr<ConeField> field;
+  double smallest_slope = 0;  // a lower bound of slope / speed over the mesh
+  // Progress is guaranteed on meshes acute in the metric of the cone; an anisotropic cone
+  // distorts angles, so a Euclidean-acute mesh may leave no causal apex: stuck is legal.
+  bool may_get_stuck = false;
+};
+
+FieldChoice fuzz_field(fuzz::FuzzInput& in, const SpaceMesh& mesh) {
+  const int kind = in.byte() % 8;
+  const double s = in.unit_range(0.05, 20);
+  switch (kind) {
+    case 0:
+      return {constant_slope_field(s), s};
+    case 1:
+      return {wave_speed_field(s), 1 / s};
+    case 2: {
+      std::vector<double> slopes;
+      double smallest = HUGE_VAL;
+      for (int v = 0; v < mesh.vertex_count(); ++v) {
+        slopes.push_back(in.unit_range(0.1, 10));
+        smallest = std::min(smallest, slopes.back());
+      }
+      return {per_vertex_slope_field(slopes), smallest};
+    }
+    case 3: {  // ramp S0 + K x: only where it stays positive at every vertex
+      const double k = in.unit_range(-2, 2);
+      double smallest = HUGE_VAL;
+      for (int v = 0; v < mesh.vertex_count(); ++v) {
+        smallest = std::min(smallest, s + k * mesh.point(v)[0]);
+      }
+      if (!(smallest > 0.01)) return {};
+      return {named_field("ramp:" + text(s) + "," + text(k)), smallest};
+    }
+    case 4: {
+      const double a = in.unit_range(-0.9, 0.9);
+      const double k = in.unit_range(0, 3);
+      return {named_field("sine:" + text(s) + "," + text(a) + "," + text(k)),
+              s * (1 - std::fabs(a))};
+    }
+    case 5: {
+      const double a = in.unit_range(-0.9, 0.9);
+      const double w = in.unit_range(0, 10);
+      // A cone that tightens in time can leave no causal apex above a base whose faces sit
+      // on the older, wider cone: the kernel then stops (exit 1) rather than write a wrong
+      // mesh. Known limitation (regression pulse-adjust-gives-up-2d), so completion is not
+      // required here; validity of what is written still is.
+      return {named_field("pulse:" + text(s) + "," + text(a) + "," + text(w)),
+              s * (1 - std::fabs(a)), true};
+    }
+    case 6: {
+      const double r = in.unit_range(0.2, 5);
+      const double theta = in.unit_range(-4, 4);
+      return {named_field("aniso:" + text(s) + "," + text(r) + "," + text(theta)),
+              s * std::min(1.0, r), true};
+    }
+    default: {
+      const double s2 = in.unit_range(0.05, 20);
+      const double x0 = in.unit_range(-2, 2);
+      const double w = in.unit_range(0.01, 2);
+      return {named_field("layered:" + text(s) + "," + text(s2) + "," + text(x0) + "," + text(w)),
+              std::min(s, s2)};
+    }
+  }
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  fuzz::FuzzInput in(data, size);
+  SpaceMesh mesh;
+  try {
+    mesh = SpaceMesh::build(fuzz_mesh(in), MeshOptions{true});
+  } catch (const InputError&) {
+    return 0;  // the jitter made it non-acute (or degenerate)
+  }
+  FieldChoice choice = fuzz_field(in, mesh);
+  if (!choice.field) return 0;
+
+  PitchOptions options;
+  options.heuristic = static_cast<Heuristic>(in.byte() % 4);
+  options.split_1d = mesh.dimension() == 1 && in.flag();
+  static constexpr double kStarts[] = {0.0, 1.0, -1.0, 0.5, 1000.0};
+  const double start = kStarts[in.byte() % 5];
+  // Slab heights of up to ~4 tent layers at the smallest slope and edge.
+  const double layer = choice.smallest_slope * mesh.smallest_height();
+  options.end_time = start + layer * in.range(1, 32) / 8.0;
+  if (!(options.end_time > start)) return 0;
+  std::vector<double> initial;
+  if (in.flag()) {  // a non-flat front below T, usually causal
+    for (int v = 0; v < mesh.vertex_count(); ++v) {
+      initial.push_back(start + layer * 0.4 * (in.byte() / 255.0));
+    }
+  }
+
+  Sink sink;
+  SlabResult result;
+  try {
+    result = pitch_slab(mesh, *choice.field, initial, start, options, sink);
+  } catch (const TooManyTents&) {
+    fuzz::finding("pitcher: more tents than the slab height allows (no progress?)");
+  } catch (const InputError&) {
+    require(!initial.empty(), "pitch_slab rejected a flat front");
+    return 0;
+  }
+  require(result.completed || choice.may_get_stuck, "pitch_slab did not complete on an acute mesh");
+  for (std::size_t s = 0; s * (sink.n + 2) < sink.simplices.size(); ++s) {
+    const long* ids = sink.simplices.data() + s * (sink.n + 2);
+    int sign = 0;
+    if (sink.n == 1) {
+      SimplexPoints<2, double> p{};
+      for (int i = 0; i < 3; ++i) p[i] = {sink.points[ids[i] * 2], sink.points[ids[i] * 2 + 1]};
+      sign = orientation_sign<2>(p);
+    } else if (sink.n == 2) {
+      SimplexPoints<3, double> p{};
+      for (int i = 0; i < 4; ++i) {
+        for (int j = 0; j < 3; ++j) p[i][j] = sink.points[ids[i] * 3 + j];
+      }
+      sign = orientation_sign<3>(p);
+    } else {
+      SimplexPoints<4, double> p{};
+      for (int i = 0; i < 5; ++i) {
+        for (int j = 0; j < 4; ++j) p[i][j] = sink.points[ids[i] * 4 + j];
+      }
+      sign = orientation_sign<4>(p);
+    }
+    require(sign > 0, "pitcher emitted a simplex that is not positively oriented");
+  }
+
+  verify::CertifyOptions check;
+  check.max_group = mesh.largest_star();
+  if (initial.empty() && result.completed) check.domain_volume = mesh.measure();
+  const verify::Certificate c = verify::certify(sink.data(), check);
+  require(c.zero_volume == 0, "pitched mesh: zero-volume simplex");
+  require(c.nonconforming_faces == 0, "pitched mesh: non-conforming face");
+  require(c.acyclic, "pitched mesh: the group graph has a cycle");
+  require(c.k_ok, "pitched mesh: a group larger than the largest star");
+  require(c.volume_ok, "pitched mesh: volume != measure x slab height");
+  require(c.certified, "pitched mesh does not certify");
+  require(c.k == result.stats.largest_group, "pitcher's k differs from the certifier's");
+  return 0;
+}
