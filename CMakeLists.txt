@@ -38,8 +38,10 @@ find_path(GMP_INCLUDE_DIR gmp.h REQUIRED)
 find_package(OpenMesh REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 
+if(TENTS_BUILD_TESTS OR TENTS_BUILD_FUZZ)
+  enable_testing()  # the fuzz build has its smoke and replay tests
+endif()
 if(TENTS_BUILD_TESTS)
-  enable_testing()
   find_package(GTest REQUIRED)
   find_package(rapidcheck CONFIG REQUIRED)
   include(GoogleTest)
