@@ -68,7 +68,7 @@ void write_summary(const Certificate& c, std::ostream& out) {
       << " boundary faces, " << c.nonconforming_faces << " non-conforming\n";
   out << "  3 causality: " << c.causal_faces << " causal, " << c.noncausal_faces
       << " non-causal interior faces; largest slope ratio " << shortest(c.largest_slope_ratio)
-      << " (non-vertical faces)\n";
+      << " (non-vertical faces; evaluated in doubles for information, the decisions are exact)\n";
   out << "  4 groups: " << c.groups << ", k = " << c.k;
   if (c.max_group) out << " (K = " << *c.max_group << (c.k_ok ? ", ok)" : ", EXCEEDED)");
   out << "\n";
