@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <stdexcept>
 
 namespace tents::fuzz {
 
@@ -16,6 +17,18 @@ namespace tents::fuzz {
 
 inline void require(bool condition, const char* what) {
   if (!condition) finding(what);
+}
+
+// The predicates' contract for NaN and infinity: rejected (std::domain_error from the exact
+// stage), never decided.
+template <class Call>
+void require_rejected(const Call& call, const char* what) {
+  try {
+    call();
+  } catch (const std::domain_error&) {
+    return;
+  }
+  finding(what);
 }
 
 }  // namespace tents::fuzz

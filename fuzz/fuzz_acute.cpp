@@ -53,17 +53,19 @@ bool reference_acute(const SimplexPoints<Dim, Rational>& p) {
 template <int Dim>
 void run(fuzz::FuzzInput& in) {
   const std::vector<double> flat = fuzz::fuzz_points(in, Dim + 1, Dim);
+  SimplexPoints<Dim, double> p{};
+  for (int i = 0; i <= Dim; ++i) {
+    for (int j = 0; j < Dim; ++j) p[i][j] = flat[i * Dim + j];
+  }
   if (!fuzz::all_finite(flat)) {
     for (const double v : flat) require(std::isfinite(v) || Dyadic(v).overflow(), "Dyadic(inf)");
+    fuzz::require_rejected([&] { (void)is_acute<Dim, double>(p); },
+                           "is_acute decides a non-finite input");
     return;
   }
-  SimplexPoints<Dim, double> p{};
   SimplexPoints<Dim, Rational> q{};
   for (int i = 0; i <= Dim; ++i) {
-    for (int j = 0; j < Dim; ++j) {
-      p[i][j] = flat[i * Dim + j];
-      q[i][j] = to_rational(p[i][j]);
-    }
+    for (int j = 0; j < Dim; ++j) q[i][j] = to_rational(p[i][j]);
   }
   const bool expected = reference_acute<Dim>(q);
   require(is_acute<Dim, double>(p) == expected, "is_acute (doubles) disagrees with the reference");

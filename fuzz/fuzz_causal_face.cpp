@@ -88,10 +88,17 @@ void run(fuzz::FuzzInput& in) {
       face.time[i] = face.time[0] + rate * rise;
     }
   }
-  std::vector<double> inputs = flat;
-  inputs.insert(inputs.end(), face.time.begin(), face.time.end());
+  // The values the predicate sees (the boundary case above replaces the fuzzed times).
+  std::vector<double> inputs;
+  for (int i = 0; i <= Dim; ++i) {
+    inputs.insert(inputs.end(), face.space[i].begin(), face.space[i].end());
+    inputs.push_back(face.time[i]);
+  }
   if (!fuzz::all_finite(inputs)) {
     for (const double v : inputs) require(std::isfinite(v) || Dyadic(v).overflow(), "Dyadic(inf)");
+    fuzz::require_rejected(
+        [&] { (void)face_is_causal<Dim, double, double>(face, std::span<const Cone>(cones)); },
+        "face_is_causal decides a non-finite input");
     return;
   }
 

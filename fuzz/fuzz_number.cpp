@@ -20,7 +20,11 @@ namespace {
 using tents::fuzz::require;
 
 void check_double_round_trip(double d) {
-  if (!std::isfinite(d)) return;  // exact_decimal is defined on finite doubles only
+  if (!std::isfinite(d)) {  // no decimal denotes NaN or infinity: rejected, never invented
+    tents::fuzz::require_rejected([&] { (void)tents::exact_decimal(d); }, "exact_decimal(non-finite)");
+    tents::fuzz::require_rejected([&] { (void)tents::to_rational(d); }, "to_rational(non-finite)");
+    return;
+  }
   const std::string text = tents::exact_decimal(d);
   const auto back = tents::parse_rational(text);
   require(back && *back == tents::to_rational(d), "exact_decimal does not denote the double");

@@ -2,8 +2,8 @@
 // Gaussian elimination. The filter must never claim a wrong sign and its error bound must
 // hold; the dyadic stage, when it does not overflow, must give the exact sign; the public
 // predicate and the Rational instantiation of the template must agree with the reference.
-// Non-finite inputs are not decided by contract (readers reject them first): for those we
-// only check that the dyadic stage refuses them, then skip.
+// Non-finite inputs are not decided by contract (readers reject them first): the dyadic
+// stage must refuse them and the public predicate must throw std::domain_error.
 #include "check.hpp"
 #include "configurations.hpp"
 #include "exact_reference.hpp"
@@ -33,6 +33,8 @@ void run(fuzz::FuzzInput& in) {
   }
   if (!fuzz::all_finite(flat)) {
     for (const double v : flat) require(std::isfinite(v) || Dyadic(v).overflow(), "Dyadic(inf)");
+    fuzz::require_rejected([&] { (void)orientation_sign<D>(p); },
+                           "orientation_sign decides a non-finite input");
     return;
   }
   fuzz::RationalMatrix rows(D, std::vector<Rational>(D));

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 
 #include "tents/number/dyadic.hpp"
 #include "tents/number/filtered.hpp"
@@ -125,4 +126,16 @@ TEST(ApproximateDecimal, RoundsToTheGivenDigits) {
 }
 
 }  // namespace
+TEST(NonFiniteInput, ConversionsRejectNaNAndInfinity) {
+  for (const double bad : {std::nan(""), HUGE_VAL, -HUGE_VAL}) {
+    EXPECT_THROW(to_rational(bad), std::domain_error);  // GMP would raise SIGFPE on NaN
+    EXPECT_THROW(exact_decimal(bad), std::domain_error);
+    EXPECT_TRUE(Dyadic(bad).overflow());
+    // An exact zero times a non-finite factor is not "exactly zero".
+    EXPECT_FALSE(certain_sign(Filtered(0.0) * Filtered(bad)).has_value());
+  }
+  // An exact zero times a finite factor is exactly zero.
+  EXPECT_EQ(certain_sign(Filtered(0.0) * Filtered(1e300)), 0);
+}
+
 }  // namespace tents

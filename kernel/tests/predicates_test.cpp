@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 
 #include "tents/predicates/acute.hpp"
 #include "tents/predicates/causal_face.hpp"
@@ -140,4 +141,26 @@ TEST(Acute, TrianglesAndTetrahedra) {
 }
 
 }  // namespace
+// NaN and infinity are not points: every predicate throws instead of deciding them, even
+// where the projection alone (a degenerate base) would decide the face (found by
+// fuzz_causal_face's rejection check).
+TEST(NonFiniteInput, EveryPredicateRejectsNaNAndInfinity) {
+  const double nan = std::nan("");
+  const double inf = HUGE_VAL;
+  for (const double bad : {nan, inf, -inf}) {
+    EXPECT_THROW((orientation_sign<2>(SimplexPoints<2, double>{{{0, 0}, {1, 0}, {bad, 1}}})),
+                 std::domain_error);
+    EXPECT_THROW((orientation_sign<1>(SimplexPoints<1, double>{{{0}, {bad}}})), std::domain_error);
+    EXPECT_THROW((is_acute<3>(SimplexPoints<3, double>{
+                     {{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, bad}}})),
+                 std::domain_error);
+    const Cone cones[1] = {Cone::from_slope(1.0)};
+    FaceCoordinates<2, double> face{{{{0, 0}, {1, 0}, {0.5, 1}}}, {0, 0, bad}};
+    EXPECT_THROW((face_is_causal<2, double, double>(face, cones)), std::domain_error);
+    // A degenerate (collinear) base with a non-finite time: still rejected, not "false".
+    FaceCoordinates<2, double> flat{{{{0, 0}, {1, 0}, {2, 0}}}, {0, bad, 0}};
+    EXPECT_THROW((face_is_causal<2, double, double>(flat, cones)), std::domain_error);
+  }
+}
+
 }  // namespace tents

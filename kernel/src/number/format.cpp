@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <stdexcept>
 
 #include "tents/number/parse.hpp"
 #include "tents/number/rational.hpp"
@@ -9,6 +10,7 @@
 namespace tents {
 
 std::string exact_decimal(double value) {
+  if (!std::isfinite(value)) throw std::domain_error("exact_decimal: the value is not finite");
   char buffer[64];
   const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
   std::string shortest(buffer, result.ptr);

@@ -3,14 +3,17 @@
 #include <boost/multiprecision/gmp.hpp>
 #include <cfloat>
 #include <cmath>
+#include <stdexcept>
 
 #include "tents/number/sign.hpp"
 
 namespace tents {
 
 Rational to_rational(double value) {
-  return Rational(value);
-}  // mpq_set_d is exact
+  // NaN and infinity are not rationals; GMP would trap (SIGFPE) or invent a value.
+  if (!std::isfinite(value)) throw std::domain_error("to_rational: the value is not finite");
+  return Rational(value);  // mpq_set_d is exact
+}
 
 double nearest_double(const Rational& value) {
   if (value.is_zero()) return 0.0;

@@ -49,8 +49,14 @@ inline Filtered operator-(const Filtered& a) {
 }
 inline Filtered operator*(const Filtered& a, const Filtered& b) {
   using namespace filtered_detail;
-  // A factor that is exactly zero makes the product exactly zero: no rounding, no underflow.
-  if ((a.value == 0.0 && a.error == 0.0) || (b.value == 0.0 && b.error == 0.0)) return {0.0, 0.0};
+  // A factor that is exactly zero makes the product exactly zero (no rounding, no underflow)
+  // when the other factor is finite. A NaN or infinite factor falls through to NaN, which
+  // leaves the sign undecided: non-finite inputs are rejected by the exact stages, never
+  // decided, and an overflowed intermediate is then recomputed exactly.
+  if ((a.value == 0.0 && a.error == 0.0 && std::isfinite(b.value)) ||
+      (b.value == 0.0 && b.error == 0.0 && std::isfinite(a.value))) {
+    return {0.0, 0.0};
+  }
   const double v = a.value * b.value;
   const double propagated =
       std::fabs(a.value) * b.error + std::fabs(b.value) * a.error + a.error * b.error;

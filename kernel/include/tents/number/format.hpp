@@ -6,6 +6,7 @@
 
 namespace tents {
 
+// Throws std::domain_error for NaN and infinity (no decimal denotes them).
 std::string exact_decimal(double value);
 
 }  // namespace tents

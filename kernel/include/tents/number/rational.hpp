@@ -10,6 +10,7 @@ using Rational = boost::multiprecision::mpq_rational;
 using Integer = boost::multiprecision::mpz_int;
 
 // The exact value of a finite double (every finite double is a dyadic rational).
+// Throws std::domain_error for NaN and infinity.
 Rational to_rational(double value);
 
 // True when the rational is exactly some finite double; the double is stored in *out.

@@ -53,6 +53,7 @@ int dihedral_cosine_sign(const SimplexPoints<Dim, Input>& p, int i, int j) {
 }
 
 // True iff the simplex is non-degenerate and every dihedral angle is strictly acute.
+// NaN or infinite coordinates throw std::domain_error (from orientation_sign).
 template <int Dim, class Input>
 bool is_acute(const SimplexPoints<Dim, Input>& p) {
   if (orientation_sign<Dim>(p) == 0) return false;

@@ -10,6 +10,7 @@
 // (margin == 0: exactly on the cone). A face is causal when it is causal at the cone of
 // EVERY one of its vertices. No division, no square root: every decision is exact.
 
+#include <cmath>
 #include <array>
 #include <span>
 
@@ -75,12 +76,19 @@ Number cone_margin(const FaceGradient<Number, Dim>& gradient, const BasicCone<Sc
 
 // True iff the face is causal at every cone in `cones` (and its projection is not
 // degenerate). Filter first; a face whose filter is unsure is redone exactly once.
+// NaN or infinite coordinates throw std::domain_error; they are never decided.
 template <int Dim, class Input, class Scalar>
 bool face_is_causal(const FaceCoordinates<Dim, Input>& face,
                     std::span<const BasicCone<Scalar>> cones) {
   if constexpr (std::is_same_v<Input, double> && std::is_same_v<Scalar, double>) {
     const FaceGradient<Filtered, Dim> quick = face_gradient<Filtered, Dim>(face);
-    const std::optional<int> det_sign = certain_sign(quick.det);
+    // A non-finite gradient (a NaN or infinite time, or overflow) goes to the exact stages,
+    // which decide overflow correctly and reject NaN and infinity (std::domain_error)
+    // instead of letting a degenerate projection decide the face without its times.
+    bool gradient_finite = true;
+    for (const Filtered& wi : quick.w) gradient_finite = gradient_finite && std::isfinite(wi.value);
+    const std::optional<int> det_sign =
+        gradient_finite ? certain_sign(quick.det) : std::optional<int>{};
     if (det_sign) {
       if (*det_sign == 0) {
         ++filter_stats().decided_by_filter;

@@ -26,6 +26,9 @@ Number orientation_determinant(const SimplexPoints<Dim, Input>& p) {
   return determinant<Number, Dim>(rows);
 }
 
+// The exact sign of the orientation determinant. NaN or infinite coordinates throw
+// std::domain_error (a non-finite filter value is never certain, and the exact stage
+// refuses to convert them).
 template <int Dim, class Input>
 int orientation_sign(const SimplexPoints<Dim, Input>& p) {
   return decide_sign<Input>([&](auto tag) {
