@@ -4,8 +4,10 @@
 // conforming, acyclic, k <= the largest star, volume = measure x height on a flat front).
 // A mesh the jitter made non-acute is rejected by SpaceMesh::build (InputError): skipped;
 // a non-causal initial front is rejected by make_pitcher (InputError): skipped. With an
-// anisotropic cone the front may legally get stuck; the partial mesh must still certify.
+// anisotropic or a time-dependent cone the front may legally get stuck, but only when no
+// front vertex has a causal apex left (checked by sampling); the partial mesh must certify.
 #include <charconv>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -13,9 +15,11 @@
 #include "check.hpp"
 #include "fuzz_input.hpp"
 #include "tents/field/cone_field.hpp"
+#include "tents/mesh/dimension.hpp"
 #include "tents/mesh/space_mesh.hpp"
 #include "tents/number/error.hpp"
 #include "tents/pitch/pitch_slab.hpp"
+#include "tents/predicates/causal_face.hpp"
 #include "tents/predicates/orientation.hpp"
 #include "tents/support/acute_meshes.hpp"
 #include "tents/verify/certify.hpp"
@@ -38,8 +42,10 @@ struct Sink final : TentSink {
   std::vector<Cone> cones;
   std::vector<long> simplices;
   long tents = 0;
+  std::map<std::vector<double>, long> front;  // the newest vertex above each space point
   long add_vertex(std::span<const double> x, double t, const Cone& cone) override {
     n = static_cast<int>(x.size());
+    front[std::vector<double>(x.begin(), x.end())] = static_cast<long>(cones.size());
     points.insert(points.end(), x.begin(), x.end());
     points.push_back(t);
     cones.push_back(cone);
@@ -73,6 +79,45 @@ struct Sink final : TentSink {
     return out;
   }
 };
+
+// After an early stop: does some legal front vertex (below T, no lower neighbour) have a
+// causal apex? Sampled on a linear and a geometric grid above it, with the cone evaluated at
+// each candidate time as pitch_slab does. If so, the kernel gave up although it could go on.
+template <int Dim>
+bool causal_apex_exists(const SpaceMesh& mesh, const ConeField& field, const Sink& sink,
+                        double end_time) {
+  const auto time = [&](long id) { return sink.points[id * (Dim + 1) + Dim]; };
+  std::vector<long> top(mesh.vertex_count(), -1);
+  for (int v = 0; v < mesh.vertex_count(); ++v) {
+    const auto x = mesh.point(v);
+    top[v] = sink.front.at(std::vector<double>(x.begin(), x.end()));
+  }
+  for (int v = 0; v < mesh.vertex_count(); ++v) {
+    const double bottom = time(top[v]);
+    bool legal = mesh.active(v) && bottom < end_time;
+    for (const int q : mesh.neighbours(v)) legal = legal && time(top[q]) >= bottom;
+    for (int k = 0; legal && k < 1000; ++k) {
+      const double fraction = k < 500 ? (k + 1) / 500.0 : std::ldexp(1.0, -(k - 499) / 10);
+      const double t = bottom + (end_time - bottom) * fraction;
+      if (!(t > bottom)) continue;
+      const Cone apex_cone = field.at(v, mesh.point(v), t);
+      bool causal = true;
+      for (const int element : mesh.star(v)) {
+        FaceCoordinates<Dim, double> face{};
+        std::vector<Cone> cones = {apex_cone};
+        for (int i = 0; i <= Dim; ++i) {
+          const int w = mesh.simplex(element)[i];
+          for (int j = 0; j < Dim; ++j) face.space[i][j] = mesh.point(w)[j];
+          face.time[i] = w == v ? t : time(top[w]);
+          if (w != v) cones.push_back(sink.cones[top[w]]);
+        }
+        causal = causal && face_is_causal<Dim, double, double>(face, std::span<const Cone>(cones));
+      }
+      if (causal) return true;
+    }
+  }
+  return false;
+}
 
 std::string text(double v) {
   char buffer[32];
@@ -158,9 +203,8 @@ FieldChoice fuzz_field(fuzz::FuzzInput& in, const SpaceMesh& mesh) {
       const double a = in.unit_range(-0.9, 0.9);
       const double w = in.unit_range(0, 10);
       // A cone that tightens in time can leave no causal apex above a base whose faces sit
-      // on the older, wider cone: the kernel then stops (exit 1) rather than write a wrong
-      // mesh. Known limitation (regression pulse-adjust-gives-up-2d), so completion is not
-      // required here; validity of what is written still is.
+      // on the older, wider cone: then the kernel may stop (exit 1). It may not stop while a
+      // causal apex exists (regressions pulse-adjust-*: it did, see causal_apex_exists).
       return {named_field("pulse:" + text(s) + "," + text(a) + "," + text(w)),
               s * (1 - std::fabs(a)), true};
     }
@@ -219,7 +263,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     require(!initial.empty(), "pitch_slab rejected a flat front");
     return 0;
   }
-  require(result.completed || choice.may_get_stuck, "pitch_slab did not complete on an acute mesh");
+  if (!result.completed) {
+    require(choice.may_get_stuck, "pitch_slab did not complete on an acute mesh");
+    const bool could_go_on = with_dimension(mesh.dimension(), [&](auto d) {
+      return causal_apex_exists<decltype(d)::value>(mesh, *choice.field, sink, options.end_time);
+    });
+    require(!could_go_on, "pitch_slab stopped although a front vertex has a causal apex");
+  }
   for (std::size_t s = 0; s * (sink.n + 2) < sink.simplices.size(); ++s) {
     const long* ids = sink.simplices.data() + s * (sink.n + 2);
     int sign = 0;

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -197,6 +198,60 @@ TEST(AdvancingFront, BurgersConeComputedAfterEachTent) {
   expect_valid_slab<1>(sink);
   EXPECT_EQ(solves, pitcher->stats().tents);
   EXPECT_GT(adjustments, 0);
+}
+
+// Slope 1 on the initial front (t <= 0), then 0.1 + 0.8 t (unit spacing): the first apex
+// (t = 1) sees slope 0.9, lower than its neighbours', and every lowering lands on a point
+// whose cone is tighter still, so Fig. 5's adjustment iterates t <- 0.1 + 0.8 t towards the
+// fixed point 0.5 from above and never reaches it (about 170 steps to the last bit). The
+// kernel must then scan for an apex causal at its own cone instead of stopping (the shape of
+// the fuzz regressions pulse-adjust-limit-1d and pulse-adjust-gives-up-*).
+class DipThenWiden final : public ConeField {
+ public:
+  Cone at(int, std::span<const double>, double t) const override {
+    return Cone::from_slope(t <= 0.0 ? 1.0 : 0.1 + 0.8 * t);
+  }
+  std::string description() const override { return "dip, then widen"; }
+};
+
+template <int Dim>
+void expect_cones_from_field(const CollectingSink& sink, const ConeField& field) {
+  for (std::size_t v = 0; v < sink.vertices.size(); ++v) {
+    const Cone expected = field.at(0, std::span<const double>(sink.vertices[v].data(), Dim),
+                                   sink.vertices[v][Dim]);
+    EXPECT_EQ(sink.cones[v].slope, expected.slope) << "vertex " << v;
+  }
+}
+
+TEST(TimeDependentField, SlowAdjustmentFallsBackToTheScan) {
+  const DipThenWiden field;
+  for (const int limit : {1, 64}) {
+    CollectingSink sink;
+    const SpaceMesh mesh = SpaceMesh::build(testing::interval(4, 4.0), {});
+    sink.dimension = 1;
+    PitchOptions options;
+    options.end_time = 2.0;
+    options.heuristic = Heuristic::lowest_node;
+    options.max_adjustments = limit;
+    const SlabResult r = pitch_slab(mesh, field, {}, 0.0, options, sink);
+    ASSERT_TRUE(r.completed) << "limit " << limit;
+    EXPECT_EQ(r.set_aside, 0);
+    EXPECT_GT(r.stats.adjustments, 0);
+    expect_valid_slab<1>(sink);
+    expect_cones_from_field<1>(sink, field);
+  }
+}
+
+TEST(TimeDependentField, PulseCompletesOnEveryHeuristic) {
+  const auto field = named_field("pulse:1,0.6,7");
+  for (Heuristic h : {Heuristic::lowest_apex, Heuristic::optimal_face_angle, Heuristic::max_volume,
+                      Heuristic::lowest_node}) {
+    CollectingSink sink;
+    const SlabResult r = pitch(testing::interval(9), *field, 3.0, sink, h);
+    ASSERT_TRUE(r.completed) << heuristic_name(h);
+    expect_valid_slab<1>(sink);
+    expect_cones_from_field<1>(sink, *field);
+  }
 }
 
 TEST(Pitcher, RejectsNonCausalInitialFront) {

@@ -1,11 +1,107 @@
 #include "tents/pitch/pitch_slab.hpp"
 
+#include <cmath>
+#include <cstdint>
 #include <optional>
 #include <vector>
 
 #include "tents/number/error.hpp"
+#include "tents/pitch/apex_guess.hpp"
 
 namespace tents {
+
+namespace {
+
+// The field's cone at the apex of `tent` (checked: a field may not hand out a bad cone).
+Cone apex_cone_of(const SpaceMesh& mesh, const ConeField& field, const TentProposal& tent) {
+  Cone cone = field.at(tent.base, mesh.point(tent.base), tent.apex);
+  validate_cone(cone, mesh.dimension());
+  return cone;
+}
+
+// Fig. 5, "adjust the element(s) if necessary", as a fixed-point iteration: lower the apex
+// to the highest double causal at the cone found at the current apex, look the cone up
+// there, repeat. One step when the cone does not change with time or tightens; a cone that
+// widens with time approaches the fixed point from above and may need more.
+bool adjust_by_iteration(Pitcher& pitcher, const SpaceMesh& mesh, const ConeField& field,
+                         const PitchOptions& options, TentProposal& tent, Cone& cone) {
+  cone = apex_cone_of(mesh, field, tent);
+  while (!pitcher.satisfies(tent, cone)) {
+    if (tent.adjustments >= options.max_adjustments || !pitcher.adjust(tent, cone)) return false;
+    cone = apex_cone_of(mesh, field, tent);
+  }
+  return true;
+}
+
+// A time-dependent field can be looser at the lowered apex than where it was first
+// evaluated: raise the apex again (never above the proposal) while the cone found at the
+// higher point still admits it, so the apex stays the largest double for its own cone.
+void raise_again(Pitcher& pitcher, const SpaceMesh& mesh, const ConeField& field,
+                 const PitchOptions& options, const TentProposal& proposed, TentProposal& tent,
+                 Cone& cone) {
+  for (int round = 0; tent.adjustments > 0 && round < options.max_adjustments; ++round) {
+    TentProposal higher = proposed;
+    if (!pitcher.adjust(higher, cone) || !(higher.apex > tent.apex)) return;
+    const Cone higher_cone = apex_cone_of(mesh, field, higher);
+    if (!pitcher.satisfies(higher, higher_cone)) return;
+    higher.adjustments = tent.adjustments;
+    tent = higher;
+    cone = higher_cone;
+  }
+}
+
+// When the iteration does not settle: look for an apex causal at its own cone by scanning
+// (bottom, proposal) from the top, linearly and then geometrically towards the bottom, and
+// bisect from the first causal probe to the double below one that is not (a local top: a
+// field that varies in time need not admit an interval of apexes). Rare and slow on
+// purpose; every answer is the exact predicate's.
+bool adjust_by_scan(Pitcher& pitcher, const SpaceMesh& mesh, const ConeField& field,
+                    const TentProposal& proposed, TentProposal& tent, Cone& cone) {
+  const double bottom = proposed.bottom;
+  const double span = proposed.apex - bottom;
+  auto causal_at = [&](double t, Cone* found) {
+    TentProposal candidate = proposed;
+    candidate.apex = t;
+    const Cone at = apex_cone_of(mesh, field, candidate);
+    if (!pitcher.satisfies(candidate, at)) return false;
+    if (found != nullptr) *found = at;
+    return true;
+  };
+  constexpr int kLinear = 64;
+  constexpr int kGeometric = 240;  // fractions 2^(-k/4) below 1/64, down to 2^-60
+  double above = proposed.apex;     // not causal at its own cone
+  std::optional<double> causal;
+  for (int k = 1; k < kLinear + kGeometric && !causal; ++k) {
+    const double fraction = k < kLinear ? 1.0 - static_cast<double>(k) / kLinear
+                                        : std::ldexp(1.0, -(k - kLinear) / 4 - 6) *
+                                              std::exp2(-((k - kLinear) % 4) / 4.0);
+    const double t = bottom + span * fraction;
+    if (!(t > bottom) || !(t < above)) continue;
+    if (causal_at(t, nullptr)) {
+      causal = t;
+    } else {
+      above = t;
+    }
+  }
+  if (!causal) return false;
+  std::int64_t lo = ordered_bits(*causal);
+  std::int64_t hi = ordered_bits(above);
+  while (hi - lo > 1) {
+    const std::int64_t mid = lo + (hi - lo) / 2;
+    if (causal_at(from_ordered_bits(mid), nullptr)) {
+      lo = mid;
+    } else {
+      hi = mid;
+    }
+  }
+  tent = proposed;
+  tent.apex = from_ordered_bits(lo);
+  tent.capped = false;
+  tent.adjustments = proposed.adjustments + 1;
+  return causal_at(tent.apex, &cone);
+}
+
+}  // namespace
 
 SlabResult pitch_slab(const SpaceMesh& mesh, const ConeField& field,
                       std::span<const double> initial_times, double start_time,
@@ -21,34 +117,19 @@ SlabResult pitch_slab(const SpaceMesh& mesh, const ConeField& field,
   auto pitcher = make_pitcher(mesh, times, cones, options, sink);
   SlabResult result;
   while (auto proposed = pitcher->propose()) {
-    std::optional<TentProposal> tent = proposed;
-    // Fig. 5, "adjust the element(s) if necessary": the cone at the apex is known only once
-    // the apex is; lower the apex until the tent is causal at the cone found there.
-    Cone apex_cone = field.at(tent->base, mesh.point(tent->base), tent->apex);
-    validate_cone(apex_cone, mesh.dimension());
-    while (!pitcher->satisfies(*tent, apex_cone)) {
-      if (tent->adjustments >= options.max_adjustments || !pitcher->adjust(*tent, apex_cone)) {
-        result.stats = pitcher->stats();
-        result.stuck_vertex = tent->base;
-        return result;
-      }
-      apex_cone = field.at(tent->base, mesh.point(tent->base), tent->apex);
-      validate_cone(apex_cone, mesh.dimension());
+    // The cone at the apex is known only once the apex is: the tent must be causal at it.
+    TentProposal tent = *proposed;
+    Cone apex_cone;
+    if (adjust_by_iteration(*pitcher, mesh, field, options, tent, apex_cone)) {
+      raise_again(*pitcher, mesh, field, options, *proposed, tent, apex_cone);
+    } else if (!adjust_by_scan(*pitcher, mesh, field, *proposed, tent, apex_cone)) {
+      // No apex above this base found causal at its own cone: try the other vertices; a
+      // neighbour's tent brings this one back.
+      pitcher->set_aside(proposed->base);
+      ++result.set_aside;
+      continue;
     }
-    // A time-dependent field can be looser at the lowered apex than where it was first
-    // evaluated: raise the apex again (never above the proposal) while the cone found at the
-    // higher point still admits it, so the apex stays the largest double for its own cone.
-    for (int round = 0; tent->adjustments > 0 && round < options.max_adjustments; ++round) {
-      TentProposal higher = *proposed;
-      if (!pitcher->adjust(higher, apex_cone) || !(higher.apex > tent->apex)) break;
-      const Cone higher_cone = field.at(tent->base, mesh.point(tent->base), higher.apex);
-      validate_cone(higher_cone, mesh.dimension());
-      if (!pitcher->satisfies(higher, higher_cone)) break;
-      higher.adjustments = tent->adjustments;
-      *tent = higher;
-      apex_cone = higher_cone;
-    }
-    pitcher->commit(*tent, apex_cone);
+    pitcher->commit(tent, apex_cone);
   }
   result.stats = pitcher->stats();
   result.completed = pitcher->finished();

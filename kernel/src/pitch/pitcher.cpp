@@ -94,6 +94,8 @@ class PitcherImpl final : public Pitcher {
     return all_faces_causal(tent.base, tent.apex, extra);
   }
 
+  void set_aside(int base) override { heap_.remove(base); }
+
   bool adjust(TentProposal& tent, const Cone& apex_cone) override {
     const Cone extra[1] = {apex_cone};
     const std::optional<double> apex = highest_apex(tent.base, tent.apex, extra);
@@ -317,8 +319,12 @@ class PitcherImpl final : public Pitcher {
   }
 
   // The lowest over the star of the per-face largest causal times (a construction).
-  double guess(int p, std::span<const Cone> extra) const {
-    double best = HUGE_VAL;
+  double guess(int p, std::span<const Cone> extra) const { return guess_window(p, extra).high; }
+
+  // The intersection over the star and the cones of the per-face causal windows (a
+  // construction): [highest low end, lowest high end]; high = -inf when a window is empty.
+  ApexWindow guess_window(int p, std::span<const Cone> extra) const {
+    ApexWindow best{-HUGE_VAL, HUGE_VAL};
     for (int element : mesh_.star(p)) {
       const auto ids = mesh_.simplex(element);
       Gradient a{};
@@ -335,9 +341,10 @@ class PitcherImpl final : public Pitcher {
         }
       }
       auto consider = [&](const Cone& c) {
-        const double t = guess_apex_time<Dim>(std::span<const double, Dim>(a),
-                                              std::span<const double, Dim>(b), c);
-        best = std::isnan(t) ? -HUGE_VAL : std::min(best, t);
+        const ApexWindow w = guess_apex_window<Dim>(std::span<const double, Dim>(a),
+                                                    std::span<const double, Dim>(b), c);
+        best.high = std::isnan(w.high) ? -HUGE_VAL : std::min(best.high, w.high);
+        if (!std::isnan(w.low)) best.low = std::max(best.low, w.low);
       };
       for (int v : ids) {
         if (v != p) consider(cone_[v]);
@@ -348,44 +355,68 @@ class PitcherImpl final : public Pitcher {
   }
 
   // The largest double t in [time(p), ceiling] at which every new face is causal (exact),
-  // or nullopt when not even t = time(p) is. The guess only decides where the search starts.
+  // or nullopt when there is none. The causal times form an interval (apex_guess.hpp: one
+  // convex quadratic condition per face and cone); the neighbours' cones alone admit
+  // t = time(p) (the front is causal), but an extra cone that is tighter than the front may
+  // admit only an interval above it. The guesses only decide where the search looks; every
+  // answer is an exact decision, and the bisection is exact because of the interval shape.
   std::optional<double> highest_apex(int p, double ceiling, std::span<const Cone> extra) const {
     const double floor = time_[p];
     ceiling = std::min(ceiling, options_.end_time);
-    double start = guess(p, extra);
+    const ApexWindow window = guess_window(p, extra);
+    double start = window.high;
     if (!(start >= floor)) start = floor;
     if (start > ceiling) start = ceiling;
     std::int64_t lo;  // feasible
     std::int64_t hi;  // infeasible, or one past the ceiling
     const std::int64_t top = ordered_bits(ceiling);
-    if (all_faces_causal(p, start, extra)) {
-      lo = ordered_bits(start);
-      if (lo == top) return start;
+    auto climb = [&](std::int64_t from) {  // from is feasible: find the first infeasible above
+      lo = from;
+      if (lo == top) return true;
       std::int64_t step = 1;
       for (;;) {
         const std::int64_t probe = std::min(lo + step, top);
-        if (all_faces_causal(p, from_ordered_bits(probe), extra)) {
-          lo = probe;
-          if (probe == top) return ceiling;
-          step *= 2;
-        } else {
+        if (!all_faces_causal(p, from_ordered_bits(probe), extra)) {
           hi = probe;
-          break;
+          return false;
         }
+        lo = probe;
+        if (probe == top) return true;
+        step *= 2;
       }
+    };
+    if (all_faces_causal(p, start, extra)) {
+      if (climb(ordered_bits(start))) return ceiling;
     } else {
       hi = ordered_bits(start);
       const std::int64_t bottom = ordered_bits(floor);
       std::int64_t step = 1;
+      bool found = false;
       for (;;) {
         const std::int64_t probe = std::max(hi - step, bottom);
         if (all_faces_causal(p, from_ordered_bits(probe), extra)) {
           lo = probe;
+          found = true;
           break;
         }
-        if (probe == bottom) return std::nullopt;
+        if (probe == bottom) break;
         hi = probe;
         step *= 2;
+      }
+      if (!found) {
+        // Not even the floor: the interval, if any, lies strictly above it. Probe inside the
+        // guessed window, then climb from the first causal probe to the interval's top.
+        const double low = std::max(window.low, floor);
+        const double high = std::min(window.high, ceiling);
+        if (!(low <= high)) return std::nullopt;
+        constexpr int kProbes = 16;
+        std::optional<std::int64_t> inside;
+        for (int k = 0; k <= kProbes && !inside; ++k) {
+          const double t = low + (high - low) * ((k + 0.5) / (kProbes + 1));
+          if (t > floor && t <= ceiling && all_faces_causal(p, t, extra)) inside = ordered_bits(t);
+        }
+        if (!inside) return std::nullopt;
+        if (climb(*inside)) return ceiling;
       }
     }
     while (hi - lo > 1) {

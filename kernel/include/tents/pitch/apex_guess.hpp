@@ -12,14 +12,19 @@
 namespace tents {
 
 // On the face (e, p') with p' = (x_p, t) the front gradient is g(t) = a + t b (a from the
-// times on e, b = grad lambda_p). Returns the largest t with
-// speed^2 g^T M g <= slope^2 (tent-pitching.md: T_e = phi_e(F) + w_p sqrt(s^2 - |grad phi_e|^2)),
-// or NaN when no t qualifies. Plain doubles.
-// The arithmetic is done in long double (x87 extended on x86-64): a guess a few ulps closer
-// saves exact evaluations in the search that follows.
+// times on e, b = grad lambda_p). speed^2 g^T M g <= slope^2 is a convex quadratic condition
+// in t, so the causal times form an interval [low, high] (tent-pitching.md:
+// T_e = phi_e(F) + w_p sqrt(s^2 - |grad phi_e|^2) is `high`). Both NaN when it is empty.
+// Plain arithmetic in long double (x87 extended on x86-64): a guess a few ulps closer saves
+// exact evaluations in the search that follows.
+struct ApexWindow {
+  double low = NAN;
+  double high = NAN;
+};
+
 template <int Dim>
-double guess_apex_time(std::span<const double, Dim> a, std::span<const double, Dim> b,
-                       const Cone& cone) {
+ApexWindow guess_apex_window(std::span<const double, Dim> a, std::span<const double, Dim> b,
+                             const Cone& cone) {
   using Wide = long double;
   auto form = [&](std::span<const double, Dim> u, std::span<const double, Dim> v) {
     Wide sum = 0.0L;
@@ -37,8 +42,17 @@ double guess_apex_time(std::span<const double, Dim> a, std::span<const double, D
   const Wide linear = form(a, b);
   const Wide constant = form(a, a) - radius * radius;
   const Wide discriminant = linear * linear - quadratic * constant;
-  if (!(discriminant >= 0.0L) || !(quadratic > 0.0L)) return NAN;
-  return static_cast<double>((-linear + std::sqrt(discriminant)) / quadratic);
+  if (!(discriminant >= 0.0L) || !(quadratic > 0.0L)) return {};
+  const Wide root = std::sqrt(discriminant);
+  return {static_cast<double>((-linear - root) / quadratic),
+          static_cast<double>((-linear + root) / quadratic)};
+}
+
+// The largest causal t (the window's high end), or NaN.
+template <int Dim>
+double guess_apex_time(std::span<const double, Dim> a, std::span<const double, Dim> b,
+                       const Cone& cone) {
+  return guess_apex_window<Dim>(a, b, cone).high;
 }
 
 // Doubles in their numeric order as integers (both zeros map to 0), so that the pitcher can

@@ -13,6 +13,9 @@ struct SlabResult {
   bool completed = false;  // false: the front got stuck before T
   PitchStats stats;
   int stuck_vertex = -1;  // a vertex below T when not completed
+  // Times a base was passed over because no apex above it was found causal at its own cone
+  // (time-dependent or anisotropic fields); a neighbour's tent brings it back.
+  long set_aside = 0;
 };
 
 // initial_times empty: flat front at start_time. Throws InputError / FieldError on bad input.

@@ -96,6 +96,9 @@ class Pitcher {
   // Lowers the apex to the largest double at which every new face is also causal at
   // `apex_cone`. False (tent unchanged) when no apex above the base qualifies.
   virtual bool adjust(TentProposal& tent, const Cone& apex_cone) = 0;
+  // Takes `base` out of the candidates until a neighbour's tent changes its neighbourhood
+  // (used when no apex above it is causal at its own cone).
+  virtual void set_aside(int base) = 0;
   // Commits the tent; the apex becomes a front vertex carrying `apex_cone`. The tent must
   // satisfy apex_cone (checked; std::logic_error otherwise).
   virtual void commit(const TentProposal& tent, const Cone& apex_cone) = 0;
