@@ -7,6 +7,8 @@
 // the same: InputError or a result.
 
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <sstream>
 #include <string>
 
@@ -55,8 +57,15 @@ inline void check_spacetime_data(const SpaceTimeMeshData& mesh) {
 // The CLI prints one line `error: FILE:LINE: message` (formats.md): no line breaks inside.
 inline void check_message(const InputError& e) {
   const std::string message = e.what();
+  // TENTS_FUZZ_MESSAGES=1 on a replay lists the messages a corpus reaches (for the unit
+  // tests that name every bad-input class).
+  if (std::getenv("TENTS_FUZZ_MESSAGES") != nullptr) std::fprintf(stderr, "message: %s\n", e.what());
   require(!message.empty(), "InputError without a message");
   require(message.find_first_of("\r\n") == std::string::npos, "InputError message spans lines");
+  for (const char c : message) {
+    require(c >= 0x20 && c < 0x7f, "InputError message holds a control or non-ASCII byte");
+  }
+  require(message.size() <= 404, "InputError message is longer than 400 characters");
 }
 
 // Invariants of every certificate, whatever the mesh.
