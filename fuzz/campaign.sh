@@ -3,7 +3,8 @@
 # workers (libFuzzer fork mode, so that a finding does not end the run), one target after
 # the other; merges the inputs that add coverage into fuzz/corpus/<target>; minimises every
 # crash, timeout or out-of-memory input into fuzz/regressions/<target>/; prints per target
-# the executions per second, the final coverage (cov: edges, ft: features) and the findings.
+# the CPU seconds it got, the executions per second, the final coverage (cov: edges, ft:
+# features) and the findings.
 #
 #   fuzz/campaign.sh [--time SECONDS] [--jobs N] [TARGET...]
 #
@@ -62,8 +63,12 @@ for t in "${targets[@]}"; do
   [ -z "$dict" ] || flags+=(-dict="$top/fuzz/dict/$dict.dict")
   echo "== $t: ${time_budget}s, $jobs job(s)"
   # New units land in the first corpus directory ($work/new); the source corpus is read only.
-  "$fuzzer" "$work/new" "$corpus" "${flags[@]}" -fork="$jobs" -ignore_crashes=1 \
+  # CPU seconds (user + system, the fork-mode workers included) go to $work/cpu: on a
+  # shared machine the wall-clock budget is not the CPU time the target got.
+  /usr/bin/time -f '%U %S' -o "$work/cpu" \
+    "$fuzzer" "$work/new" "$corpus" "${flags[@]}" -fork="$jobs" -ignore_crashes=1 \
     -ignore_timeouts=1 -ignore_ooms=1 -max_total_time="$time_budget" >"$work/log" 2>&1 || true
+  cpu=$(awk 'END { printf "%d", $1 + $2 }' "$work/cpu" 2>/dev/null || echo "?")
   "$fuzzer" -merge=1 "$corpus" "$work/new" >"$work/merge.log" 2>&1 || true
 
   # One regression per distinct failure (the first report line of a replay): a bug found
@@ -94,11 +99,11 @@ for t in "${targets[@]}"; do
   secs=$(sed -nE 's/.* time: ([0-9]+)s.*/\1/p' <<<"$last")
   eps="?"  # the average over the run: the per-line figure is for the last job only
   [ -z "$execs" ] || [ -z "$secs" ] || [ "$secs" -eq 0 ] || eps=$((execs / secs))
-  line=$(printf '%-17s %6ss %9s %9s %6s %7s %8s' "$t" "$time_budget" "${execs:-?}" "${eps:-?}" \
-    "${cov:-?}" "${ft:-?}" "$findings")
+  line=$(printf '%-17s %6ss %6ss %9s %9s %6s %7s %8s' "$t" "$time_budget" "${cpu:-?}" \
+    "${execs:-?}" "${eps:-?}" "${cov:-?}" "${ft:-?}" "$findings")
   echo "$line"
   summary+=("$line")
 done
 echo
-printf '%-17s %7s %9s %9s %6s %7s %8s\n' target time execs exec/s cov ft findings
+printf '%-17s %7s %7s %9s %9s %6s %7s %8s\n' target wall cpu execs exec/s cov ft findings
 printf '%s\n' "${summary[@]}"

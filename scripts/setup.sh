@@ -10,6 +10,7 @@ packages=(
   libopenmesh-dev libcli11-dev nlohmann-json3-dev
   clang libclang-rt-14-dev
   coq
+  time  # /usr/bin/time: CPU seconds per target in fuzz/campaign.sh
 )
 
 missing=()
