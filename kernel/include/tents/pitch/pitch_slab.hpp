@@ -1,6 +1,15 @@
 #pragma once
 // The whole-slab loop: pitch until every front vertex reaches T, evaluating a known field at
 // each new apex (the advancing-front loop of Fig. 5 with the field as the "solver").
+//
+// Every committed tent is causal at the cone the field gives at its apex (exact). With a
+// field that does not change in time the apex is the largest such double. With one that
+// does, the apex comes from Fig. 5's adjustment (lower onto the cone found at the apex,
+// repeat, then raise again while the cone at the higher point admits it) or, when that does
+// not settle within max_adjustments, from an exact scan below the proposal: a double causal
+// at its own cone whose next double up is not. A base with no apex found is set aside until
+// a neighbour's tent changes it; the slab stops (completed = false) only when no base is
+// left.
 
 #include <span>
 
