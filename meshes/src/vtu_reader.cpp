@@ -70,6 +70,11 @@ class VtuParser {
   std::size_t count_attribute(const XmlTag& tag, const std::string& key) {
     const auto found = tag.attributes.find(key);
     if (found == tag.attributes.end()) scan_.fail("<" + tag.name + "> needs " + key);
+    // parse_count would say "not an integer: ''": it quotes nothing and names no attribute.
+    if (found->second.empty()) {
+      throw InputError(file(), tag.line,
+                       "<" + tag.name + "> " + key + " is empty, expected a count");
+    }
     return detail::parse_count(found->second, key, file(), tag.line);
   }
 
