@@ -189,6 +189,7 @@ int run_pitch(const PitchArguments& args) {
   report["k"] = s.largest_group;
   report["levels"] = s.levels;
   report["adjustments"] = s.adjustments;
+  report["bases_set_aside"] = result.set_aside;  // time-dependent fields: see pitch_slab.hpp
   report["capped_at_end"] = s.capped;
   report["split_tents"] = s.split_tents;
   report["min_tent_height"] = s.tents ? s.min_height : 0.0;

@@ -65,7 +65,7 @@ inline void check_message(const InputError& e) {
   for (const char c : message) {
     require(c >= 0x20 && c < 0x7f, "InputError message holds a control or non-ASCII byte");
   }
-  require(message.size() <= 404, "InputError message is longer than 400 characters");
+  require(message.size() <= 403, "InputError message is longer than 400 characters + '...'");
 }
 
 // Invariants of every certificate, whatever the mesh.

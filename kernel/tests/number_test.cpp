@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "tents/number/dyadic.hpp"
+#include "tents/number/error.hpp"
 #include "tents/number/filtered.hpp"
 #include "tents/number/format.hpp"
 #include "tents/number/parse.hpp"
@@ -136,6 +137,17 @@ TEST(NonFiniteInput, ConversionsRejectNaNAndInfinity) {
   }
   // An exact zero times a finite factor is exactly zero.
   EXPECT_EQ(certain_sign(Filtered(0.0) * Filtered(1e300)), 0);
+}
+
+// Found by fuzz_gmsh_space (regression long-escaped-message): escaping can push a message
+// past its bound by up to three characters; the bound holds exactly.
+TEST(InputErrorMessage, PrintableAndBounded) {
+  const InputError bytes("f", 1, "unknown section '$" + std::string(1000, '\xff') + "'");
+  EXPECT_LE(std::string(bytes.what()).size(), 403u);
+  EXPECT_EQ(std::string(bytes.what()).substr(std::string(bytes.what()).size() - 3), "...");
+  for (const char c : std::string(bytes.what())) EXPECT_TRUE(c >= 0x20 && c < 0x7f);
+  EXPECT_STREQ(InputError("f", 1, "tab\there\x1b[31m").what(), "tab\\x09here\\x1b[31m");
+  EXPECT_STREQ(InputError("f", 1, std::string(400, 'a')).what(), std::string(400, 'a').c_str());
 }
 
 }  // namespace tents

@@ -10,19 +10,20 @@ namespace tents {
 
 // Messages quote pieces of the input, and the input may be any bytes: the stored message is
 // printable ASCII (other bytes as \xNN, so no escape sequence reaches a terminal and no
-// line break splits the one-line `error:` report) and at most kMaxMessage characters.
+// line break splits the one-line `error:` report) and at most kMaxMessage characters plus "...".
 inline std::string printable_message(const std::string& message) {
   constexpr std::size_t kMaxMessage = 400;
   static constexpr char kHex[] = "0123456789abcdef";
   std::string out;
   out.reserve(std::min(message.size(), kMaxMessage) + 4);
   for (const char c : message) {
-    if (out.size() >= kMaxMessage) {
+    const auto byte = static_cast<unsigned char>(c);
+    const bool plain = byte >= 0x20 && byte < 0x7f;
+    if (out.size() + (plain ? 1 : 4) > kMaxMessage) {
       out += "...";
       break;
     }
-    const auto byte = static_cast<unsigned char>(c);
-    if (byte >= 0x20 && byte < 0x7f) {
+    if (plain) {
       out += c;
     } else {
       out += "\\x";
