@@ -4,9 +4,13 @@
 // (cofactor expansions and adjugates in linear_algebra.hpp), so that a shared mistake in
 // a formula cannot hide.
 
+#include <cmath>
+#include <optional>
 #include <utility>
 #include <vector>
 
+#include "check.hpp"
+#include "tents/number/filtered.hpp"
 #include "tents/number/rational.hpp"
 
 namespace tents::fuzz {
@@ -65,6 +69,17 @@ inline bool reference_inverse(RationalMatrix m, RationalMatrix* inverse) {
 
 inline int sign_of(const Rational& x) {
   return x.sign() > 0 ? 1 : x.sign() < 0 ? -1 : 0;
+}
+
+// The filter's contract against the exact value: |exact - value| <= error (checked exactly,
+// when the filter's numbers are finite), and a sign it claims is the exact sign.
+inline void check_filter_bound(const Filtered& f, const Rational& exact) {
+  if (!std::isfinite(f.value) || !std::isfinite(f.error)) return;
+  Rational gap = to_rational(f.value) - exact;
+  if (gap < 0) gap = -gap;
+  require(gap <= to_rational(f.error), "filter error bound does not hold");
+  const std::optional<int> s = certain_sign(f);
+  require(!s || *s == sign_of(exact), "filter claims a wrong sign");
 }
 
 }  // namespace tents::fuzz

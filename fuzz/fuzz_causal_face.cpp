@@ -18,15 +18,6 @@ namespace {
 using namespace tents;
 using tents::fuzz::require;
 
-void check_filter(const Filtered& f, const Rational& exact) {
-  if (!std::isfinite(f.value) || !std::isfinite(f.error)) return;
-  Rational gap = to_rational(f.value) - exact;
-  if (gap < 0) gap = -gap;
-  require(gap <= to_rational(f.error), "filter error bound does not hold");
-  const std::optional<int> s = certain_sign(f);
-  require(!s || *s == fuzz::sign_of(exact), "filter claims a wrong sign");
-}
-
 // A cone from the bytes: mostly valid, sometimes deliberately not (then skipped).
 template <int Dim>
 Cone fuzz_cone(fuzz::FuzzInput& in) {
@@ -121,7 +112,7 @@ void run(fuzz::FuzzInput& in) {
   }
   bool expected = regular;
   const FaceGradient<Filtered, Dim> quick = face_gradient<Filtered, Dim>(face);
-  check_filter(quick.det, det);
+  fuzz::check_filter_bound(quick.det, det);
   std::vector<BasicCone<Rational>> exact_cones;
   for (const Cone& c : cones) {
     BasicCone<Rational> e;
@@ -141,7 +132,7 @@ void run(fuzz::FuzzInput& in) {
     const Rational used = e.speed * e.speed * quadratic;
     if (regular && used > bound) expected = false;
     // The kernel's margin is det^2 (bound - used): same sign, checked against the filter.
-    if (regular) check_filter(cone_margin(quick, c), det * det * (bound - used));
+    if (regular) fuzz::check_filter_bound(cone_margin(quick, c), det * det * (bound - used));
   }
   const bool answer = face_is_causal<Dim, double, double>(face, std::span<const Cone>(cones));
   require(answer == expected, "face_is_causal (doubles) disagrees with the reference");

@@ -14,16 +14,6 @@ namespace {
 using namespace tents;
 using tents::fuzz::require;
 
-// |exact - value| <= error, checked exactly (when the filter's numbers are finite).
-void check_filter_bound(const Filtered& f, const Rational& exact) {
-  if (!std::isfinite(f.value) || !std::isfinite(f.error)) return;
-  Rational gap = to_rational(f.value) - exact;
-  if (gap < 0) gap = -gap;
-  require(gap <= to_rational(f.error), "filter error bound does not hold");
-  const std::optional<int> s = certain_sign(f);
-  require(!s || *s == fuzz::sign_of(exact), "filter claims a wrong sign");
-}
-
 template <int D>
 void run(fuzz::FuzzInput& in) {
   const std::vector<double> flat = fuzz::fuzz_points(in, D + 1, D);
@@ -44,7 +34,7 @@ void run(fuzz::FuzzInput& in) {
   const Rational exact = fuzz::reference_determinant(rows);
   const int expected = fuzz::sign_of(exact);
 
-  check_filter_bound(orientation_determinant<Filtered, D>(p), exact);
+  fuzz::check_filter_bound(orientation_determinant<Filtered, D>(p), exact);
   const Dyadic dyadic = orientation_determinant<Dyadic, D>(p);
   require(dyadic.overflow() || dyadic.sign() == expected, "dyadic stage gives a wrong sign");
   require(orientation_determinant<Rational, D>(p) == exact, "cofactor determinant is wrong");
