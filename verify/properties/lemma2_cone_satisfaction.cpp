@@ -43,19 +43,13 @@ RC_GTEST_PROP(Lemma2_ConeSatisfaction, EveryFaceCausalAtEveryVertex, ()) {
                        "the apex of tent " + std::to_string(t.id) + " carries the wrong cone");
     }
     long faces = 0;
-    for (std::size_t s = 0; s < sink.simplices.size(); ++s) {
-      const auto& simplex = sink.simplices[s];
-      for (std::size_t drop = 0; drop < simplex.size(); ++drop) {
-        std::vector<long> face;
-        for (std::size_t i = 0; i < simplex.size(); ++i) {
-          if (i != drop) face.push_back(simplex[i]);
-        }
-        if (sink.vertical(face)) continue;
-        ++faces;
-        TENTS_PROP_CHECK(sc, sink.causal(face),
-                         "a face of simplex " + std::to_string(s) + " (tent " +
-                             std::to_string(sink.simplex_tent[s]) + ") is not causal");
-      }
+    for (const FaceUse& use : faces_of(sink)) {
+      if (sink.vertical(use.face)) continue;
+      ++faces;
+      const long s = use.simplices.front();
+      TENTS_PROP_CHECK(sc, sink.causal(use.face),
+                       "a face of simplex " + std::to_string(s) + " (tent " +
+                           std::to_string(sink.simplex_tent[s]) + ") is not causal");
     }
     RC_CLASSIFY(run->result.stats.adjustments > 0, "apex adjusted");
     RC_CLASSIFY(faces == 0, "no faces");
