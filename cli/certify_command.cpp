@@ -2,6 +2,7 @@
 
 #include <iostream>
 #include <sstream>
+#include <tuple>
 
 #include "exit_codes.hpp"
 #include "field_options.hpp"
@@ -18,6 +19,8 @@ struct CertifyArguments {
   std::string mesh;
   long k = -1;
   std::string domain_volume;
+  std::string domain;  // --domain SPACE_MESH
+  std::string t0, t1;
   std::string report;
   std::string order;
   std::string numbers = "exact";
@@ -42,6 +45,14 @@ int run_certify(const CertifyArguments& args) {
       throw InputError("--domain-volume", 0,
                        "'" + args.domain_volume + "' is not a positive number");
     options.domain_volume = *v;
+  }
+  if (!args.domain.empty()) options.domain = read_space_mesh(args.domain);
+  for (const auto& [text, target, name] :
+       {std::tuple{&args.t0, &options.t0, "--t0"}, std::tuple{&args.t1, &options.t1, "--t1"}}) {
+    if (text->empty()) continue;
+    const auto v = parse_rational(*text);
+    if (!v) throw InputError(name, 0, "'" + *text + "' is not a number (decimal or p/q)");
+    *target = *v;
   }
   if (args.numbers != "exact" && args.numbers != "double") {
     throw InputError("--numbers", 0, "expected 'exact' or 'double', got '" + args.numbers + "'");
@@ -81,6 +92,11 @@ void add_certify_command(CLI::App& app, int* exit_code) {
   certify->add_option("--k", args->k, "Largest coupled group allowed (part of the verdict)");
   certify->add_option("--domain-volume", args->domain_volume,
                       "Space domain measure V: the total volume must be V x slab height");
+  certify->add_option("--domain", args->domain,
+                      "The space mesh the slab covers (its times section: the initial front); "
+                      "proves coverage (docs/certificate.md)");
+  certify->add_option("--t0", args->t0, "The slab's flat bottom (default: the smallest time)");
+  certify->add_option("--t1", args->t1, "The slab's top (default: the largest time)");
   certify->add_option("--report", args->report, "Write the JSON report");
   certify->add_option("--order", args->order, "Write the solve schedule: simplex group level");
   certify->add_option("--numbers", args->numbers,
@@ -91,6 +107,7 @@ void add_certify_command(CLI::App& app, int* exit_code) {
   certify->footer(
       "Examples:\n"
       "  tents certify slab.stm\n"
+      "  tents certify slab.stm --domain space.sm --t1 1\n"
       "  tents certify slab.msh --wave-speed 2 --k 6 --domain-volume 3/4 --order order.txt\n"
       "  tents certify ngstents.vtk --wave-speed 1 --numbers double");
   certify->callback([args, exit_code] { *exit_code = run_certify(*args); });

@@ -208,7 +208,22 @@ int run_pitch(const PitchArguments& args) {
     // hold anisotropic or wave-speed cones exactly.
     certify_options.cones = sink.exact_cones();
     certify_options.max_group = mesh.largest_star();  // Lemma 3: k <= the largest star
-    certify_options.domain_volume = mesh.measure();
+    // The domain as the kernel pitched it: its double coordinates and initial front, so that
+    // coverage is proved for the slab the kernel was asked for (docs/certificate.md).
+    SpaceMeshData domain = data;
+    domain.coordinates.clear();
+    for (int v = 0; v < mesh.vertex_count(); ++v) {
+      for (const double x : mesh.point(v)) domain.coordinates.push_back(to_rational(x));
+    }
+    if (!times.empty()) {
+      domain.times = std::vector<Rational>();
+      for (const double t : times) domain.times->push_back(to_rational(t));
+    } else {
+      domain.times.reset();
+      certify_options.t0 = to_rational(start);
+    }
+    certify_options.t1 = to_rational(options.end_time);
+    certify_options.domain = std::move(domain);
     const verify::Certificate certificate =
         verify::certify(read_spacetime_mesh(args.output), certify_options);
     report["certified"] = certificate.certified;

@@ -241,7 +241,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const verify::Certificate c = verify::certify(mesh, options);
   const Reference r = reference(points, simplices, cones);
   require(c.zero_volume == r.zero_volume, "certify: zero-volume count differs");
-  require(c.nonconforming_faces == r.nonconforming, "certify: non-conforming count differs");
+  // Cracks (overlapping boundary faces) are non-conforming too; the reference counts faces.
+  require(c.nonconforming_faces - c.cracked_faces == r.nonconforming,
+          "certify: non-conforming count differs");
   require(c.interior_faces == r.interior && c.boundary_faces == r.boundary,
           "certify: interior/boundary face counts differ");
   require(c.causal_faces == r.causal, "certify: causal count differs");

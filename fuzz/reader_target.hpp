@@ -59,7 +59,8 @@ inline void check_message(const InputError& e) {
   const std::string message = e.what();
   // TENTS_FUZZ_MESSAGES=1 on a replay lists the messages a corpus reaches (for the unit
   // tests that name every bad-input class).
-  if (std::getenv("TENTS_FUZZ_MESSAGES") != nullptr) std::fprintf(stderr, "message: %s\n", e.what());
+  if (std::getenv("TENTS_FUZZ_MESSAGES") != nullptr)
+    std::fprintf(stderr, "message: %s\n", e.what());
   require(!message.empty(), "InputError without a message");
   require(message.find_first_of("\r\n") == std::string::npos, "InputError message spans lines");
   for (const char c : message) {
@@ -78,9 +79,10 @@ inline void check_certificate(const verify::Certificate& c) {
           "certify: per-simplex arrays have the wrong size");
   require(c.zero_volume <= c.simplices, "certify: more zero volumes than simplices");
   require(!c.acyclic || c.simplices == 0 || c.levels >= 1, "certify: acyclic without levels");
-  require(c.certified == (c.zero_volume == 0 && c.nonconforming_faces == 0 && c.acyclic && c.k_ok &&
-                          c.volume_ok),
-          "certify: verdict inconsistent with its parts");
+  require(
+      c.certified == (c.simplices > 0 && c.zero_volume == 0 && c.nonconforming_faces == 0 &&
+                      c.winding_faces == 0 && c.acyclic && c.k_ok && c.coverage_ok.value_or(true)),
+      "certify: verdict inconsistent with its parts");
 }
 
 template <class Reader>

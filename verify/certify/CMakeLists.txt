@@ -6,6 +6,7 @@ add_library(tents_certify STATIC
   src/weld.cpp
   src/volumes.cpp
   src/face_table.cpp
+  src/coverage.cpp
   src/causality.cpp
   src/groups.cpp
   src/order.cpp
@@ -18,6 +19,7 @@ target_link_libraries(tents_certify PUBLIC tents_kernel)
 if(TENTS_BUILD_TESTS)
   add_executable(certify_tests
     tests/tent_mesh_test.cpp
+    tests/coverage_test.cpp
     tests/mutation_test.cpp
     tests/rational_test.cpp
     tests/dimensions_test.cpp

@@ -25,7 +25,7 @@ RC_GTEST_PROP(Certifier, OrderIsTopological, ()) {
   run_case(sc, [&] {
     const auto run = pitch_scenario(sc);
     const CollectingSink& sink = run->sink;
-    const verify::Certificate c = certify_sink(sink);
+    const verify::Certificate c = certify_pitched(*run, sc);
     TENTS_PROP_CHECK(sc, c.acyclic, "the group graph has a cycle");
     long checked = 0;
     for (const FaceUse& use : faces_of(sink)) {

@@ -48,7 +48,7 @@ RC_GTEST_PROP(Lemma1_Validity, PositiveVolumeAndHeightBound, ()) {
       TENTS_PROP_CHECK(sc, sink.orientation(s) == 1,
                        "simplex " + std::to_string(s) + " is not positively oriented");
     }
-    const verify::Certificate c = certify_sink(sink);
+    const verify::Certificate c = certify_pitched(*run, sc);
     TENTS_PROP_CHECK(sc, c.zero_volume == 0, "the certifier finds a zero-volume simplex");
     TENTS_PROP_CHECK(sc, sink.simplices.empty() || c.smallest_volume > 0,
                      "smallest volume not positive");

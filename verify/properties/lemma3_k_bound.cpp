@@ -63,7 +63,7 @@ RC_GTEST_PROP(Lemma3_KBound, CertifierGroupsAreTheTents, ()) {
       TENTS_PROP_CHECK(sc, run->result.completed, "the front got stuck before T");
     }
     const long k = run->mesh.largest_star();
-    const verify::Certificate c = certify_sink(sink, k);
+    const verify::Certificate c = certify_pitched(*run, sc, k);
     TENTS_PROP_CHECK(sc, c.certified,
                      "the kernel's output does not certify with --k " + std::to_string(k));
     TENTS_PROP_CHECK(

@@ -70,7 +70,7 @@ RC_GTEST_PROP(Lemma4_Degree, OneDimensionKIsTwo, ()) {
   run_case(sc, [&] {
     const auto run = pitch_scenario(sc);
     const long expected = run->mesh.simplex_count() >= 2 ? 2 : 1;
-    const verify::Certificate c = certify_sink(run->sink, 2);
+    const verify::Certificate c = certify_pitched(*run, sc, 2);
     TENTS_PROP_CHECK(sc, c.certified, "1D output does not certify with --k 2");
     if (run->result.completed) {
       TENTS_PROP_CHECK(sc, c.k == expected, "certifier k = " + std::to_string(c.k));
@@ -133,7 +133,7 @@ RC_GTEST_PROP(Lemma4_Degree, OneDimensionSplitGivesKOne, ()) {
       }
       first += static_cast<std::size_t>(size);
     }
-    const verify::Certificate c = certify_sink(sink, 2);
+    const verify::Certificate c = certify_pitched(*run, sc, 2);
     TENTS_PROP_CHECK(sc, c.certified, "split output does not certify with --k 2");
     TENTS_PROP_CHECK(sc, c.groups == static_cast<long>(sink.tents.size()) + split,
                      "certifier groups != tents + split tents");

@@ -72,6 +72,34 @@ verify::Certificate certify_sink(const CollectingSink& sink, std::optional<long>
   return verify::certify(support::to_spacetime_data(sink), options);
 }
 
+verify::Certificate certify_pitched(const Pitched& run, const Scenario& sc,
+                                    std::optional<long> max_group) {
+  verify::CertifyOptions options;
+  options.max_group = max_group;
+  if (run.result.completed) {
+    SpaceMeshData domain;
+    domain.file = "scenario";
+    domain.dimension = run.mesh.dimension();
+    for (int v = 0; v < run.mesh.vertex_count(); ++v) {
+      for (const double x : run.mesh.point(v)) domain.coordinates.push_back(to_rational(x));
+      domain.vertex_lines.push_back(0);
+    }
+    for (int s = 0; s < run.mesh.simplex_count(); ++s) {
+      for (const int v : run.mesh.simplex(s)) domain.simplices.push_back(v);
+      domain.simplex_lines.push_back(0);
+    }
+    if (sc.flat()) {
+      options.t0 = Rational(0);  // pitch_scenario starts a flat front at 0
+    } else {
+      domain.times.emplace();
+      for (const double t : sc.initial_times) domain.times->push_back(to_rational(t));
+    }
+    options.t1 = to_rational(sc.end_time);
+    options.domain = std::move(domain);
+  }
+  return verify::certify(support::to_spacetime_data(run.sink), options);
+}
+
 Rational expected_slab_volume(const SpaceMesh& mesh, const std::vector<double>& times,
                               double end_time) {
   return with_dimension(mesh.dimension(), [&](auto d) {

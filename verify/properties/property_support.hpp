@@ -61,6 +61,11 @@ std::unique_ptr<Pitched> pitch_scenario(const Scenario& scenario);
 verify::Certificate certify_sink(const CollectingSink& sink, std::optional<long> max_group = {},
                                  std::optional<Rational> domain_volume = {});
 
+// Certifies a pitched scenario; a completed slab also against its domain (the space mesh as
+// the kernel used it, the initial front, the top T): coverage is then part of the verdict.
+verify::Certificate certify_pitched(const Pitched& run, const Scenario& scenario,
+                                    std::optional<long> max_group = {});
+
 // The exact space-time volume of the slab between the initial front and T:
 // sum over elements K of |K| * (T - mean of the initial times on K).
 Rational expected_slab_volume(const SpaceMesh& mesh, const std::vector<double>& initial_times,

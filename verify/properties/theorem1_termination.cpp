@@ -59,9 +59,9 @@ RC_GTEST_PROP(Theorem1_Termination, FinishesWithinBound, ()) {
                        "vertex " + std::to_string(v) + " ends below T (front not flat)");
     }
     const Rational expected = expected_slab_volume(mesh, sc.initial_times, sc.end_time);
-    std::optional<Rational> domain;
-    if (sc.flat()) domain = mesh.measure();
-    const verify::Certificate c = certify_sink(sink, mesh.largest_star(), domain);
+    const verify::Certificate c = certify_pitched(*run, sc, mesh.largest_star());
+    TENTS_PROP_CHECK(sc, c.coverage_ok.value_or(false),
+                     "the output does not cover the domain's slab exactly once (--domain)");
     TENTS_PROP_CHECK(sc, c.total_volume == expected,
                      "total volume " + approximate_decimal(c.total_volume) + " != slab " +
                          approximate_decimal(expected));

@@ -46,10 +46,32 @@ void check_shape(const SpaceTimeMeshData& mesh) {
   }
 }
 
+// The domain and slab numbers take the same path as the mesh's: the double path only when
+// each of them is exactly a double.
+bool domain_is_doubles(const CertifyOptions& options) {
+  double d = 0.0;
+  for (const auto& x : {options.t0, options.t1}) {
+    if (x && !exactly_double(*x, &d)) return false;
+  }
+  if (!options.domain) return true;
+  for (const Rational& x : options.domain->coordinates) {
+    if (!exactly_double(x, &d)) return false;
+  }
+  if (options.domain->times) {
+    for (const Rational& x : *options.domain->times) {
+      if (!exactly_double(x, &d)) return false;
+    }
+  }
+  return true;
+}
+
 template <int N, class Input>
 void decide(const Work<Input>& work, const CertifyOptions& options, Certificate& out) {
-  decide_volumes<N>(work, options, out);  // 1 and 6
+  std::vector<signed char> orientation;
+  decide_volumes<N>(work, options, out, orientation);  // 1
   const FaceTable table = build_face_table(work.simplices, N, options, out);
+  check_coverage<N>(work, table, orientation, options, out);  // 6, cracks, winding
+  out.nonconforming_faces += out.cracked_faces;
   const std::vector<FaceDecision> decisions = decide_faces<N>(work, table);  // 2 and 3
   for (std::size_t f = 0; f < decisions.size(); ++f) {
     const FaceDecision& d = decisions[f];
@@ -101,6 +123,15 @@ void run(Work<Input>& work, const CertifyOptions& options, Certificate& out) {
 
 Certificate certify(const SpaceTimeMeshData& mesh, const CertifyOptions& options) {
   check_shape(mesh);
+  if (options.domain && options.domain_volume) {
+    throw InputError("--domain", 0, "give --domain or --domain-volume, not both");
+  }
+  if (options.domain && options.domain->times && options.t0) {
+    throw InputError("--t0", 0, "the domain has a times section (the initial front): no --t0");
+  }
+  if ((options.t0 || options.t1) && !options.domain && !options.domain_volume) {
+    throw InputError("--t0", 0, "--t0 / --t1 describe the slab for --domain or --domain-volume");
+  }
   const std::vector<ExactCone> cones = resolve_cones(mesh, options);
   Certificate out;
   out.vertices = static_cast<long>(mesh.vertex_count());
@@ -111,7 +142,8 @@ Certificate certify(const SpaceTimeMeshData& mesh, const CertifyOptions& options
   const FilterStats before = filter_stats();
   // Fast path: exact doubles in, filtered predicates with exact fallback. Either path
   // decides exactly the same; only the cost differs.
-  if (options.numbers_as_doubles || all_exact_doubles(mesh, cones)) {
+  if (options.numbers_as_doubles ||
+      (all_exact_doubles(mesh, cones) && domain_is_doubles(options))) {
     out.arithmetic = "filtered doubles";
     Work<double> work = prepare_doubles(mesh, cones);
     run(work, options, out);
@@ -132,8 +164,12 @@ Certificate certify(const SpaceTimeMeshData& mesh, const CertifyOptions& options
          {},
          "k = " + std::to_string(out.k) + " > K = " + std::to_string(*options.max_group)});
   }
-  out.certified = out.zero_volume == 0 && out.nonconforming_faces == 0 && out.acyclic && out.k_ok &&
-                  out.volume_ok;
+  if (out.simplices == 0) {
+    out.violations.push_back({"empty", -1, -1, {}, "the mesh has no simplices"});
+  }
+  out.certified = out.simplices > 0 && out.zero_volume == 0 && out.nonconforming_faces == 0 &&
+                  out.winding_faces == 0 && out.acyclic && out.k_ok &&
+                  out.coverage_ok.value_or(true);
   return out;
 }
 

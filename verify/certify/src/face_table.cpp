@@ -71,6 +71,7 @@ FaceTable build_face_table(const std::vector<int>& simplices, int n, const Certi
     const FaceRecord& a = records[begin];
     if (end - begin == 1) {
       ++table.boundary;
+      table.boundary_faces.push_back({a.key(), a.simplex, a.local});
     } else if (end - begin == 2) {
       const FaceRecord& b = records[begin + 1];
       table.interior.push_back({a.key(), {a.simplex, b.simplex}, {a.local, b.local}});

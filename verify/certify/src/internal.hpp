@@ -38,9 +38,17 @@ struct SharedFace {
   std::array<int, 2> local;
 };
 
+// A face in one simplex only: on the slab's boundary, or a crack (coverage.cpp decides).
+struct BoundaryFace {
+  FaceKey key;
+  int simplex;
+  int local;
+};
+
 struct FaceTable {
   std::vector<SharedFace> interior;  // faces in exactly two simplices
-  long boundary = 0;                 // faces in one simplex
+  std::vector<BoundaryFace> boundary_faces;
+  long boundary = 0;  // faces in one simplex
 };
 
 // What is decided about one interior face.
@@ -70,10 +78,19 @@ std::vector<ExactCone> resolve_cones(const SpaceTimeMeshData& mesh, const Certif
 template <class Input>
 long weld(Work<Input>& work);
 
-// Per-simplex volume sign, smallest and total volume, slab height, zero-volume violations.
-// Fills bad[s] = 1 for a simplex with zero volume.
+// Per-simplex volume sign (orientation[s]: the sign of the determinant in the file's vertex
+// order), smallest and total volume, slab height, zero-volume violations.
 template <int N, class Input>
-void decide_volumes(const Work<Input>& work, const CertifyOptions& options, Certificate& out);
+void decide_volumes(const Work<Input>& work, const CertifyOptions& options, Certificate& out,
+                    std::vector<signed char>& orientation);
+
+// Decision 6 and the checks behind it (coverage.cpp, docs/certificate.md): cracks, winding
+// around interior codimension-2 faces, and coverage of the domain or slab when asked.
+// Runs after decide_volumes (it compares out.total_volume).
+template <int N, class Input>
+void check_coverage(const Work<Input>& work, const FaceTable& table,
+                    const std::vector<signed char>& orientation, const CertifyOptions& options,
+                    Certificate& out);
 
 // Faces as sorted vertex-id tuples: sort and scan. Faces in more than two simplices are
 // non-conforming violations here; simplices listing a vertex twice (welded) are skipped.

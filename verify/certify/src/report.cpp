@@ -65,7 +65,8 @@ void write_summary(const Certificate& c, std::ostream& out) {
   out << "  1 volumes: " << c.zero_volume << " zero; smallest "
       << exact_and_decimal(c.smallest_volume) << "\n";
   out << "  2 conformity: " << c.interior_faces << " interior faces, " << c.boundary_faces
-      << " boundary faces, " << c.nonconforming_faces << " non-conforming\n";
+      << " boundary faces, " << c.nonconforming_faces << " non-conforming (" << c.cracked_faces
+      << " in cracks); " << c.winding_faces << " codimension-2 faces not wound once\n";
   out << "  3 causality: " << c.causal_faces << " causal, " << c.noncausal_faces
       << " non-causal interior faces; largest slope ratio " << shortest(c.largest_slope_ratio)
       << " (non-vertical faces; evaluated in doubles for information, the decisions are exact)\n";
@@ -76,9 +77,20 @@ void write_summary(const Certificate& c, std::ostream& out) {
       << "\n";
   out << "  6 coverage: total volume " << exact_and_decimal(c.total_volume) << ", slab height "
       << exact_and_decimal(c.slab_height);
-  if (c.domain_volume) {
-    out << "; domain volume " << exact_text(*c.domain_volume)
-        << (c.volume_ok ? ", matches" : ", MISMATCH");
+  if (c.domain_volume) out << "; domain volume " << exact_text(*c.domain_volume);
+  out << "\n    " << c.coverage;
+  if (c.coverage_ok) {
+    out << (*c.coverage_ok ? ": covered exactly once" : ": NOT COVERED") << " (slab "
+        << exact_text(c.t0) << " to " << exact_text(c.t1) << "; boundary faces: " << c.bottom_faces
+        << " bottom, " << c.top_faces << " top, " << c.lateral_faces << " lateral, "
+        << c.open_boundary_faces << " elsewhere; " << c.outside_domain
+        << " simplices outside the region";
+    if (c.coverage == "domain") out << "; " << c.domain_components << " domain components";
+    out << ")";
+    if (c.coverage == "domain-volume") {
+      out << "\n    (weaker than --domain: every vertical segment of the slab is covered a whole "
+             "number of times, their integral is the domain volume)";
+    }
   }
   out << "\n";
   out << "  predicates: " << c.filter_decisions << " decided by the filter, " << c.exact_decisions
@@ -125,6 +137,18 @@ void write_json_report(const Certificate& c, std::ostream& out) {
   out << "  \"domain_volume\": " << (c.domain_volume ? json_rational(*c.domain_volume) : "null")
       << ",\n";
   out << "  \"volume_ok\": " << yes(c.volume_ok) << ",\n";
+  out << "  \"coverage\": " << quoted(c.coverage) << ",\n";
+  out << "  \"coverage_ok\": " << (c.coverage_ok ? yes(*c.coverage_ok) : "null") << ",\n";
+  out << "  \"t0\": " << json_rational(c.t0) << ",\n";
+  out << "  \"t1\": " << json_rational(c.t1) << ",\n";
+  out << "  \"bottom_faces\": " << c.bottom_faces << ",\n";
+  out << "  \"top_faces\": " << c.top_faces << ",\n";
+  out << "  \"lateral_faces\": " << c.lateral_faces << ",\n";
+  out << "  \"open_boundary_faces\": " << c.open_boundary_faces << ",\n";
+  out << "  \"outside_domain\": " << c.outside_domain << ",\n";
+  out << "  \"domain_components\": " << c.domain_components << ",\n";
+  out << "  \"cracked_faces\": " << c.cracked_faces << ",\n";
+  out << "  \"winding_faces\": " << c.winding_faces << ",\n";
   out << "  \"filter_decisions\": " << c.filter_decisions << ",\n";
   out << "  \"exact_decisions\": " << c.exact_decisions << ",\n";
   out << "  \"filter_share\": " << json_double(filter_share(c)) << ",\n";

@@ -1,5 +1,5 @@
-// Decision 1 (every simplex has non-zero volume, the smallest volume) and decision 6
-// (coverage: the exact total volume against domain volume x slab height).
+// Decision 1 (every simplex has non-zero volume, the smallest volume) and the exact
+// volumes decision 6 compares with the region's (coverage.cpp).
 //
 // The volume of a simplex with points p_0..p_D in R^D (D = n + 1, time last) is
 // |det[p_1 - p_0; ...; p_D - p_0]| / D!. Its sign is the orientation; either sign is fine
@@ -69,38 +69,48 @@ long factorial(int d) {
   return d <= 1 ? 1 : d * factorial(d - 1);
 }
 
+// The exact determinants of every simplex, in units that make them cheap: fixed-point
+// integers for doubles, rationals otherwise; `unit` converts a determinant to a volume.
+template <int N, class Input>
+struct ExactDeterminants {
+  static constexpr int D = N + 1;
+  using Exact = std::conditional_t<std::is_same_v<Input, double>, Integer, Rational>;
+  FixedPoint fixed;
+  Rational unit{1};
+  const std::vector<Exact>* coordinates = nullptr;
+  Matrix<Exact, D> rows;
+
+  explicit ExactDeterminants(const Work<Input>& work) {
+    if constexpr (std::is_same_v<Input, double>) {
+      fixed = to_fixed_point(work.coordinates);
+      Integer power(1);
+      power <<= static_cast<unsigned>(fixed.exponent * D);
+      unit = Rational(Integer(1), power * factorial(D));
+      coordinates = &fixed.values;
+    } else {
+      unit = Rational(1, factorial(D));
+      coordinates = &work.coordinates;
+    }
+  }
+  Exact operator()(const int* ids) { return simplex_determinant<D>(*coordinates, ids, rows); }
+};
+
 }  // namespace
 
 template <int N, class Input>
-void decide_volumes(const Work<Input>& work, const CertifyOptions& options, Certificate& out) {
-  constexpr int D = N + 1;
-  using Exact = std::conditional_t<std::is_same_v<Input, double>, Integer, Rational>;
-  FixedPoint fixed;
-  Rational unit(1);  // the volume of determinant 1 in Exact's units
-  if constexpr (std::is_same_v<Input, double>) {
-    fixed = to_fixed_point(work.coordinates);
-    Integer power(1);
-    power <<= static_cast<unsigned>(fixed.exponent * D);
-    unit = Rational(Integer(1), power * factorial(D));
-  } else {
-    unit = Rational(1, factorial(D));
-  }
-  const std::vector<Exact>& coordinates = [&]() -> const std::vector<Exact>& {
-    if constexpr (std::is_same_v<Input, double>) {
-      return fixed.values;
-    } else {
-      return work.coordinates;
-    }
-  }();
-
+void decide_volumes(const Work<Input>& work, const CertifyOptions& options, Certificate& out,
+                    std::vector<signed char>& orientation) {
+  ExactDeterminants<N, Input> determinants(work);
+  using Exact = typename ExactDeterminants<N, Input>::Exact;
   Exact total(0), smallest(0);
   Input t_min = 0, t_max = 0;
   bool first = true;
   const long simplices = work.simplex_count();
-  Matrix<Exact, D> rows;
+  orientation.assign(static_cast<std::size_t>(simplices), 0);
   for (long s = 0; s < simplices; ++s) {
     const int* ids = work.simplices.data() + s * (N + 2);
-    Exact det = simplex_determinant<D>(coordinates, ids, rows);
+    Exact det = determinants(ids);
+    orientation[s] = static_cast<signed char>(det.sign());
     if (det.sign() < 0) det = -det;
     if (det.sign() == 0) {
       ++out.zero_volume;
@@ -117,27 +127,14 @@ void decide_volumes(const Work<Input>& work, const CertifyOptions& options, Cert
       first = false;
     }
   }
-  out.total_volume = Rational(total) * unit;
-  out.smallest_volume = Rational(smallest) * unit;
+  out.total_volume = Rational(total) * determinants.unit;
+  out.smallest_volume = Rational(smallest) * determinants.unit;
   out.slab_height = Rational(t_max) - Rational(t_min);
-  if (options.domain_volume) {
-    const Rational expected = *options.domain_volume * out.slab_height;
-    out.volume_ok = out.total_volume == expected;
-    if (!out.volume_ok) {
-      out.violations.push_back({"volume-mismatch",
-                                -1,
-                                -1,
-                                {},
-                                "total " + exact_text(out.total_volume) + ", expected " +
-                                    exact_text(expected) + " = domain " +
-                                    exact_text(*options.domain_volume) + " x height " +
-                                    exact_text(out.slab_height)});
-    }
-  }
 }
 
-#define TENTS_INSTANTIATE(N, T) \
-  template void decide_volumes<N, T>(const Work<T>&, const CertifyOptions&, Certificate&);
+#define TENTS_INSTANTIATE(N, T)                                                           \
+  template void decide_volumes<N, T>(const Work<T>&, const CertifyOptions&, Certificate&, \
+                                     std::vector<signed char>&);
 TENTS_INSTANTIATE(1, double)
 TENTS_INSTANTIATE(2, double)
 TENTS_INSTANTIATE(3, double)

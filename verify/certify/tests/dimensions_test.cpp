@@ -102,6 +102,7 @@ TEST(Dimensions, WeldingJoinsASoup) {
                                       {q("0"), q("1")}},
                                      {{0, 1, 2}, {3, 4, 5}});
   CertifyOptions options = wave_speed_one();
+  options.weld = false;
   const Certificate unwelded = certify(soup, options);
   EXPECT_EQ(unwelded.interior_faces, 0);
   EXPECT_EQ(unwelded.levels, 1);

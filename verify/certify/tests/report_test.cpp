@@ -35,7 +35,9 @@ TEST(Report, SummaryJsonAndOrder) {
 TEST(Report, ViolationsInJson) {
   SpaceTimeMeshData mesh = capped_slab();
   set_vertex(mesh, 3, {q("1"), q("0")});
-  const Certificate c = certify(mesh, wave_speed_one());
+  CertifyOptions options = wave_speed_one();
+  options.weld = false;  // vertex 3 now repeats vertex 1: keep the ids apart
+  const Certificate c = certify(mesh, options);
   std::ostringstream summary, json;
   write_summary(c, summary);
   write_json_report(c, json);

@@ -29,14 +29,20 @@ namespace tents::verify {
 using ExactCone = BasicCone<Rational>;
 
 struct CertifyOptions {
-  std::optional<long> max_group;          // --k K
+  std::optional<long> max_group;  // --k K
+  // Coverage (docs/certificate.md). --domain: the space mesh the slab covers; its `times`
+  // section, when present, is the bottom of the slab (the initial front). --domain-volume:
+  // only the domain's measure, a weaker statement. --t0 / --t1: the slab's bottom (flat) and
+  // top; without them the extreme times of the mesh.
+  std::optional<SpaceMeshData> domain;
   std::optional<Rational> domain_volume;  // --domain-volume V
+  std::optional<Rational> t0, t1;
   // The cone at every vertex when the file carries none (or to override it); empty: use
   // the file's per-vertex slopes/metrics. One entry: the same cone everywhere.
   std::vector<ExactCone> cones;
   bool numbers_as_doubles = false;  // --numbers double: round every number first
-  bool weld = false;                // merge points with exactly equal coordinates
-  int max_reported = 10;            // violations listed per kind
+  bool weld = true;       // merge points with exactly equal coordinates (a crack otherwise)
+  int max_reported = 10;  // violations listed per kind
 };
 
 struct Violation {
@@ -64,7 +70,9 @@ struct Certificate {
   Rational smallest_volume;  // smallest |volume| over the simplices
   long interior_faces = 0;
   long boundary_faces = 0;
-  long nonconforming_faces = 0;  // in > 2 simplices or both opposite vertices on one side
+  long nonconforming_faces = 0;  // in > 2 simplices, both opposite vertices on one side, cracks
+  long cracked_faces = 0;        // boundary faces overlapping another in one hyperplane (cracks)
+  long winding_faces = 0;        // interior codimension-2 faces not wound around exactly once
   long causal_faces = 0;
   long noncausal_faces = 0;
   // The largest (face slope / cone bound) over interior faces, as a double: > 1 means the
@@ -83,6 +91,16 @@ struct Certificate {
   Rational slab_height;                   // max t - min t
   std::optional<Rational> domain_volume;  // when --domain-volume was given
   bool volume_ok = true;                  // when --domain-volume was given
+
+  // Coverage: "domain" (--domain: the theorem of docs/certificate.md), "domain-volume" (the
+  // weaker statement), or "not asked".
+  std::string coverage = "not asked";
+  std::optional<bool> coverage_ok;  // set when asked
+  Rational t0, t1;                  // the slab's extent used (bottom: flat, or the front)
+  long domain_components = 0;       // facet-connected components of the --domain mesh
+  long bottom_faces = 0, top_faces = 0, lateral_faces = 0;
+  long open_boundary_faces = 0;  // boundary faces on none of them: holes, cracks
+  long outside_domain = 0;       // simplices not inside the region
 
   std::vector<long> group_of;  // per simplex, groups numbered 0.. in solve order
   std::vector<long> level_of;  // per simplex, the level of its group (-1: on or after a cycle)

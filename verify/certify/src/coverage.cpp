@@ -1,0 +1,781 @@
+// Decision 6, coverage, and the checks that make the face table trustworthy: cracks (an
+// interior face hiding as two boundary faces) and the winding of the simplices around every
+// interior codimension-2 face. docs/certificate.md states the theorem these checks prove and
+// its argument; the comments here say which step each check is.
+
+#include <algorithm>
+#include <functional>
+#include <map>
+#include <numeric>
+#include <string>
+
+#include "internal.hpp"
+#include "overlap.hpp"
+#include "tents/number/error.hpp"
+
+namespace tents::verify::detail {
+namespace {
+
+template <class Input>
+Rational exact(const Input& x) {
+  return Rational(x);
+}
+
+// Pairs of simplices whose bounding boxes overlap with positive measure, by a sweep along
+// the first coordinate; `visit(i, j)` for each. Boxes are exact (Input comparisons).
+template <int Dim, class Input, class Visit>
+void overlapping_boxes(const std::vector<Points<Dim, Input>>& simplices, const Visit& visit) {
+  const std::size_t count = simplices.size();
+  std::vector<std::array<Input, Dim>> lo(count), hi(count);
+  for (std::size_t s = 0; s < count; ++s) {
+    lo[s] = hi[s] = simplices[s][0];
+    for (int i = 1; i <= Dim; ++i) {
+      for (int j = 0; j < Dim; ++j) {
+        if (simplices[s][i][j] < lo[s][j]) lo[s][j] = simplices[s][i][j];
+        if (hi[s][j] < simplices[s][i][j]) hi[s][j] = simplices[s][i][j];
+      }
+    }
+  }
+  std::vector<std::size_t> order(count);
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return lo[a][0] < lo[b][0]; });
+  for (std::size_t a = 0; a < count; ++a) {
+    const std::size_t i = order[a];
+    for (std::size_t b = a + 1; b < count && lo[order[b]][0] < hi[i][0]; ++b) {
+      const std::size_t j = order[b];
+      bool apart = false;
+      for (int k = 1; k < Dim && !apart; ++k) apart = !(lo[j][k] < hi[i][k] && lo[i][k] < hi[j][k]);
+      if (!apart) visit(i, j);
+    }
+  }
+}
+
+FaceKey sorted_key(const int* ids, int count) {
+  FaceKey key{-1, -1, -1, -1};
+  for (int i = 0; i < count; ++i) key[i] = ids[i];
+  std::sort(key.begin(), key.begin() + count);
+  return key;
+}
+
+// ---------------------------------------------------------------------------------------------
+// The domain (--domain SPACE_MESH), validated here, independently of the kernel's SpaceMesh.
+
+template <class Input>
+struct Domain {
+  int n = 0;
+  std::vector<Input> coordinates;             // n per vertex
+  std::vector<int> simplices;                 // n + 1 per simplex
+  std::vector<Input> bottom;                  // the initial front: one time per vertex
+  std::vector<int> star_begin, star;          // simplices around each vertex (CSR)
+  std::vector<unsigned char> boundary_facet;  // (n + 1) per simplex: facet opposite i
+  std::vector<int> component;                 // per simplex: facet-connected component
+  int components = 0;
+  std::vector<int> by_position;         // vertex ids sorted by coordinates
+  std::vector<Rational> region_volume;  // per component: the prisms' volume
+
+  const Input& coordinate(int v, int j) const {
+    return coordinates[static_cast<std::size_t>(v) * n + j];
+  }
+  const int* simplex(int s) const {
+    return simplices.data() + static_cast<std::size_t>(s) * (n + 1);
+  }
+  int simplex_count() const { return static_cast<int>(simplices.size()) / (n + 1); }
+  int vertex_count() const { return static_cast<int>(coordinates.size()) / n; }
+
+  // Lexicographic order of positions: a < the position of vertex b, and the reverse.
+  bool position_less(const Input* a, int b) const {
+    for (int j = 0; j < n; ++j) {
+      if (a[j] < coordinate(b, j)) return true;
+      if (coordinate(b, j) < a[j]) return false;
+    }
+    return false;
+  }
+  bool vertex_less(int b, const Input* a) const {
+    for (int j = 0; j < n; ++j) {
+      if (coordinate(b, j) < a[j]) return true;
+      if (a[j] < coordinate(b, j)) return false;
+    }
+    return false;
+  }
+  // The vertex at exactly this position, or -1.
+  int find(const Input* position) const {
+    const auto it = std::lower_bound(by_position.begin(), by_position.end(), position,
+                                     [&](int v, const Input* p) { return vertex_less(v, p); });
+    return it != by_position.end() && same(position, *it) ? *it : -1;
+  }
+  bool same(const Input* a, int b) const {
+    for (int j = 0; j < n; ++j) {
+      if (!(a[j] == coordinate(b, j))) return false;
+    }
+    return true;
+  }
+};
+
+template <class Input>
+Input convert(const Rational& x, bool round) {
+  if constexpr (std::is_same_v<Input, double>) {
+    double d = 0.0;
+    if (exactly_double(x, &d)) return d;
+    if (round) return nearest_double(x);
+    // certify.cpp chooses the rational path when a domain number is not a double.
+    throw InputError("--domain", 0, "internal: a domain number is not a double");
+  } else {
+    (void)round;
+    return x;
+  }
+}
+
+template <int N, class Input>
+Domain<Input> build_domain(const SpaceMeshData& mesh, const Input& flat_bottom, const Input& top,
+                           bool round) {
+  const std::string& file = mesh.file;
+  if (mesh.dimension != N) {
+    throw InputError(file, 0,
+                     "the domain has dimension " + std::to_string(mesh.dimension) +
+                         ", the space-time mesh space dimension " + std::to_string(N));
+  }
+  Domain<Input> d;
+  d.n = N;
+  const int vertices = static_cast<int>(mesh.vertex_count());
+  const int simplices = static_cast<int>(mesh.simplex_count());
+  if (simplices == 0) throw InputError(file, 0, "the domain has no simplices");
+  if (mesh.coordinates.size() != static_cast<std::size_t>(vertices) * N ||
+      mesh.simplices.size() != static_cast<std::size_t>(simplices) * (N + 1)) {
+    throw InputError(file, 0, "the domain's coordinate or simplex arrays do not match the counts");
+  }
+  for (std::size_t i = 0; i < mesh.simplices.size(); ++i) {
+    if (mesh.simplices[i] < 0 || mesh.simplices[i] >= vertices) {
+      throw InputError(file, mesh.simplex_lines[i / (N + 1)],
+                       "vertex id " + std::to_string(mesh.simplices[i]) + " out of range");
+    }
+  }
+  for (const Rational& x : mesh.coordinates) d.coordinates.push_back(convert<Input>(x, round));
+  d.simplices = mesh.simplices;
+  const auto line = [&](int s) { return mesh.simplex_lines[static_cast<std::size_t>(s)]; };
+
+  // The bottom of the slab: the domain's `times` (a non-flat initial front), checked to lie
+  // strictly below the top so that the region's interior is connected over each component.
+  if (mesh.times) {
+    if (mesh.times->size() != static_cast<std::size_t>(vertices))
+      throw InputError(file, 0, "the domain's times section does not match its vertices");
+    for (int v = 0; v < vertices; ++v) {
+      d.bottom.push_back(convert<Input>((*mesh.times)[v], round));
+      if (!(d.bottom.back() < top)) {
+        throw InputError(file, mesh.vertex_lines[v],
+                         "the initial time of vertex " + std::to_string(v) +
+                             " is not below the slab's top " + exact_text(exact(top)));
+      }
+    }
+  }
+
+  // Every simplex non-degenerate, oriented positively (swap two ids when negative).
+  std::vector<Points<N, Input>> points(simplices);
+  for (int s = 0; s < simplices; ++s) {
+    int* ids = d.simplices.data() + static_cast<std::size_t>(s) * (N + 1);
+    SimplexPoints<N, Input> p;
+    for (int i = 0; i <= N; ++i) {
+      for (int j = 0; j < N; ++j) p[i][j] = d.coordinate(ids[i], j);
+    }
+    const int sign = orientation_sign<N>(p);
+    if (sign == 0)
+      throw InputError(file, line(s), "domain simplex " + std::to_string(s) + " is degenerate");
+    if (sign < 0) {
+      std::swap(ids[0], ids[1]);
+      std::swap(p[0], p[1]);
+    }
+    points[s] = p;
+  }
+
+  // Facets: in one simplex (boundary) or two on opposite sides; union-find joins across.
+  struct Facet {
+    FaceKey key;
+    int simplex, local;
+    bool operator<(const Facet& o) const {
+      return key != o.key ? key < o.key : simplex < o.simplex;
+    }
+  };
+  std::vector<Facet> facets;
+  facets.reserve(static_cast<std::size_t>(simplices) * (N + 1));
+  for (int s = 0; s < simplices; ++s) {
+    const int* ids = d.simplex(s);
+    for (int skip = 0; skip <= N; ++skip) {
+      int rest[3];
+      for (int i = 0, j = 0; i <= N; ++i) {
+        if (i != skip) rest[j++] = ids[i];
+      }
+      facets.push_back({sorted_key(rest, N), s, skip});
+    }
+  }
+  std::sort(facets.begin(), facets.end());
+  std::vector<int> parent(simplices);
+  std::iota(parent.begin(), parent.end(), 0);
+  const auto root = [&](int s) {
+    while (parent[s] != s) s = parent[s] = parent[parent[s]];
+    return s;
+  };
+  d.boundary_facet.assign(static_cast<std::size_t>(simplices) * (N + 1), 0);
+  for (std::size_t b = 0; b < facets.size();) {
+    std::size_t e = b + 1;
+    while (e < facets.size() && facets[e].key == facets[b].key) ++e;
+    const Facet& f = facets[b];
+    if (e - b == 1) {
+      d.boundary_facet[static_cast<std::size_t>(f.simplex) * (N + 1) + f.local] = 1;
+    } else if (e - b > 2) {
+      throw InputError(file, line(f.simplex),
+                       "a facet of domain simplex " + std::to_string(f.simplex) + " lies in " +
+                           std::to_string(e - b) + " simplices");
+    } else {
+      const Facet& g = facets[b + 1];
+      // Both simplices are positive: the opposite vertices are on opposite sides iff the
+      // facet, read in each simplex's own order, has opposite orientations there; with the
+      // positive orientation that is the same as the vertices lying on opposite sides.
+      SimplexPoints<N, Input> p;
+      int k = 0;
+      for (int i = 0; i < N; ++i) {
+        for (int j = 0; j < N; ++j) p[k][j] = d.coordinate(f.key[i], j);
+        ++k;
+      }
+      const auto side = [&](const Facet& x) {
+        const int v = d.simplex(x.simplex)[x.local];
+        for (int j = 0; j < N; ++j) p[N][j] = d.coordinate(v, j);
+        return orientation_sign<N>(p);
+      };
+      if (side(f) * side(g) >= 0) {
+        throw InputError(file, line(g.simplex),
+                         "domain simplices " + std::to_string(f.simplex) + " and " +
+                             std::to_string(g.simplex) +
+                             " share a facet but lie on the same side of it");
+      }
+      parent[root(f.simplex)] = root(g.simplex);
+    }
+    b = e;
+  }
+
+  // Embedded: no two simplices with overlapping interiors (pairs with overlapping boxes are
+  // decided exactly; a shared facet or vertex separates neighbours at the first try).
+  overlapping_boxes<N, Input>(points, [&](std::size_t i, std::size_t j) {
+    if (interiors_overlap<N, Input>(points[i], points[j])) {
+      throw InputError(file, line(static_cast<int>(j)),
+                       "domain simplices " + std::to_string(i) + " and " + std::to_string(j) +
+                           " overlap: the domain mesh is not embedded");
+    }
+  });
+
+  d.component.resize(simplices);
+  std::vector<int> number(simplices, -1);
+  for (int s = 0; s < simplices; ++s) {
+    int& c = number[root(s)];
+    if (c < 0) c = d.components++;
+    d.component[s] = c;
+  }
+
+  // Stars and the position index.
+  d.star_begin.assign(vertices + 1, 0);
+  for (const int v : d.simplices) ++d.star_begin[v + 1];
+  std::partial_sum(d.star_begin.begin(), d.star_begin.end(), d.star_begin.begin());
+  d.star.resize(d.simplices.size());
+  std::vector<int> fill(d.star_begin.begin(), d.star_begin.end() - 1);
+  for (int s = 0; s < simplices; ++s) {
+    for (int i = 0; i <= N; ++i) d.star[fill[d.simplex(s)[i]]++] = s;
+  }
+  d.by_position.resize(vertices);
+  std::iota(d.by_position.begin(), d.by_position.end(), 0);
+  std::sort(d.by_position.begin(), d.by_position.end(), [&](int a, int b) {
+    return d.position_less(&d.coordinates[static_cast<std::size_t>(a) * N], b);
+  });
+  for (std::size_t i = 1; i < d.by_position.size(); ++i) {
+    const int a = d.by_position[i - 1], b = d.by_position[i];
+    if (d.same(&d.coordinates[static_cast<std::size_t>(a) * N], b) &&
+        d.star_begin[a] != d.star_begin[a + 1] && d.star_begin[b] != d.star_begin[b + 1]) {
+      throw InputError(file, mesh.vertex_lines[b],
+                       "domain vertices " + std::to_string(a) + " and " + std::to_string(b) +
+                           " are the same point");
+    }
+  }
+
+  // The region over each component: sum over its simplices of |sigma| (top - mean bottom).
+  d.region_volume.assign(d.components, Rational(0));
+  Rational factorial(1);
+  for (int i = 2; i <= N; ++i) factorial *= i;
+  for (int s = 0; s < simplices; ++s) {
+    Matrix<Rational, N> rows;
+    const int* ids = d.simplex(s);
+    Rational mean_bottom(0);
+    for (int i = 0; i < N; ++i) {
+      for (int j = 0; j < N; ++j)
+        rows[i][j] = exact(d.coordinate(ids[i + 1], j)) - exact(d.coordinate(ids[0], j));
+    }
+    for (int i = 0; i <= N; ++i)
+      mean_bottom += exact(d.bottom.empty() ? flat_bottom : d.bottom[ids[i]]);
+    mean_bottom /= N + 1;
+    const Rational base = determinant<Rational, N>(rows) / factorial;  // positive
+    d.region_volume[d.component[s]] += base * (exact(top) - mean_bottom);
+  }
+  return d;
+}
+
+// ---------------------------------------------------------------------------------------------
+
+template <int N, class Input>
+class CoverageCheck {
+ public:
+  CoverageCheck(const Work<Input>& work, const FaceTable& table, const CertifyOptions& options,
+                Certificate& out)
+      : work_(work), table_(table), options_(options), out_(out) {}
+
+  void report(const std::string& kind, long simplex, long other, std::vector<long> vertices,
+              std::string value) {
+    long& count = reported_[kind];
+    if (count++ < options_.max_reported)
+      out_.violations.push_back({kind, simplex, other, std::move(vertices), std::move(value)});
+  }
+
+  std::vector<long> face_vertices(const FaceKey& key) const {
+    return std::vector<long>(key.begin(), key.begin() + N + 1);
+  }
+
+  // Cracks: boundary faces in one hyperplane whose relative interiors overlap. A hanging
+  // node, a point under two ids (welding off) or overlapping simplices all leave such a pair;
+  // without this check the interior face between them would never be judged.
+  void find_cracks() {
+    constexpr int D = N + 1;
+    struct Entry {
+      std::array<Rational, D + 1> plane;  // normal (first non-zero entry 1) and offset
+      int face;
+    };
+    std::vector<Entry> entries;
+    entries.reserve(table_.boundary_faces.size());
+    for (std::size_t f = 0; f < table_.boundary_faces.size(); ++f) {
+      const FaceKey& key = table_.boundary_faces[f].key;
+      Matrix<Rational, D> rows{};
+      std::array<Rational, D> origin;
+      for (int j = 0; j < D; ++j) origin[j] = exact(work_.coordinate(key[0], j));
+      Entry e;
+      e.face = static_cast<int>(f);
+      // Normal component k: the cofactor of column k in the matrix of edge vectors.
+      for (int k = 0; k < D; ++k) {
+        Matrix<Rational, D - 1> minor;
+        for (int i = 1; i <= N; ++i) {
+          for (int j = 0, c = 0; j < D; ++j) {
+            if (j != k) minor[i - 1][c++] = exact(work_.coordinate(key[i], j)) - origin[j];
+          }
+        }
+        e.plane[k] = (k % 2 == 0 ? 1 : -1) * determinant<Rational, D - 1>(minor);
+      }
+      int lead = 0;
+      while (lead < D && e.plane[lead].is_zero()) ++lead;
+      if (lead == D) continue;  // degenerate face: its simplex has zero volume, reported
+      const Rational scale = e.plane[lead];
+      e.plane[D] = 0;
+      for (int k = 0; k < D; ++k) {
+        e.plane[k] /= scale;
+        e.plane[D] += e.plane[k] * origin[k];
+      }
+      entries.push_back(std::move(e));
+    }
+    std::sort(entries.begin(), entries.end(),
+              [](const Entry& a, const Entry& b) { return a.plane < b.plane; });
+    for (std::size_t b = 0; b < entries.size();) {
+      std::size_t e = b + 1;
+      while (e < entries.size() && entries[e].plane == entries[b].plane) ++e;
+      if (e - b > 1) crack_group(entries, b, e);
+      b = e;
+    }
+  }
+
+  template <class Entries>
+  void crack_group(const Entries& entries, std::size_t begin, std::size_t end) {
+    constexpr int D = N + 1;
+    int drop = 0;  // a coordinate the hyperplane is not parallel to: projection is injective
+    while (entries[begin].plane[drop].is_zero()) ++drop;
+    std::vector<Points<N, Input>> projected;
+    std::vector<int> faces;
+    for (std::size_t i = begin; i < end; ++i) {
+      const FaceKey& key = table_.boundary_faces[entries[i].face].key;
+      Points<N, Input> p;
+      for (int v = 0; v <= N; ++v) {
+        for (int j = 0, c = 0; j < D; ++j) {
+          if (j != drop) p[v][c++] = work_.coordinate(key[v], j);
+        }
+      }
+      projected.push_back(p);
+      faces.push_back(entries[i].face);
+    }
+    overlapping_boxes<N, Input>(projected, [&](std::size_t i, std::size_t j) {
+      if (!interiors_overlap<N, Input>(projected[i], projected[j])) return;
+      const BoundaryFace& a = table_.boundary_faces[faces[i]];
+      const BoundaryFace& b = table_.boundary_faces[faces[j]];
+      ++out_.cracked_faces;
+      report("crack", a.simplex, b.simplex, face_vertices(a.key),
+             "boundary faces overlap: an interior face split by a hanging node or repeated "
+             "point, or overlapping simplices (other face: vertices " +
+                 ids_text(b.key) + ")");
+    });
+  }
+
+  std::string ids_text(const FaceKey& key) const {
+    std::string s;
+    for (int i = 0; i <= N; ++i) s += (i ? " " : "") + std::to_string(key[i]);
+    return s;
+  }
+
+  // The simplices around every interior codimension-2 face E must wind around it exactly
+  // once. In the plane normal to E each simplex is a wedge between the rays to its two other
+  // vertices; the number of wedges containing one direction u (just past the ray to a
+  // vertex A of the first wedge, into that wedge) is the number of sheets near E. Every
+  // test is an orientation sign of E, two points (the 2D cross product in that plane).
+  void check_winding(const std::vector<signed char>& orientation) {
+    constexpr int D = N + 1;
+    struct Record {
+      FaceKey key;
+      int simplex, p, q;  // rays ordered so that orient(E, p, q) > 0
+      bool operator<(const Record& o) const {
+        return key != o.key ? key < o.key : simplex < o.simplex;
+      }
+    };
+    std::vector<Record> records;
+    const long simplices = work_.simplex_count();
+    records.reserve(static_cast<std::size_t>(simplices) * D * (D + 1) / 2);
+    for (long s = 0; s < simplices; ++s) {
+      if (orientation[s] == 0) continue;
+      const int* ids = work_.simplices.data() + s * (D + 1);
+      for (int i = 0; i <= D; ++i) {
+        for (int j = i + 1; j <= D; ++j) {
+          // The permutation (rest in id order, i, j) of the simplex's local order.
+          std::array<int, D + 1> perm{};
+          int k = 0;
+          for (int l = 0; l <= D; ++l) {
+            if (l != i && l != j) perm[k++] = l;
+          }
+          for (int a = 1; a < k; ++a) {  // insertion sort by id: at most three entries
+            for (int b = a; b > 0 && ids[perm[b]] < ids[perm[b - 1]]; --b)
+              std::swap(perm[b], perm[b - 1]);
+          }
+          perm[k] = i;
+          perm[k + 1] = j;
+          int inversions = 0;
+          for (int a = 0; a <= D; ++a) {
+            for (int b = a + 1; b <= D; ++b) inversions += perm[a] > perm[b] ? 1 : 0;
+          }
+          const int sign = orientation[s] * (inversions % 2 == 0 ? 1 : -1);
+          Record r;
+          r.key = {-1, -1, -1, -1};
+          for (int l = 0; l < k; ++l) r.key[l] = ids[perm[l]];
+          r.simplex = static_cast<int>(s);
+          r.p = sign > 0 ? ids[i] : ids[j];
+          r.q = sign > 0 ? ids[j] : ids[i];
+          records.push_back(r);
+        }
+      }
+    }
+    std::sort(records.begin(), records.end());
+    std::vector<int> rays;
+    for (std::size_t b = 0; b < records.size();) {
+      std::size_t e = b + 1;
+      while (e < records.size() && records[e].key == records[b].key) ++e;
+      // Interior iff every face E + ray lies in exactly two simplices of the group.
+      rays.clear();
+      for (std::size_t r = b; r < e; ++r) {
+        rays.push_back(records[r].p);
+        rays.push_back(records[r].q);
+      }
+      std::sort(rays.begin(), rays.end());
+      bool interior = true;
+      for (std::size_t r = 0; r < rays.size() && interior; r += 2) {
+        interior = r + 1 < rays.size() && rays[r] == rays[r + 1] &&
+                   (r + 2 >= rays.size() || rays[r + 2] != rays[r]);
+      }
+      if (interior) wind(records, b, e);
+      b = e;
+    }
+  }
+
+  template <class Records>
+  void wind(const Records& records, std::size_t begin, std::size_t end) {
+    constexpr int D = N + 1;
+    const FaceKey& key = records[begin].key;
+    const int a = records[begin].p;
+    SimplexPoints<D, Input> probe;
+    for (int i = 0; i < N; ++i) {
+      for (int j = 0; j < D; ++j) probe[i][j] = work_.coordinate(key[i], j);
+    }
+    const auto orient = [&](int x, int y) {
+      for (int j = 0; j < D; ++j) {
+        probe[N][j] = work_.coordinate(x, j);
+        probe[N + 1][j] = work_.coordinate(y, j);
+      }
+      return orientation_sign<D>(probe);
+    };
+    long sheets = 0;
+    for (std::size_t r = begin; r < end; ++r) {
+      const int p = records[r].p, q = records[r].q;
+      // sign of cross(p, u), u just counter-clockwise of the ray to a.
+      int cp;
+      if (p == a) {
+        cp = 1;
+      } else if (const int c = orient(p, a); c != 0) {
+        cp = c;
+      } else {
+        cp = orient(q, a) < 0 ? 1 : -1;  // p along a (same side of q as a) or opposite
+      }
+      if (cp <= 0) continue;
+      int cq;
+      if (q == a) {
+        cq = -1;
+      } else if (const int c = orient(q, a); c != 0) {
+        cq = -c;
+      } else {
+        cq = orient(p, a) > 0 ? -1 : 1;
+      }
+      if (cq > 0) ++sheets;
+    }
+    if (sheets != 1) {
+      ++out_.winding_faces;
+      report("winding", records[begin].simplex, -1, std::vector<long>(key.begin(), key.begin() + N),
+             "the simplices around this codimension-2 face cover it " + std::to_string(sheets) +
+                 " times");
+    }
+  }
+
+  // The slab's extent: --t0 / --t1, the domain's times for the bottom, or the extreme times.
+  void slab_bounds() {
+    bool first = true;
+    for (const int v : work_.simplices) {
+      const Input& t = work_.coordinate(v, N);
+      if (first || t < lo_) lo_ = t;
+      if (first || hi_ < t) hi_ = t;
+      first = false;
+    }
+    if (options_.t0) lo_ = convert<Input>(*options_.t0, options_.numbers_as_doubles);
+    if (options_.t1) hi_ = convert<Input>(*options_.t1, options_.numbers_as_doubles);
+    out_.t0 = exact(lo_);
+    out_.t1 = exact(hi_);
+  }
+
+  // With --domain: every boundary face on the bottom (the initial front over one domain
+  // simplex), the top (over one domain simplex) or the lateral boundary (over a boundary facet),
+  // with its simplex on the region's side; every component of the domain with a bottom face.
+  // Simplices may span several domain simplices (the 1D split does); only boundary faces need
+  // their vertices over domain vertices.
+  void against_domain() {
+    const Domain<Input> domain =
+        build_domain<N, Input>(*options_.domain, lo_, hi_, options_.numbers_as_doubles);
+    out_.domain_components = domain.components;
+    const long vertices = work_.vertex_count();
+    std::vector<int> space(vertices, -2);  // -2: not looked up yet, -1: over no domain vertex
+    const auto space_vertex = [&](int v) {
+      if (space[v] == -2) {
+        std::array<Input, N> position;
+        for (int j = 0; j < N; ++j) position[j] = work_.coordinate(v, j);
+        space[v] = domain.find(position.data());
+      }
+      return space[v];
+    };
+    const auto bottom = [&](int sv) -> const Input& {
+      return domain.bottom.empty() ? lo_ : domain.bottom[sv];
+    };
+    std::vector<unsigned char> has_bottom(domain.components, 0);
+    for (const BoundaryFace& f : table_.boundary_faces) {
+      std::array<int, N + 1> sv{};
+      bool located = true;
+      for (int i = 0; i <= N && located; ++i) located = (sv[i] = space_vertex(f.key[i])) >= 0;
+      if (!located) {
+        classify(f, Place::elsewhere);
+        continue;
+      }
+      bool on_bottom = true, on_top = true, in_slab = true;
+      for (int i = 0; i <= N; ++i) {
+        const Input& t = work_.coordinate(f.key[i], N);
+        on_bottom = on_bottom && t == bottom(sv[i]);
+        on_top = on_top && t == hi_;
+        in_slab = in_slab && !(t < bottom(sv[i])) && !(hi_ < t);
+      }
+      // A domain simplex holding every vertex of the face, and one of its boundary facets
+      // holding them too (for a lateral face).
+      int holder = -1, facet = -1;
+      for (int k = domain.star_begin[sv[0]]; k < domain.star_begin[sv[0] + 1] && facet < 0; ++k) {
+        const int* tri = domain.simplex(domain.star[k]);
+        bool all = true;
+        for (int i = 1; i <= N && all; ++i) all = std::find(tri, tri + N + 1, sv[i]) != tri + N + 1;
+        if (!all) continue;
+        holder = domain.star[k];
+        for (int i = 0; i <= N && facet < 0; ++i) {
+          if (domain.boundary_facet[static_cast<std::size_t>(holder) * (N + 1) + i] &&
+              std::find(sv.begin(), sv.end(), tri[i]) == sv.end()) {
+            facet = i;
+          }
+        }
+      }
+      Place place = Place::elsewhere;
+      if (holder >= 0 && on_bottom && side_of_face(f) > 0) {
+        place = Place::bottom;
+        has_bottom[domain.component[holder]] = 1;
+      } else if (holder >= 0 && on_top && side_of_face(f) < 0) {
+        place = Place::top;
+      } else if (facet >= 0 && in_slab) {
+        // The simplex must lie on the domain's side of the facet.
+        const int* tri = domain.simplex(holder);
+        SimplexPoints<N, Input> p;
+        for (int i = 0; i <= N; ++i) {
+          for (int j = 0; j < N; ++j) p[i][j] = domain.coordinate(tri[i], j);
+        }
+        const int q = opposite(f);
+        for (int j = 0; j < N; ++j) p[facet][j] = work_.coordinate(q, j);
+        if (orientation_sign<N>(p) > 0) place = Place::lateral;
+      }
+      classify(f, place);
+    }
+    for (int c = 0; c < domain.components; ++c) {
+      if (!has_bottom[c]) {
+        report("volume-mismatch", -1, -1, {},
+               "domain component " + std::to_string(c) + " has no bottom face above it");
+        missing_bottom_ = true;
+      }
+    }
+    region_ = Rational(0);
+    for (const Rational& v : domain.region_volume) region_ += v;
+  }
+
+  int opposite(const BoundaryFace& f) const {
+    return work_.simplices[static_cast<std::size_t>(f.simplex) * (N + 2) + f.local];
+  }
+
+  // +1 when the face's simplex lies above the face (larger t on the vertical), -1 below, 0
+  // for a vertical face. side(q) = orient(f_0..f_n, q) in key order; the point f_0 + e_t has
+  // side = the n x n orientation of the projected face (expand along the last row), so no
+  // inexact point is formed.
+  int side_of_face(const BoundaryFace& f) const {
+    constexpr int D = N + 1;
+    SimplexPoints<D, Input> points;
+    SimplexPoints<N, Input> projected;
+    for (int i = 0; i <= N; ++i) {
+      for (int j = 0; j < D; ++j) points[i][j] = work_.coordinate(f.key[i], j);
+      for (int j = 0; j < N; ++j) projected[i][j] = work_.coordinate(f.key[i], j);
+    }
+    const int q = opposite(f);
+    for (int j = 0; j < D; ++j) points[D][j] = work_.coordinate(q, j);
+    return orientation_sign<D>(points) * orientation_sign<N>(projected);
+  }
+
+  // With --domain-volume only: the slab R^n x [t0, t1]; every vertex inside it, bottom and
+  // top faces with their simplex on the slab's side, lateral faces vertical.
+  void against_slab() {
+    const long simplices = work_.simplex_count();
+    std::vector<unsigned char> outside(simplices, 0);
+    for (long s = 0; s < simplices; ++s) {
+      const int* ids = work_.simplices.data() + s * (N + 2);
+      for (int i = 0; i < N + 2; ++i) {
+        const Input& t = work_.coordinate(ids[i], N);
+        if (t < lo_ || hi_ < t) {
+          ++out_.outside_domain;
+          report("outside-domain", s, -1, std::vector<long>(ids, ids + N + 2),
+                 "a vertex lies outside the slab [t0, t1]");
+          outside[s] = 1;
+          break;
+        }
+      }
+    }
+    for (const BoundaryFace& f : table_.boundary_faces) {
+      if (outside[f.simplex]) continue;
+      bool on_bottom = true, on_top = true;
+      for (int i = 0; i <= N; ++i) {
+        const Input& t = work_.coordinate(f.key[i], N);
+        on_bottom = on_bottom && t == lo_;
+        on_top = on_top && t == hi_;
+      }
+      const int side = side_of_face(f);
+      classify(f, on_bottom && side > 0 ? Place::bottom
+                  : on_top && side < 0  ? Place::top
+                  : side == 0           ? Place::lateral
+                                        : Place::elsewhere);
+    }
+    region_ = *options_.domain_volume * (exact(hi_) - exact(lo_));
+  }
+
+  enum class Place { bottom, top, lateral, elsewhere };
+
+  void classify(const BoundaryFace& f, Place place) {
+    switch (place) {
+      case Place::bottom:
+        ++out_.bottom_faces;
+        break;
+      case Place::top:
+        ++out_.top_faces;
+        break;
+      case Place::lateral:
+        ++out_.lateral_faces;
+        break;
+      case Place::elsewhere:
+        ++out_.open_boundary_faces;
+        report("open-boundary", f.simplex, -1, face_vertices(f.key),
+               "a boundary face that is not on the slab's bottom, top or lateral boundary with "
+               "its simplex inside (a hole, a crack or a simplex outside the region)");
+        break;
+    }
+  }
+
+  // The exact total volume against the region's.
+  void compare_volumes() {
+    bool ok = out_.open_boundary_faces == 0 && out_.outside_domain == 0 &&
+              out_.cracked_faces == 0 && !missing_bottom_ && out_.simplices > 0;
+    if (out_.total_volume != region_) {
+      ok = false;
+      report("volume-mismatch", -1, -1, {},
+             "total " + exact_text(out_.total_volume) + ", expected " + exact_text(region_));
+    }
+    if (!(lo_ < hi_)) {
+      ok = false;
+      report("volume-mismatch", -1, -1, {}, "the slab is empty (t0 >= t1)");
+    }
+    out_.volume_ok = ok;
+    out_.coverage_ok = ok;
+  }
+
+ private:
+  const Work<Input>& work_;
+  const FaceTable& table_;
+  const CertifyOptions& options_;
+  Certificate& out_;
+  std::map<std::string, long> reported_;
+  Input lo_{}, hi_{};
+  Rational region_;
+  bool missing_bottom_ = false;
+};
+
+}  // namespace
+
+template <int N, class Input>
+void check_coverage(const Work<Input>& work, const FaceTable& table,
+                    const std::vector<signed char>& orientation, const CertifyOptions& options,
+                    Certificate& out) {
+  CoverageCheck<N, Input> check(work, table, options, out);
+  check.find_cracks();
+  check.check_winding(orientation);
+  check.slab_bounds();
+  if (options.domain) {
+    out.coverage = "domain";
+    check.against_domain();
+    check.compare_volumes();
+  } else if (options.domain_volume) {
+    out.coverage = "domain-volume";
+    check.against_slab();
+    check.compare_volumes();
+  } else {
+    out.coverage = "not asked";
+  }
+}
+
+#define TENTS_INSTANTIATE(N, T)                                                              \
+  template void check_coverage<N, T>(const Work<T>&, const FaceTable&,                       \
+                                     const std::vector<signed char>&, const CertifyOptions&, \
+                                     Certificate&);
+TENTS_INSTANTIATE(1, double)
+TENTS_INSTANTIATE(2, double)
+TENTS_INSTANTIATE(3, double)
+TENTS_INSTANTIATE(1, Rational)
+TENTS_INSTANTIATE(2, Rational)
+TENTS_INSTANTIATE(3, Rational)
+#undef TENTS_INSTANTIATE
+
+}  // namespace tents::verify::detail

@@ -1,0 +1,287 @@
+// Coverage, cracks and winding (docs/certificate.md): each class of hostile mesh that a
+// volume-only check used to certify, with the verdict it must get now.
+
+#include <gtest/gtest.h>
+
+#include "tents/number/error.hpp"
+#include "test_meshes.hpp"
+
+namespace tents::verify::testing {
+namespace {
+
+// The 1D domain [0, 2] with vertices 0, 1, 2 (the space mesh of capped_slab).
+SpaceMeshData interval_domain() {
+  SpaceMeshData d;
+  d.file = "domain.sm";
+  d.dimension = 1;
+  d.coordinates = {q("0"), q("1"), q("2")};
+  d.vertex_lines = {4, 5, 6};
+  d.simplices = {0, 1, 1, 2};
+  d.simplex_lines = {8, 9};
+  return d;
+}
+
+CertifyOptions with_domain() {
+  CertifyOptions o = wave_speed_one();
+  o.domain = interval_domain();
+  o.t0 = Rational(0);
+  o.t1 = Rational(1);
+  return o;
+}
+
+CertifyOptions with_volume(const std::string& v) {
+  CertifyOptions o = wave_speed_one();
+  o.domain_volume = q(v);
+  return o;
+}
+
+void add_point(SpaceTimeMeshData& m, const std::vector<Rational>& p) {
+  m.coordinates.insert(m.coordinates.end(), p.begin(), p.end());
+  m.vertex_lines.push_back(static_cast<long>(m.vertex_lines.size()) + 5);
+}
+void add_simplex(SpaceTimeMeshData& m, const std::vector<int>& ids) {
+  m.simplices.insert(m.simplices.end(), ids.begin(), ids.end());
+  m.simplex_lines.push_back(static_cast<long>(m.simplex_lines.size()) + 50);
+}
+void remove_simplex(SpaceTimeMeshData& m, int s) {
+  const int w = m.space_dimension + 2;
+  m.simplices.erase(m.simplices.begin() + s * w, m.simplices.begin() + (s + 1) * w);
+  m.simplex_lines.pop_back();
+}
+
+TEST(Coverage, CappedSlabIsCoveredOnceAgainstItsDomain) {
+  const Certificate c = certify(capped_slab(), with_domain());
+  EXPECT_TRUE(c.certified);
+  EXPECT_EQ(c.coverage, "domain");
+  ASSERT_TRUE(c.coverage_ok.has_value());
+  EXPECT_TRUE(*c.coverage_ok);
+  EXPECT_EQ(c.bottom_faces, 2);
+  EXPECT_EQ(c.top_faces, 2);
+  EXPECT_EQ(c.lateral_faces, 2);
+  EXPECT_EQ(c.open_boundary_faces, 0);
+  EXPECT_EQ(c.domain_components, 1);
+}
+
+TEST(Coverage, CappedSlabWithTheDomainVolumeOnly) {
+  const Certificate c = certify(capped_slab(), with_volume("2"));
+  EXPECT_TRUE(c.certified);
+  EXPECT_EQ(c.coverage, "domain-volume");
+}
+
+// A simplex removed and an equal one duplicated on fresh vertex ids: volume 2 still.
+TEST(Coverage, HolePlusOverlapOfEqualVolume) {
+  SpaceTimeMeshData m = capped_slab();
+  remove_simplex(m, 3);  // (2 5 3) goes: a hole
+  add_point(m, {q("0"), q("0")});
+  add_point(m, {q("1"), q("0")});
+  add_point(m, {q("1"), q("1")});
+  add_simplex(m, {6, 7, 8});  // a copy of simplex 0 on fresh ids
+  for (const bool weld : {true, false}) {
+    for (const CertifyOptions& base : {with_domain(), with_volume("2")}) {
+      CertifyOptions o = base;
+      o.weld = weld;
+      const Certificate c = certify(m, o);
+      EXPECT_FALSE(c.certified) << "weld " << weld << " " << c.coverage;
+      EXPECT_GT(c.nonconforming_faces, 0) << "weld " << weld;
+    }
+  }
+}
+
+TEST(Coverage, OverlappingSimplexWithoutASharedFace) {
+  SpaceTimeMeshData m = capped_slab();
+  add_point(m, {q("1/2"), q("1/5")});
+  add_point(m, {q("3/2"), q("1/5")});
+  add_point(m, {q("1"), q("4/5")});
+  add_simplex(m, {6, 7, 8});
+  for (const CertifyOptions& o : {with_domain(), with_volume("2")}) {
+    const Certificate c = certify(m, o);
+    EXPECT_FALSE(c.certified);
+    EXPECT_GT(c.open_boundary_faces + c.outside_domain, 0);
+  }
+}
+
+TEST(Coverage, StraySimplexOutsideTheDomain) {
+  SpaceTimeMeshData m = capped_slab();
+  add_point(m, {q("5"), q("0")});
+  add_point(m, {q("6"), q("0")});
+  add_point(m, {q("5"), q("1")});
+  add_simplex(m, {6, 7, 8});
+  const Certificate c = certify(m, with_domain());
+  EXPECT_FALSE(c.certified);
+  EXPECT_EQ(c.open_boundary_faces, 3);  // its three sides are on no boundary of the region
+  EXPECT_FALSE(certify(m, with_volume("5/2")).certified);
+}
+
+// A parallelogram of area 2 over [0, 2] x [0, 1], sheared: bottom [0, 2], top [1, 3].
+TEST(Coverage, ShearedSlab) {
+  const SpaceTimeMeshData m =
+      make_mesh(1, {{q("0"), q("0")}, {q("2"), q("0")}, {q("3"), q("1")}, {q("1"), q("1")}},
+                {{0, 1, 2}, {0, 2, 3}});
+  const Certificate by_volume = certify(m, with_volume("2"));
+  EXPECT_FALSE(by_volume.certified);
+  EXPECT_EQ(by_volume.open_boundary_faces, 2);  // the slanted sides are not vertical
+  EXPECT_FALSE(certify(m, with_domain()).certified);
+}
+
+// Five triangles around c whose outer vertices are visited as a pentagram: every shared edge
+// has its two triangles on opposite sides, yet they wind twice around c.
+SpaceTimeMeshData pentagram_fan() {
+  // A pentagon around c = (0, 0) with rational vertices (roughly on a circle).
+  return make_mesh(1,
+                   {{q("0"), q("0")},
+                    {q("1"), q("0")},
+                    {q("3/10"), q("19/20")},
+                    {q("-4/5"), q("3/5")},
+                    {q("-4/5"), q("-3/5")},
+                    {q("3/10"), q("-19/20")}},
+                   {{0, 1, 3}, {0, 3, 5}, {0, 5, 2}, {0, 2, 4}, {0, 4, 1}});
+}
+
+TEST(Coverage, FanWindingTwiceAroundAVertex) {
+  const Certificate c = certify(pentagram_fan(), wave_speed_one());
+  EXPECT_EQ(c.nonconforming_faces, 0);  // each shared edge looks fine on its own
+  EXPECT_EQ(c.winding_faces, 1);
+  ASSERT_FALSE(of_kind(c, "winding").empty());
+  EXPECT_EQ(of_kind(c, "winding")[0].vertices, std::vector<long>{0});
+  EXPECT_FALSE(c.certified);
+}
+
+TEST(Coverage, FanWindingOnceIsFine) {
+  const SpaceTimeMeshData m = make_mesh(1,
+                                        {{q("0"), q("0")},
+                                         {q("1"), q("0")},
+                                         {q("3/10"), q("19/20")},
+                                         {q("-4/5"), q("3/5")},
+                                         {q("-4/5"), q("-3/5")},
+                                         {q("3/10"), q("-19/20")}},
+                                        {{0, 1, 2}, {0, 2, 3}, {0, 3, 4}, {0, 4, 5}, {0, 5, 1}});
+  const Certificate c = certify(m, wave_speed_one());
+  EXPECT_EQ(c.winding_faces, 0);
+  EXPECT_EQ(c.nonconforming_faces, 0);
+}
+
+// The same pentagram around a vertical edge in 2D x TIME: tetrahedra (c0, c1, P_a, P_b).
+TEST(Coverage, TetrahedraWindingTwiceAroundAnEdge) {
+  const std::vector<std::vector<Rational>> ring = {{q("1"), q("0")},
+                                                   {q("3/10"), q("19/20")},
+                                                   {q("-4/5"), q("3/5")},
+                                                   {q("-4/5"), q("-3/5")},
+                                                   {q("3/10"), q("-19/20")}};
+  std::vector<std::vector<Rational>> points = {{q("0"), q("0"), q("0")}, {q("0"), q("0"), q("1")}};
+  for (const auto& p : ring) points.push_back({p[0], p[1], q("1/2")});
+  std::vector<std::vector<int>> twice, once;
+  for (int i = 0; i < 5; ++i) {
+    twice.push_back({0, 1, 2 + (2 * i) % 5, 2 + (2 * i + 2) % 5});
+    once.push_back({0, 1, 2 + i, 2 + (i + 1) % 5});
+  }
+  const Certificate c = certify(make_mesh(2, points, twice), wave_speed_one());
+  EXPECT_EQ(c.winding_faces, 1);
+  EXPECT_FALSE(c.certified);
+  EXPECT_EQ(certify(make_mesh(2, points, once), wave_speed_one()).winding_faces, 0);
+}
+
+TEST(Coverage, EmptyMeshIsNeverCertified) {
+  const SpaceTimeMeshData empty = make_mesh(1, {{q("0"), q("0")}}, {});
+  EXPECT_FALSE(certify(empty, with_volume("1")).certified);
+  EXPECT_FALSE(certify(empty, wave_speed_one()).certified);
+  EXPECT_FALSE(of_kind(certify(empty, wave_speed_one()), "empty").empty());
+}
+
+// The same point under two ids: the pole 1-3 of simplices 0 and 1 becomes two boundary faces.
+SpaceTimeMeshData cracked_slab() {
+  SpaceTimeMeshData m = capped_slab();
+  add_point(m, {q("1"), q("1")});  // vertex 6 = vertex 3
+  // simplex 1 (1 2 3) and 3 (2 5 3) use the copy
+  m.simplices[1 * 3 + 2] = 6;
+  m.simplices[3 * 3 + 2] = 6;
+  return m;
+}
+
+TEST(Cracks, RepeatedPointIsOnePointWhenWelded) {
+  CertifyOptions o = with_domain();
+  o.weld = true;
+  const Certificate c = certify(cracked_slab(), o);
+  EXPECT_TRUE(c.certified);
+  EXPECT_EQ(c.welded_points, 1);
+}
+
+TEST(Cracks, RepeatedPointWithWeldingOffIsACrack) {
+  for (const CertifyOptions& base : {wave_speed_one(), with_domain(), with_volume("2")}) {
+    CertifyOptions o = base;
+    o.weld = false;
+    o.max_group = 1;  // the hidden pole would make k look like 1
+    const Certificate c = certify(cracked_slab(), o);
+    EXPECT_FALSE(c.certified);
+    EXPECT_EQ(c.cracked_faces, 1);
+    EXPECT_GT(c.nonconforming_faces, 0);  // the summary no longer says 0 non-conforming
+    ASSERT_FALSE(of_kind(c, "crack").empty());
+  }
+}
+
+// A hanging node E on the diagonal A-C of the rectangle [0, 2] x [0, 1]: one triangle on one
+// side, two on the other; the diagonal is never an interior face.
+TEST(Cracks, HangingNode) {
+  const SpaceTimeMeshData m = make_mesh(
+      1,
+      {{q("0"), q("0")}, {q("2"), q("0")}, {q("2"), q("1")}, {q("0"), q("1")}, {q("1"), q("1/2")}},
+      {{0, 1, 2}, {0, 4, 3}, {4, 2, 3}});
+  for (const CertifyOptions& o : {wave_speed_one(), with_volume("2")}) {
+    const Certificate c = certify(m, o);
+    EXPECT_FALSE(c.certified);
+    EXPECT_EQ(c.cracked_faces, 2);  // A-C overlaps A-E and E-C
+  }
+}
+
+TEST(Domain, NonEmbeddedDomainIsRefused) {
+  CertifyOptions o = with_domain();
+  o.domain->coordinates.push_back(q("1/2"));
+  o.domain->coordinates.push_back(q("3/2"));
+  o.domain->vertex_lines.push_back(7);
+  o.domain->vertex_lines.push_back(8);
+  o.domain->simplices.push_back(3);
+  o.domain->simplices.push_back(4);
+  o.domain->simplex_lines.push_back(10);
+  EXPECT_THROW(certify(capped_slab(), o), InputError);
+}
+
+TEST(Domain, TwoComponentsAreCheckedEachOnItsOwn) {
+  // Domain [0, 2] and [5, 6]; the slab covers only the first: the second's volume is missing.
+  CertifyOptions o = with_domain();
+  o.domain->coordinates.push_back(q("5"));
+  o.domain->coordinates.push_back(q("6"));
+  o.domain->vertex_lines.push_back(7);
+  o.domain->vertex_lines.push_back(8);
+  o.domain->simplices.push_back(3);
+  o.domain->simplices.push_back(4);
+  o.domain->simplex_lines.push_back(10);
+  const Certificate c = certify(capped_slab(), o);
+  EXPECT_EQ(c.domain_components, 2);
+  EXPECT_FALSE(c.certified);
+  EXPECT_FALSE(of_kind(c, "volume-mismatch").empty());
+}
+
+TEST(Domain, NonFlatInitialFront) {
+  // The front t0 = (0, 1/2, 0) at x = 0, 1, 2; top 1. One tent at each end fills the slab:
+  // simplices over [0, 1]: (0, 1, 3) with 3 = (0, 1) and (1, 4, 3) with 4 = (1, 1).
+  const SpaceTimeMeshData m = make_mesh(1,
+                                        {{q("0"), q("0")},
+                                         {q("1"), q("1/2")},
+                                         {q("2"), q("0")},
+                                         {q("0"), q("1")},
+                                         {q("1"), q("1")},
+                                         {q("2"), q("1")}},
+                                        {{0, 1, 3}, {1, 4, 3}, {1, 2, 5}, {1, 5, 4}});
+  CertifyOptions o = wave_speed_one();
+  o.domain = interval_domain();
+  o.domain->times = std::vector<Rational>{q("0"), q("1/2"), q("0")};
+  o.t1 = Rational(1);
+  const Certificate c = certify(m, o);
+  EXPECT_TRUE(c.coverage_ok.value_or(false));
+  EXPECT_EQ(c.bottom_faces, 2);
+  // Without the front, the bottom faces are not on the flat bottom t = 0.
+  CertifyOptions flat = with_domain();
+  EXPECT_FALSE(certify(m, flat).coverage_ok.value_or(true));
+}
+
+}  // namespace
+}  // namespace tents::verify::testing
