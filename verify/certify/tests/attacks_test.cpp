@@ -164,7 +164,9 @@ TEST(Attacks, FoldOverTentPoleIsNonConforming) {
   EXPECT_EQ(c.zero_volume, 0);
   EXPECT_EQ(c.interior_faces, 1);
   EXPECT_EQ(c.noncausal_faces, 1);
-  EXPECT_EQ(c.nonconforming_faces, 1);
+  // The folded triangles overlap: their bottom faces overlap too (a crack).
+  EXPECT_EQ(c.cracked_faces, 1);
+  EXPECT_EQ(c.nonconforming_faces, 2);
   const auto bad = of_kind(c, "non-conforming");
   ASSERT_EQ(bad.size(), 1u);
   EXPECT_TRUE(names(bad, 0, 1));
@@ -185,7 +187,8 @@ TEST(Attacks, FoldOverTentPoleTwoDimensions) {
   EXPECT_FALSE(c.certified);
   EXPECT_EQ(c.zero_volume, 0);
   EXPECT_EQ(c.interior_faces, 1);
-  EXPECT_EQ(c.nonconforming_faces, 1);
+  EXPECT_GE(c.cracked_faces, 1);  // the overlapping tetrahedra's boundary faces overlap
+  EXPECT_EQ(c.nonconforming_faces - c.cracked_faces, 1);
   const auto bad = of_kind(c, "non-conforming");
   ASSERT_EQ(bad.size(), 1u);
   EXPECT_TRUE(names(bad, 0, 1));
