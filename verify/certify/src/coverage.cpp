@@ -505,6 +505,13 @@ class CoverageCheck {
         probe[N][j] = work_.coordinate(x, j);
         probe[N + 1][j] = work_.coordinate(y, j);
       }
+      // Points sharing one coordinate exactly (a flat front or top, a vertical plane) give a
+      // zero column: zero without arithmetic, where the filter could only fall back to exact.
+      for (int j = 0; j < D; ++j) {
+        bool shared = true;
+        for (int i = 1; i <= D && shared; ++i) shared = probe[i][j] == probe[0][j];
+        if (shared) return 0;
+      }
       return orientation_sign<D>(probe);
     };
     long sheets = 0;
