@@ -2,6 +2,7 @@
 # End-to-end: the kernel's output for 1D, 2D and 3D x TIME certifies, with k equal to the
 # largest star and the exact volume equal to the domain measure times the slab height; and
 # the certificate of the written file, read back exactly, agrees with the in-process one.
+# Then `tents certify` alone: --numbers double rounds like strtod (subnormal ties).
 # Usage: cli_pitch_certify_test.sh TENTS_BINARY MESH_DIR
 set -u
 tents=$1
@@ -49,6 +50,30 @@ check 2d strip-equilateral.sm 1 --wave-speed 2
 check 2d-sine strip-equilateral.sm 1 --field sine:0.8,0.3,1
 check 2d-aniso strip-equilateral.sm 1 --field aniso:1,0.5,0.3
 check 3d icosahedron-star.sm 2 --slope 1
+
+# --numbers double rounds each number as strtod does, subnormals included. x = 3 * 2^-1075
+# is a tie between 2^-1074 and 2^-1073 and goes to the even 2^-1073: then (0,0), (x,1),
+# (2^-1072,2) are collinear and the triangle has zero volume. Read exactly it is not.
+/usr/bin/python3 - "$work/tie.stm" <<'PY'
+import sys
+x = str(3 * 5**1075) + "e-1075"   # exactly 3 * 2^-1075
+x2 = str(5**1072) + "e-1072"      # exactly 2^-1072
+open(sys.argv[1], "w").write("tents-spacetime 1\ndimension 1\nvertices 3\n0 0\n%s 1\n%s 2\n"
+                             "simplices 1\n0 1 2\n" % (x, x2))
+PY
+"$tents" certify "$work/tie.stm" --slope 1 --numbers double --report "$work/tie-double.json" >"$work/tie.out"
+code=$?
+if [ "$code" -eq 1 ] && grep -q '"zero_volume": 1' "$work/tie-double.json"; then
+  passes=$((passes + 1))
+else
+  echo "FAIL subnormal tie: --numbers double gave exit $code:"; sed 's/^/    /' "$work/tie.out"
+  failures=$((failures + 1))
+fi
+if "$tents" certify "$work/tie.stm" --slope 1 --quiet; then
+  passes=$((passes + 1))
+else
+  echo "FAIL subnormal tie: read exactly, the triangle should certify"; failures=$((failures + 1))
+fi
 
 echo "cli-certify: $passes passed, $failures failed"
 [ "$failures" -eq 0 ]

@@ -1,7 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <cfloat>
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
 #include <stdexcept>
+#include <string>
 
 #include "tents/number/dyadic.hpp"
 #include "tents/number/error.hpp"
@@ -44,6 +48,90 @@ TEST(NearestDouble, RoundsToNearestWithTiesToEven) {
   EXPECT_EQ(nearest_double(three_halves_ulp), 1.0 + 0x1p-51);
   EXPECT_EQ(nearest_double(Rational(1, 3)), 1.0 / 3.0);
   EXPECT_EQ(nearest_double(Rational(-2, 3)), -2.0 / 3.0);
+}
+
+// m * 2^e written as an exact decimal string, for strtod (glibc rounds correctly however
+// long the string is): m * 5^-e followed by e-E when e < 0.
+std::string dyadic_decimal(const Integer& m, long e) {
+  if (e >= 0) return Integer(m << static_cast<unsigned>(e)).str();
+  Integer five(1);
+  mpz_ui_pow_ui(five.backend().data(), 5, static_cast<unsigned long>(-e));
+  return Integer(m * five).str() + "e" + std::to_string(e);
+}
+
+Rational dyadic(const Integer& m, long e) {
+  if (e >= 0) return Rational(Integer(m << static_cast<unsigned>(e)));
+  return Rational(m, Integer(Integer(1) << static_cast<unsigned>(-e)));
+}
+
+double strtod_of(const std::string& text) {
+  return std::strtod(text.c_str(), nullptr);
+}
+
+TEST(NearestDouble, SubnormalTiesGoToTheEvenSubnormal) {
+  const double tiny = std::nextafter(0.0, 1.0);  // 2^-1074
+  // (2m + 1) * 2^-1075 is halfway between m and m + 1 times 2^-1074.
+  EXPECT_EQ(nearest_double(dyadic(1, -1075)), 0.0);
+  EXPECT_EQ(nearest_double(dyadic(3, -1075)), 2 * tiny);
+  EXPECT_EQ(nearest_double(dyadic(5, -1075)), 2 * tiny);
+  EXPECT_EQ(nearest_double(dyadic(7, -1075)), 4 * tiny);
+  EXPECT_EQ(nearest_double(-dyadic(3, -1075)), -2 * tiny);
+  EXPECT_EQ(nearest_double(dyadic(1, -1076)), 0.0);
+  EXPECT_EQ(nearest_double(dyadic(3, -1076)), tiny);
+  // Halfway between the largest subnormal (2^52 - 1) 2^-1074 and the smallest normal 2^-1022.
+  const Integer two52 = Integer(1) << 52;
+  EXPECT_EQ(nearest_double(dyadic(2 * two52 - 1, -1075)), DBL_MIN);
+  // ... and between (2^52 - 2) 2^-1074 and (2^52 - 1) 2^-1074: the even one is below.
+  EXPECT_EQ(nearest_double(dyadic(2 * two52 - 3, -1075)), DBL_MIN - 2 * tiny);
+  for (long m :
+       {0L, 1L, 2L, 3L, 1000L, 12345L, (1L << 51) - 1, 1L << 51, (1L << 52) - 2, (1L << 52) - 1}) {
+    const Integer odd = Integer(2) * m + 1;
+    EXPECT_EQ(nearest_double(dyadic(odd, -1075)), strtod_of(dyadic_decimal(odd, -1075))) << m;
+  }
+}
+
+TEST(NearestDouble, OverflowAtTheTopFollowsIeee) {
+  // DBL_MAX = (2^53 - 1) 2^971; halfway above it, (2^54 - 1) 2^970, rounds to infinity.
+  const Integer two54 = Integer(1) << 54;
+  EXPECT_EQ(nearest_double(dyadic(two54 - 1, 970)), HUGE_VAL);
+  EXPECT_EQ(nearest_double(-dyadic(two54 - 1, 970)), -HUGE_VAL);
+  const Rational below_half = dyadic(two54 - 1, 970) - Rational(1);
+  EXPECT_EQ(nearest_double(below_half), DBL_MAX);
+  EXPECT_EQ(nearest_double(Rational(DBL_MAX)), DBL_MAX);
+  EXPECT_EQ(strtod_of(dyadic_decimal(two54 - 1, 970)), HUGE_VAL);
+  EXPECT_EQ(nearest_double(dyadic(1, 1024)), HUGE_VAL);
+  EXPECT_EQ(nearest_double(dyadic(1, 5000)), HUGE_VAL);
+  EXPECT_EQ(nearest_double(dyadic(1, -5000)), 0.0);
+}
+
+TEST(NearestDouble, AgreesWithStrtodOnRandomDyadicsAndTies) {
+  std::uint64_t state = 0x9e3779b97f4a7c15ull;
+  auto next = [&] {
+    state ^= state << 13;
+    state ^= state >> 7;
+    state ^= state << 17;
+    return state;
+  };
+  for (int i = 0; i < 4000; ++i) {
+    // Up to 64 + 32 bits of mantissa, exponents from below the subnormals to past DBL_MAX.
+    Integer m = Integer(next()) << 32 | Integer(next() >> 32);
+    m >>= static_cast<unsigned>(next() % 90);
+    if (m.is_zero()) m = 1;
+    const long e = static_cast<long>(next() % 2200) - 1170;
+    const bool negative = next() % 2 == 0;
+    const std::string text = (negative ? "-" : "") + dyadic_decimal(m, e);
+    const Rational value = negative ? Rational(-dyadic(m, e)) : dyadic(m, e);
+    EXPECT_EQ(nearest_double(value), strtod_of(text)) << text;
+    // The exact midpoint between a random double and the next one up: a tie.
+    const double d = std::ldexp(static_cast<double>(next() >> 11), static_cast<int>(e));
+    const double up = std::nextafter(d, HUGE_VAL);
+    if (!std::isfinite(up)) continue;
+    const Rational tie = (to_rational(d) + to_rational(up)) / 2;
+    const Integer den = denominator(tie);
+    const long k = static_cast<long>(msb(den));
+    const std::string tie_text = dyadic_decimal(numerator(tie), -k);
+    EXPECT_EQ(nearest_double(tie), strtod_of(tie_text)) << tie_text;
+  }
 }
 
 TEST(ExactDecimal, ShortestWhenExactOtherwiseFullExpansion) {
@@ -122,7 +210,8 @@ TEST(ApproximateDecimal, RoundsToTheGivenDigits) {
   EXPECT_EQ(approximate_decimal(Rational(12345), 20), "12345");
   EXPECT_EQ(approximate_decimal(Rational(1, 1000000), 3), "1e-6");
   EXPECT_EQ(approximate_decimal(Rational(99999, 100000), 3), "1");
-  EXPECT_EQ(approximate_decimal(Rational(Integer(10) * Integer("100000000000000000000000000")), 3), "1e27");
+  EXPECT_EQ(approximate_decimal(Rational(Integer(10) * Integer("100000000000000000000000000")), 3),
+            "1e27");
   EXPECT_EQ(approximate_decimal(Rational(0), 3), "0");
 }
 

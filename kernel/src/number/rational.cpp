@@ -1,7 +1,7 @@
 #include "tents/number/rational.hpp"
 
+#include <algorithm>
 #include <boost/multiprecision/gmp.hpp>
-#include <cfloat>
 #include <cmath>
 #include <stdexcept>
 
@@ -17,24 +17,38 @@ Rational to_rational(double value) {
 
 double nearest_double(const Rational& value) {
   if (value.is_zero()) return 0.0;
-  const Rational magnitude = abs(value);
   const double sign = value.sign() < 0 ? -1.0 : 1.0;
-  // Beyond DBL_MAX + half an ulp everything rounds to infinity.
-  static const Rational overflow = Rational(DBL_MAX) + Rational(std::ldexp(1.0, 970));
-  if (magnitude >= overflow) return sign * HUGE_VAL;
-  double low = mpq_get_d(magnitude.backend().data());  // truncates toward zero
-  if (low > DBL_MAX) low = DBL_MAX;
-  const double high = std::nextafter(low, HUGE_VAL);
-  const Rational to_low = magnitude - Rational(low);
-  if (to_low.is_zero() || !std::isfinite(high)) return sign * low;
-  const Rational to_high = Rational(high) - magnitude;
-  if (to_low < to_high) return sign * low;
-  if (to_high < to_low) return sign * high;
-  // A tie goes to the double with an even last mantissa bit.
-  int exponent = 0;
-  const double mantissa = std::frexp(low, &exponent);
-  const auto bits = static_cast<long long>(std::ldexp(mantissa, 53));
-  return sign * ((bits % 2 == 0) ? low : high);
+  const Integer num = abs(numerator(value));
+  const Integer& den = denominator(value);
+  // e with 2^e <= |value| < 2^(e+1): the bit lengths give e or e + 1, so the far ranges are
+  // decided before any shift by it.
+  long e = static_cast<long>(msb(num)) - static_cast<long>(msb(den));
+  if (e > 1024) return sign * HUGE_VAL;
+  if (e < -1076) return sign * 0.0;  // below a quarter of the smallest subnormal
+  if (e >= 0 ? num < Integer(den << static_cast<unsigned>(e))
+             : Integer(num << static_cast<unsigned>(-e)) < den) {
+    --e;
+  }
+  if (e > 1023) return sign * HUGE_VAL;
+  // The grid the result lives on: 53 significant bits for normal numbers, but a fixed
+  // spacing of 2^-1074 below 2^-1022. Rounding at this unit (and not at the 53rd bit of a
+  // renormalised value) is what puts subnormal ties on the even subnormal.
+  const long unit = std::max(e - 52, -1074L);
+  Integer scaled_num = num;
+  Integer scaled_den = den;
+  if (unit < 0) {
+    scaled_num <<= static_cast<unsigned>(-unit);
+  } else {
+    scaled_den <<= static_cast<unsigned>(unit);
+  }
+  Integer q;
+  Integer r;
+  divide_qr(scaled_num, scaled_den, q, r);
+  const int half = Integer(2 * r).compare(scaled_den);  // r against half the divisor
+  if (half > 0 || (half == 0 && bit_test(q, 0))) ++q;
+  // q <= 2^53 is exact as a double; ldexp is exact on the grid and gives infinity when the
+  // rounding carries past DBL_MAX (a tie above DBL_MAX goes to the even 2^1024: infinity).
+  return sign * std::ldexp(q.convert_to<double>(), static_cast<int>(unit));
 }
 
 bool exactly_double(const Rational& value, double* out) {
@@ -72,7 +86,9 @@ std::string approximate_decimal(const Rational& value, int digits) {
   if (exponent >= 0 && exponent < digits) {
     // plain notation: ddd.ddd
     if (static_cast<long>(text.size()) <= exponent + 1) {
-      return out + text + std::string(static_cast<std::size_t>(exponent + 1 - static_cast<long>(text.size())), '0');
+      return out + text +
+             std::string(static_cast<std::size_t>(exponent + 1 - static_cast<long>(text.size())),
+                         '0');
     }
     return out + text.substr(0, static_cast<std::size_t>(exponent + 1)) + "." +
            text.substr(static_cast<std::size_t>(exponent + 1));
