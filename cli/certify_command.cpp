@@ -1,5 +1,8 @@
 #include "certify_command.hpp"
 
+#include <algorithm>
+#include <cctype>
+#include <charconv>
 #include <iostream>
 #include <sstream>
 
@@ -16,7 +19,8 @@ namespace {
 
 struct CertifyArguments {
   std::string mesh;
-  long k = -1;
+  std::string k;  // text, so that a negative or fractional K gets our own error
+  bool k_given = false;
   std::string domain_volume;
   std::string report;
   std::string order;
@@ -31,11 +35,27 @@ bool ends_with(const std::string& s, const std::string& suffix) {
          s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
+// K is a group size: a count, so digits only. A negative K used to mean "no bound", which
+// turned a typo into a silent pass.
+long parse_max_group(const std::string& text) {
+  long value = 0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, error] = std::from_chars(text.data(), end, value);
+  const bool digits = !text.empty() && std::all_of(text.begin(), text.end(), [](unsigned char c) {
+    return std::isdigit(c) != 0;
+  });
+  if (!digits || error != std::errc() || ptr != end) {
+    throw InputError("--k", 0,
+                     "'" + text + "' is not a non-negative integer (the largest group allowed)");
+  }
+  return value;
+}
+
 int run_certify(const CertifyArguments& args) {
   const SpaceTimeMeshData data = read_spacetime_mesh(args.mesh);
   verify::CertifyOptions options;
   options.cones = certify_cones(args.field, data.vertex_count());
-  if (args.k >= 0) options.max_group = args.k;
+  if (args.k_given) options.max_group = parse_max_group(args.k);
   if (!args.domain_volume.empty()) {
     const auto v = parse_rational(args.domain_volume);
     if (!v || *v <= 0)
@@ -78,7 +98,8 @@ void add_certify_command(CLI::App& app, int* exit_code) {
   certify->add_option("SPACETIME_MESH", args->mesh, "Space-time mesh (.msh, .vtk, .vtu, .stm)")
       ->required();
   args->field.add_to(*certify, false);
-  certify->add_option("--k", args->k, "Largest coupled group allowed (part of the verdict)");
+  certify->add_option("--k", args->k, "Largest coupled group allowed, K >= 0 (part of the verdict)")
+      ->each([args](const std::string&) { args->k_given = true; });
   certify->add_option("--domain-volume", args->domain_volume,
                       "Space domain measure V: the total volume must be V x slab height");
   certify->add_option("--report", args->report, "Write the JSON report");

@@ -71,6 +71,15 @@ expect_error no-field "no cone field" -- pitch "$work/segment.sm" --until 1 -o "
 expect_error bad-until "--until" -- pitch "$work/segment.sm" --until abc --slope 1 -o "$work/out.stm"
 expect_error unknown-option "usage" -- pitch "$work/segment.sm" --until 1 --slope 1 -o "$work/out.stm" --frobnicate
 expect_error output-format "unknown" -- pitch "$work/segment.sm" --until 1 --slope 1 -o "$work/out.txt"
+# --k is a group size: a negative K is not "no bound", and K is an integer.
+printf '%s\n' "tents-spacetime 1" "dimension 1" "vertices 3" "0 0" "1 0" "0.5 0.25" \
+  "simplices 1" "0 1 2" >"$work/triangle.stm"
+expect_error negative-k "error: --k: '-3' is not a non-negative integer" -- certify "$work/triangle.stm" --slope 1 --k -3
+expect_error negative-k-equals "error: --k: '-1' is not a non-negative integer" -- certify "$work/triangle.stm" --slope 1 --k=-1
+expect_error fractional-k "error: --k: '1.5' is not a non-negative integer" -- certify "$work/triangle.stm" --slope 1 --k 1.5
+expect_error text-k "error: --k: 'two' is not a non-negative integer" -- certify "$work/triangle.stm" --slope 1 --k two
+expect_error empty-k "error: --k: '' is not a non-negative integer" -- certify "$work/triangle.stm" --slope 1 --k ""
+expect_error huge-k "error: --k: '99999999999999999999' is not" -- certify "$work/triangle.stm" --slope 1 --k 99999999999999999999
 expect_error certify-truncated "truncated.sm" -- certify "$work/truncated.sm"
 expect_error certify-garbage "garbage.sm" -- certify "$work/garbage.sm" --slope 1
 
@@ -79,6 +88,12 @@ expect_error certify-garbage "garbage.sm" -- certify "$work/garbage.sm" --slope 
   "$tents" certify "$work/ok.stm" --quiet --k 2 --domain-volume 1
 code=$?
 if [ "$code" -ne 0 ]; then echo "FAIL success-path: exit $code"; failures=$((failures + 1)); else passes=$((passes + 1)); fi
+# K = 0 and K = 1 are bounds like any other: the single triangle is one group.
+"$tents" certify "$work/triangle.stm" --slope 1 --k 1 --quiet &&
+  passes=$((passes + 1)) || { echo "FAIL k-1: exit $?"; failures=$((failures + 1)); }
+"$tents" certify "$work/triangle.stm" --slope 1 --k 0 --quiet
+code=$?
+if [ "$code" -ne 1 ]; then echo "FAIL k-0: exit $code"; failures=$((failures + 1)); else passes=$((passes + 1)); fi
 "$tents" --version | grep -q "^tents " && passes=$((passes + 1)) || { echo "FAIL version"; failures=$((failures + 1)); }
 "$tents" --help | grep -q "Examples" && passes=$((passes + 1)) || { echo "FAIL help"; failures=$((failures + 1)); }
 
