@@ -300,8 +300,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   require(c.zero_volume == 0, "pitched mesh: zero-volume simplex");
   require(c.nonconforming_faces == 0, "pitched mesh: non-conforming face");
   require(c.acyclic, "pitched mesh: the group graph has a cycle");
-  require(c.k_ok, "pitched mesh: a group larger than the largest star");
-  require(c.volume_ok, "pitched mesh: volume != measure x slab height");
+  require(c.k_ok == true, "pitched mesh: a group larger than the largest star");
+  require(c.volume_ok.value_or(true), "pitched mesh: volume != measure x slab height");
   require(c.certified, "pitched mesh does not certify");
   require(c.k == result.stats.largest_group, "pitcher's k differs from the certifier's");
   return 0;

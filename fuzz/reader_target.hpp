@@ -78,8 +78,8 @@ inline void check_certificate(const verify::Certificate& c) {
           "certify: per-simplex arrays have the wrong size");
   require(c.zero_volume <= c.simplices, "certify: more zero volumes than simplices");
   require(!c.acyclic || c.simplices == 0 || c.levels >= 1, "certify: acyclic without levels");
-  require(c.certified == (c.zero_volume == 0 && c.nonconforming_faces == 0 && c.acyclic && c.k_ok &&
-                          c.volume_ok),
+  require(c.certified == (c.zero_volume == 0 && c.nonconforming_faces == 0 && c.acyclic &&
+                          c.k_ok.value_or(true) && c.volume_ok.value_or(true)),
           "certify: verdict inconsistent with its parts");
 }
 

@@ -211,7 +211,8 @@ RC_GTEST_PROP(Certifier, AcceptsKernelOutputRejectsMutation, ()) {
         break;
       case Mutation::remove:
         TENTS_PROP_CHECK(sc, c.total_volume < c0.total_volume, what + ": volume did not drop");
-        if (domain) TENTS_PROP_CHECK(sc, !c.volume_ok && !c.certified, what + ": volume accepted");
+        if (domain)
+          TENTS_PROP_CHECK(sc, c.volume_ok == false && !c.certified, what + ": volume accepted");
         break;
     }
   });

@@ -123,8 +123,8 @@ Certificate certify(const SpaceTimeMeshData& mesh, const CertifyOptions& options
   const FilterStats& after = filter_stats();
   out.filter_decisions = after.decided_by_filter - before.decided_by_filter;
   out.exact_decisions = after.needed_exact - before.needed_exact;
-  out.k_ok = !options.max_group || out.k <= *options.max_group;
-  if (!out.k_ok) {
+  if (options.max_group) out.k_ok = out.k <= *options.max_group;
+  if (out.k_ok == false) {
     out.violations.push_back(
         {"group-too-large",
          -1,
@@ -132,8 +132,8 @@ Certificate certify(const SpaceTimeMeshData& mesh, const CertifyOptions& options
          {},
          "k = " + std::to_string(out.k) + " > K = " + std::to_string(*options.max_group)});
   }
-  out.certified = out.zero_volume == 0 && out.nonconforming_faces == 0 && out.acyclic && out.k_ok &&
-                  out.volume_ok;
+  out.certified = out.zero_volume == 0 && out.nonconforming_faces == 0 && out.acyclic &&
+                  out.k_ok.value_or(true) && out.volume_ok.value_or(true);
   return out;
 }
 

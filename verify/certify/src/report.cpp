@@ -3,6 +3,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <optional>
 #include <ostream>
 #include <string>
 
@@ -56,6 +57,11 @@ const char* yes(bool b) {
   return b ? "true" : "false";
 }
 
+// A check that was not asked for is null, not a pass.
+const char* yes(const std::optional<bool>& b) {
+  return b ? yes(*b) : "null";
+}
+
 }  // namespace
 
 void write_summary(const Certificate& c, std::ostream& out) {
@@ -70,15 +76,21 @@ void write_summary(const Certificate& c, std::ostream& out) {
       << " non-causal interior faces; largest slope ratio " << shortest(c.largest_slope_ratio)
       << " (non-vertical faces; evaluated in doubles for information, the decisions are exact)\n";
   out << "  4 groups: " << c.groups << ", k = " << c.k;
-  if (c.max_group) out << " (K = " << *c.max_group << (c.k_ok ? ", ok)" : ", EXCEEDED)");
+  if (c.max_group && c.k_ok) {
+    out << " (K = " << *c.max_group << (*c.k_ok ? ", ok)" : ", EXCEEDED)");
+  } else {
+    out << " (K not asked)";
+  }
   out << "\n";
   out << "  5 order: " << (c.acyclic ? "acyclic, " + std::to_string(c.levels) + " levels" : "CYCLE")
       << "\n";
   out << "  6 coverage: total volume " << exact_and_decimal(c.total_volume) << ", slab height "
       << exact_and_decimal(c.slab_height);
-  if (c.domain_volume) {
+  if (c.domain_volume && c.volume_ok) {
     out << "; domain volume " << exact_text(*c.domain_volume)
-        << (c.volume_ok ? ", matches" : ", MISMATCH");
+        << (*c.volume_ok ? ", matches" : ", MISMATCH");
+  } else {
+    out << "; domain volume not asked";
   }
   out << "\n";
   out << "  predicates: " << c.filter_decisions << " decided by the filter, " << c.exact_decisions

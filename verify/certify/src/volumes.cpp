@@ -123,7 +123,7 @@ void decide_volumes(const Work<Input>& work, const CertifyOptions& options, Cert
   if (options.domain_volume) {
     const Rational expected = *options.domain_volume * out.slab_height;
     out.volume_ok = out.total_volume == expected;
-    if (!out.volume_ok) {
+    if (!*out.volume_ok) {
       out.violations.push_back({"volume-mismatch",
                                 -1,
                                 -1,

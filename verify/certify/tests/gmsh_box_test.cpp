@@ -37,7 +37,7 @@ TEST(GmshBox, HonestVerdictWithWaveSpeedOne) {
   EXPECT_EQ(c.groups, 24);
   EXPECT_EQ(c.k, 179);
   EXPECT_FALSE(c.acyclic);
-  EXPECT_TRUE(c.volume_ok);
+  EXPECT_EQ(c.volume_ok, true);
   EXPECT_EQ(c.total_volume, Rational(1));
   // The reported cycle closes: each entry's upper group is the next entry's lower group.
   const auto cycle = of_kind(c, "cycle");

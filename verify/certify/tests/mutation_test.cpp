@@ -19,7 +19,7 @@ TEST(Mutation, RaisedApexMakesFaceNonCausal) {
   options.max_group = 2;
   const Certificate c = certify(mesh, options);
   EXPECT_FALSE(c.certified);
-  EXPECT_FALSE(c.k_ok);
+  EXPECT_EQ(c.k_ok, false);
   EXPECT_EQ(c.k, 4);  // all three tents merged into one group
   EXPECT_EQ(c.groups, 1);
   EXPECT_EQ(c.noncausal_faces, 3);
@@ -68,7 +68,7 @@ TEST(Mutation, DeletedSimplexBreaksVolume) {
   options.domain_volume = Rational(2);
   const Certificate c = certify(mesh, options);
   EXPECT_FALSE(c.certified);
-  EXPECT_FALSE(c.volume_ok);
+  EXPECT_EQ(c.volume_ok, false);
   EXPECT_EQ(c.total_volume, Rational(3, 2));
   // The missing simplex cannot be named; the report gives both volumes, and the face it
   // shared with simplex 1 (2-3) is now on the boundary.
@@ -96,7 +96,7 @@ TEST(Mutation, SwappedTopAndBottomOfTent) {
   const Certificate c = certify(mesh, options);
   EXPECT_FALSE(c.certified);
   EXPECT_EQ(c.zero_volume, 0);
-  EXPECT_TRUE(c.volume_ok);
+  EXPECT_EQ(c.volume_ok, true);
   EXPECT_EQ(c.nonconforming_faces, 2);
   const auto bad = of_kind(c, "non-conforming");
   EXPECT_TRUE(names(bad, 0, 2));

@@ -26,10 +26,45 @@ TEST(Report, SummaryJsonAndOrder) {
   for (const char* key :
        {"\"certified\": true", "\"k\": 2", "\"levels\": 2", "\"groups\": 3", "\"max_group\": 2",
         "\"total_volume\": {\"exact\": \"2\"", "\"smallest_volume\": {\"exact\": \"1/2\"",
-        "\"filter_share\": ", "\"violations\": []", "\"volume_ok\": true"}) {
+        "\"filter_share\": ", "\"violations\": []", "\"volume_ok\": true", "\"k_ok\": true"}) {
     EXPECT_NE(json.str().find(key), std::string::npos) << key << "\n" << json.str();
   }
   EXPECT_EQ(order.str(), "# simplex group level\n0 0 0\n1 0 0\n2 1 1\n3 2 1\n");
+}
+
+// A bound that was not asked for was not checked: null in JSON, "not asked" for people,
+// never a pass.
+TEST(Report, ChecksNotAskedAreNullNotPassed) {
+  const Certificate c = certify(capped_slab(), wave_speed_one());
+  EXPECT_TRUE(c.certified);
+  EXPECT_FALSE(c.k_ok.has_value());
+  EXPECT_FALSE(c.volume_ok.has_value());
+  std::ostringstream summary, json;
+  write_summary(c, summary);
+  write_json_report(c, json);
+  EXPECT_NE(summary.str().find("k = 2 (K not asked)"), std::string::npos) << summary.str();
+  EXPECT_NE(summary.str().find("; domain volume not asked"), std::string::npos) << summary.str();
+  for (const char* key : {"\"k_ok\": null", "\"volume_ok\": null", "\"max_group\": null",
+                          "\"domain_volume\": null"}) {
+    EXPECT_NE(json.str().find(key), std::string::npos) << key << "\n" << json.str();
+  }
+}
+
+TEST(Report, FailedChecksAreFalse) {
+  CertifyOptions options = wave_speed_one();
+  options.domain_volume = Rational(3);
+  options.max_group = 1;
+  const Certificate c = certify(capped_slab(), options);
+  EXPECT_FALSE(c.certified);
+  EXPECT_EQ(c.k_ok, false);
+  EXPECT_EQ(c.volume_ok, false);
+  std::ostringstream summary, json;
+  write_summary(c, summary);
+  write_json_report(c, json);
+  EXPECT_NE(summary.str().find("(K = 1, EXCEEDED)"), std::string::npos) << summary.str();
+  EXPECT_NE(summary.str().find("domain volume 3, MISMATCH"), std::string::npos) << summary.str();
+  EXPECT_NE(json.str().find("\"k_ok\": false"), std::string::npos) << json.str();
+  EXPECT_NE(json.str().find("\"volume_ok\": false"), std::string::npos) << json.str();
 }
 
 TEST(Report, ViolationsInJson) {

@@ -47,8 +47,8 @@ TEST(TentMesh, CappedSlabCoversTheDomain) {
   options.max_group = 2;
   const Certificate c = certify(capped_slab(), options);
   EXPECT_TRUE(c.certified);
-  EXPECT_TRUE(c.volume_ok);
-  EXPECT_TRUE(c.k_ok);
+  EXPECT_EQ(c.volume_ok, true);
+  EXPECT_EQ(c.k_ok, true);
   EXPECT_EQ(c.total_volume, Rational(2));
   EXPECT_EQ(c.slab_height, Rational(1));
   EXPECT_EQ(c.groups, 3);

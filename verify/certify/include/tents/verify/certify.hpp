@@ -76,13 +76,15 @@ struct Certificate {
   long largest_group = -1;        // a group of size k (its id in solve order)
   std::optional<long> max_group;  // K, when asked
   bool acyclic = false;
-  long levels = 0;   // 0 when the graph has a cycle
-  bool k_ok = true;  // k <= K when asked
+  long levels = 0;  // 0 when the graph has a cycle
+  // k <= K; absent when no K was asked (nothing was checked, so nothing passed).
+  std::optional<bool> k_ok;
 
   Rational total_volume;
   Rational slab_height;                   // max t - min t
   std::optional<Rational> domain_volume;  // when --domain-volume was given
-  bool volume_ok = true;                  // when --domain-volume was given
+  // total volume == domain volume x slab height; absent when no domain volume was asked.
+  std::optional<bool> volume_ok;
 
   std::vector<long> group_of;  // per simplex, groups numbered 0.. in solve order
   std::vector<long> level_of;  // per simplex, the level of its group (-1: on or after a cycle)
