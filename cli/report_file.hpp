@@ -1,6 +1,7 @@
 #pragma once
 // Output files written whole or not at all: text goes to a temporary file beside the target
-// and is renamed into place when complete.
+// and is renamed into place when complete. A symbolic link is written through (the file it
+// names is replaced; the link stays), as the mesh writers do.
 
 #include <unistd.h>
 
@@ -10,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "tents/meshes/spacetime_writer.hpp"
 #include "tents/number/error.hpp"
 
 namespace tents::cli {
@@ -18,7 +20,8 @@ class TempOutput {
  public:
   explicit TempOutput(std::string path) : path_(std::move(path)) {
     if (path_.empty()) return;
-    temp_ = path_ + ".tents-tmp-" + std::to_string(getpid());
+    target_ = output_target(path_);
+    temp_ = target_ + ".tents-tmp-" + std::to_string(getpid());
     stream_ = std::make_unique<std::ofstream>(temp_);
     if (!*stream_) throw InputError(path_, 0, "cannot write file");
   }
@@ -36,14 +39,15 @@ class TempOutput {
     stream_->close();
     const bool ok = !stream_->fail();
     stream_.reset();
-    if (!ok || std::rename(temp_.c_str(), path_.c_str()) != 0) {
+    if (!ok || std::rename(temp_.c_str(), target_.c_str()) != 0) {
       std::remove(temp_.c_str());
       throw InputError(path_, 0, "cannot write file");
     }
   }
 
  private:
-  std::string path_;
+  std::string path_;    // as given: the name in messages
+  std::string target_;  // what the finished file replaces
   std::string temp_;
   std::unique_ptr<std::ofstream> stream_;
 };

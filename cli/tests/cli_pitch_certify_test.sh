@@ -2,7 +2,8 @@
 # End-to-end: the kernel's output for 1D, 2D and 3D x TIME certifies, with k equal to the
 # largest star and the exact volume equal to the domain measure times the slab height; and
 # the certificate of the written file, read back exactly, agrees with the in-process one.
-# Then `tents certify` alone: --numbers double rounds like strtod (subnormal ties).
+# Then `tents certify` alone: --numbers double rounds like strtod (subnormal ties), and
+# outputs written through a symbolic link keep the link.
 # Usage: cli_pitch_certify_test.sh TENTS_BINARY MESH_DIR
 set -u
 tents=$1
@@ -73,6 +74,48 @@ if "$tents" certify "$work/tie.stm" --slope 1 --quiet; then
   passes=$((passes + 1))
 else
   echo "FAIL subnormal tie: read exactly, the triangle should certify"; failures=$((failures + 1))
+fi
+
+# Outputs written through a symbolic link: the link stays a link and the file it names
+# (existing or not yet) gets the content. -o (each format), --report, --tents, --order.
+mkdir -p "$work/real"
+through_link() {  # NAME LINK TARGET (as the link names it)
+  local name=$1 link=$2 target=$3 resolved=$3
+  case $target in /*) ;; *) resolved="$(dirname "$link")/$target" ;; esac
+  if [ -L "$link" ] && [ -s "$resolved" ] &&
+     [ "$(readlink "$link")" = "$target" ] && ! ls "$work" "$work/real" | grep -q tents-tmp; then
+    passes=$((passes + 1))
+  else
+    echo "FAIL symlink $name: $(ls -l "$link" 2>&1)"; failures=$((failures + 1))
+  fi
+}
+for ext in stm msh vtu; do
+  echo old >"$work/real/slab.$ext"
+  ln -s "real/slab.$ext" "$work/link.$ext"  # an existing target
+  ln -s "real/new-report-$ext.json" "$work/report-$ext.json"  # a target not there yet
+  ln -s "real/tents-$ext.txt" "$work/tents-$ext.txt"
+  "$tents" pitch "$data/interval-10.sm" --until 1 --slope 1 -o "$work/link.$ext" --quiet \
+    --report "$work/report-$ext.json" --tents "$work/tents-$ext.txt" --certify ||
+    { echo "FAIL symlink $ext: pitch failed"; failures=$((failures + 1)); }
+  through_link "-o .$ext" "$work/link.$ext" "real/slab.$ext"
+  through_link "--report ($ext)" "$work/report-$ext.json" "real/new-report-$ext.json"
+  through_link "--tents ($ext)" "$work/tents-$ext.txt" "real/tents-$ext.txt"
+  if ! grep -q "^old$" "$work/real/slab.$ext" && "$tents" certify "$work/link.$ext" --quiet; then
+    passes=$((passes + 1))
+  else
+    echo "FAIL symlink $ext: the target does not hold the new mesh"; failures=$((failures + 1))
+  fi
+done
+echo old >"$work/real/order.txt"
+ln -s "$work/real/order.txt" "$work/order.txt"  # an absolute link
+ln -s "real/certificate.json" "$work/certificate.json"
+"$tents" certify "$work/link.stm" --quiet --order "$work/order.txt" --report "$work/certificate.json"
+through_link "--order" "$work/order.txt" "$work/real/order.txt"
+through_link "certify --report" "$work/certificate.json" "real/certificate.json"
+if grep -q "^# simplex group level" "$work/real/order.txt"; then
+  passes=$((passes + 1))
+else
+  echo "FAIL symlink --order: the target does not hold the order"; failures=$((failures + 1))
 fi
 
 echo "cli-certify: $passes passed, $failures failed"

@@ -11,9 +11,9 @@
 #include <stdexcept>
 
 #include "streaming_writer.hpp"
+#include "tents/number/error.hpp"
 #include "tents/number/format.hpp"
 #include "tents/number/rational.hpp"
-#include "tents/number/error.hpp"
 
 namespace tents {
 namespace detail {
@@ -30,10 +30,11 @@ std::string temp_name(const std::string& path, const std::string& part) {
 StreamingWriter::StreamingWriter(std::string path, int space_dimension,
                                  const std::vector<std::string>& parts)
     : path_(std::move(path)),
-      assembly_path_(temp_name(path_, "")),
+      target_(output_target(path_)),
+      assembly_path_(temp_name(target_, "")),
       space_dimension_(space_dimension) {
   for (const auto& name : parts) {
-    parts_.push_back(std::make_unique<TempPart>(temp_name(path_, name), path_));
+    parts_.push_back(std::make_unique<TempPart>(temp_name(target_, name), path_));
   }
 }
 
@@ -110,7 +111,7 @@ void StreamingWriter::finish() {
     }
     // rename() replaces the output atomically: readers see the old file or the complete
     // new one, never a partial one.
-    if (std::rename(assembly_path_.c_str(), path_.c_str()) != 0) {
+    if (std::rename(assembly_path_.c_str(), target_.c_str()) != 0) {
       throw InputError(path_, 0, "cannot move the finished file into place");
     }
   } catch (...) {
@@ -138,6 +139,20 @@ std::string lowercase_extension(const std::string& path) {
 
 }  // namespace
 }  // namespace detail
+
+std::string output_target(const std::string& path) {
+  namespace fs = std::filesystem;
+  fs::path target(path);
+  std::error_code error;
+  // The kernel's limit on links followed in one lookup (ELOOP) is 40.
+  for (int hops = 0; fs::is_symlink(fs::symlink_status(target, error)); ++hops) {
+    if (hops == 40) throw InputError(path, 0, "too many levels of symbolic links");
+    const fs::path next = fs::read_symlink(target, error);
+    if (error) throw InputError(path, 0, "cannot read the symbolic link " + target.string());
+    target = next.is_absolute() ? next : target.parent_path() / next;
+  }
+  return target.string();
+}
 
 std::unique_ptr<SpaceTimeWriter> make_spacetime_writer(const std::string& path,
                                                        int space_dimension) {

@@ -47,7 +47,8 @@ class StreamingWriter : public SpaceTimeWriter {
  private:
   void require_open(const char* operation) const;
 
-  std::string path_;
+  std::string path_;    // as given: the name in messages
+  std::string target_;  // what the finished file replaces (output_target)
   std::string assembly_path_;
   int space_dimension_;
   std::vector<std::unique_ptr<TempPart>> parts_;

@@ -57,7 +57,8 @@ Slab slab_3d() {
           {0}};
 }
 
-void write(const Slab& slab, const std::string& path) {
+// `fresh`: the path does not exist yet, and must not until finish().
+void write(const Slab& slab, const std::string& path, bool fresh = true) {
   auto writer = make_spacetime_writer(path, slab.n);
   for (std::size_t i = 0; i < slab.vertices.size(); ++i) {
     EXPECT_EQ(writer->add_vertex(slab.vertices[i], slab.slopes[i]), static_cast<long>(i));
@@ -65,7 +66,9 @@ void write(const Slab& slab, const std::string& path) {
   for (std::size_t i = 0; i < slab.simplices.size(); ++i) {
     writer->add_simplex(slab.simplices[i], slab.tents[i], slab.levels[i]);
   }
-  EXPECT_FALSE(std::filesystem::exists(path)) << "the output appeared before finish()";
+  if (fresh) {
+    EXPECT_FALSE(std::filesystem::exists(path)) << "the output appeared before finish()";
+  }
   writer->finish();
   EXPECT_TRUE(std::filesystem::exists(path));
 }
@@ -138,6 +141,44 @@ TEST(Writer, GmshFileHasLevelsView) {
   EXPECT_EQ(text.rfind("$MeshFormat\n4.1 0 8\n", 0), 0u);
   EXPECT_NE(text.find("\"level\"\n1\n0\n3\n0\n1\n2\n1 2\n2 3\n$EndElementData"), std::string::npos)
       << text;
+}
+
+// An output that is a symbolic link is written through: the file it names gets the mesh
+// (whether it existed or not), the link stays a link, and no temporary file is left.
+TEST(Writer, WritesThroughASymbolicLink) {
+  namespace fs = std::filesystem;
+  ScratchDir dir;
+  fs::create_directory(dir.file("real"));
+  for (const std::string extension : {".msh", ".vtu", ".stm"}) {
+    const std::string existing = dir.write("real/old" + extension, "previous content\n");
+    fs::create_symlink("real/old" + extension, dir.file("link" + extension));
+    write(slab_1d(), dir.file("link" + extension), false);
+    EXPECT_TRUE(fs::is_symlink(dir.file("link" + extension))) << extension;
+    expect_same(slab_1d(), read_spacetime_mesh(existing));
+    // A dangling link, through a second link: the chain is followed to its end.
+    fs::create_symlink("real/new" + extension, dir.file("dangling" + extension));
+    fs::create_symlink("dangling" + extension, dir.file("chain" + extension));
+    write(slab_2d(), dir.file("chain" + extension));
+    EXPECT_TRUE(fs::is_symlink(dir.file("chain" + extension))) << extension;
+    EXPECT_TRUE(fs::is_symlink(dir.file("dangling" + extension))) << extension;
+    expect_same(slab_2d(), read_spacetime_mesh(dir.file("real/new" + extension)));
+  }
+  EXPECT_EQ(dir.listing().size(), 10u);  // real/ and three links per format
+  std::size_t real_files = 0;
+  for (const auto& entry : fs::directory_iterator(dir.file("real"))) {
+    EXPECT_EQ(entry.path().string().find("tents-tmp"), std::string::npos) << entry.path();
+    ++real_files;
+  }
+  EXPECT_EQ(real_files, 6u);
+}
+
+TEST(Writer, SymbolicLinkLoopIsAnInputError) {
+  namespace fs = std::filesystem;
+  ScratchDir dir;
+  fs::create_symlink("b.stm", dir.file("a.stm"));
+  fs::create_symlink("a.stm", dir.file("b.stm"));
+  expect_input_error([&] { make_spacetime_writer(dir.file("a.stm"), 1); }, 0,
+                     "too many levels of symbolic links");
 }
 
 TEST(Writer, AbortLeavesNothing) {

@@ -21,8 +21,8 @@ class SpaceTimeWriter {
   // the nearest double, so certify those files with the field option when speed != 1.
   // `metric`: empty for an isotropic cone, else the n(n+1)/2 packed entries of M in the
   // anisotropic cone g^T M g <= (slope / speed)^2; only the native format stores it.
-  virtual long add_vertex(std::span<const double> space_and_time, double slope,
-                          double speed = 1.0, std::span<const double> metric = {}) = 0;
+  virtual long add_vertex(std::span<const double> space_and_time, double slope, double speed = 1.0,
+                          std::span<const double> metric = {}) = 0;
   // n + 2 vertex ids, positively oriented; the tent it belongs to and that tent's level.
   virtual void add_simplex(std::span<const long> vertex_ids, long tent, long level) = 0;
   // Writes the final file. Before finish() the output path is untouched.
@@ -31,6 +31,13 @@ class SpaceTimeWriter {
   // finish() was never called.
   virtual void abort() = 0;
 };
+
+// The file that writing `path` replaces: `path` itself, or, when `path` is a symbolic link,
+// the file its chain of links ends at (which need not exist yet; relative links resolve
+// from the link's directory). Output files are renamed into place from a temporary file
+// beside this target, so that a link stays a link and the file it names gets the content.
+// Throws tents::InputError for a chain of more than 40 links (a loop).
+std::string output_target(const std::string& path);
 
 // Chooses the format from the extension of `path`: .msh (Gmsh 4.1 ASCII, n <= 2), .vtu
 // (VTK XML ASCII with tent id and level as cell data, n <= 2), .stm (native, any n).
