@@ -44,14 +44,8 @@ struct PitchArguments {
 // optional tents file; shows progress.
 class WriterSink final : public TentSink {
  public:
-  // keep_cones: remember every vertex's cone exactly, for the in-process certificate.
-  WriterSink(SpaceTimeWriter& writer, std::ostream* tents, int dimension, Progress& progress,
-             bool keep_cones)
-      : writer_(writer),
-        tents_(tents),
-        dimension_(dimension),
-        progress_(progress),
-        keep_cones_(keep_cones) {}
+  WriterSink(SpaceTimeWriter& writer, std::ostream* tents, int dimension, Progress& progress)
+      : writer_(writer), tents_(tents), dimension_(dimension), progress_(progress) {}
 
   long add_vertex(std::span<const double> x, double t, const Cone& cone) override {
     double point[4] = {};
@@ -61,7 +55,6 @@ class WriterSink final : public TentSink {
     const std::span<const double> metric =
         cone.isotropic ? std::span<const double>()
                        : std::span<const double>(cone.metric.data(), packed);
-    if (keep_cones_) cones_.push_back(cone);
     return writer_.add_vertex(std::span<const double>(point, dimension_ + 1), cone.slope,
                               cone.speed, metric);
   }
@@ -89,28 +82,11 @@ class WriterSink final : public TentSink {
     });
   }
 
-  // The cones of all vertices, exactly as the kernel used them.
-  std::vector<verify::ExactCone> exact_cones() const {
-    std::vector<verify::ExactCone> out;
-    out.reserve(cones_.size());
-    for (const Cone& c : cones_) {
-      verify::ExactCone e;
-      e.speed = to_rational(c.speed);
-      e.slope = to_rational(c.slope);
-      e.isotropic = c.isotropic;
-      for (std::size_t i = 0; i < c.metric.size(); ++i) e.metric[i] = to_rational(c.metric[i]);
-      out.push_back(e);
-    }
-    return out;
-  }
-
  private:
   SpaceTimeWriter& writer_;
   std::ostream* tents_;
   int dimension_;
   Progress& progress_;
-  bool keep_cones_;
-  std::vector<Cone> cones_;
   long simplices_written_ = 0;
   double last_top_ = 0.0;
 };
@@ -151,7 +127,7 @@ int run_pitch(const PitchArguments& args) {
   auto writer = make_spacetime_writer(args.output, mesh.dimension());
   TempOutput tents_output(args.tents_file);
   Progress progress(args.quiet);
-  WriterSink sink(*writer, tents_output.stream(), mesh.dimension(), progress, args.certify);
+  WriterSink sink(*writer, tents_output.stream(), mesh.dimension(), progress);
   filter_stats() = {};
   const SlabResult result = pitch_slab(mesh, *field, times, start, options, sink);
   progress.clear();
@@ -203,10 +179,10 @@ int run_pitch(const PitchArguments& args) {
 
   int code = kSuccess;
   if (args.certify) {
+    // The file as written, read back like any input, with the cones it stores (every format
+    // holds each cone exactly): what a user of the file gets, not what the kernel meant to
+    // write.
     verify::CertifyOptions certify_options;
-    // The exact cones the kernel used, vertex by vertex: the formats other than .stm cannot
-    // hold anisotropic or wave-speed cones exactly.
-    certify_options.cones = sink.exact_cones();
     certify_options.max_group = mesh.largest_star();  // Lemma 3: k <= the largest star
     certify_options.domain_volume = mesh.measure();
     const verify::Certificate certificate =
@@ -253,7 +229,9 @@ void add_pitch_command(CLI::App& app, int* exit_code) {
       "--tents", args->tents_file,
       "One line per tent: tent ID base V bottom T0 top T1 level L simplices FIRST COUNT "
       "elements E... depends TENT...");
-  pitch->add_flag("--certify", args->certify, "Certify the output with the independent certifier");
+  pitch->add_flag("--certify", args->certify,
+                  "Re-read the output and certify it, with the cones it stores, K = the largest "
+                  "star and the domain volume");
   pitch->add_flag("--split", args->split, "1D: split tents along the causal diagonal (k = 1)");
   pitch->add_flag("--allow-non-acute", args->allow_non_acute,
                   "Do not reject non-acute elements (the paper's guarantees then do not hold)");

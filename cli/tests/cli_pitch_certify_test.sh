@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # End-to-end: the kernel's output for 1D, 2D and 3D x TIME certifies, with k equal to the
-# largest star and the exact volume equal to the domain measure times the slab height; and
-# the certificate of the written file, read back exactly, agrees with the in-process one.
+# largest star and the exact volume equal to the domain measure times the slab height; every
+# output format stores each vertex's cone exactly (slopes read back equal the kernel's
+# doubles), so `tents certify OUT` with the stored cones agrees with `pitch --certify`.
 # Then `tents certify` alone: --numbers double rounds like strtod (subnormal ties), and
 # outputs written through a symbolic link keep the link.
 # Usage: cli_pitch_certify_test.sh TENTS_BINARY MESH_DIR
@@ -13,7 +14,7 @@ trap 'rm -rf "$work"' EXIT
 failures=0
 passes=0
 
-check() {  # NAME MESH UNTIL FIELD... : pitch, certify in process and from the file, compare
+check() {  # NAME MESH UNTIL FIELD... : pitch --certify, then certify the file alone, compare
   local name=$1 mesh=$2 until=$3
   shift 3
   for ext in stm msh vtu; do
@@ -33,16 +34,97 @@ assert c["groups"] == r["tents"], (c["groups"], r["tents"])
 assert Fraction(c["total_volume"]) == Fraction(r["space_measure"]) * Fraction(r["until"]), c
 PY
     passes=$((passes + 1))
+    # The file alone, with the cones it stores, certifies with the same figures.
+    local k measure
+    k=$(json_field "$work/$name.$ext.json" largest_star)
+    measure=$(json_field "$work/$name.$ext.json" space_measure)
+    if "$tents" certify "$work/$name.$ext" --quiet --k "$k" --domain-volume "$measure" \
+         --report "$work/$name.$ext.certify.json" &&
+       same_certificate "$work/$name.$ext.json" "$work/$name.$ext.certify.json"; then
+      passes=$((passes + 1))
+    else
+      echo "FAIL $name.$ext: certify of the file with its stored cones"; failures=$((failures + 1))
+    fi
   done
-  # The .stm file alone (its stored exact slopes) certifies with the same k and volume.
-  local measure
-  measure=$(/usr/bin/python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['space_measure'])" "$work/$name.stm.json")
-  if "$tents" certify "$work/$name.stm" --quiet --k "$(/usr/bin/python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['largest_star'])" "$work/$name.stm.json")" \
-       --domain-volume "$measure"; then
-    passes=$((passes + 1))
-  else
-    echo "FAIL $name: certify of the .stm file"; failures=$((failures + 1))
-  fi
+}
+
+json_field() {  # FILE KEY
+  /usr/bin/python3 -c "import json,sys; print(json.load(open(sys.argv[1]))[sys.argv[2]])" "$1" "$2"
+}
+
+same_certificate() {  # PITCH_REPORT CERTIFY_REPORT
+  /usr/bin/python3 - "$1" "$2" <<'PY'
+import json, sys
+from fractions import Fraction
+p = json.load(open(sys.argv[1]))["certificate"]
+c = json.load(open(sys.argv[2]))
+assert c["certified"] is True and c["k_ok"] is True and c["volume_ok"] is True, c
+assert (c["k"], c["groups"], c["levels"]) == (p["k"], p["groups"], p["levels"]), (c, p)
+assert Fraction(c["total_volume"]["exact"]) == Fraction(p["total_volume"]), (c, p)
+PY
+}
+
+# The cone of every vertex as the file stores it (slope / speed, and the metric when there
+# is one), exactly, for .stm, .msh and .vtu as tents writes them.
+stored_cones() {  # FILE -> one line per vertex: "SLOPE_FRACTION [METRIC_FRACTIONS...]"
+  /usr/bin/python3 - "$1" <<'PY'
+import re, sys
+from fractions import Fraction
+path = sys.argv[1]
+text = open(path).read()
+def section(lines, start, count, skip_tag):
+    rows = []
+    for line in lines[start:start + count]:
+        parts = line.split()
+        rows.append([Fraction(x) for x in (parts[1:] if skip_tag else parts)])
+    return rows
+if path.endswith(".stm"):
+    lines = text.splitlines()
+    def block(name):
+        for i, line in enumerate(lines):
+            w = line.split()
+            if len(w) == 2 and w[0] == name:
+                return section(lines, i + 1, int(w[1]), False)
+        return None
+    slopes, speeds, metrics = block("slopes"), None, block("metrics")
+elif path.endswith(".msh"):
+    lines = text.splitlines()
+    def block(name):
+        for i, line in enumerate(lines):
+            if line == "$NodeData" and lines[i + 2] == '"%s"' % name:
+                count = int(lines[i + 8])
+                return section(lines, i + 9, count, True)
+        return None
+    slopes, speeds, metrics = block("slope"), block("speed"), block("metric")
+else:
+    def block(name):
+        m = re.search(r'<DataArray[^>]*Name="%s"[^>]*>(.*?)</DataArray>' % name, text, re.S)
+        return None if m is None else [[Fraction(x) for x in l.split()] for l in m.group(1).split("\n") if l.strip()]
+    slopes, speeds, metrics = block("slope"), block("speed"), block("metric")
+for i, s in enumerate(slopes):
+    cone = s[0] / (speeds[i][0] if speeds else 1)
+    print(" ".join(str(x) for x in [cone] + (metrics[i] if metrics else [])))
+PY
+}
+
+# Every vertex's stored cone equals the kernel's cone exactly: the given slope / speed as
+# doubles.
+check_stored_cones() {  # NAME EXPECTED_LINE FIELD...
+  local name=$1 expected=$2
+  shift 2
+  for ext in stm msh vtu; do
+    if ! "$tents" pitch "$data/strip-equilateral.sm" --until 0.5 "$@" -o "$work/$name.$ext" \
+         --certify --quiet; then
+      echo "FAIL $name.$ext: pitch --certify failed"; failures=$((failures + 1)); continue
+    fi
+    local got
+    got=$(stored_cones "$work/$name.$ext" | sort -u)
+    if [ "$got" = "$expected" ]; then
+      passes=$((passes + 1))
+    else
+      echo "FAIL $name.$ext: stored cones '$got', expected '$expected'"; failures=$((failures + 1))
+    fi
+  done
 }
 
 check 1d interval-10.sm 1 --slope 1
@@ -51,6 +133,30 @@ check 2d strip-equilateral.sm 1 --wave-speed 2
 check 2d-sine strip-equilateral.sm 1 --field sine:0.8,0.3,1
 check 2d-aniso strip-equilateral.sm 1 --field aniso:1,0.5,0.3
 check 3d icosahedron-star.sm 2 --slope 1
+check 2d-third strip-equilateral.sm 1 --wave-speed 3
+check 1d-tenth interval-10.sm 1 --slope 0.1
+
+# The stored cone of every vertex, exactly: the double nearest 0.1; 1 / (the double nearest
+# 3) (not a double: .msh and .vtu store slope 1 and speed 3); 1/2 (a double: slope 0.5).
+tenth=$(/usr/bin/python3 -c "from fractions import Fraction; print(Fraction(0.1))")
+third=$(/usr/bin/python3 -c "from fractions import Fraction; print(1 / Fraction(3.0))")
+check_stored_cones tenth "$tenth" --slope 0.1
+check_stored_cones third "$third" --wave-speed 3
+check_stored_cones half "1/2" --wave-speed 2
+# Anisotropic cones: .msh and .vtu store the same slopes and metrics as the exact .stm.
+for ext in stm msh vtu; do
+  "$tents" pitch "$data/strip-equilateral.sm" --until 0.5 --field aniso:1,0.5,0.3 --quiet \
+    -o "$work/aniso.$ext" || { echo "FAIL aniso.$ext: pitch failed"; failures=$((failures + 1)); }
+  stored_cones "$work/aniso.$ext" >"$work/aniso.$ext.cones"
+done
+for ext in msh vtu; do
+  if [ "$(wc -l <"$work/aniso.stm.cones")" -gt 0 ] && [ "$(awk '{print NF}' "$work/aniso.stm.cones" | sort -u)" = 4 ] &&
+     cmp -s "$work/aniso.stm.cones" "$work/aniso.$ext.cones"; then
+    passes=$((passes + 1))
+  else
+    echo "FAIL aniso.$ext: stored cones differ from the .stm file's"; failures=$((failures + 1))
+  fi
+done
 
 # --numbers double rounds each number as strtod does, subnormals included. x = 3 * 2^-1075
 # is a tie between 2^-1074 and 2^-1073 and goes to the even 2^-1073: then (0,0), (x,1),

@@ -5,7 +5,9 @@
 // has been seen, and node tags are resolved at the end so that section order does not
 // matter.
 
+#include <algorithm>
 #include <array>
+#include <initializer_list>
 #include <optional>
 #include <unordered_map>
 
@@ -84,13 +86,14 @@ struct NonSimplex {
   long line = 0;
 };
 
-// A $NodeData or $ElementData view with one component.
+// A $NodeData or $ElementData view: `components` values per tag.
 struct View {
   std::string name;
   long line = 0;
+  std::size_t components = 1;
   std::vector<long long> tags;
-  std::vector<Rational> values;
-  std::vector<long> lines;
+  std::vector<Rational> values;  // components per tag
+  std::vector<long> lines;       // one per tag
 };
 
 struct GmshContent {
@@ -131,9 +134,11 @@ class GmshParser {
         content_.has_elements = true;
         version_ == Version::v2 ? parse_elements_v2() : parse_elements_v41();
       } else if (section == "$NodeData") {
-        parse_view("$NodeData", "slope", &content_.node_views);
+        // "speed" and "metric" complete the cone where a slope alone cannot hold it exactly
+        // (tents' own writer adds them; see gmsh_writer.cpp).
+        parse_view("$NodeData", {"slope", "speed", "metric"}, &content_.node_views);
       } else if (section == "$ElementData") {
-        parse_view("$ElementData", "tent", &content_.element_views);
+        parse_view("$ElementData", {"tent"}, &content_.element_views);
       } else {
         skip_section(section);
       }
@@ -357,8 +362,10 @@ class GmshParser {
 
   // $NodeData / $ElementData: string tags (the first is the view name), real tags, integer
   // tags (time step, number of components, number of entities, ...), then one line per
-  // entity. Only the view named `wanted` is kept; others are skipped.
-  void parse_view(const char* section, const char* wanted, std::vector<View>* views) {
+  // entity. Only views named in `wanted` are kept; others are skipped. A "metric" has up to
+  // 6 components (checked against the dimension once it is known), every other view 1.
+  void parse_view(const char* section, std::initializer_list<std::string_view> wanted,
+                  std::vector<View>* views) {
     View view;
     view.line = scan_.line();
     expect_tokens(1, "the number of string tags", section);
@@ -373,7 +380,7 @@ class GmshParser {
         view.name = std::string(text);
       }
     }
-    if (view.name != wanted) {
+    if (std::find(wanted.begin(), wanted.end(), view.name) == wanted.end()) {
       skip_section(section);
       return;
     }
@@ -390,15 +397,25 @@ class GmshParser {
       if (i == 1) components = count(scan_.tokens()[0], "number of components");
       if (i == 2) entries = count(scan_.tokens()[0], "number of entries");
     }
-    if (components != 1) {
-      scan_.fail(std::string(section) + " \"" + wanted + "\" must have 1 component, not " +
+    const bool metric = view.name == "metric";
+    if (metric ? components < 1 || components > 6 : components != 1) {
+      scan_.fail(std::string(section) + " \"" + view.name + "\" must have " +
+                 (metric ? "1 to 6 components" : "1 component") + ", not " +
                  std::to_string(components));
     }
+    view.components = components;
     for (std::size_t i = 0; i < entries; ++i) {
       entry_line(section);
-      if (scan_.tokens().size() != 2) scan_.fail("expected 'tag value'");
+      if (scan_.tokens().size() != components + 1) {
+        scan_.fail(components == 1
+                       ? "expected 'tag value'"
+                       : "expected a tag and " + std::to_string(components) + " values");
+      }
       view.tags.push_back(tag(scan_.tokens()[0], "tag"));
-      view.values.push_back(detail::parse_number(scan_.tokens()[1], wanted, file(), scan_.line()));
+      for (std::size_t c = 1; c <= components; ++c) {
+        view.values.push_back(
+            detail::parse_number(scan_.tokens()[c], view.name.c_str(), file(), scan_.line()));
+      }
       view.lines.push_back(scan_.line());
     }
     expect_end(section);
@@ -410,14 +427,18 @@ class GmshParser {
   GmshContent content_;
 };
 
-// The single view of `kind` named like the quantity, or nothing.
-const View* single_view(const std::vector<View>& views, const std::string& file, const char* kind) {
-  if (views.empty()) return nullptr;
-  if (views.size() > 1) {
-    throw InputError(file, views[1].line,
-                     "more than one " + std::string(kind) + " \"" + views[0].name + "\"");
+// The single view of `kind` called `name`, or nothing.
+const View* single_view(const std::vector<View>& views, const std::string& name,
+                        const std::string& file, const char* kind) {
+  const View* found = nullptr;
+  for (const View& view : views) {
+    if (view.name != name) continue;
+    if (found != nullptr) {
+      throw InputError(file, view.line, "more than one " + std::string(kind) + " \"" + name + "\"");
+    }
+    found = &view;
   }
-  return &views[0];
+  return found;
 }
 
 // Spreads a view's values over items looked up by tag; every item needs exactly one value.
@@ -425,7 +446,8 @@ const View* single_view(const std::vector<View>& views, const std::string& file,
 template <typename IndexOf>
 std::vector<Rational> spread_view(const View& view, std::size_t item_count, IndexOf index_of,
                                   const std::string& file, const char* section, const char* items) {
-  std::vector<Rational> values(item_count);
+  const std::size_t width = view.components;
+  std::vector<Rational> values(item_count * width);
   std::vector<bool> seen(item_count, false);
   std::size_t covered = 0;
   for (std::size_t i = 0; i < view.tags.size(); ++i) {
@@ -436,7 +458,9 @@ std::vector<Rational> spread_view(const View& view, std::size_t item_count, Inde
                        "tag " + std::to_string(view.tags[i]) + " appears twice in " + section);
     }
     seen[index] = true;
-    values[index] = view.values[i];
+    for (std::size_t c = 0; c < width; ++c) {
+      values[static_cast<std::size_t>(index) * width + c] = view.values[i * width + c];
+    }
     ++covered;
   }
   if (covered != item_count) {
@@ -477,25 +501,61 @@ void check_top_dimension(const GmshContent& content, const std::string& file,
   }
 }
 
-std::optional<std::vector<Rational>> node_slopes(const GmshContent& content,
-                                                 const std::string& file) {
-  const View* view = single_view(content.node_views, file, "$NodeData");
-  if (view == nullptr) return std::nullopt;
-  for (std::size_t i = 0; i < view->values.size(); ++i) {
-    detail::require_positive_slope(view->values[i], file, view->lines[i]);
-  }
-  auto slopes = spread_view(
-      *view, content.points.size(),
+// A node view's values in node order (`components` per node); every node needs a value.
+std::vector<Rational> spread_node_view(const GmshContent& content, const View& view,
+                                       const std::string& file) {
+  return spread_view(
+      view, content.points.size(),
       [&](long long tag) -> long long {
         const auto found = content.node_index.find(tag);
         if (found == content.node_index.end()) {
-          throw InputError(file, view->line,
+          throw InputError(file, view.line,
                            "node tag " + std::to_string(tag) + " out of range (no such node)");
         }
         return found->second;
       },
       file, "$NodeData", "nodes");
+}
+
+// The per-node slope of the cone: the "slope" view, divided by the "speed" view when there
+// is one (exactly: a wave-speed slope 1/3 is stored as slope 1, speed 3).
+std::optional<std::vector<Rational>> node_slopes(const GmshContent& content,
+                                                 const std::string& file) {
+  const View* view = single_view(content.node_views, "slope", file, "$NodeData");
+  const View* speed = single_view(content.node_views, "speed", file, "$NodeData");
+  if (view == nullptr) {
+    if (speed != nullptr) {
+      throw InputError(file, speed->line, "$NodeData \"speed\" without a \"slope\" view");
+    }
+    return std::nullopt;
+  }
+  for (std::size_t i = 0; i < view->values.size(); ++i) {
+    detail::require_positive_slope(view->values[i], file, view->lines[i]);
+  }
+  auto slopes = spread_node_view(content, *view, file);
+  if (speed != nullptr) {
+    for (std::size_t i = 0; i < speed->values.size(); ++i) {
+      if (speed->values[i] <= 0) throw InputError(file, speed->lines[i], "speed must be positive");
+    }
+    const auto speeds = spread_node_view(content, *speed, file);
+    for (std::size_t i = 0; i < slopes.size(); ++i) slopes[i] /= speeds[i];
+  }
   return slopes;
+}
+
+// The per-node metrics of anisotropic cones: n(n+1)/2 packed entries per node.
+std::optional<std::vector<Rational>> node_metrics(const GmshContent& content, int n,
+                                                  const std::string& file) {
+  const View* view = single_view(content.node_views, "metric", file, "$NodeData");
+  if (view == nullptr) return std::nullopt;
+  const auto packed = static_cast<std::size_t>(n * (n + 1) / 2);
+  if (view->components != packed) {
+    throw InputError(file, view->line,
+                     "$NodeData \"metric\" has " + std::to_string(view->components) +
+                         " components; a " + std::to_string(n) + "D metric has " +
+                         std::to_string(packed));
+  }
+  return spread_node_view(content, *view, file);
 }
 
 }  // namespace
@@ -555,8 +615,12 @@ SpaceTimeMeshData read_spacetime_gmsh(std::istream& in, const std::string& name)
   }
   resolve_simplices(content, top, name, &mesh.simplices, &mesh.simplex_lines);
   mesh.slopes = node_slopes(content, name);
+  mesh.metrics = node_metrics(content, n, name);
+  if (mesh.metrics && !mesh.slopes) {
+    throw InputError(name, 0, "$NodeData \"metric\" without a \"slope\" view");
+  }
 
-  if (const View* view = single_view(content.element_views, name, "$ElementData")) {
+  if (const View* view = single_view(content.element_views, "tent", name, "$ElementData")) {
     const RawSimplices& raw = content.simplices[top];
     std::unordered_map<long long, long long> simplex_of_tag;
     for (std::size_t i = 0; i < raw.element_tags.size(); ++i) {

@@ -1,6 +1,9 @@
 // Gmsh 4.1 ASCII space-time meshes: one node entity block and one element block (triangles
 // for 1D x TIME with nodes (x, t, 0), tetrahedra for 2D x TIME with (x, y, t)), then views
-// "slope" per node and "tent" and "level" per element, so the certifier reads slopes back.
+// "slope" per node and "tent" and "level" per element, so the certifier reads the cones
+// back. Cones that a slope alone cannot hold exactly add node views "speed" (a wave-speed
+// cone whose slope / speed is not a double) and "metric" (anisotropic: n(n+1)/2 components,
+// packed as in .stm), each written only when some vertex needs it.
 
 #include <ostream>
 
@@ -10,17 +13,18 @@
 namespace tents::detail {
 namespace {
 
-enum Part { kCoordinates, kElements, kSlopes, kTents, kLevels };
+enum Part { kCoordinates, kElements, kSlopes, kSpeeds, kMetrics, kTents, kLevels };
 
 class GmshWriter final : public StreamingWriter {
  public:
   GmshWriter(const std::string& path, int space_dimension)
-      : StreamingWriter(path, space_dimension,
-                        {"coordinates", "elements", "slopes", "tents", "levels"}) {}
+      : StreamingWriter(
+            path, space_dimension,
+            {"coordinates", "elements", "slopes", "speeds", "metrics", "tents", "levels"}) {}
 
  private:
-  void write_vertex(long id, std::span<const double> space_and_time, double slope,
-                    double speed, std::span<const double>) override {
+  void write_vertex(long id, std::span<const double> space_and_time, double slope, double speed,
+                    std::span<const double> metric) override {
     std::ostream& out = part(kCoordinates);
     for (std::size_t i = 0; i < space_and_time.size(); ++i) {
       if (i > 0) out << ' ';
@@ -28,7 +32,12 @@ class GmshWriter final : public StreamingWriter {
     }
     if (space_and_time.size() < 3) out << " 0";  // (x, t) becomes (x, t, 0)
     out << '\n';
-    part(kSlopes) << id + 1 << ' ' << slope_text(slope, speed, false) << '\n';
+    const ConeText cone = cone_text(slope, speed);
+    part(kSlopes) << id + 1 << ' ' << cone.slope << '\n';
+    part(kSpeeds) << id + 1 << ' ' << cone.speed << '\n';
+    part(kMetrics) << id + 1 << ' ' << metric_text(space_dimension(), metric) << '\n';
+    any_speed_ = any_speed_ || cone.speed != "1";
+    any_metric_ = any_metric_ || !metric.empty();
   }
 
   void write_simplex(long id, std::span<const long> vertex_ids, long tent, long level) override {
@@ -69,20 +78,30 @@ class GmshWriter final : public StreamingWriter {
     out << "$EndElements\n";
 
     if (nodes > 0) write_view(out, "NodeData", "slope", nodes, kSlopes);
+    if (nodes > 0 && any_speed_) write_view(out, "NodeData", "speed", nodes, kSpeeds);
+    if (nodes > 0 && any_metric_) {
+      const int n = space_dimension();
+      write_view(out, "NodeData", "metric", nodes, kMetrics, n * (n + 1) / 2);
+    }
     if (elements > 0) {
       write_view(out, "ElementData", "tent", elements, kTents);
       write_view(out, "ElementData", "level", elements, kLevels);
     }
   }
 
-  // One string tag (the name), one real tag (time 0), three integer tags (time step 0, one
-  // component, the number of entries).
+  // One string tag (the name), one real tag (time 0), three integer tags (time step 0, the
+  // number of components, the number of entries).
   void write_view(std::ostream& out, const char* section, const char* name, long entries,
-                  Part values) {
-    out << '$' << section << "\n1\n\"" << name << "\"\n1\n0\n3\n0\n1\n" << entries << '\n';
+                  Part values, int components = 1) {
+    out << '$' << section << "\n1\n\"" << name << "\"\n1\n0\n3\n0\n"
+        << components << '\n'
+        << entries << '\n';
     append_part(values, out);
     out << "$End" << section << '\n';
   }
+
+  bool any_speed_ = false;
+  bool any_metric_ = false;
 };
 
 }  // namespace

@@ -14,28 +14,21 @@ enum Part { kVertices, kSimplices, kSlopes, kMetrics, kTents };
 class NativeWriter final : public StreamingWriter {
  public:
   NativeWriter(const std::string& path, int space_dimension)
-      : StreamingWriter(path, space_dimension, {"vertices", "simplices", "slopes", "metrics", "tents"}) {}
+      : StreamingWriter(path, space_dimension,
+                        {"vertices", "simplices", "slopes", "metrics", "tents"}) {}
 
  private:
-  void write_vertex(long, std::span<const double> space_and_time, double slope,
-                    double speed, std::span<const double> metric) override {
+  void write_vertex(long, std::span<const double> space_and_time, double slope, double speed,
+                    std::span<const double> metric) override {
     std::ostream& out = part(kVertices);
     for (std::size_t i = 0; i < space_and_time.size(); ++i) {
       if (i > 0) out << ' ';
       out << exact_decimal(space_and_time[i]);
     }
     out << '\n';
-    part(kSlopes) << slope_text(slope, speed, true) << '\n';
+    part(kSlopes) << slope_text(slope, speed) << '\n';
     // Isotropic vertices of a mesh that has anisotropic ones get the identity metric.
-    std::ostream& metrics = part(kMetrics);
-    const int n = space_dimension();
-    for (int j = 0; j < n; ++j) {
-      for (int i = 0; i <= j; ++i) {
-        const std::size_t k = static_cast<std::size_t>(j * (j + 1) / 2 + i);
-        metrics << (k > 0 ? " " : "") << (metric.empty() ? (i == j ? "1" : "0") : exact_decimal(metric[k]));
-      }
-    }
-    metrics << '\n';
+    part(kMetrics) << metric_text(space_dimension(), metric) << '\n';
     any_metric_ = any_metric_ || !metric.empty();
   }
   bool any_metric_ = false;

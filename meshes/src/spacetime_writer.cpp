@@ -49,16 +49,37 @@ void StreamingWriter::require_open(const char* operation) const {
   }
 }
 
-std::string slope_text(double slope, double speed, bool exact) {
+std::string slope_text(double slope, double speed) {
   if (speed == 1.0) return exact_decimal(slope);
   const Rational ratio = Rational(slope) / Rational(speed);
   double as_double = 0.0;
   if (exactly_double(ratio, &as_double)) return exact_decimal(as_double);
-  return exact ? exact_text(ratio) : exact_decimal(nearest_double(ratio));
+  return exact_text(ratio);
 }
 
-long StreamingWriter::add_vertex(std::span<const double> space_and_time, double slope,
-                                 double speed, std::span<const double> metric) {
+ConeText cone_text(double slope, double speed) {
+  if (speed == 1.0) return {exact_decimal(slope), "1"};
+  double as_double = 0.0;
+  if (exactly_double(Rational(slope) / Rational(speed), &as_double)) {
+    return {exact_decimal(as_double), "1"};
+  }
+  return {exact_decimal(slope), exact_decimal(speed)};
+}
+
+std::string metric_text(int n, std::span<const double> metric) {
+  std::string out;
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i <= j; ++i) {
+      const auto k = static_cast<std::size_t>(j * (j + 1) / 2 + i);
+      if (k > 0) out += ' ';
+      out += metric.empty() ? (i == j ? "1" : "0") : exact_decimal(metric[k]);
+    }
+  }
+  return out;
+}
+
+long StreamingWriter::add_vertex(std::span<const double> space_and_time, double slope, double speed,
+                                 std::span<const double> metric) {
   require_open("add_vertex");
   if (space_and_time.size() != static_cast<std::size_t>(space_dimension_) + 1) {
     throw std::invalid_argument("add_vertex: expected " + std::to_string(space_dimension_ + 1) +
@@ -69,9 +90,11 @@ long StreamingWriter::add_vertex(std::span<const double> space_and_time, double 
       !std::isfinite(slope) || !std::isfinite(speed) || !(speed > 0)) {
     throw std::invalid_argument("add_vertex: coordinates and slope must be finite");
   }
-  const std::size_t packed = static_cast<std::size_t>(space_dimension_) * (space_dimension_ + 1) / 2;
-  if (!metric.empty() && (metric.size() != packed || !std::all_of(metric.begin(), metric.end(),
-                                                                  [](double m) { return std::isfinite(m); }))) {
+  const std::size_t packed =
+      static_cast<std::size_t>(space_dimension_) * (space_dimension_ + 1) / 2;
+  if (!metric.empty() &&
+      (metric.size() != packed ||
+       !std::all_of(metric.begin(), metric.end(), [](double m) { return std::isfinite(m); }))) {
     throw std::invalid_argument("add_vertex: the metric needs " + std::to_string(packed) +
                                 " finite entries");
   }

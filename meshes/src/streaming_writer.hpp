@@ -15,9 +15,22 @@
 
 namespace tents::detail {
 
-// slope / speed as text: the exact double when speed is 1; otherwise p/q when `exact`
-// (the native format), or the nearest double (Gmsh and VTU readers expect floats).
-std::string slope_text(double slope, double speed, bool exact);
+// slope / speed exactly, as the native format stores it: the double when it is one,
+// otherwise p/q.
+std::string slope_text(double slope, double speed);
+
+// The isotropic part of a cone for formats that hold floats only (Gmsh, VTU): a "slope" and
+// a "speed" whose ratio is exactly slope / speed. (the ratio, 1) when the ratio is a double,
+// so that the slope column shows the cone; otherwise the two doubles as given.
+struct ConeText {
+  std::string slope;
+  std::string speed;
+};
+ConeText cone_text(double slope, double speed);
+
+// The n(n+1)/2 packed entries of the metric, space-separated, as exact decimals; the
+// identity for an isotropic cone (empty `metric`).
+std::string metric_text(int n, std::span<const double> metric);
 
 class StreamingWriter : public SpaceTimeWriter {
  public:

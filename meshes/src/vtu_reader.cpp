@@ -1,5 +1,6 @@
 // VTK XML unstructured grids (.vtu) with ASCII data arrays as space-time meshes: Points,
-// Cells (connectivity, offsets, types), optional PointData "slope" and CellData "tent".
+// Cells (connectivity, offsets, types), optional PointData "slope" (with "speed" and
+// "metric" where tents' writer needs them to hold a cone exactly) and CellData "tent".
 // Binary and appended data are rejected: their numbers are not text we can read exactly.
 
 #include <limits>
@@ -102,6 +103,10 @@ class VtuParser {
         integers(&cells_.types, &cells_.type_lines, &has_types_);
       } else if (parent == "PointData" && name == "slope") {
         values(name, tag, &slopes_);
+      } else if (parent == "PointData" && name == "speed") {
+        values(name, tag, &speeds_);
+      } else if (parent == "PointData" && name == "metric") {
+        values(name, tag, &metrics_, true);
       } else if (parent == "CellData" && (name == "tent" || name == "tentnumber")) {
         values(name, tag, &tents_);
       }
@@ -148,10 +153,20 @@ class VtuParser {
     }
   }
 
-  void values(const std::string& name, const XmlTag& tag, std::optional<detail::VtkValues>* out) {
+  // `several`: the array may have up to 6 components (a metric; checked against the
+  // dimension in assemble()).
+  void values(const std::string& name, const XmlTag& tag, std::optional<detail::VtkValues>* out,
+              bool several = false) {
     if (*out) scan_.fail("more than one array " + detail::quoted(name));
-    if (tag.attribute("NumberOfComponents", "1") != "1") {
+    const std::string components = tag.attribute("NumberOfComponents", "1");
+    if (!several && components != "1") {
       scan_.fail("array " + detail::quoted(name) + " must have 1 component");
+    }
+    if (several) {
+      if (components.size() != 1 || components[0] < '1' || components[0] > '6') {
+        scan_.fail("array " + detail::quoted(name) + " must have 1 to 6 components");
+      }
+      metric_components_ = static_cast<std::size_t>(components[0] - '0');
     }
     detail::VtkValues array;
     std::string token;
@@ -195,6 +210,30 @@ class VtuParser {
       check_size(slopes_->values.size(), *point_count_, "PointData \"slope\"");
       mesh.slopes = detail::vtk_slopes(std::move(*slopes_), file());
     }
+    if (speeds_) {
+      // slope / speed exactly: a wave-speed slope 1/3 is stored as slope 1, speed 3.
+      if (!mesh.slopes) throw InputError(file(), 0, "PointData \"speed\" without \"slope\"");
+      check_size(speeds_->values.size(), *point_count_, "PointData \"speed\"");
+      for (std::size_t i = 0; i < speeds_->values.size(); ++i) {
+        if (speeds_->values[i] <= 0) {
+          throw InputError(file(), speeds_->lines[i], "speed must be positive");
+        }
+        (*mesh.slopes)[i] /= speeds_->values[i];
+      }
+    }
+    if (metrics_) {
+      const int n = mesh.space_dimension;
+      const auto packed = static_cast<std::size_t>(n * (n + 1) / 2);
+      if (!mesh.slopes) throw InputError(file(), 0, "PointData \"metric\" without \"slope\"");
+      if (metric_components_ != packed) {
+        throw InputError(file(), 0,
+                         "PointData \"metric\" has " + std::to_string(metric_components_) +
+                             " components; a " + std::to_string(n) + "D metric has " +
+                             std::to_string(packed));
+      }
+      check_size(metrics_->values.size(), *point_count_ * packed, "PointData \"metric\"");
+      mesh.metrics = std::move(metrics_->values);
+    }
     if (tents_) {
       check_size(tents_->values.size(), *cell_count_, "CellData \"tent\"");
       mesh.tents = detail::vtk_tents(*tents_, kept, file());
@@ -213,6 +252,9 @@ class VtuParser {
   bool has_offsets_ = false;
   bool has_types_ = false;
   std::optional<detail::VtkValues> slopes_;
+  std::optional<detail::VtkValues> speeds_;
+  std::optional<detail::VtkValues> metrics_;
+  std::size_t metric_components_ = 1;
   std::optional<detail::VtkValues> tents_;
 };
 

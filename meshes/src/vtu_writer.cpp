@@ -1,6 +1,8 @@
 // VTK XML unstructured grids with ASCII data, for ParaView: points padded to 3 components
 // ((x, t, 0) or (x, y, t)), triangles or tetrahedra, per-point "slope" and per-cell "tent"
 // and "level". Offsets and cell types follow from the counts and are generated at the end.
+// As in Gmsh files, per-point "speed" and "metric" (n(n+1)/2 components) hold the cones a
+// slope alone cannot, written only when some vertex needs them.
 
 #include <ostream>
 
@@ -10,17 +12,18 @@
 namespace tents::detail {
 namespace {
 
-enum Part { kPoints, kConnectivity, kSlopes, kTents, kLevels };
+enum Part { kPoints, kConnectivity, kSlopes, kSpeeds, kMetrics, kTents, kLevels };
 
 class VtuWriter final : public StreamingWriter {
  public:
   VtuWriter(const std::string& path, int space_dimension)
-      : StreamingWriter(path, space_dimension,
-                        {"points", "connectivity", "slopes", "tents", "levels"}) {}
+      : StreamingWriter(
+            path, space_dimension,
+            {"points", "connectivity", "slopes", "speeds", "metrics", "tents", "levels"}) {}
 
  private:
-  void write_vertex(long, std::span<const double> space_and_time, double slope,
-                    double speed, std::span<const double>) override {
+  void write_vertex(long, std::span<const double> space_and_time, double slope, double speed,
+                    std::span<const double> metric) override {
     std::ostream& out = part(kPoints);
     for (std::size_t i = 0; i < space_and_time.size(); ++i) {
       if (i > 0) out << ' ';
@@ -28,7 +31,12 @@ class VtuWriter final : public StreamingWriter {
     }
     if (space_and_time.size() < 3) out << " 0";
     out << '\n';
-    part(kSlopes) << slope_text(slope, speed, false) << '\n';
+    const ConeText cone = cone_text(slope, speed);
+    part(kSlopes) << cone.slope << '\n';
+    part(kSpeeds) << cone.speed << '\n';
+    part(kMetrics) << metric_text(space_dimension(), metric) << '\n';
+    any_speed_ = any_speed_ || cone.speed != "1";
+    any_metric_ = any_metric_ || !metric.empty();
   }
 
   void write_simplex(long, std::span<const long> vertex_ids, long tent, long level) override {
@@ -53,6 +61,11 @@ class VtuWriter final : public StreamingWriter {
         << "\">\n";
     out << "<PointData Scalars=\"slope\">\n";
     array(out, "Float64", "slope", kSlopes);
+    if (any_speed_) array(out, "Float64", "speed", kSpeeds);
+    if (any_metric_) {
+      const int n = space_dimension();
+      array(out, "Float64", "metric", kMetrics, n * (n + 1) / 2);
+    }
     out << "</PointData>\n<CellData Scalars=\"tent\">\n";
     array(out, "Int64", "tent", kTents);
     array(out, "Int64", "level", kLevels);
@@ -69,15 +82,22 @@ class VtuWriter final : public StreamingWriter {
     out << "</DataArray>\n</Cells>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
   }
 
-  static void open_array(std::ostream& out, const char* type, const char* name) {
-    out << "<DataArray type=\"" << type << "\" Name=\"" << name << "\" format=\"ascii\">\n";
+  static void open_array(std::ostream& out, const char* type, const char* name,
+                         int components = 1) {
+    out << "<DataArray type=\"" << type << "\" Name=\"" << name << "\"";
+    if (components != 1) out << " NumberOfComponents=\"" << components << "\"";
+    out << " format=\"ascii\">\n";
   }
 
-  void array(std::ostream& out, const char* type, const char* name, Part values) {
-    open_array(out, type, name);
+  void array(std::ostream& out, const char* type, const char* name, Part values,
+             int components = 1) {
+    open_array(out, type, name, components);
     append_part(values, out);
     out << "</DataArray>\n";
   }
+
+  bool any_speed_ = false;
+  bool any_metric_ = false;
 };
 
 }  // namespace

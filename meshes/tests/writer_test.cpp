@@ -110,6 +110,65 @@ TEST_P(WriterRoundTrip, OneAndTwoDimensionsTimesTime) {
   EXPECT_EQ(dir.listing().size(), 2u);
 }
 
+// Cones a slope alone cannot hold: a wave speed whose slope 1/C is not a double (speed 3),
+// one whose slope is (speed 2), and anisotropic metrics next to isotropic vertices. Every
+// format must give back slope / speed and the metric exactly, so that certifying the file
+// decides on the kernel's cones.
+struct VertexCone {
+  double slope;
+  double speed;
+  std::vector<double> metric;  // empty: isotropic
+};
+
+TEST_P(WriterRoundTrip, WaveSpeedAndAnisotropicConesAreExact) {
+  ScratchDir dir;
+  for (const Slab& slab : {slab_1d(), slab_2d()}) {
+    const int n = slab.n;
+    const std::vector<double> metric =
+        n == 1 ? std::vector<double>{0.3} : std::vector<double>{2.0, 0.1, 1.0 / 3.0};
+    std::vector<VertexCone> cones;
+    for (std::size_t i = 0; i < slab.vertices.size(); ++i) {
+      switch (i % 4) {
+        case 0:
+          cones.push_back({1.0, 3.0, {}});
+          break;
+        case 1:
+          cones.push_back({0.1, 1.0, metric});
+          break;
+        case 2:
+          cones.push_back({1.0, 2.0, {}});
+          break;
+        default:
+          cones.push_back({0.7, 3.0, metric});
+      }
+    }
+    const std::string path = dir.file("cones" + std::to_string(n) + GetParam());
+    auto writer = make_spacetime_writer(path, n);
+    for (std::size_t i = 0; i < slab.vertices.size(); ++i) {
+      writer->add_vertex(slab.vertices[i], cones[i].slope, cones[i].speed, cones[i].metric);
+    }
+    for (std::size_t i = 0; i < slab.simplices.size(); ++i) {
+      writer->add_simplex(slab.simplices[i], slab.tents[i], slab.levels[i]);
+    }
+    writer->finish();
+    const SpaceTimeMeshData mesh = read_spacetime_mesh(path);
+    ASSERT_TRUE(mesh.slopes.has_value());
+    ASSERT_TRUE(mesh.metrics.has_value());
+    const auto packed = static_cast<std::size_t>(n * (n + 1) / 2);
+    ASSERT_EQ(mesh.metrics->size(), packed * cones.size());
+    for (std::size_t i = 0; i < cones.size(); ++i) {
+      EXPECT_EQ((*mesh.slopes)[i], to_rational(cones[i].slope) / to_rational(cones[i].speed))
+          << path << " vertex " << i;
+      for (std::size_t k = 0; k < packed; ++k) {
+        const bool diagonal = k == 0 || k == 2 || k == 5;
+        const Rational expected =
+            cones[i].metric.empty() ? Rational(diagonal ? 1 : 0) : to_rational(cones[i].metric[k]);
+        EXPECT_EQ((*mesh.metrics)[i * packed + k], expected) << path << " vertex " << i;
+      }
+    }
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Formats, WriterRoundTrip, ::testing::Values(".msh", ".vtu", ".stm"),
                          [](const auto& info) { return info.param.substr(1); });
 
@@ -141,6 +200,19 @@ TEST(Writer, GmshFileHasLevelsView) {
   EXPECT_EQ(text.rfind("$MeshFormat\n4.1 0 8\n", 0), 0u);
   EXPECT_NE(text.find("\"level\"\n1\n0\n3\n0\n1\n2\n1 2\n2 3\n$EndElementData"), std::string::npos)
       << text;
+}
+
+// Slope cones need no more than the slope column: no "speed" or "metric" data.
+TEST(Writer, SpeedAndMetricOnlyWhenNeeded) {
+  ScratchDir dir;
+  for (const char* name : {"slab.msh", "slab.vtu", "slab.stm"}) {
+    const std::string path = dir.file(name);
+    write(slab_2d(), path);
+    std::ifstream in(path);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(text.find("speed"), std::string::npos) << name;
+    EXPECT_EQ(text.find("metric"), std::string::npos) << name;
+  }
 }
 
 // An output that is a symbolic link is written through: the file it names gets the mesh

@@ -16,11 +16,12 @@ class SpaceTimeWriter {
   virtual ~SpaceTimeWriter() = default;
   // Coordinates: n space coordinates then the time. Returns the vertex id (0-based, in order).
   // The vertex's isotropic cone is |g| <= slope / speed (tents/predicates/cone.hpp): a slope
-  // cone has speed 1, a wave-speed cone slope 1. The native format writes slope / speed
-  // exactly (p/q when it is not a double); Gmsh and VTU, whose readers expect floats, write
-  // the nearest double, so certify those files with the field option when speed != 1.
-  // `metric`: empty for an isotropic cone, else the n(n+1)/2 packed entries of M in the
-  // anisotropic cone g^T M g <= (slope / speed)^2; only the native format stores it.
+  // cone has speed 1, a wave-speed cone slope 1. Every format stores the cone exactly: the
+  // native format writes slope / speed (p/q when it is not a double); Gmsh and VTU, whose
+  // readers expect floats, write slope / speed when it is a double and otherwise the slope
+  // with a per-vertex "speed". `metric`: empty for an isotropic cone, else the n(n+1)/2
+  // packed entries of M in the anisotropic cone g^T M g <= (slope / speed)^2, stored by
+  // every format (a "metric" section or per-vertex data).
   virtual long add_vertex(std::span<const double> space_and_time, double slope, double speed = 1.0,
                           std::span<const double> metric = {}) = 0;
   // n + 2 vertex ids, positively oriented; the tent it belongs to and that tent's level.
