@@ -25,15 +25,10 @@ struct CertifyArguments {
   std::string report;
   std::string order;
   std::string numbers = "exact";
-  std::string weld = "auto";
+  std::string weld = "on";
   bool quiet = false;
   FieldOptions field;
 };
-
-bool ends_with(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() &&
-         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
 
 // K is a group size: a count, so digits only. A negative K used to mean "no bound", which
 // turned a typo into a silent pass.
@@ -67,12 +62,15 @@ int run_certify(const CertifyArguments& args) {
     throw InputError("--numbers", 0, "expected 'exact' or 'double', got '" + args.numbers + "'");
   }
   options.numbers_as_doubles = args.numbers == "double";
-  if (args.weld == "auto") {
-    options.weld = ends_with(args.mesh, ".vtk") || ends_with(args.mesh, ".VTK");
-  } else if (args.weld == "on" || args.weld == "off") {
-    options.weld = args.weld == "on";
+  // On for every format: without it, a file that repeats a point per simplex has only
+  // boundary faces, and boundary faces are never checked for causality. "auto" was "on for
+  // .vtk only"; it stays accepted, as "on".
+  if (args.weld == "on" || args.weld == "auto") {
+    options.weld = true;
+  } else if (args.weld == "off") {
+    options.weld = false;
   } else {
-    throw InputError("--weld", 0, "expected auto, on or off, got '" + args.weld + "'");
+    throw InputError("--weld", 0, "expected on or off, got '" + args.weld + "'");
   }
   const verify::Certificate certificate = verify::certify(data, options);
   if (!args.order.empty()) {
@@ -107,7 +105,8 @@ void add_certify_command(CLI::App& app, int* exit_code) {
   certify->add_option("--numbers", args->numbers,
                       "exact (default: decimals are the rationals they spell) or double");
   certify->add_option("--weld", args->weld,
-                      "Merge points with equal coordinates: auto (on for .vtk), on, off");
+                      "Merge points with exactly equal coordinates: on (default, every format) "
+                      "or off; auto is on");
   certify->add_flag("-q,--quiet", args->quiet, "No summary on stdout");
   certify->footer(
       "Examples:\n"

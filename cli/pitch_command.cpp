@@ -180,9 +180,10 @@ int run_pitch(const PitchArguments& args) {
   int code = kSuccess;
   if (args.certify) {
     // The file as written, read back like any input, with the cones it stores (every format
-    // holds each cone exactly): what a user of the file gets, not what the kernel meant to
-    // write.
+    // holds each cone exactly) and `tents certify`'s defaults: what a user of the file gets,
+    // not what the kernel meant to write.
     verify::CertifyOptions certify_options;
+    certify_options.weld = true;
     certify_options.max_group = mesh.largest_star();  // Lemma 3: k <= the largest star
     certify_options.domain_volume = mesh.measure();
     const verify::Certificate certificate =

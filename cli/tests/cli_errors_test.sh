@@ -80,6 +80,7 @@ expect_error fractional-k "error: --k: '1.5' is not a non-negative integer" -- c
 expect_error text-k "error: --k: 'two' is not a non-negative integer" -- certify "$work/triangle.stm" --slope 1 --k two
 expect_error empty-k "error: --k: '' is not a non-negative integer" -- certify "$work/triangle.stm" --slope 1 --k ""
 expect_error huge-k "error: --k: '99999999999999999999' is not" -- certify "$work/triangle.stm" --slope 1 --k 99999999999999999999
+expect_error bad-weld "error: --weld: expected on or off" -- certify "$work/triangle.stm" --slope 1 --weld maybe
 expect_error certify-truncated "truncated.sm" -- certify "$work/truncated.sm"
 expect_error certify-garbage "garbage.sm" -- certify "$work/garbage.sm" --slope 1
 

@@ -3,8 +3,8 @@
 # largest star and the exact volume equal to the domain measure times the slab height; every
 # output format stores each vertex's cone exactly (slopes read back equal the kernel's
 # doubles), so `tents certify OUT` with the stored cones agrees with `pitch --certify`.
-# Then `tents certify` alone: --numbers double rounds like strtod (subnormal ties), and
-# outputs written through a symbolic link keep the link.
+# Then `tents certify` alone: --numbers double rounds like strtod (subnormal ties), welding
+# is on for every format, and outputs written through a symbolic link keep the link.
 # Usage: cli_pitch_certify_test.sh TENTS_BINARY MESH_DIR
 set -u
 tents=$1
@@ -181,6 +181,28 @@ if "$tents" certify "$work/tie.stm" --slope 1 --quiet; then
 else
   echo "FAIL subnormal tie: read exactly, the triangle should certify"; failures=$((failures + 1))
 fi
+
+# Welding is on by default for every format (here .stm): a soup of two triangles that repeat
+# the points of their shared face is certified as the mesh it spells, with that face
+# interior. `--weld auto` is the same as on; `--weld off` leaves the soup.
+printf '%s\n' "tents-spacetime 1" "dimension 1" "vertices 6" "0 0" "1 0" "0.5 0.25" \
+  "0 0" "0.5 0.25" "0 0.5" "simplices 2" "0 1 2" "3 4 5" >"$work/soup.stm"
+weld_check() {  # EXPECTED_WELDED EXPECTED_INTERIOR ARGS...
+  local welded=$1 interior=$2
+  shift 2
+  if "$tents" certify "$work/soup.stm" --slope 1 --quiet --report "$work/soup.json" "$@" &&
+     grep -q "\"welded_points\": $welded," "$work/soup.json" &&
+     grep -q "\"interior_faces\": $interior," "$work/soup.json"; then
+    passes=$((passes + 1))
+  else
+    echo "FAIL weld $*: expected $welded welded points, $interior interior faces:"
+    sed 's/^/    /' "$work/soup.json"; failures=$((failures + 1))
+  fi
+}
+weld_check 2 1
+weld_check 2 1 --weld auto
+weld_check 2 1 --weld on
+weld_check 0 0 --weld off
 
 # Outputs written through a symbolic link: the link stays a link and the file it names
 # (existing or not yet) gets the content. -o (each format), --report, --tents, --order.
