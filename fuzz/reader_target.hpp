@@ -81,7 +81,7 @@ inline void check_certificate(const verify::Certificate& c) {
   require(!c.acyclic || c.simplices == 0 || c.levels >= 1, "certify: acyclic without levels");
   require(
       c.certified == (c.simplices > 0 && c.zero_volume == 0 && c.nonconforming_faces == 0 &&
-                      c.winding_faces == 0 && c.acyclic && c.k_ok && c.coverage_ok.value_or(true)),
+                      c.winding_faces == 0 && c.acyclic && c.k_ok.value_or(true) && c.coverage_ok.value_or(true)),
       "certify: verdict inconsistent with its parts");
 }
 

@@ -11,9 +11,9 @@
 #include <stdexcept>
 
 #include "streaming_writer.hpp"
+#include "tents/number/error.hpp"
 #include "tents/number/format.hpp"
 #include "tents/number/rational.hpp"
-#include "tents/number/error.hpp"
 
 namespace tents {
 namespace detail {
@@ -30,10 +30,11 @@ std::string temp_name(const std::string& path, const std::string& part) {
 StreamingWriter::StreamingWriter(std::string path, int space_dimension,
                                  const std::vector<std::string>& parts)
     : path_(std::move(path)),
-      assembly_path_(temp_name(path_, "")),
+      target_(output_target(path_)),
+      assembly_path_(temp_name(target_, "")),
       space_dimension_(space_dimension) {
   for (const auto& name : parts) {
-    parts_.push_back(std::make_unique<TempPart>(temp_name(path_, name), path_));
+    parts_.push_back(std::make_unique<TempPart>(temp_name(target_, name), path_));
   }
 }
 
@@ -48,16 +49,37 @@ void StreamingWriter::require_open(const char* operation) const {
   }
 }
 
-std::string slope_text(double slope, double speed, bool exact) {
+std::string slope_text(double slope, double speed) {
   if (speed == 1.0) return exact_decimal(slope);
   const Rational ratio = Rational(slope) / Rational(speed);
   double as_double = 0.0;
   if (exactly_double(ratio, &as_double)) return exact_decimal(as_double);
-  return exact ? exact_text(ratio) : exact_decimal(nearest_double(ratio));
+  return exact_text(ratio);
 }
 
-long StreamingWriter::add_vertex(std::span<const double> space_and_time, double slope,
-                                 double speed, std::span<const double> metric) {
+ConeText cone_text(double slope, double speed) {
+  if (speed == 1.0) return {exact_decimal(slope), "1"};
+  double as_double = 0.0;
+  if (exactly_double(Rational(slope) / Rational(speed), &as_double)) {
+    return {exact_decimal(as_double), "1"};
+  }
+  return {exact_decimal(slope), exact_decimal(speed)};
+}
+
+std::string metric_text(int n, std::span<const double> metric) {
+  std::string out;
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i <= j; ++i) {
+      const auto k = static_cast<std::size_t>(j * (j + 1) / 2 + i);
+      if (k > 0) out += ' ';
+      out += metric.empty() ? (i == j ? "1" : "0") : exact_decimal(metric[k]);
+    }
+  }
+  return out;
+}
+
+long StreamingWriter::add_vertex(std::span<const double> space_and_time, double slope, double speed,
+                                 std::span<const double> metric) {
   require_open("add_vertex");
   if (space_and_time.size() != static_cast<std::size_t>(space_dimension_) + 1) {
     throw std::invalid_argument("add_vertex: expected " + std::to_string(space_dimension_ + 1) +
@@ -68,9 +90,11 @@ long StreamingWriter::add_vertex(std::span<const double> space_and_time, double 
       !std::isfinite(slope) || !std::isfinite(speed) || !(speed > 0)) {
     throw std::invalid_argument("add_vertex: coordinates and slope must be finite");
   }
-  const std::size_t packed = static_cast<std::size_t>(space_dimension_) * (space_dimension_ + 1) / 2;
-  if (!metric.empty() && (metric.size() != packed || !std::all_of(metric.begin(), metric.end(),
-                                                                  [](double m) { return std::isfinite(m); }))) {
+  const std::size_t packed =
+      static_cast<std::size_t>(space_dimension_) * (space_dimension_ + 1) / 2;
+  if (!metric.empty() &&
+      (metric.size() != packed ||
+       !std::all_of(metric.begin(), metric.end(), [](double m) { return std::isfinite(m); }))) {
     throw std::invalid_argument("add_vertex: the metric needs " + std::to_string(packed) +
                                 " finite entries");
   }
@@ -110,7 +134,7 @@ void StreamingWriter::finish() {
     }
     // rename() replaces the output atomically: readers see the old file or the complete
     // new one, never a partial one.
-    if (std::rename(assembly_path_.c_str(), path_.c_str()) != 0) {
+    if (std::rename(assembly_path_.c_str(), target_.c_str()) != 0) {
       throw InputError(path_, 0, "cannot move the finished file into place");
     }
   } catch (...) {
@@ -138,6 +162,20 @@ std::string lowercase_extension(const std::string& path) {
 
 }  // namespace
 }  // namespace detail
+
+std::string output_target(const std::string& path) {
+  namespace fs = std::filesystem;
+  fs::path target(path);
+  std::error_code error;
+  // The kernel's limit on links followed in one lookup (ELOOP) is 40.
+  for (int hops = 0; fs::is_symlink(fs::symlink_status(target, error)); ++hops) {
+    if (hops == 40) throw InputError(path, 0, "too many levels of symbolic links");
+    const fs::path next = fs::read_symlink(target, error);
+    if (error) throw InputError(path, 0, "cannot read the symbolic link " + target.string());
+    target = next.is_absolute() ? next : target.parent_path() / next;
+  }
+  return target.string();
+}
 
 std::unique_ptr<SpaceTimeWriter> make_spacetime_writer(const std::string& path,
                                                        int space_dimension) {

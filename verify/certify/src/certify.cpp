@@ -155,8 +155,8 @@ Certificate certify(const SpaceTimeMeshData& mesh, const CertifyOptions& options
   const FilterStats& after = filter_stats();
   out.filter_decisions = after.decided_by_filter - before.decided_by_filter;
   out.exact_decisions = after.needed_exact - before.needed_exact;
-  out.k_ok = !options.max_group || out.k <= *options.max_group;
-  if (!out.k_ok) {
+  if (options.max_group) out.k_ok = out.k <= *options.max_group;
+  if (out.k_ok == false) {
     out.violations.push_back(
         {"group-too-large",
          -1,
@@ -168,7 +168,7 @@ Certificate certify(const SpaceTimeMeshData& mesh, const CertifyOptions& options
     out.violations.push_back({"empty", -1, -1, {}, "the mesh has no simplices"});
   }
   out.certified = out.simplices > 0 && out.zero_volume == 0 && out.nonconforming_faces == 0 &&
-                  out.winding_faces == 0 && out.acyclic && out.k_ok &&
+                  out.winding_faces == 0 && out.acyclic && out.k_ok.value_or(true) &&
                   out.coverage_ok.value_or(true);
   return out;
 }

@@ -726,7 +726,8 @@ class CoverageCheck {
   void compare_volumes() {
     bool ok = out_.open_boundary_faces == 0 && out_.outside_domain == 0 &&
               out_.cracked_faces == 0 && !missing_bottom_ && out_.simplices > 0;
-    if (out_.total_volume != region_) {
+    out_.volume_ok = out_.total_volume == region_;
+    if (!*out_.volume_ok) {
       ok = false;
       report("volume-mismatch", -1, -1, {},
              "total " + exact_text(out_.total_volume) + ", expected " + exact_text(region_));
@@ -735,7 +736,6 @@ class CoverageCheck {
       ok = false;
       report("volume-mismatch", -1, -1, {}, "the slab is empty (t0 >= t1)");
     }
-    out_.volume_ok = ok;
     out_.coverage_ok = ok;
   }
 
