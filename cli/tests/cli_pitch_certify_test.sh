@@ -184,13 +184,15 @@ fi
 
 # Welding is on by default for every format (here .stm): a soup of two triangles that repeat
 # the points of their shared face is certified as the mesh it spells, with that face
-# interior. `--weld auto` is the same as on; `--weld off` leaves the soup.
+# interior. `--weld auto` is the same as on; `--weld off` leaves the soup, whose two copies of
+# the shared face are then a crack: NOT CERTIFIED (exit 1).
 printf '%s\n' "tents-spacetime 1" "dimension 1" "vertices 6" "0 0" "1 0" "0.5 0.25" \
   "0 0" "0.5 0.25" "0 0.5" "simplices 2" "0 1 2" "3 4 5" >"$work/soup.stm"
-weld_check() {  # EXPECTED_WELDED EXPECTED_INTERIOR ARGS...
-  local welded=$1 interior=$2
-  shift 2
-  if "$tents" certify "$work/soup.stm" --slope 1 --quiet --report "$work/soup.json" "$@" &&
+weld_check() {  # EXPECTED_EXIT EXPECTED_WELDED EXPECTED_INTERIOR ARGS...
+  local code=$1 welded=$2 interior=$3 status=0
+  shift 3
+  "$tents" certify "$work/soup.stm" --slope 1 --quiet --report "$work/soup.json" "$@" || status=$?
+  if [ "$status" -eq "$code" ] &&
      grep -q "\"welded_points\": $welded," "$work/soup.json" &&
      grep -q "\"interior_faces\": $interior," "$work/soup.json"; then
     passes=$((passes + 1))
@@ -199,10 +201,15 @@ weld_check() {  # EXPECTED_WELDED EXPECTED_INTERIOR ARGS...
     sed 's/^/    /' "$work/soup.json"; failures=$((failures + 1))
   fi
 }
-weld_check 2 1
-weld_check 2 1 --weld auto
-weld_check 2 1 --weld on
-weld_check 0 0 --weld off
+weld_check 0 2 1
+weld_check 0 2 1 --weld auto
+weld_check 0 2 1 --weld on
+weld_check 1 0 0 --weld off
+if grep -q '"cracked_faces": 1,' "$work/soup.json"; then
+  passes=$((passes + 1))
+else
+  echo "FAIL weld off: the repeated face is not reported as a crack"; failures=$((failures + 1))
+fi
 
 # Outputs written through a symbolic link: the link stays a link and the file it names
 # (existing or not yet) gets the content. -o (each format), --report, --tents, --order.

@@ -87,7 +87,14 @@ void write_summary(const Certificate& c, std::ostream& out) {
       << "\n";
   out << "  6 coverage: total volume " << exact_and_decimal(c.total_volume) << ", slab height "
       << exact_and_decimal(c.slab_height);
-  if (c.domain_volume) out << "; domain volume " << exact_text(*c.domain_volume);
+  if (c.domain_volume && c.volume_ok) {
+    out << "; domain volume " << exact_text(*c.domain_volume)
+        << (*c.volume_ok ? ", matches" : ", MISMATCH");
+  } else if (c.coverage == "domain" && c.volume_ok) {
+    out << "; the region's volume " << (*c.volume_ok ? "matches" : "MISMATCH");
+  } else {
+    out << "; domain volume not asked";
+  }
   out << "\n    " << c.coverage;
   if (c.coverage_ok) {
     out << (*c.coverage_ok ? ": covered exactly once" : ": NOT COVERED") << " (slab "

@@ -326,7 +326,7 @@ TEST(Attacks, ApexTenToTheMinusFortyAboveAndBelowTheCone) {
   EXPECT_EQ(up.noncausal_faces, 3);
   EXPECT_EQ(up.causal_faces, 0);
   EXPECT_EQ(up.k, 4);
-  EXPECT_FALSE(up.k_ok);
+  EXPECT_EQ(up.k_ok, false);
   const auto faces = of_kind(up, "non-causal");
   EXPECT_TRUE(names(faces, 0, 2));
   EXPECT_TRUE(names(faces, 1, 3));
@@ -423,7 +423,7 @@ TEST(Attacks, ScaledCappedSlabKeepsItsVerdict) {
     EXPECT_EQ(c.level_of, (std::vector<long>{0, 0, 1, 1}));
     EXPECT_EQ(c.slab_height, scale.s);
     EXPECT_EQ(c.total_volume, Rational(2) * scale.s * scale.s);
-    EXPECT_TRUE(c.volume_ok);
+    EXPECT_EQ(c.volume_ok, true);
     EXPECT_EQ(c.smallest_volume, scale.s * scale.s / 2);
   }
 }
