@@ -1,16 +1,48 @@
-add_library(tents_kernel STATIC
+# One library per layer of the kernel (design/architecture.md), each linking only the layers
+# it may use: number <- predicates <- mesh, number <- field, all <- pitch. Every public
+# header lives in the one folder kernel/include, so any target that sees one layer's headers
+# sees them all; the separation is enforced at link time instead: a call into a layer that
+# is not linked leaves an undefined symbol. That is what keeps the certifier
+# (verify/certify, which links number, predicates and mesh_data only) off the pitcher.
+
+add_library(tents_number STATIC
   src/number/rational.cpp
   src/number/parse.cpp
   src/number/format.cpp
   src/number/dyadic.cpp
-  src/mesh/space_mesh.cpp
-  src/field/cone_field.cpp
+)
+target_include_directories(tents_number PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(tents_number SYSTEM PUBLIC ${Boost_INCLUDE_DIRS} ${GMP_INCLUDE_DIR})
+target_link_libraries(tents_number PUBLIC ${GMP_LIBRARY})
+
+# Header-only: the predicates are templates over the number type (their filter statistics
+# live in tents_number).
+add_library(tents_predicates INTERFACE)
+target_link_libraries(tents_predicates INTERFACE tents_number)
+
+# Header-only: what readers produce (mesh_data.hpp, plain arrays of rationals), shared by the
+# space mesh and the certifier.
+add_library(tents_mesh_data INTERFACE)
+target_link_libraries(tents_mesh_data INTERFACE tents_number)
+
+add_library(tents_mesh STATIC src/mesh/space_mesh.cpp)
+target_link_libraries(tents_mesh PUBLIC tents_mesh_data tents_predicates tents_number)
+
+# The cone type a field hands out is tents/predicates/cone.hpp (a plain struct), hence the
+# header-only predicates.
+add_library(tents_field STATIC src/field/cone_field.cpp)
+target_link_libraries(tents_field PUBLIC tents_predicates tents_number)
+
+add_library(tents_pitch STATIC
   src/pitch/pitcher.cpp
   src/pitch/pitch_slab.cpp
 )
-target_include_directories(tents_kernel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_include_directories(tents_kernel SYSTEM PUBLIC ${Boost_INCLUDE_DIRS} ${GMP_INCLUDE_DIR})
-target_link_libraries(tents_kernel PUBLIC ${GMP_LIBRARY})
+target_link_libraries(tents_pitch PUBLIC tents_mesh tents_field tents_predicates tents_number)
+
+# The whole kernel, for the programs, tests and readers that use all of it.
+add_library(tents_kernel INTERFACE)
+target_link_libraries(tents_kernel INTERFACE tents_number tents_predicates tents_mesh_data
+                                             tents_mesh tents_field tents_pitch)
 
 if(TENTS_BUILD_TESTS)
   add_subdirectory(tests)

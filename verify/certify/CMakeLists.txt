@@ -13,7 +13,7 @@ add_library(tents_certify STATIC
   src/certify.cpp
 )
 target_include_directories(tents_certify PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(tents_certify PUBLIC tents_kernel)
+target_link_libraries(tents_certify PUBLIC tents_number tents_predicates tents_mesh_data)
 
 if(TENTS_BUILD_TESTS)
   add_executable(certify_tests
