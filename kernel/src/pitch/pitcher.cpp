@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "apex_search.hpp"
 #include "indexed_heap.hpp"
 #include "tents/mesh/dimension.hpp"
 #include "tents/number/error.hpp"
@@ -355,79 +356,13 @@ class PitcherImpl final : public Pitcher {
   }
 
   // The largest double t in [time(p), ceiling] at which every new face is causal (exact),
-  // or nullopt when there is none. The causal times form an interval (apex_guess.hpp: one
-  // convex quadratic condition per face and cone); the neighbours' cones alone admit
-  // t = time(p) (the front is causal), but an extra cone that is tighter than the front may
-  // admit only an interval above it. The guesses only decide where the search looks; every
-  // answer is an exact decision, and the bisection is exact because of the interval shape.
+  // or nullopt when there is none. The neighbours' cones alone admit t = time(p) (the front
+  // is causal), but an extra cone that is tighter than the front may admit only an interval
+  // above it; the guessed window says where to look (apex_search.hpp).
   std::optional<double> highest_apex(int p, double ceiling, std::span<const Cone> extra) const {
-    const double floor = time_[p];
-    ceiling = std::min(ceiling, options_.end_time);
-    const ApexWindow window = guess_window(p, extra);
-    double start = window.high;
-    if (!(start >= floor)) start = floor;
-    if (start > ceiling) start = ceiling;
-    std::int64_t lo;  // feasible
-    std::int64_t hi;  // infeasible, or one past the ceiling
-    const std::int64_t top = ordered_bits(ceiling);
-    auto climb = [&](std::int64_t from) {  // from is feasible: find the first infeasible above
-      lo = from;
-      if (lo == top) return true;
-      std::int64_t step = 1;
-      for (;;) {
-        const std::int64_t probe = std::min(lo + step, top);
-        if (!all_faces_causal(p, from_ordered_bits(probe), extra)) {
-          hi = probe;
-          return false;
-        }
-        lo = probe;
-        if (probe == top) return true;
-        step *= 2;
-      }
-    };
-    if (all_faces_causal(p, start, extra)) {
-      if (climb(ordered_bits(start))) return ceiling;
-    } else {
-      hi = ordered_bits(start);
-      const std::int64_t bottom = ordered_bits(floor);
-      std::int64_t step = 1;
-      bool found = false;
-      for (;;) {
-        const std::int64_t probe = std::max(hi - step, bottom);
-        if (all_faces_causal(p, from_ordered_bits(probe), extra)) {
-          lo = probe;
-          found = true;
-          break;
-        }
-        if (probe == bottom) break;
-        hi = probe;
-        step *= 2;
-      }
-      if (!found) {
-        // Not even the floor: the interval, if any, lies strictly above it. Probe inside the
-        // guessed window, then climb from the first causal probe to the interval's top.
-        const double low = std::max(window.low, floor);
-        const double high = std::min(window.high, ceiling);
-        if (!(low <= high)) return std::nullopt;
-        constexpr int kProbes = 16;
-        std::optional<std::int64_t> inside;
-        for (int k = 0; k <= kProbes && !inside; ++k) {
-          const double t = low + (high - low) * ((k + 0.5) / (kProbes + 1));
-          if (t > floor && t <= ceiling && all_faces_causal(p, t, extra)) inside = ordered_bits(t);
-        }
-        if (!inside) return std::nullopt;
-        if (climb(*inside)) return ceiling;
-      }
-    }
-    while (hi - lo > 1) {
-      const std::int64_t mid = lo + (hi - lo) / 2;
-      if (all_faces_causal(p, from_ordered_bits(mid), extra)) {
-        lo = mid;
-      } else {
-        hi = mid;
-      }
-    }
-    return from_ordered_bits(lo);
+    return highest_causal_time(time_[p], std::min(ceiling, options_.end_time),
+                               guess_window(p, extra),
+                               [&](double t) { return all_faces_causal(p, t, extra); });
   }
 
   // Re-keys vertex v after a change in its neighbourhood. Keys are heuristics, so they come
