@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "apex_search.hpp"
+#include "distinct_cones.hpp"
 #include "indexed_heap.hpp"
 #include "tents/mesh/dimension.hpp"
 #include "tents/number/error.hpp"
@@ -288,22 +289,6 @@ class PitcherImpl final : public Pitcher {
       if (!face_is_causal<Dim, double, double>(face, std::span<const Cone>(cones.data(), count))) {
         return false;
       }
-    }
-    return true;
-  }
-
-  // Equal cones give equal margins: each distinct cone of a face is decided once.
-  template <std::size_t Capacity>
-  static void add_distinct(std::array<Cone, Capacity>& cones, int& count, const Cone& cone) {
-    for (int i = 0; i < count; ++i) {
-      if (same_cone(cones[i], cone)) return;
-    }
-    if (count < static_cast<int>(Capacity)) cones[count++] = cone;
-  }
-  static bool same_cone(const Cone& a, const Cone& b) {
-    if (a.speed != b.speed || a.slope != b.slope || a.isotropic != b.isotropic) return false;
-    for (std::size_t i = 0; i < a.metric.size() && !a.isotropic; ++i) {
-      if (a.metric[i] != b.metric[i]) return false;
     }
     return true;
   }
