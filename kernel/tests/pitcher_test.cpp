@@ -5,6 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <span>
+#include <stdexcept>
+#include <string>
 
 #include "tents/field/cone_field.hpp"
 #include "tents/number/error.hpp"
@@ -261,6 +264,38 @@ TEST(Pitcher, RejectsNonCausalInitialFront) {
   const std::vector<Cone> cones(3, Cone::from_slope(1.0));
   PitchOptions options;
   EXPECT_THROW(make_pitcher(mesh, times, cones, options, sink), InputError);
+}
+
+TEST(PitchSlab, InitialTimesOfTheWrongCountAreBadInput) {
+  // One time per vertex or none: any other count is refused before a time is read.
+  const SpaceMesh mesh = SpaceMesh::build(testing::interval(4), {});
+  const auto field = constant_slope_field(1.0);
+  PitchOptions options;
+  for (const std::size_t count : {1u, 4u, 6u, 100u}) {
+    CollectingSink sink;
+    const std::vector<double> times(count, 0.0);
+    try {
+      pitch_slab(mesh, *field, times, 0.0, options, sink);
+      ADD_FAILURE() << count << " times for 5 vertices were accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(std::to_string(count) + " initial times for 5 vertices"),
+                std::string::npos)
+          << e.what();
+    }
+    EXPECT_TRUE(sink.vertices.empty());
+  }
+}
+
+TEST(Pitcher, FrontOfTheWrongSizeIsAnInvalidArgument) {
+  CollectingSink sink;
+  const SpaceMesh mesh = SpaceMesh::build(testing::interval(2), {});
+  PitchOptions options;
+  const std::vector<double> times(3, 0.0);
+  const std::vector<Cone> cones(3, Cone::from_slope(1.0));
+  EXPECT_THROW(make_pitcher(mesh, std::span(times).first(2), cones, options, sink),
+               std::invalid_argument);
+  EXPECT_THROW(make_pitcher(mesh, times, std::span(cones).first(2), options, sink),
+               std::invalid_argument);
 }
 
 TEST(Fields, RejectNonPositiveOrNonFiniteSlopes) {

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "tents/number/error.hpp"
@@ -69,7 +70,7 @@ bool adjust_by_scan(Pitcher& pitcher, const SpaceMesh& mesh, const ConeField& fi
   };
   constexpr int kLinear = 64;
   constexpr int kGeometric = 240;  // fractions 2^(-k/4) below 1/64, down to 2^-60
-  double above = proposed.apex;     // not causal at its own cone
+  double above = proposed.apex;    // not causal at its own cone
   std::optional<double> causal;
   for (int k = 1; k < kLinear + kGeometric && !causal; ++k) {
     const double fraction = k < kLinear ? 1.0 - static_cast<double>(k) / kLinear
@@ -107,6 +108,13 @@ SlabResult pitch_slab(const SpaceMesh& mesh, const ConeField& field,
                       std::span<const double> initial_times, double start_time,
                       const PitchOptions& options, TentSink& sink) {
   const int nv = mesh.vertex_count();
+  // Before any time is read: the field is evaluated at times[v] for every vertex.
+  if (!initial_times.empty() && initial_times.size() != static_cast<std::size_t>(nv)) {
+    throw InputError(mesh.file(), 0,
+                     "got " + std::to_string(initial_times.size()) + " initial times for " +
+                         std::to_string(nv) +
+                         " vertices (one per vertex, or none for a flat front)");
+  }
   std::vector<double> times(initial_times.begin(), initial_times.end());
   if (times.empty()) times.assign(nv, start_time);
   std::vector<Cone> cones(nv);

@@ -232,8 +232,11 @@ class PitcherImpl final : public Pitcher {
 
   void check_initial_front() {
     const int nv = mesh_.vertex_count();
-    if (static_cast<int>(time_.size()) != nv || static_cast<int>(cone_.size()) != nv) {
-      throw std::logic_error("make_pitcher: one time and one cone per vertex");
+    if (time_.size() != static_cast<std::size_t>(nv) ||
+        cone_.size() != static_cast<std::size_t>(nv)) {
+      throw std::invalid_argument("make_pitcher: " + std::to_string(time_.size()) + " times and " +
+                                  std::to_string(cone_.size()) + " cones for " +
+                                  std::to_string(nv) + " vertices (one of each per vertex)");
     }
     for (int v = 0; v < nv; ++v) {
       if (!std::isfinite(time_[v]) || time_[v] > options_.end_time) {

@@ -27,7 +27,8 @@ struct SlabResult {
   long set_aside = 0;
 };
 
-// initial_times empty: flat front at start_time. Throws InputError / FieldError on bad input.
+// initial_times: one per vertex, or empty for a flat front at start_time. Throws InputError
+// (any other count of times included) / FieldError on bad input.
 SlabResult pitch_slab(const SpaceMesh& mesh, const ConeField& field,
                       std::span<const double> initial_times, double start_time,
                       const PitchOptions& options, TentSink& sink);

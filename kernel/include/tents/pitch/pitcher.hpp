@@ -108,7 +108,8 @@ class Pitcher {
   virtual const PitchStats& stats() const = 0;
 };
 
-// Throws InputError if the initial front is not causal or a time is not finite or above T.
+// Throws InputError if the initial front is not causal or a time is not finite or above T,
+// std::invalid_argument unless there is one initial time and one cone per vertex.
 std::unique_ptr<Pitcher> make_pitcher(const SpaceMesh& mesh, std::span<const double> initial_times,
                                       std::span<const Cone> initial_cones,
                                       const PitchOptions& options, TentSink& sink);
