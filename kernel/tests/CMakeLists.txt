@@ -5,4 +5,25 @@ add_executable(kernel_tests
   pitcher_test.cpp
 )
 target_link_libraries(kernel_tests PRIVATE tents_kernel tents_support GTest::gtest_main)
-gtest_discover_tests(kernel_tests TEST_PREFIX "kernel." PROPERTIES LABELS kernel)
+
+# ParseDouble.IndependentOfTheLocale needs a locale whose decimal point is a comma; most
+# machines install none, so de_DE.UTF-8 is compiled into the build tree (no root needed) and
+# found through LOCPATH. Without localedef or its sources the test is skipped.
+set(kernel_test_environment "")
+find_program(TENTS_LOCALEDEF localedef)
+if(TENTS_LOCALEDEF AND EXISTS /usr/share/i18n/locales/de_DE)
+  set(locale_dir ${CMAKE_CURRENT_BINARY_DIR}/locales)
+  add_custom_command(
+    OUTPUT ${locale_dir}/de_DE.stamp
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${locale_dir}
+    # localedef exits 1 on mere warnings; the test skips if the locale did not come out.
+    COMMAND sh -c "'${TENTS_LOCALEDEF}' -i de_DE -f UTF-8 '${locale_dir}/de_DE.UTF-8' || true"
+    COMMAND ${CMAKE_COMMAND} -E touch ${locale_dir}/de_DE.stamp
+    COMMENT "Compiling the de_DE.UTF-8 locale for the kernel's locale test"
+    VERBATIM)
+  add_custom_target(kernel_test_locale DEPENDS ${locale_dir}/de_DE.stamp)
+  add_dependencies(kernel_tests kernel_test_locale)
+  set(kernel_test_environment ENVIRONMENT LOCPATH=${locale_dir})
+endif()
+gtest_discover_tests(kernel_tests TEST_PREFIX "kernel." PROPERTIES LABELS kernel
+                     ${kernel_test_environment})

@@ -1,7 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <clocale>
 #include <cmath>
+#include <cstdlib>
 #include <stdexcept>
+#include <string>
 
 #include "tents/number/dyadic.hpp"
 #include "tents/number/error.hpp"
@@ -34,6 +37,56 @@ TEST(ParseDouble, NearestDoubleAndOverflowRejected) {
   EXPECT_EQ(*parse_double("1/3"), 1.0 / 3.0);
   EXPECT_FALSE(parse_double("1e400").has_value());
   EXPECT_EQ(*parse_double("4.9406564584124654e-324"), std::nextafter(0.0, 1.0));
+}
+
+TEST(ParseDouble, WholeTextOrNothing) {
+  for (const char* bad : {"1.5x", "1,5", "1.5 ", " 1.5", "1.5e", "0x1p3", "inf", "nan", "1e5x",
+                          "--1", "+-1", "1.5\n", ""}) {
+    EXPECT_FALSE(parse_double(bad).has_value()) << bad;
+  }
+  EXPECT_EQ(*parse_double("+1.5"), 1.5);
+  EXPECT_EQ(*parse_double("-.5"), -0.5);
+  EXPECT_EQ(*parse_double("5."), 5.0);
+  EXPECT_TRUE(std::signbit(*parse_double("-0")));
+  // Below the doubles: the nearest double (0 or a subnormal), not a rejection.
+  EXPECT_EQ(*parse_double("1e-400"), 0.0);
+  EXPECT_EQ(*parse_double("-1e-400"), 0.0);
+  EXPECT_EQ(*parse_double("3e-324"), std::nextafter(0.0, 1.0));
+  EXPECT_FALSE(parse_double("-1e400").has_value());
+}
+
+// Sets LC_NUMERIC to a locale whose decimal point is a comma for the scope, if there is one
+// (kernel/tests/CMakeLists.txt compiles de_DE.UTF-8 into the build tree when it can).
+class CommaLocale {
+ public:
+  CommaLocale() : saved_(std::setlocale(LC_NUMERIC, nullptr)) {
+    for (const char* name : {"de_DE.UTF-8", "de_DE.utf8", "fr_FR.UTF-8", "fr_FR.utf8"}) {
+      if (std::setlocale(LC_NUMERIC, name) != nullptr &&
+          std::string(std::localeconv()->decimal_point) == ",") {
+        active_ = true;
+        return;
+      }
+    }
+    std::setlocale(LC_NUMERIC, saved_.c_str());
+  }
+  ~CommaLocale() { std::setlocale(LC_NUMERIC, saved_.c_str()); }
+  CommaLocale(const CommaLocale&) = delete;
+  CommaLocale& operator=(const CommaLocale&) = delete;
+  bool active() const { return active_; }
+
+ private:
+  std::string saved_;
+  bool active_ = false;
+};
+
+TEST(ParseDouble, IndependentOfTheLocale) {
+  const CommaLocale comma;
+  if (!comma.active()) GTEST_SKIP() << "no locale with a decimal comma is installed";
+  EXPECT_EQ(std::strtod("1.5", nullptr), 1.0);  // what the locale does to strtod
+  EXPECT_EQ(*parse_double("1.5"), 1.5);
+  EXPECT_EQ(*parse_double("-2.5e-3"), -0.0025);
+  EXPECT_EQ(*parse_double("0.1"), 0.1);
+  EXPECT_FALSE(parse_double("1,5").has_value());
 }
 
 TEST(NearestDouble, RoundsToNearestWithTiesToEven) {
@@ -122,7 +175,8 @@ TEST(ApproximateDecimal, RoundsToTheGivenDigits) {
   EXPECT_EQ(approximate_decimal(Rational(12345), 20), "12345");
   EXPECT_EQ(approximate_decimal(Rational(1, 1000000), 3), "1e-6");
   EXPECT_EQ(approximate_decimal(Rational(99999, 100000), 3), "1");
-  EXPECT_EQ(approximate_decimal(Rational(Integer(10) * Integer("100000000000000000000000000")), 3), "1e27");
+  EXPECT_EQ(approximate_decimal(Rational(Integer(10) * Integer("100000000000000000000000000")), 3),
+            "1e27");
   EXPECT_EQ(approximate_decimal(Rational(0), 3), "0");
 }
 

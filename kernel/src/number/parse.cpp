@@ -1,8 +1,10 @@
 #include "tents/number/parse.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <string>
+#include <system_error>
 
 namespace tents {
 namespace {
@@ -110,11 +112,19 @@ std::optional<double> parse_double(std::string_view text) {
     long exponent = 0;
     bool negative = false;
     if (!scan_decimal(text, &digits, &exponent, &negative)) return std::nullopt;
-    // glibc's strtod rounds correctly to nearest, so a validated decimal goes through it.
-    const std::string copy(text);
-    const double value = std::strtod(copy.c_str(), nullptr);
-    if (!std::isfinite(value)) return std::nullopt;
-    return value;
+    // std::from_chars rounds correctly to nearest and, unlike strtod, ignores the locale
+    // (under a locale with a decimal comma strtod reads "1.5" as 1 and stops at the point).
+    // It takes no leading '+'. Its end pointer must reach the end of the text.
+    const std::string_view number = text.front() == '+' ? text.substr(1) : text;
+    double value = 0.0;
+    const auto [end, error] = std::from_chars(number.data(), number.data() + number.size(), value);
+    if (error == std::errc() && end == number.data() + number.size()) {
+      if (!std::isfinite(value)) return std::nullopt;
+      return value;
+    }
+    // Out of range, above (rejected below) or below the doubles (the nearest double is 0
+    // or a subnormal, as for any other number): the exact value decides.
+    if (error != std::errc::result_out_of_range) return std::nullopt;
   }
   const auto exact = parse_rational(text);
   if (!exact) return std::nullopt;
