@@ -1,6 +1,7 @@
 find_package(nlohmann_json 3 REQUIRED)
 add_executable(tents
   main.cpp
+  run_guarded.cpp
   field_options.cpp
   pitch_command.cpp
   certify_command.cpp
@@ -18,4 +19,11 @@ if(TENTS_BUILD_TESTS)
   add_test(NAME cli.pitch_certifies COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_pitch_certify_test.sh
                                             $<TARGET_FILE:tents> ${PROJECT_SOURCE_DIR}/meshes/data)
   set_tests_properties(cli.pitch_certifies PROPERTIES LABELS cli)
+endif()
+if(TENTS_BUILD_TESTS)
+  # The failures that no input provokes on purpose (out of memory, a bug) are shown here.
+  add_executable(cli_tests tests/run_guarded_test.cpp run_guarded.cpp)
+  target_include_directories(cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(cli_tests PRIVATE tents_kernel GTest::gtest_main)
+  gtest_discover_tests(cli_tests TEST_PREFIX "cli." PROPERTIES LABELS cli)
 endif()

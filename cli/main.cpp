@@ -6,11 +6,12 @@
 #include "certify_command.hpp"
 #include "exit_codes.hpp"
 #include "pitch_command.hpp"
-#include "tents/field/cone_field.hpp"
-#include "tents/number/error.hpp"
+#include "run_guarded.hpp"
 #include "version.hpp"
 
-int main(int argc, char** argv) {
+namespace {
+
+int run(int argc, char** argv) {
   using namespace tents::cli;
   CLI::App app{
       "tents: exact tent pitching (Üngör and Sheffer) and exact certificates for space-time "
@@ -25,7 +26,7 @@ int main(int argc, char** argv) {
       "  tents certify slab.stm --report certificate.json --order schedule.txt\n"
       "  tents certify ngstents-out.vtk --wave-speed 1 --k 12\n"
       "\nExit codes: 0 success (CERTIFIED), 1 not completed / NOT CERTIFIED, 2 bad input or "
-      "usage.");
+      "usage, 3 out of memory or internal error.");
   int exit_code = kSuccess;
   add_pitch_command(app, &exit_code);
   add_certify_command(app, &exit_code);
@@ -40,15 +41,14 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     std::cerr << "error: usage: " << e.what() << " (see tents --help)\n";
     return kBadInput;
-  } catch (const tents::InputError& e) {
-    std::cerr << "error: " << e.located() << "\n";
-    return kBadInput;
-  } catch (const tents::FieldError& e) {
-    std::cerr << "error: field: " << e.what() << "\n";
-    return kBadInput;
-  } catch (const std::bad_alloc&) {
-    std::cerr << "error: out of memory\n";
-    return kBadInput;
   }
   return exit_code;
+}
+
+}  // namespace
+
+// Everything runs under the guard, the construction of the command line included: no
+// exception escapes main (that would abort with no `error:` line).
+int main(int argc, char** argv) {
+  return tents::cli::run_guarded([&] { return run(argc, argv); }, std::cerr);
 }
