@@ -121,10 +121,20 @@ double parse_time(const std::string& text, const char* option) {
   return *value;
 }
 
+// The kernel reports which simplices are not acute; how to go on anyway is the command
+// line's to say.
+SpaceMesh build_space_mesh(const SpaceMeshData& data, bool allow_non_acute) {
+  try {
+    return SpaceMesh::build(data, MeshOptions{!allow_non_acute});
+  } catch (const NonAcuteError& e) {
+    throw InputError(e.file(), e.line(), e.message("pass --allow-non-acute to try anyway"));
+  }
+}
+
 int run_pitch(const PitchArguments& args) {
   const auto started = std::chrono::steady_clock::now();
   const SpaceMeshData data = read_space_mesh(args.mesh);
-  const SpaceMesh mesh = SpaceMesh::build(data, MeshOptions{!args.allow_non_acute});
+  const SpaceMesh mesh = build_space_mesh(data, args.allow_non_acute);
   const auto heuristic = heuristic_from_name(args.heuristic);
   if (!heuristic) {
     throw InputError("--heuristic", 0,

@@ -56,6 +56,7 @@ expect_error index-out-of-range "out of range" -- pitch "$work/range.sm" --until
 expect_error nan-coordinate "nan.sm:5" -- pitch "$work/nan.sm" --until 1 --slope 1 -o "$work/out.stm"
 expect_error infinite-coordinate "inf.sm:5" -- pitch "$work/inf.sm" --until 1 --slope 1 -o "$work/out.stm"
 expect_error non-acute "not acute" -- pitch "$work/right.sm" --until 1 --slope 1 -o "$work/out.stm"
+expect_error non-acute-hint "right.sm:8: 1 simplex is not acute (the paper's algorithm needs every dihedral angle < 90 degrees; pass --allow-non-acute to try anyway): simplex 0 (line 8, largest angle 90 deg)" -- pitch "$work/right.sm" --until 1 --slope 1 -o "$work/out.stm"
 expect_error truncated "truncated.sm" -- pitch "$work/truncated.sm" --until 1 --slope 1 -o "$work/out.stm"
 expect_error garbage-number "garbage.sm:5" -- pitch "$work/garbage.sm" --until 1 --slope 1 -o "$work/out.stm"
 expect_error wrong-element-type "quads.msh" -- pitch "$work/quads.msh" --until 1 --slope 1 -o "$work/out.stm"

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "tents/number/error.hpp"
 #include "test_meshes.hpp"
 
@@ -77,6 +79,31 @@ TEST(SpaceMeshErrors, NonAcuteListedWithLargestAngle) {
   EXPECT_NE(message.find("not acute"), std::string::npos);
   EXPECT_NE(message.find("largest angle 90"), std::string::npos);
   EXPECT_EQ(build_error(mesh_data(2, {0, 0, 1, 0, 0, 1}, {0, 1, 2}), false), "");
+}
+TEST(SpaceMeshErrors, NonAcuteCarriesTheFactsAndNoCommandLine) {
+  // Two right triangles and one acute one: the error says which and how badly, and leaves
+  // what to do about it (a command-line flag, say) to whoever drives the kernel.
+  const double h = std::sqrt(3.0) / 2;
+  SpaceMeshData data = mesh_data(2, {0, 0, 1, 0, 0, 1, 0.5, -h, 1, 1}, {0, 1, 2, 1, 0, 3, 1, 4, 2});
+  data.simplex_lines = {11, 12, 13};
+  try {
+    SpaceMesh::build(data, MeshOptions{true});
+    FAIL() << "a mesh with right triangles was accepted as acute";
+  } catch (const NonAcuteError& e) {
+    EXPECT_EQ(e.count(), 2u);
+    ASSERT_EQ(e.examples().size(), 2u);
+    EXPECT_EQ(e.examples()[0].index, 0);
+    EXPECT_EQ(e.examples()[0].line, 11);
+    EXPECT_EQ(e.examples()[1].index, 2);
+    EXPECT_NEAR(e.examples()[0].largest_angle_degrees, 90.0, 1e-9);
+    EXPECT_EQ(e.line(), 11);
+    const std::string what = e.what();
+    EXPECT_NE(what.find("2 simplices are not acute"), std::string::npos) << what;
+    EXPECT_EQ(what.find("--"), std::string::npos) << what;
+    EXPECT_EQ(what.find("allow"), std::string::npos) << what;
+    const std::string advised = e.message("do this");
+    EXPECT_NE(advised.find("degrees; do this): simplex 0 (line 11"), std::string::npos) << advised;
+  }
 }
 TEST(SpaceMeshErrors, CoordinateBeyondDoubles) {
   SpaceMeshData data = mesh_data(1, {0, 1}, {0, 1});

@@ -60,6 +60,32 @@ FacetKey facet_key(std::span<const int> simplex, int omitted) {
 
 }  // namespace
 
+NonAcuteError::NonAcuteError(std::string file, std::size_t count, std::vector<Simplex> examples)
+    : InputError(std::move(file), examples.empty() ? 0 : examples.front().line,
+                 describe(count, examples, "")),
+      count_(count),
+      examples_(std::move(examples)) {}
+
+std::string NonAcuteError::message(const std::string& advice) const {
+  return describe(count_, examples_, advice);
+}
+
+std::string NonAcuteError::describe(std::size_t count, const std::vector<Simplex>& examples,
+                                    const std::string& advice) {
+  std::ostringstream out;
+  out.precision(10);
+  out << count << (count == 1 ? " simplex is" : " simplices are")
+      << " not acute (the paper's algorithm needs every dihedral angle < 90 degrees"
+      << (advice.empty() ? "" : "; ") << advice << "):";
+  for (std::size_t i = 0; i < examples.size(); ++i) {
+    const Simplex& s = examples[i];
+    out << " simplex " << s.index << " (line " << s.line << ", largest angle "
+        << s.largest_angle_degrees << " deg)" << (i + 1 < examples.size() ? "," : "");
+  }
+  if (count > examples.size()) out << ", ...";
+  return out.str();
+}
+
 int SpaceMesh::local_index(int s, int v) const {
   const auto ids = simplex(s);
   for (int i = 0; i < static_cast<int>(ids.size()); ++i) {
@@ -164,17 +190,13 @@ SpaceMesh SpaceMesh::build(const SpaceMeshData& data, const MeshOptions& options
       }
     });
     if (!bad.empty()) {
-      std::ostringstream message;
-      message.precision(10);
-      message << bad.size() << " simplices are not acute (the paper's algorithm needs every "
-              << "dihedral angle < 90 degrees; pass --allow-non-acute to try anyway):";
-      for (std::size_t i = 0; i < std::min<std::size_t>(bad.size(), 5); ++i) {
-        message << " simplex " << bad[i] << " (line " << line_of(data.simplex_lines, bad[i])
-                << ", largest angle " << largest_dihedral_angle_degrees(mesh, bad[i]) << " deg)"
-                << (i + 1 < std::min<std::size_t>(bad.size(), 5) ? "," : "");
+      constexpr std::size_t kExamples = 5;
+      std::vector<NonAcuteError::Simplex> examples;
+      for (std::size_t i = 0; i < std::min(bad.size(), kExamples); ++i) {
+        examples.push_back({bad[i], line_of(data.simplex_lines, bad[i]),
+                            largest_dihedral_angle_degrees(mesh, bad[i])});
       }
-      if (bad.size() > 5) message << ", ...";
-      throw InputError(data.file, line_of(data.simplex_lines, bad[0]), message.str());
+      throw NonAcuteError(data.file, bad.size(), std::move(examples));
     }
   }
   mesh.compute_sizes();

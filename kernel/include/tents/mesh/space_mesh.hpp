@@ -8,9 +8,35 @@
 #include <vector>
 
 #include "tents/mesh/mesh_data.hpp"
+#include "tents/number/error.hpp"
 #include "tents/number/rational.hpp"
 
 namespace tents {
+
+// SpaceMesh::build with require_acute on a mesh with non-acute simplices: the facts, so that
+// a caller can say what to do about it (the kernel does not know how it is being driven).
+class NonAcuteError : public InputError {
+ public:
+  struct Simplex {
+    int index = -1;
+    long line = 0;  // 0 when the reader gave none
+    double largest_angle_degrees = 0.0;
+  };
+  // examples: the first few of the `count` non-acute simplices (at least one).
+  NonAcuteError(std::string file, std::size_t count, std::vector<Simplex> examples);
+  std::size_t count() const { return count_; }
+  const std::vector<Simplex>& examples() const { return examples_; }
+  // The message with `advice` after the requirement and before the list, so that a bounded
+  // message (printable_message) keeps it and cuts the list instead: "N simplices are not
+  // acute (the paper's algorithm needs every dihedral angle < 90 degrees; ADVICE): ...".
+  std::string message(const std::string& advice) const;
+
+ private:
+  static std::string describe(std::size_t count, const std::vector<Simplex>& examples,
+                              const std::string& advice);
+  std::size_t count_;
+  std::vector<Simplex> examples_;
+};
 
 struct MeshOptions {
   // The paper's mode: every element must be acute (all dihedral angles < 90 degrees).
@@ -24,7 +50,8 @@ class SpaceMesh {
   // coordinates outside the double range, duplicate vertices, degenerate simplices, a facet
   // in more than two simplices or two simplices on the same side of a facet
   // (non-conforming), a vertex whose star is not connected through facets (non-manifold),
-  // and, with require_acute, every non-acute simplex (listed with its largest angle).
+  // and, with require_acute, non-acute simplices (NonAcuteError: how many, and the first
+  // few with their largest angles).
   static SpaceMesh build(const SpaceMeshData& data, const MeshOptions& options);
 
   int dimension() const { return dimension_; }
