@@ -220,8 +220,8 @@ class DipThenWiden final : public ConeField {
 template <int Dim>
 void expect_cones_from_field(const CollectingSink& sink, const ConeField& field) {
   for (std::size_t v = 0; v < sink.vertices.size(); ++v) {
-    const Cone expected = field.at(0, std::span<const double>(sink.vertices[v].data(), Dim),
-                                   sink.vertices[v][Dim]);
+    const Cone expected =
+        field.at(0, std::span<const double>(sink.vertices[v].data(), Dim), sink.vertices[v][Dim]);
     EXPECT_EQ(sink.cones[v].slope, expected.slope) << "vertex " << v;
   }
 }
@@ -296,6 +296,85 @@ TEST(Pitcher, FrontOfTheWrongSizeIsAnInvalidArgument) {
                std::invalid_argument);
   EXPECT_THROW(make_pitcher(mesh, times, std::span(cones).first(2), options, sink),
                std::invalid_argument);
+}
+
+// Metrics in 2D, packed (0,0) (0,1) (1,1); the rest of the identity.
+Cone metric_cone(double m00, double m01, double m11) {
+  Cone cone = Cone::from_slope(1.0);
+  cone.isotropic = false;
+  cone.metric = {m00, m01, m11, 0.0, 0.0, 1.0};
+  return cone;
+}
+
+std::string validation_error(const Cone& cone, int dimension) {
+  try {
+    validate_cone(cone, dimension);
+  } catch (const FieldError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ValidateCone, SlopeAndSpeedFiniteAndPositive) {
+  for (const double bad : {0.0, -1.0, -0.0, double(NAN), HUGE_VAL, -HUGE_VAL}) {
+    Cone cone;
+    cone.slope = bad;
+    EXPECT_NE(validation_error(cone, 2).find("cone slope"), std::string::npos) << bad;
+    cone = Cone::from_wave_speed(bad);
+    EXPECT_NE(validation_error(cone, 2).find("cone speed"), std::string::npos) << bad;
+  }
+  EXPECT_EQ(validation_error(Cone::from_slope(1e-300), 3), "");
+}
+
+TEST(ValidateCone, ZeroMetricRefused) {
+  const std::string message = validation_error(metric_cone(0, 0, 0), 2);
+  EXPECT_NE(message.find("not positive definite (the zero matrix)"), std::string::npos) << message;
+  EXPECT_NE(message.find("minor 1 of 2 is 0"), std::string::npos) << message;
+}
+
+TEST(ValidateCone, NegativeDefiniteMetricRefused) {
+  const std::string message = validation_error(metric_cone(-2, 1, -2), 2);
+  EXPECT_NE(message.find("(negative definite)"), std::string::npos) << message;
+  EXPECT_NE(message.find("minor 1 of 2 is -2"), std::string::npos) << message;
+  EXPECT_NE(validation_error(metric_cone(-1, 0, 1), 1).find("negative definite"),
+            std::string::npos);
+}
+
+TEST(ValidateCone, IndefiniteAndSingularMetricsRefused) {
+  std::string message = validation_error(metric_cone(1, 2, 1), 2);
+  EXPECT_NE(message.find("(indefinite)"), std::string::npos) << message;
+  EXPECT_NE(message.find("minor 2 of 2 is -3"), std::string::npos) << message;
+  message = validation_error(metric_cone(1, 1, 1), 2);
+  EXPECT_NE(message.find("(singular)"), std::string::npos) << message;
+  // Exactly singular although entries differ in the last bit: (1+u)(1+u) - (1+u)^2 = 0.
+  const double one_up = std::nextafter(1.0, 2.0);
+  EXPECT_NE(validation_error(metric_cone(one_up, one_up, one_up), 2).find("not positive"),
+            std::string::npos);
+  // det = (1 + 3u)(1 + u) - (1 + 2u)^2 = -u^2 < 0 (u = 2^-52), while in doubles both
+  // products round to 1 + 4u and the difference is 0.
+  const double u = 0x1p-52;
+  message = validation_error(metric_cone(1 + 3 * u, 1 + 2 * u, 1 + u), 2);
+  EXPECT_NE(message.find("(indefinite)"), std::string::npos) << message;
+  // 3D: the first two minors positive, the determinant not.
+  Cone cone = metric_cone(1, 0, 1);
+  cone.metric[3] = 1.0;  // (0,2)
+  cone.metric[5] = 1.0;  // (2,2): det = 1 * 1 - 0 + 1 * (0 - 1) = 0
+  message = validation_error(cone, 3);
+  EXPECT_NE(message.find("minor 3 of 3 is 0"), std::string::npos) << message;
+  EXPECT_EQ(validation_error(cone, 2), "");  // the leading 2 x 2 block is the identity
+}
+
+TEST(ValidateCone, BarelyPositiveDefiniteAccepted) {
+  // Determinants that doubles cannot even represent: 1e-400 underflows to 0, and
+  // 1e400 * 2^-51 overflows; the exact minors are positive.
+  EXPECT_EQ(validation_error(metric_cone(1e-200, 0, 1e-200), 2), "");
+  const double big = 1e200;
+  EXPECT_EQ(validation_error(metric_cone(big, big * (1 - 0x1p-53), big), 2), "");
+  Cone tiny = metric_cone(1e-110, 0, 1e-110);
+  tiny.metric[5] = 1e-110;  // det 1e-330: below the smallest subnormal
+  EXPECT_EQ(validation_error(tiny, 3), "");
+  // The anisotropic named field builds its metric from cosines and sines: accepted.
+  EXPECT_NO_THROW(named_field("aniso:1,4,0.3"));
 }
 
 TEST(Fields, RejectNonPositiveOrNonFiniteSlopes) {

@@ -1,5 +1,6 @@
 #include "tents/field/cone_field.hpp"
 
+#include <array>
 #include <cmath>
 #include <sstream>
 
@@ -197,22 +198,44 @@ std::string named_field_help() {
 }
 
 void validate_cone(const Cone& cone, int dimension) {
+  if (dimension < 1 || dimension > 3) {
+    throw FieldError("a cone is for space dimension 1, 2 or 3, not " + std::to_string(dimension));
+  }
   require_slope(cone.slope, "cone slope");
   require_slope(cone.speed, "cone speed");
   if (cone.isotropic) return;
   for (double m : cone.metric) {
     if (!std::isfinite(m)) throw FieldError("cone metric entries must be finite");
   }
-  // Positive definite iff every leading principal minor is positive (Sylvester), exactly.
+  // Positive definite iff every leading principal minor is positive (Sylvester). The minors
+  // are exact rationals of the doubles: in doubles a product of tiny entries underflows to
+  // 0 and one of huge entries overflows, and a difference of nearly equal products cancels,
+  // so a rounded minor could accept a metric that is not positive definite (a cone that is
+  // no cone) or refuse one that is.
   auto m = [&](int i, int j) { return to_rational(cone.metric[packed_index(i, j)]); };
-  const Rational d1 = m(0, 0);
-  const Rational d2 = m(0, 0) * m(1, 1) - m(0, 1) * m(0, 1);
-  const Rational d3 = m(0, 0) * (m(1, 1) * m(2, 2) - m(1, 2) * m(1, 2)) -
-                      m(0, 1) * (m(0, 1) * m(2, 2) - m(1, 2) * m(0, 2)) +
-                      m(0, 2) * (m(0, 1) * m(1, 2) - m(1, 1) * m(0, 2));
-  if (d1 <= 0 || (dimension >= 2 && d2 <= 0) || (dimension >= 3 && d3 <= 0)) {
-    throw FieldError("cone metric is not positive definite");
+  std::array<Rational, 3> minor;
+  minor[0] = m(0, 0);
+  minor[1] = m(0, 0) * m(1, 1) - m(0, 1) * m(0, 1);
+  minor[2] = m(0, 0) * (m(1, 1) * m(2, 2) - m(1, 2) * m(1, 2)) -
+             m(0, 1) * (m(0, 1) * m(2, 2) - m(1, 2) * m(0, 2)) +
+             m(0, 2) * (m(0, 1) * m(1, 2) - m(1, 1) * m(0, 2));
+  int first_bad = -1;
+  bool negative_definite = true;  // (-1)^k minor_k > 0 for every k (Sylvester again)
+  bool zero = true;
+  for (int k = 0; k < dimension; ++k) {
+    if (first_bad < 0 && minor[k] <= 0) first_bad = k;
+    if ((k % 2 == 0 ? -minor[k] : minor[k]) <= 0) negative_definite = false;
+    for (int i = 0; i <= k; ++i) zero = zero && cone.metric[packed_index(i, k)] == 0.0;
   }
+  if (first_bad < 0) return;
+  const std::string kind = zero                        ? "the zero matrix"
+                           : negative_definite         ? "negative definite"
+                           : minor[dimension - 1] != 0 ? "indefinite"
+                                                       : "singular";
+  throw FieldError("cone metric is not positive definite (" + kind +
+                   "): its leading principal minor " + std::to_string(first_bad + 1) + " of " +
+                   std::to_string(dimension) + " is " + approximate_decimal(minor[first_bad], 6) +
+                   ", not > 0");
 }
 
 }  // namespace tents

@@ -43,13 +43,18 @@ std::unique_ptr<ConeField> per_vertex_slope_field(std::vector<double> slopes);
 // X0, S2 right, smooth step of width W), "sine:S0,A,K" (S0*(1 + A sin(2 pi K x))),
 // "pulse:S0,A,W" (time-dependent S0*(1 + A sin(W t))), "aniso:S,R,THETA" (slope S along
 // direction THETA (radians, in the x-y plane), slope S*R across it). Throws FieldError with
-// the reason for a malformed spec or a field that is not positive on [lo, hi]^n.
+// the reason for a malformed spec or parameters with which the field is not positive
+// everywhere (S0, S1, S2, W, S or R <= 0, |A| >= 1). "ramp" is positive only where
+// S0 + K*x > 0: its `at` throws FieldError elsewhere.
 std::unique_ptr<ConeField> named_field(const std::string& spec);
 // The names and parameter lists accepted by named_field, one per line, for --help.
 std::string named_field_help();
 
-// Throws FieldError unless the cone is usable: speed and slope finite and > 0, metric
-// finite and positive definite (decided exactly).
+// Throws FieldError unless the cone is usable in `dimension` (1-3): speed and slope finite
+// and > 0; for an anisotropic cone every metric entry finite and the metric's leading
+// dimension x dimension block positive definite, decided exactly by Sylvester's criterion
+// (every leading principal minor > 0, in rationals). The message says which minor fails and
+// whether the block is zero, negative definite, indefinite or singular.
 void validate_cone(const Cone& cone, int dimension);
 
 }  // namespace tents
