@@ -1,13 +1,12 @@
 #include "tents/pitch/pitch_slab.hpp"
 
 #include <cmath>
-#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "apex_search.hpp"
 #include "tents/number/error.hpp"
-#include "tents/pitch/apex_guess.hpp"
 
 namespace tents {
 
@@ -85,18 +84,18 @@ bool adjust_by_scan(Pitcher& pitcher, const SpaceMesh& mesh, const ConeField& fi
     }
   }
   if (!causal) return false;
-  std::int64_t lo = ordered_bits(*causal);
-  std::int64_t hi = ordered_bits(above);
+  OrderedKey lo = ordered_key(*causal);
+  OrderedKey hi = ordered_key(above);
   while (hi - lo > 1) {
-    const std::int64_t mid = lo + (hi - lo) / 2;
-    if (causal_at(from_ordered_bits(mid), nullptr)) {
+    const OrderedKey mid = lo + (hi - lo) / 2;
+    if (causal_at(from_ordered_key(mid), nullptr)) {
       lo = mid;
     } else {
       hi = mid;
     }
   }
   tent = proposed;
-  tent.apex = from_ordered_bits(lo);
+  tent.apex = from_ordered_key(lo);
   tent.capped = false;
   tent.adjustments = proposed.adjustments + 1;
   return causal_at(tent.apex, &cone);

@@ -2,9 +2,7 @@
 // Constructions for the apex (never trusted: every result is confirmed or corrected by the
 // exact predicate in the pitcher).
 
-#include <bit>
 #include <cmath>
-#include <cstdint>
 #include <span>
 
 #include "tents/predicates/cone.hpp"
@@ -53,18 +51,6 @@ template <int Dim>
 double guess_apex_time(std::span<const double, Dim> a, std::span<const double, Dim> b,
                        const Cone& cone) {
   return guess_apex_window<Dim>(a, b, cone).high;
-}
-
-// Doubles in their numeric order as integers (both zeros map to 0), so that the pitcher can
-// bisect over representable times.
-inline std::int64_t ordered_bits(double x) {
-  if (x == 0.0) return 0;
-  const auto bits = std::bit_cast<std::int64_t>(std::fabs(x));
-  return x < 0 ? -bits : bits;
-}
-inline double from_ordered_bits(std::int64_t k) {
-  const double magnitude = std::bit_cast<double>(k < 0 ? -k : k);
-  return k < 0 ? -magnitude : magnitude;
 }
 
 }  // namespace tents
