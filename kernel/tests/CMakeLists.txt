@@ -4,8 +4,10 @@ add_executable(kernel_tests
   space_mesh_test.cpp
   pitcher_test.cpp
   apex_search_test.cpp
+  distinct_cones_test.cpp
 )
-# The pitch layer's internal headers (the apex search) are tested on their own.
+# The pitch layer's internal headers (the apex search, the distinct cones of a face) are
+# tested on their own.
 target_include_directories(kernel_tests PRIVATE ${PROJECT_SOURCE_DIR}/kernel/src/pitch)
 target_link_libraries(kernel_tests PRIVATE tents_kernel tents_support GTest::gtest_main)
 

@@ -4,6 +4,8 @@
 
 #include <array>
 #include <cstddef>
+#include <stdexcept>
+#include <string>
 
 #include "tents/predicates/cone.hpp"
 
@@ -17,13 +19,19 @@ inline bool same_cone(const Cone& a, const Cone& b) {
   return true;
 }
 
-// Appends `cone` to cones[0, count) unless an equal one is there.
+// Appends `cone` to cones[0, count) unless an equal one is there. A cone that does not fit
+// would be a constraint nobody checks, and the face would be declared causal without it (a
+// wrong answer): it throws std::length_error instead, leaving the set as it was.
 template <std::size_t Capacity>
 void add_distinct(std::array<Cone, Capacity>& cones, int& count, const Cone& cone) {
   for (int i = 0; i < count; ++i) {
     if (same_cone(cones[i], cone)) return;
   }
-  if (count < static_cast<int>(Capacity)) cones[count++] = cone;
+  if (count >= static_cast<int>(Capacity)) {
+    throw std::length_error("add_distinct: more than " + std::to_string(Capacity) +
+                            " distinct cones on one face");
+  }
+  cones[count++] = cone;
 }
 
 }  // namespace tents
