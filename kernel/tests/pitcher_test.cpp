@@ -180,6 +180,7 @@ TEST(AdvancingFront, BurgersConeComputedAfterEachTent) {
   const SpaceMesh mesh = SpaceMesh::build(testing::interval(20), {});
   std::vector<double> times(mesh.vertex_count(), 0.0);
   std::vector<Cone> cones;
+  cones.reserve(mesh.vertex_count());
   for (int v = 0; v < mesh.vertex_count(); ++v)
     cones.push_back(Cone::from_wave_speed(burgers(mesh.point(v)[0], 0.0)));
   PitchOptions options;
