@@ -5,6 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <span>
+#include <stdexcept>
+#include <string>
 
 #include "tents/field/cone_field.hpp"
 #include "tents/number/error.hpp"
@@ -177,6 +180,7 @@ TEST(AdvancingFront, BurgersConeComputedAfterEachTent) {
   const SpaceMesh mesh = SpaceMesh::build(testing::interval(20), {});
   std::vector<double> times(mesh.vertex_count(), 0.0);
   std::vector<Cone> cones;
+  cones.reserve(mesh.vertex_count());
   for (int v = 0; v < mesh.vertex_count(); ++v)
     cones.push_back(Cone::from_wave_speed(burgers(mesh.point(v)[0], 0.0)));
   PitchOptions options;
@@ -217,8 +221,8 @@ class DipThenWiden final : public ConeField {
 template <int Dim>
 void expect_cones_from_field(const CollectingSink& sink, const ConeField& field) {
   for (std::size_t v = 0; v < sink.vertices.size(); ++v) {
-    const Cone expected = field.at(0, std::span<const double>(sink.vertices[v].data(), Dim),
-                                   sink.vertices[v][Dim]);
+    const Cone expected =
+        field.at(0, std::span<const double>(sink.vertices[v].data(), Dim), sink.vertices[v][Dim]);
     EXPECT_EQ(sink.cones[v].slope, expected.slope) << "vertex " << v;
   }
 }
@@ -261,6 +265,117 @@ TEST(Pitcher, RejectsNonCausalInitialFront) {
   const std::vector<Cone> cones(3, Cone::from_slope(1.0));
   PitchOptions options;
   EXPECT_THROW(make_pitcher(mesh, times, cones, options, sink), InputError);
+}
+
+TEST(PitchSlab, InitialTimesOfTheWrongCountAreBadInput) {
+  // One time per vertex or none: any other count is refused before a time is read.
+  const SpaceMesh mesh = SpaceMesh::build(testing::interval(4), {});
+  const auto field = constant_slope_field(1.0);
+  PitchOptions options;
+  for (const std::size_t count : {1u, 4u, 6u, 100u}) {
+    CollectingSink sink;
+    const std::vector<double> times(count, 0.0);
+    try {
+      pitch_slab(mesh, *field, times, 0.0, options, sink);
+      ADD_FAILURE() << count << " times for 5 vertices were accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(std::to_string(count) + " initial times for 5 vertices"),
+                std::string::npos)
+          << e.what();
+    }
+    EXPECT_TRUE(sink.vertices.empty());
+  }
+}
+
+TEST(Pitcher, FrontOfTheWrongSizeIsAnInvalidArgument) {
+  CollectingSink sink;
+  const SpaceMesh mesh = SpaceMesh::build(testing::interval(2), {});
+  PitchOptions options;
+  const std::vector<double> times(3, 0.0);
+  const std::vector<Cone> cones(3, Cone::from_slope(1.0));
+  EXPECT_THROW(make_pitcher(mesh, std::span(times).first(2), cones, options, sink),
+               std::invalid_argument);
+  EXPECT_THROW(make_pitcher(mesh, times, std::span(cones).first(2), options, sink),
+               std::invalid_argument);
+}
+
+// Metrics in 2D, packed (0,0) (0,1) (1,1); the rest of the identity.
+Cone metric_cone(double m00, double m01, double m11) {
+  Cone cone = Cone::from_slope(1.0);
+  cone.isotropic = false;
+  cone.metric = {m00, m01, m11, 0.0, 0.0, 1.0};
+  return cone;
+}
+
+std::string validation_error(const Cone& cone, int dimension) {
+  try {
+    validate_cone(cone, dimension);
+  } catch (const FieldError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ValidateCone, SlopeAndSpeedFiniteAndPositive) {
+  for (const double bad : {0.0, -1.0, -0.0, double(NAN), HUGE_VAL, -HUGE_VAL}) {
+    Cone cone;
+    cone.slope = bad;
+    EXPECT_NE(validation_error(cone, 2).find("cone slope"), std::string::npos) << bad;
+    cone = Cone::from_wave_speed(bad);
+    EXPECT_NE(validation_error(cone, 2).find("cone speed"), std::string::npos) << bad;
+  }
+  EXPECT_EQ(validation_error(Cone::from_slope(1e-300), 3), "");
+}
+
+TEST(ValidateCone, ZeroMetricRefused) {
+  const std::string message = validation_error(metric_cone(0, 0, 0), 2);
+  EXPECT_NE(message.find("not positive definite (the zero matrix)"), std::string::npos) << message;
+  EXPECT_NE(message.find("minor 1 of 2 is 0"), std::string::npos) << message;
+}
+
+TEST(ValidateCone, NegativeDefiniteMetricRefused) {
+  const std::string message = validation_error(metric_cone(-2, 1, -2), 2);
+  EXPECT_NE(message.find("(negative definite)"), std::string::npos) << message;
+  EXPECT_NE(message.find("minor 1 of 2 is -2"), std::string::npos) << message;
+  EXPECT_NE(validation_error(metric_cone(-1, 0, 1), 1).find("negative definite"),
+            std::string::npos);
+}
+
+TEST(ValidateCone, IndefiniteAndSingularMetricsRefused) {
+  std::string message = validation_error(metric_cone(1, 2, 1), 2);
+  EXPECT_NE(message.find("(indefinite)"), std::string::npos) << message;
+  EXPECT_NE(message.find("minor 2 of 2 is -3"), std::string::npos) << message;
+  message = validation_error(metric_cone(1, 1, 1), 2);
+  EXPECT_NE(message.find("(singular)"), std::string::npos) << message;
+  // Exactly singular although entries differ in the last bit: (1+u)(1+u) - (1+u)^2 = 0.
+  const double one_up = std::nextafter(1.0, 2.0);
+  EXPECT_NE(validation_error(metric_cone(one_up, one_up, one_up), 2).find("not positive"),
+            std::string::npos);
+  // det = (1 + 3u)(1 + u) - (1 + 2u)^2 = -u^2 < 0 (u = 2^-52), while in doubles both
+  // products round to 1 + 4u and the difference is 0.
+  const double u = 0x1p-52;
+  message = validation_error(metric_cone(1 + 3 * u, 1 + 2 * u, 1 + u), 2);
+  EXPECT_NE(message.find("(indefinite)"), std::string::npos) << message;
+  // 3D: the first two minors positive, the determinant not.
+  Cone cone = metric_cone(1, 0, 1);
+  cone.metric[3] = 1.0;  // (0,2)
+  cone.metric[5] = 1.0;  // (2,2): det = 1 * 1 - 0 + 1 * (0 - 1) = 0
+  message = validation_error(cone, 3);
+  EXPECT_NE(message.find("minor 3 of 3 is 0"), std::string::npos) << message;
+  EXPECT_EQ(validation_error(cone, 2), "");  // the leading 2 x 2 block is the identity
+}
+
+TEST(ValidateCone, BarelyPositiveDefiniteAccepted) {
+  // Determinants that doubles cannot even represent: 1e-400 underflows to 0, and
+  // 1e400 * 2^-51 overflows; the exact minors are positive.
+  EXPECT_EQ(validation_error(metric_cone(1e-200, 0, 1e-200), 2), "");
+  const double big = 1e200;
+  EXPECT_EQ(validation_error(metric_cone(big, big * (1 - 0x1p-53), big), 2), "");
+  Cone tiny = metric_cone(1e-110, 0, 1e-110);
+  tiny.metric[5] = 1e-110;  // det 1e-330: below the smallest subnormal
+  EXPECT_EQ(validation_error(tiny, 3), "");
+  // The anisotropic named field builds its metric from cosines and sines: accepted.
+  EXPECT_NO_THROW(named_field("aniso:1,4,0.3"));
 }
 
 TEST(Fields, RejectNonPositiveOrNonFiniteSlopes) {
