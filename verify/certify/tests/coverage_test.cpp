@@ -232,6 +232,34 @@ TEST(Cracks, HangingNode) {
   }
 }
 
+// Two slabs pitched one after the other and concatenated (fresh ids for the second): the
+// shared front is one set of points, so the schedule has the levels of both slabs; apart, the
+// front would be two boundary faces per element and the second slab would not wait for the
+// first.
+TEST(Cracks, ConcatenatedSlabsAreOneScheduleWhenWelded) {
+  const SpaceTimeMeshData first = capped_slab();
+  SpaceTimeMeshData both = first;
+  const int offset = static_cast<int>(first.vertex_count());
+  for (std::size_t v = 0; v < first.vertex_count(); ++v) {
+    add_point(both, {first.coordinates[2 * v], first.coordinates[2 * v + 1] + 1});
+  }
+  for (std::size_t i = 0; i < first.simplices.size(); i += 3) {
+    add_simplex(both, {first.simplices[i] + offset, first.simplices[i + 1] + offset,
+                       first.simplices[i + 2] + offset});
+  }
+  CertifyOptions o = with_domain();
+  o.t1 = Rational(2);
+  const long one = certify(first, with_domain()).levels;
+  const Certificate welded = certify(both, o);
+  EXPECT_TRUE(welded.certified);
+  EXPECT_EQ(welded.levels, 2 * one);
+  EXPECT_EQ(welded.welded_points, 3);
+  o.weld = false;
+  const Certificate apart = certify(both, o);
+  EXPECT_FALSE(apart.certified);
+  EXPECT_EQ(apart.cracked_faces, 2);  // the two elements of the shared front
+}
+
 TEST(Domain, NonEmbeddedDomainIsRefused) {
   CertifyOptions o = with_domain();
   o.domain->coordinates.push_back(q("1/2"));
