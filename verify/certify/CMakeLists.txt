@@ -23,6 +23,7 @@ if(TENTS_BUILD_TESTS)
     tests/dimensions_test.cpp
     tests/report_test.cpp
     tests/gmsh_box_test.cpp
+    tests/cones_test.cpp
   )
   target_include_directories(certify_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   target_compile_definitions(certify_tests PRIVATE

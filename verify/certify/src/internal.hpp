@@ -63,7 +63,8 @@ Work<double> prepare_doubles(const SpaceTimeMeshData& mesh, const std::vector<Ex
 Work<Rational> prepare_exact(const SpaceTimeMeshData& mesh, const std::vector<ExactCone>& cones);
 // True when every coordinate and every cone entry is exactly a double.
 bool all_exact_doubles(const SpaceTimeMeshData& mesh, const std::vector<ExactCone>& cones);
-// The cones the run decides with: options.cones, or the file's slopes and metrics.
+// The cones the run decides with: options.cones, or the file's slopes and metrics; throws
+// InputError for a cone that is not positive or a metric that is not positive definite.
 std::vector<ExactCone> resolve_cones(const SpaceTimeMeshData& mesh, const CertifyOptions& options);
 
 // Merges vertices with exactly equal coordinates; returns how many points were merged.

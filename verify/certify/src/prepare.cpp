@@ -57,6 +57,40 @@ Cone cone_to_double(const ExactCone& c) {
   return out;
 }
 
+// Sylvester's criterion, exactly: M (n x n, packed) is positive definite iff its leading
+// principal minors are all > 0. Returns the order (1..n) of the first minor that is not, with
+// its value, or 0 when M is positive definite. A metric that is not would admit gradients of
+// any length along some direction (or every gradient, for M = 0): every face would pass.
+int first_bad_minor(const ExactCone& c, int n, Rational* value) {
+  const auto m = [&](int i, int j) -> const Rational& { return c.metric[packed_index(i, j)]; };
+  Rational minor = m(0, 0);
+  if (minor.sign() <= 0) {
+    *value = minor;
+    return 1;
+  }
+  if (n < 2) return 0;
+  minor = m(0, 0) * m(1, 1) - m(0, 1) * m(0, 1);
+  if (minor.sign() <= 0) {
+    *value = minor;
+    return 2;
+  }
+  if (n < 3) return 0;
+  minor = m(0, 0) * (m(1, 1) * m(2, 2) - m(1, 2) * m(1, 2)) -
+          m(0, 1) * (m(0, 1) * m(2, 2) - m(1, 2) * m(0, 2)) +
+          m(0, 2) * (m(0, 1) * m(1, 2) - m(1, 1) * m(0, 2));
+  if (minor.sign() <= 0) {
+    *value = minor;
+    return 3;
+  }
+  return 0;
+}
+
+std::string metric_text(const ExactCone& c, int n) {
+  std::string out;
+  for (int k = 0; k < n * (n + 1) / 2; ++k) out += (k ? " " : "") + exact_text(c.metric[k]);
+  return out;
+}
+
 }  // namespace
 
 std::vector<ExactCone> resolve_cones(const SpaceTimeMeshData& mesh, const CertifyOptions& options) {
@@ -91,13 +125,23 @@ std::vector<ExactCone> resolve_cones(const SpaceTimeMeshData& mesh, const Certif
                      "per-vertex slopes");
   }
   for (std::size_t v = 0; v < cones.size(); ++v) {
+    const bool per_vertex = cones.size() == vertices && vertices > 1;
+    const long line = per_vertex && v < mesh.vertex_lines.size() ? mesh.vertex_lines[v] : 0;
     if (cones[v].slope.sign() <= 0 || cones[v].speed.sign() <= 0) {
-      const bool per_vertex = cones.size() == vertices && vertices > 1;
-      const long line = per_vertex && v < mesh.vertex_lines.size() ? mesh.vertex_lines[v] : 0;
       throw InputError(mesh.file, line,
                        "the cone at vertex " + std::to_string(v) + " has slope " +
                            exact_text(cones[v].slope) + " and speed " + exact_text(cones[v].speed) +
                            ": both must be > 0");
+    }
+    Rational minor;
+    const int bad = cones[v].isotropic ? 0 : first_bad_minor(cones[v], n, &minor);
+    if (bad > 0) {
+      // The metrics section has no line numbers of its own: the vertex's line names it.
+      throw InputError(mesh.file, line,
+                       "the metric at vertex " + std::to_string(v) + " (" +
+                           metric_text(cones[v], n) + ") is not positive definite: its leading " +
+                           "principal minor of order " + std::to_string(bad) + " is " +
+                           exact_text(minor) + " (must be > 0)");
     }
   }
   return cones;
