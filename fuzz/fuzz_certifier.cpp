@@ -3,7 +3,8 @@
 // degenerate and vertical faces are common). The reference below is deliberately naive:
 // faces by comparing every pair of simplices, causality from the explicit slope of each
 // edge, sides from the explicit line through it, groups by repeated merging, cycles and
-// levels by depth-first search. Every count the certifier reports must match.
+// levels by depth-first search. Every count the certifier reports must match; welded points
+// whose cones differ must be an InputError.
 #include <algorithm>
 #include <functional>
 #include <set>
@@ -222,6 +223,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       q = {rounded(q.speed, true), rounded(q.slope, true), rounded(q.metric, true)};
     }
   }
+  // Welded points with different cones are bad input: the verdict must not depend on which
+  // copy comes first.
+  bool cone_conflict = false;
   if (options.weld) {  // every vertex becomes the smallest id with the same coordinates
     std::vector<int> rep(nv);
     for (int v = 0; v < nv; ++v) {
@@ -232,10 +236,21 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
           break;
         }
       }
+      const ConeQ& a = cones[rep[v]];
+      const ConeQ& b = cones[v];
+      if (a.speed != b.speed || a.slope != b.slope || a.metric != b.metric) cone_conflict = true;
     }
     for (auto& s : simplices) {
       for (int& id : s) id = rep[id];
     }
+  }
+  if (cone_conflict) {
+    try {
+      (void)verify::certify(mesh, options);
+    } catch (const InputError&) {
+      return 0;
+    }
+    fuzz::finding("certify: welded points with different cones are not an InputError");
   }
 
   const verify::Certificate c = verify::certify(mesh, options);

@@ -20,6 +20,9 @@ struct Work {
   std::vector<Input> coordinates;       // (n + 1) per vertex, time last
   std::vector<int> simplices;           // (n + 2) per simplex
   std::vector<BasicCone<Input>> cones;  // one for every vertex, or one per vertex
+  // Cones (prepare.cpp, weld.cpp): the mesh the numbers came from (file name and vertex
+  // lines for messages).
+  const SpaceTimeMeshData* source = nullptr;
 
   long vertex_count() const { return static_cast<long>(coordinates.size()) / (n + 1); }
   long simplex_count() const { return static_cast<long>(simplices.size()) / (n + 2); }
@@ -68,6 +71,7 @@ bool all_exact_doubles(const SpaceTimeMeshData& mesh, const std::vector<ExactCon
 std::vector<ExactCone> resolve_cones(const SpaceTimeMeshData& mesh, const CertifyOptions& options);
 
 // Merges vertices with exactly equal coordinates; returns how many points were merged.
+// Throws InputError when two merged points carry different cones.
 template <class Input>
 long weld(Work<Input>& work);
 

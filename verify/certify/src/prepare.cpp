@@ -161,6 +161,7 @@ bool all_exact_doubles(const SpaceTimeMeshData& mesh, const std::vector<ExactCon
 Work<double> prepare_doubles(const SpaceTimeMeshData& mesh, const std::vector<ExactCone>& cones) {
   Work<double> work;
   work.n = mesh.space_dimension;
+  work.source = &mesh;
   work.simplices = mesh.simplices;
   work.coordinates.reserve(mesh.coordinates.size());
   for (const Rational& x : mesh.coordinates) work.coordinates.push_back(to_double(x));
@@ -177,6 +178,7 @@ Work<double> prepare_doubles(const SpaceTimeMeshData& mesh, const std::vector<Ex
 Work<Rational> prepare_exact(const SpaceTimeMeshData& mesh, const std::vector<ExactCone>& cones) {
   Work<Rational> work;
   work.n = mesh.space_dimension;
+  work.source = &mesh;
   work.simplices = mesh.simplices;
   work.coordinates = mesh.coordinates;
   work.cones = cones;

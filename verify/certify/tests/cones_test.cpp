@@ -129,5 +129,76 @@ TEST(Metrics, OptionConesAreCheckedToo) {
   EXPECT_EQ(line, 0);  // one cone for every vertex: no line
 }
 
+// ---- Welding: equal points must carry equal cones.
+
+// A soup: two 1D x TIME triangles of one tent, each with its own copies of the pole's points
+// (ids 1 = 3 = (1, 0) and 2 = 5 = (1, 1)); vertex v is on line v + 5.
+SpaceTimeMeshData tent_soup(const std::vector<std::string>& slopes) {
+  SpaceTimeMeshData mesh = make_mesh(1,
+                                     {{q("0"), q("0")},
+                                      {q("1"), q("0")},
+                                      {q("1"), q("1")},
+                                      {q("1"), q("0")},
+                                      {q("2"), q("0")},
+                                      {q("1"), q("1")}},
+                                     {{0, 1, 2}, {3, 4, 5}});
+  mesh.slopes.emplace();
+  for (const std::string& s : slopes) mesh.slopes->push_back(q(s));
+  return mesh;
+}
+
+CertifyOptions welding() {
+  CertifyOptions options;
+  options.weld = true;
+  return options;
+}
+
+TEST(Weld, EqualConesWeld) {
+  const Certificate c = certify(tent_soup({"1", "1", "1", "1", "1", "1"}), welding());
+  EXPECT_EQ(c.welded_points, 2);
+  EXPECT_EQ(c.interior_faces, 1);  // the pole
+  EXPECT_TRUE(c.certified);
+}
+
+TEST(Weld, DifferentConesOnWeldedPointsAreInputError) {
+  long line = 0;
+  const std::string what =
+      input_error(tent_soup({"1", "1", "1", "1", "1", "1/2"}), welding(), &line);
+  EXPECT_TRUE(mentions(what, "vertices 2 (line 7) and 5 (line 10)")) << what;
+  EXPECT_TRUE(mentions(what, "2 has slope 1, speed 1; 5 has slope 1/2, speed 1")) << what;
+  EXPECT_EQ(line, 10);
+}
+
+// The verdict must not depend on which copy comes first in the file.
+TEST(Weld, TheLowerCopyDoesNotWinEither) {
+  long line = 0;
+  const std::string what = input_error(tent_soup({"1", "1", "3", "1", "1", "1"}), welding(), &line);
+  EXPECT_TRUE(mentions(what, "2 has slope 3, speed 1; 5 has slope 1, speed 1")) << what;
+}
+
+TEST(Weld, DoublePathChecksToo) {
+  CertifyOptions options = welding();
+  options.numbers_as_doubles = true;
+  long line = 0;
+  const std::string what =
+      input_error(tent_soup({"1", "0.5", "1", "0.25", "1", "1"}), options, &line);
+  EXPECT_TRUE(mentions(what, "vertices 1 (line 6) and 3 (line 8)")) << what;
+}
+
+TEST(Weld, DifferentMetricsAreDifferentCones) {
+  SpaceTimeMeshData mesh = tent_soup({"1", "1", "1", "1", "1", "1"});
+  mesh.metrics = std::vector<Rational>{q("1"), q("1"), q("1"), q("2"), q("1"), q("1")};
+  long line = 0;
+  const std::string what = input_error(mesh, welding(), &line);
+  EXPECT_TRUE(mentions(what,
+                       "1 has slope 1, speed 1, metric (1); 3 has slope 1, speed 1, "
+                       "metric (2)"))
+      << what;
+}
+
+TEST(Weld, WithoutWeldingNothingIsChecked) {
+  EXPECT_NO_THROW(certify(tent_soup({"1", "1", "1", "1", "1", "1/2"}), CertifyOptions{}));
+}
+
 }  // namespace
 }  // namespace tents::verify
