@@ -7,6 +7,7 @@ add_library(tents_certify STATIC
   src/volumes.cpp
   src/face_table.cpp
   src/causality.cpp
+  src/cone_test.cpp
   src/groups.cpp
   src/order.cpp
   src/report.cpp
@@ -24,8 +25,10 @@ if(TENTS_BUILD_TESTS)
     tests/report_test.cpp
     tests/gmsh_box_test.cpp
     tests/cones_test.cpp
+    tests/causality_formulation_test.cpp
   )
-  target_include_directories(certify_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  target_include_directories(certify_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests
+                                                   ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_compile_definitions(certify_tests PRIVATE
     TENTS_CERTIFY_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
   target_link_libraries(certify_tests PRIVATE tents_certify tents_meshes GTest::gtest_main)

@@ -6,62 +6,29 @@
 //  - Conforming: side(a) and side(b) of the two opposite vertices are non-zero and differ.
 //  - Above: q lies above the face (larger t on the vertical through q) iff side(q) equals
 //    side(f_0 + e_t). Expanding that determinant along its last row (0, ..., 0, 1) leaves the
-//    n x n determinant of the projected rows (y_i - y_0): det(Dm) of causal_face.hpp, which
-//    is non-zero on a causal face. So no point f_0 + e_t (inexact in doubles) is formed.
+//    n x n determinant of the projected rows (y_i - y_0): n_t of cone_test.hpp, which is
+//    non-zero on a causal face. So no point f_0 + e_t (inexact in doubles) is formed.
+// Causality and the slope ratio come from the certifier's own cone test (cone_test.hpp).
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
-#include <type_traits>
 
+#include "cone_test.hpp"
 #include "internal.hpp"
-#include "tents/predicates/causal_face.hpp"
 #include "tents/predicates/orientation.hpp"
 
 namespace tents::verify::detail {
 namespace {
 
-double approx(double x) {
-  return x;
-}
-double approx(const Rational& x) {
-  return nearest_double(x);
-}
-
-Cone approx(const Cone& c) {
-  return c;
-}
-Cone approx(const ExactCone& c) {
-  Cone out;
-  out.speed = nearest_double(c.speed);
-  out.slope = nearest_double(c.slope);
-  out.isotropic = c.isotropic;
-  for (std::size_t i = 0; i < c.metric.size(); ++i) out.metric[i] = nearest_double(c.metric[i]);
-  return out;
-}
-
-// For messages only: max over the face's vertices of speed |g|_M / slope, in doubles;
-// infinity for a face whose projection looks degenerate.
 template <int N, class Input>
-double slope_ratio(const Work<Input>& work, const FaceKey& key,
-                   const FaceCoordinates<N, Input>& face) {
-  FaceCoordinates<N, double> rounded;
+ConeFace<N, Input> cone_face(const Work<Input>& work, const FaceKey& key) {
+  ConeFace<N, Input> face;
   for (int i = 0; i <= N; ++i) {
-    for (int j = 0; j < N; ++j) rounded.space[i][j] = approx(face.space[i][j]);
-    rounded.time[i] = approx(face.time[i]);
+    for (int j = 0; j <= N; ++j) face.points[i][j] = work.coordinate(key[i], j);
+    face.cones[i] = work.cone(key[i]);
   }
-  const FaceGradient<double, N> g = face_gradient<double, N>(rounded);
-  if (g.det == 0.0) return std::numeric_limits<double>::infinity();
-  double ratio = 0.0;
-  for (int i = 0; i <= N; ++i) {
-    Cone cone = approx(work.cone(key[i]));
-    const double speed = cone.speed, slope = cone.slope;
-    cone.speed = 1.0;
-    cone.slope = 0.0;  // now the margin is -(w^T M w)
-    const double quadratic = -cone_margin(g, cone);
-    ratio =
-        std::max(ratio, speed * std::sqrt(std::max(quadratic, 0.0)) / (slope * std::fabs(g.det)));
-  }
-  return ratio;
+  return face;
 }
 
 // Two vertices of the face on one vertical line (a tent pole): the projection is degenerate,
@@ -69,13 +36,52 @@ double slope_ratio(const Work<Input>& work, const FaceKey& key,
 // that is exactly zero is never certain to the filter (its products carry an underflow
 // allowance), and poles are a large share of the faces of any tent mesh.
 template <int N, class Input>
-bool has_vertical_edge(const FaceCoordinates<N, Input>& face) {
+bool has_vertical_edge(const ConeFace<N, Input>& face) {
   for (int a = 0; a <= N; ++a) {
     for (int b = a + 1; b <= N; ++b) {
-      if (face.space[a] == face.space[b]) return true;
+      if (std::equal(face.points[a].begin(), face.points[a].end() - 1, face.points[b].begin()))
+        return true;
     }
   }
   return false;
+}
+
+// The report's largest ratio, rounded correctly, without an exact square root on every face.
+// Every face has rigorous bounds lo <= ratio <= hi from its filter (or rational) stage. A
+// face whose hi is below the largest lo cannot hold the maximum, so it keeps its estimate.
+// The others, by decreasing hi, are compared exactly with the best rounded ratio so far and
+// rounded exactly only when they exceed it; the first hi at or below it ends the scan.
+// Then every face's ratio is at most the best one, which is the correctly rounded maximum.
+template <int N, class Input>
+void round_largest_ratios(const Work<Input>& work, const FaceTable& table,
+                          const Lipschitz* lipschitz, const std::vector<RatioBounds>& bounds,
+                          std::vector<FaceDecision>& decisions) {
+  double threshold = -1.0;
+  for (std::size_t f = 0; f < decisions.size(); ++f) {
+    if (std::isfinite(decisions[f].ratio)) threshold = std::max(threshold, bounds[f].lo);
+  }
+  std::vector<std::size_t> candidates;
+  for (std::size_t f = 0; f < decisions.size(); ++f) {
+    if (std::isfinite(decisions[f].ratio) && bounds[f].hi >= threshold) candidates.push_back(f);
+  }
+  std::sort(candidates.begin(), candidates.end(),
+            [&](std::size_t a, std::size_t b) { return bounds[a].hi > bounds[b].hi; });
+  double best = -1.0;  // none yet
+  for (const std::size_t f : candidates) {
+    if (best >= bounds[f].hi) break;
+    FaceDecision& d = decisions[f];
+    if (best >= 1.0 && d.causal) {  // a causal face's ratio is at most 1
+      d.ratio = std::min(d.ratio, best);
+      continue;
+    }
+    const ConeFace<N, Input> face = cone_face<N>(work, table.interior[f].key);
+    if (best >= 0.0 && compare_ratio<N>(face, lipschitz, best) <= 0) {
+      d.ratio = std::min(d.ratio, best);
+      continue;
+    }
+    d.ratio = rounded_ratio<N>(face, lipschitz, bounds[f]);
+    best = std::max(best, d.ratio);
+  }
 }
 
 }  // namespace
@@ -83,19 +89,15 @@ bool has_vertical_edge(const FaceCoordinates<N, Input>& face) {
 template <int N, class Input>
 std::vector<FaceDecision> decide_faces(const Work<Input>& work, const FaceTable& table) {
   constexpr int D = N + 1;
+  const Lipschitz* l = nullptr;  // no --lipschitz yet
   std::vector<FaceDecision> decisions(table.interior.size());
+  std::vector<RatioBounds> bounds(table.interior.size());
   for (std::size_t f = 0; f < table.interior.size(); ++f) {
     const SharedFace& face = table.interior[f];
     FaceDecision& decision = decisions[f];
+    const ConeFace<N, Input> cone_input = cone_face<N>(work, face.key);
     SimplexPoints<D, Input> points;
-    FaceCoordinates<N, Input> coordinates;
-    std::array<BasicCone<Input>, N + 1> cones;
-    for (int i = 0; i <= N; ++i) {
-      for (int j = 0; j < D; ++j) points[i][j] = work.coordinate(face.key[i], j);
-      for (int j = 0; j < N; ++j) coordinates.space[i][j] = work.coordinate(face.key[i], j);
-      coordinates.time[i] = work.coordinate(face.key[i], N);
-      cones[i] = work.cone(face.key[i]);
-    }
+    for (int i = 0; i <= N; ++i) points[i] = cone_input.points[i];
     std::array<int, 2> side{};
     for (int k = 0; k < 2; ++k) {
       const int opposite =
@@ -104,21 +106,19 @@ std::vector<FaceDecision> decide_faces(const Work<Input>& work, const FaceTable&
       side[k] = orientation_sign<D>(points);
     }
     decision.conforming = side[0] * side[1] < 0;
-    if (has_vertical_edge<N>(coordinates)) {
-      decision.ratio = std::numeric_limits<double>::infinity();
-      continue;  // not causal (and no direction is needed)
-    }
-    decision.causal =
-        face_is_causal<N, Input, Input>(coordinates, std::span<const BasicCone<Input>>(cones));
-    decision.ratio = slope_ratio<N>(work, face.key, coordinates);
+    decision.ratio = std::numeric_limits<double>::infinity();
+    if (has_vertical_edge<N>(cone_input)) continue;  // not causal (and no direction is needed)
+    const ConeTest test = test_face<N>(cone_input, l);
+    decision.causal = test.causal;
+    if (test.vertical) continue;
+    bounds[f] = test.ratio;
+    decision.ratio = test.ratio.lo + (test.ratio.hi - test.ratio.lo) / 2;  // refined below
     if (decision.causal && decision.conforming) {
-      const int up = decide_sign<Input>([&](auto tag) {
-        using Number = typename decltype(tag)::type;
-        return face_gradient<Number, N>(coordinates).det;  // side(f_0 + e_t), see above
-      });
-      decision.below = side[0] == up ? 1 : 0;  // side 0 is above: side 1 is below
+      // side(f_0 + e_t) is the sign of n_t (cone_test.hpp): side 0 is above, or side 1.
+      decision.below = side[0] == test.up ? 1 : 0;
     }
   }
+  round_largest_ratios<N>(work, table, l, bounds, decisions);
   return decisions;
 }
 

@@ -50,8 +50,10 @@ struct FaceTable {
 struct FaceDecision {
   bool conforming = false;  // the opposite vertices lie strictly on opposite sides
   bool causal = false;
-  int below = -1;      // 0 or 1: the side whose simplex lies below the face
-  double ratio = 0.0;  // face slope / cone bound (largest over the face's vertices)
+  int below = -1;  // 0 or 1: the side whose simplex lies below the face
+  // Face slope / cone bound, the largest over the face's vertices (cone_test.hpp); rounded
+  // correctly wherever it can be the largest of the mesh, within its bounds elsewhere.
+  double ratio = 0.0;
 };
 
 // An edge of the group graph: from the group below a causal face to the group above it.
