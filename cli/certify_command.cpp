@@ -1,6 +1,7 @@
 #include "certify_command.hpp"
 
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "exit_codes.hpp"
@@ -24,7 +25,20 @@ struct CertifyArguments {
   std::string weld = "auto";
   bool quiet = false;
   FieldOptions field;
+  std::string lipschitz;
 };
+
+// The certificate has no field for --lipschitz yet (certify.hpp belongs to the coverage
+// work): the report states it as its first member, "lipschitz": {"exact", "decimal"} or null.
+std::string with_lipschitz(const std::string& json, const std::optional<Rational>& lipschitz) {
+  const std::string value = lipschitz ? "{\"exact\": \"" + exact_text(*lipschitz) +
+                                            "\", \"decimal\": \"" +
+                                            approximate_decimal(*lipschitz, 20) + "\"}"
+                                      : "null";
+  const std::size_t brace = json.find('{');
+  if (brace == std::string::npos) return json;
+  return json.substr(0, brace + 1) + "\n  \"lipschitz\": " + value + "," + json.substr(brace + 1);
+}
 
 bool ends_with(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() &&
@@ -35,6 +49,12 @@ int run_certify(const CertifyArguments& args) {
   const SpaceTimeMeshData data = read_spacetime_mesh(args.mesh);
   verify::CertifyOptions options;
   options.cones = certify_cones(args.field, data.vertex_count());
+  if (!args.lipschitz.empty()) {
+    const auto l = parse_rational(args.lipschitz);
+    if (!l || *l < 0)
+      throw InputError("--lipschitz", 0, "'" + args.lipschitz + "' is not a number >= 0");
+    options.lipschitz = *l;
+  }
   if (args.k >= 0) options.max_group = args.k;
   if (!args.domain_volume.empty()) {
     const auto v = parse_rational(args.domain_volume);
@@ -62,10 +82,19 @@ int run_certify(const CertifyArguments& args) {
   }
   if (!args.report.empty()) {
     TempOutput out(args.report);
-    verify::write_json_report(certificate, *out.stream());
+    std::ostringstream report;
+    verify::write_json_report(certificate, report);
+    *out.stream() << with_lipschitz(report.str(), options.lipschitz);
     out.commit();
   }
-  if (!args.quiet) verify::write_summary(certificate, std::cout);
+  if (!args.quiet) {
+    verify::write_summary(certificate, std::cout);
+    if (options.lipschitz) {
+      std::cout << "  lipschitz: " << exact_text(*options.lipschitz)
+                << " (each interior face decided against its smallest slope minus L x its "
+                   "space diameter)\n";
+    }
+  }
   return certificate.certified ? kSuccess : kNotCompleted;
 }
 
@@ -87,12 +116,17 @@ void add_certify_command(CLI::App& app, int* exit_code) {
                       "exact (default: decimals are the rationals they spell) or double");
   certify->add_option("--weld", args->weld,
                       "Merge points with equal coordinates: auto (on for .vtk), on, off");
+  certify->add_option("--lipschitz", args->lipschitz,
+                      "A Lipschitz constant L of the slope in space: decide each interior face "
+                      "against the smallest slope at its vertices minus L x the face's space "
+                      "diameter (exactly)");
   certify->add_flag("-q,--quiet", args->quiet, "No summary on stdout");
   certify->footer(
       "Examples:\n"
       "  tents certify slab.stm\n"
       "  tents certify slab.msh --wave-speed 2 --k 6 --domain-volume 3/4 --order order.txt\n"
-      "  tents certify ngstents.vtk --wave-speed 1 --numbers double");
+      "  tents certify ngstents.vtk --wave-speed 1 --numbers double\n"
+      "  tents certify slab.stm --slope 1 --lipschitz 0.5");
   certify->callback([args, exit_code] { *exit_code = run_certify(*args); });
 }
 

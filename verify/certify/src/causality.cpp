@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "cone_test.hpp"
 #include "internal.hpp"
@@ -89,7 +90,9 @@ void round_largest_ratios(const Work<Input>& work, const FaceTable& table,
 template <int N, class Input>
 std::vector<FaceDecision> decide_faces(const Work<Input>& work, const FaceTable& table) {
   constexpr int D = N + 1;
-  const Lipschitz* l = nullptr;  // no --lipschitz yet
+  const std::optional<Lipschitz> lipschitz =
+      work.lipschitz ? std::optional<Lipschitz>(Lipschitz(*work.lipschitz)) : std::nullopt;
+  const Lipschitz* l = lipschitz ? &*lipschitz : nullptr;
   std::vector<FaceDecision> decisions(table.interior.size());
   std::vector<RatioBounds> bounds(table.interior.size());
   for (std::size_t f = 0; f < table.interior.size(); ++f) {

@@ -5,6 +5,7 @@
 // otherwise). Each .cpp instantiates its templates for the six combinations.
 
 #include <array>
+#include <optional>
 #include <vector>
 
 #include "tents/number/rational.hpp"
@@ -20,9 +21,10 @@ struct Work {
   std::vector<Input> coordinates;       // (n + 1) per vertex, time last
   std::vector<int> simplices;           // (n + 2) per simplex
   std::vector<BasicCone<Input>> cones;  // one for every vertex, or one per vertex
-  // Cones (prepare.cpp, weld.cpp): the mesh the numbers came from (file name and vertex
-  // lines for messages).
+  // Cones (cone_test.hpp, prepare.cpp, weld.cpp): the mesh the numbers came from (file
+  // name and vertex lines for messages), and --lipschitz.
   const SpaceTimeMeshData* source = nullptr;
+  std::optional<Rational> lipschitz;
 
   long vertex_count() const { return static_cast<long>(coordinates.size()) / (n + 1); }
   long simplex_count() const { return static_cast<long>(simplices.size()) / (n + 2); }
@@ -70,6 +72,8 @@ Work<Rational> prepare_exact(const SpaceTimeMeshData& mesh, const std::vector<Ex
 bool all_exact_doubles(const SpaceTimeMeshData& mesh, const std::vector<ExactCone>& cones);
 // The cones the run decides with: options.cones, or the file's slopes and metrics; throws
 // InputError for a cone that is not positive or a metric that is not positive definite.
+// certify.cpp passes the options to this call only, so it also hands options.lipschitz to
+// the next prepare_* on this thread (into Work::lipschitz).
 std::vector<ExactCone> resolve_cones(const SpaceTimeMeshData& mesh, const CertifyOptions& options);
 
 // Merges vertices with exactly equal coordinates; returns how many points were merged.

@@ -3,13 +3,20 @@
 #include <gmp.h>
 
 #include <cmath>
+#include <optional>
 #include <string>
+#include <utility>
 
 #include "internal.hpp"
 #include "tents/number/error.hpp"
 
 namespace tents::verify::detail {
 namespace {
+
+// --lipschitz from resolve_cones to the Work that the next prepare_* builds (see
+// internal.hpp: certify.cpp gives the options to resolve_cones only). Taken, not copied, so
+// that a later run without the option cannot inherit it.
+thread_local std::optional<Rational> pending_lipschitz;
 
 // True when x is exactly a finite double (then *out is it). Same answer as
 // tents::exactly_double, without temporaries: a dyadic p / 2^k whose odd part of p has at
@@ -144,6 +151,12 @@ std::vector<ExactCone> resolve_cones(const SpaceTimeMeshData& mesh, const Certif
                            exact_text(minor) + " (must be > 0)");
     }
   }
+  if (options.lipschitz && options.lipschitz->sign() < 0) {
+    throw InputError(
+        "--lipschitz", 0,
+        exact_text(*options.lipschitz) + " is not a Lipschitz constant (must be >= 0)");
+  }
+  pending_lipschitz = options.lipschitz;
   return cones;
 }
 
@@ -162,6 +175,7 @@ Work<double> prepare_doubles(const SpaceTimeMeshData& mesh, const std::vector<Ex
   Work<double> work;
   work.n = mesh.space_dimension;
   work.source = &mesh;
+  work.lipschitz = std::exchange(pending_lipschitz, std::nullopt);
   work.simplices = mesh.simplices;
   work.coordinates.reserve(mesh.coordinates.size());
   for (const Rational& x : mesh.coordinates) work.coordinates.push_back(to_double(x));
@@ -179,6 +193,7 @@ Work<Rational> prepare_exact(const SpaceTimeMeshData& mesh, const std::vector<Ex
   Work<Rational> work;
   work.n = mesh.space_dimension;
   work.source = &mesh;
+  work.lipschitz = std::exchange(pending_lipschitz, std::nullopt);
   work.simplices = mesh.simplices;
   work.coordinates = mesh.coordinates;
   work.cones = cones;

@@ -200,5 +200,113 @@ TEST(Weld, WithoutWeldingNothingIsChecked) {
   EXPECT_NO_THROW(certify(tent_soup({"1", "1", "1", "1", "1", "1/2"}), CertifyOptions{}));
 }
 
+// ---- --lipschitz L: the smallest slope the field can reach on the face.
+
+// 1D x TIME: the face from (0, 0) to (1, 1/2) between a simplex below and one above, slope 1.
+SpaceTimeMeshData rising_face_1d() {
+  return make_mesh(1, {{q("0"), q("0")}, {q("1"), q("1/2")}, {q("1"), q("-1")}, {q("0"), q("2")}},
+                   {{0, 1, 2}, {0, 1, 3}});
+}
+
+CertifyOptions slope_one_lipschitz(const std::string& l) {
+  CertifyOptions options;
+  options.cones = {ExactCone::from_slope(Rational(1))};
+  options.lipschitz = q(l);
+  return options;
+}
+
+TEST(Lipschitz, FaceOnTheReducedSlopeIsCausal) {
+  // s_face = 1 - 1/2 x 1 = 1/2 = the face's slope: exactly on the cone, ratio exactly 1.
+  const Certificate c = certify(rising_face_1d(), slope_one_lipschitz("1/2"));
+  EXPECT_EQ(c.causal_faces, 1);
+  EXPECT_EQ(c.largest_slope_ratio, 1.0);
+}
+
+TEST(Lipschitz, FaceJustAboveTheReducedSlopeIsNot) {
+  const Certificate c = certify(rising_face_1d(), slope_one_lipschitz("0.5000000000000000001"));
+  EXPECT_EQ(c.causal_faces, 0);
+  EXPECT_EQ(c.noncausal_faces, 1);
+}
+
+TEST(Lipschitz, ZeroConstantIsThePlainTest) {
+  const Certificate c = certify(rising_face_1d(), slope_one_lipschitz("0"));
+  EXPECT_EQ(c.causal_faces, 1);
+  EXPECT_EQ(c.largest_slope_ratio, 0.5);
+}
+
+TEST(Lipschitz, NoSlopeLeftMeansNotCausal) {
+  // s_face = 1 - 1 x 1 = 0: not causal, even for a flat face; the ratio is capped.
+  SpaceTimeMeshData mesh = rising_face_1d();
+  set_vertex(mesh, 1, {q("1"), q("0")});
+  const Certificate c = certify(mesh, slope_one_lipschitz("1"));
+  EXPECT_EQ(c.causal_faces, 0);
+  EXPECT_EQ(c.largest_slope_ratio, std::numeric_limits<double>::max());
+}
+
+TEST(Lipschitz, NegativeConstantIsInputError) {
+  EXPECT_THROW(certify(rising_face_1d(), slope_one_lipschitz("-1")), InputError);
+}
+
+// 2D x TIME: face (0,0,0) (1,0,1/4) (0,1,0) has gradient (1/4, 0) and diameter sqrt(2); with
+// slope 1 it is causal iff 1/4 + L sqrt(2) <= 1, i.e. L <= 3 sqrt(2) / 8 =
+// 0.53033008588991064330...: irrational, decided without a square root.
+SpaceTimeMeshData sloped_face_2d() {
+  return make_mesh(2,
+                   {{q("0"), q("0"), q("0")},
+                    {q("1"), q("0"), q("1/4")},
+                    {q("0"), q("1"), q("0")},
+                    {q("1/4"), q("1/4"), q("-1")},
+                    {q("1/4"), q("1/4"), q("1")}},
+                   {{0, 1, 2, 3}, {0, 1, 2, 4}});
+}
+
+TEST(Lipschitz, IrrationalDiameterIsDecidedExactly) {
+  EXPECT_EQ(certify(sloped_face_2d(), slope_one_lipschitz("0.5303300858899106")).causal_faces, 1);
+  EXPECT_EQ(certify(sloped_face_2d(), slope_one_lipschitz("0.5303300858899107")).causal_faces, 0);
+  // The ratio (1/4) / (1 - L sqrt 2) rounded correctly: for L = 1/4,
+  // (1/4) / (1 - sqrt(2)/4) = 0.38672954016950678920...
+  const Certificate c = certify(sloped_face_2d(), slope_one_lipschitz("1/4"));
+  EXPECT_EQ(c.largest_slope_ratio, 0.3867295401695068);
+}
+
+TEST(Lipschitz, SmallestSlopeOfTheFaceDecides) {
+  // Per-vertex slopes 2, 1, 2 (vertex 1 is the slow one) and L = 1/2: s_face = 1 - 1/2 sqrt 2
+  // = 0.29289321881345247...; the face's slope 1/4 is below it.
+  SpaceTimeMeshData mesh = sloped_face_2d();
+  mesh.slopes = std::vector<Rational>{q("2"), q("1"), q("2"), q("2"), q("2")};
+  CertifyOptions options;
+  options.lipschitz = q("1/2");
+  EXPECT_EQ(certify(mesh, options).causal_faces, 1);
+  options.lipschitz = q("0.6");  // 1 - 0.6 sqrt 2 = 0.1514... < 1/4
+  EXPECT_EQ(certify(mesh, options).causal_faces, 0);
+}
+
+TEST(Lipschitz, AnisotropicConesApplyItToTheSlope) {
+  // Metric diag(4, 1), slope 2, speed 1: sqrt(g^T M g) = sqrt(4/16) = 1/2 against
+  // 2 - L sqrt 2: causal iff L <= 3 / (2 sqrt 2) = 1.06066017177982128660...
+  SpaceTimeMeshData mesh = sloped_face_2d();
+  mesh.slopes = std::vector<Rational>(5, Rational(2));
+  mesh.metrics.emplace();
+  for (int v = 0; v < 5; ++v) mesh.metrics->insert(mesh.metrics->end(), {q("4"), q("0"), q("1")});
+  CertifyOptions options;
+  options.lipschitz = q("1.0606601717798212");
+  EXPECT_EQ(certify(mesh, options).causal_faces, 1);
+  options.lipschitz = q("1.0606601717798213");
+  EXPECT_EQ(certify(mesh, options).causal_faces, 0);
+}
+
+// An L that is not a double skips only the dyadic stage: the filter takes it with its
+// rounding error, the rationals exactly. Both sit just below 3 sqrt(2) / 8.
+TEST(Lipschitz, ConstantThatIsNotADouble) {
+  CertifyOptions options = slope_one_lipschitz("0.53033008588991064");
+  const Certificate decimal = certify(sloped_face_2d(), options);
+  EXPECT_EQ(decimal.arithmetic, "filtered doubles");  // the mesh and cones are doubles
+  EXPECT_EQ(decimal.causal_faces, 1);
+  options.lipschitz = to_rational(0.53033008588991064);  // 0.530330085889910596...
+  EXPECT_EQ(certify(sloped_face_2d(), options).causal_faces, 1);
+  options.lipschitz = q("0.53033008588991065");
+  EXPECT_EQ(certify(sloped_face_2d(), options).causal_faces, 0);
+}
+
 }  // namespace
 }  // namespace tents::verify

@@ -37,6 +37,10 @@ struct CertifyOptions {
   bool numbers_as_doubles = false;  // --numbers double: round every number first
   bool weld = false;                // merge points with exactly equal coordinates
   int max_reported = 10;            // violations listed per kind
+  // --lipschitz L (cones): a Lipschitz constant of the slope in space. Each interior face is
+  // then decided against min over its vertices of slope / speed, minus L times the face's
+  // space diameter (exactly; a face where that is <= 0 is not causal).
+  std::optional<Rational> lipschitz;
 };
 
 struct Violation {
