@@ -48,7 +48,7 @@ bool ends_with(const std::string& s, const std::string& suffix) {
 int run_certify(const CertifyArguments& args) {
   const SpaceTimeMeshData data = read_spacetime_mesh(args.mesh);
   verify::CertifyOptions options;
-  options.cones = certify_cones(args.field, data.vertex_count());
+  options.cones = certify_cones(args.field, data);
   if (!args.lipschitz.empty()) {
     const auto l = parse_rational(args.lipschitz);
     if (!l || *l < 0)
@@ -106,7 +106,7 @@ void add_certify_command(CLI::App& app, int* exit_code) {
       "certify", "Decide exactly: volumes, conformity, causality, groups (k), order, coverage");
   certify->add_option("SPACETIME_MESH", args->mesh, "Space-time mesh (.msh, .vtk, .vtu, .stm)")
       ->required();
-  args->field.add_to(*certify, false);
+  args->field.add_to(*certify, true, kCertifyFieldNote);
   certify->add_option("--k", args->k, "Largest coupled group allowed (part of the verdict)");
   certify->add_option("--domain-volume", args->domain_volume,
                       "Space domain measure V: the total volume must be V x slab height");
@@ -126,7 +126,7 @@ void add_certify_command(CLI::App& app, int* exit_code) {
       "  tents certify slab.stm\n"
       "  tents certify slab.msh --wave-speed 2 --k 6 --domain-volume 3/4 --order order.txt\n"
       "  tents certify ngstents.vtk --wave-speed 1 --numbers double\n"
-      "  tents certify slab.stm --slope 1 --lipschitz 0.5");
+      "  tents certify slab.stm --field ramp:1,0.5 --lipschitz 0.5");
   certify->callback([args, exit_code] { *exit_code = run_certify(*args); });
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 // The field options shared by `pitch` and `certify`: --wave-speed, --slope, --slope-file,
-// --field (named Lipschitz and anisotropic fields, pitch only).
+// --field (named Lipschitz, time-dependent and anisotropic fields).
 
 #include <CLI/CLI.hpp>
 #include <memory>
@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "tents/field/cone_field.hpp"
+#include "tents/mesh/mesh_data.hpp"
 #include "tents/number/rational.hpp"
 #include "tents/predicates/cone.hpp"
 
@@ -20,7 +21,8 @@ struct FieldOptions {
   std::string slope_file;
   std::string named;
 
-  void add_to(CLI::App& command, bool with_named_fields);
+  // `named_note`: what --field means for this command, after the list of fields.
+  void add_to(CLI::App& command, bool with_named_fields, const std::string& named_note = "");
   bool given() const {
     return !wave_speed.empty() || !slope.empty() || !slope_file.empty() || !named.empty();
   }
@@ -34,6 +36,16 @@ std::unique_ptr<ConeField> pitch_field(const FieldOptions& options, std::size_t 
 
 // The exact cones for the certifier: empty when no option is given (use the file's own).
 std::vector<BasicCone<Rational>> certify_cones(const FieldOptions& options,
-                                               std::size_t vertex_count);
+                                               const SpaceTimeMeshData& mesh);
+
+// certify --field SPEC: the cone of pitch's named field SPEC at every vertex (x, t) of the
+// mesh, from the parameters as the rationals they denote. Exact for ramp and layered; for
+// sine and pulse a rigorous lower bound of the slope; for aniso a rigorous upper bound of the
+// metric (both stricter cones than the field's own). Throws InputError for a bad spec or a
+// slope that is not positive at some vertex.
+std::vector<BasicCone<Rational>> named_field_cones(const std::string& spec,
+                                                   const SpaceTimeMeshData& mesh);
+// What certify's --field computes, for its help.
+extern const char* const kCertifyFieldNote;
 
 }  // namespace tents::cli

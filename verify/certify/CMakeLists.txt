@@ -26,11 +26,15 @@ if(TENTS_BUILD_TESTS)
     tests/gmsh_box_test.cpp
     tests/cones_test.cpp
     tests/causality_formulation_test.cpp
+    # certify --field is evaluated in the CLI; its tests are with the cones'.
+    ${PROJECT_SOURCE_DIR}/cli/field_options.cpp
   )
   target_include_directories(certify_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests
-                                                   ${CMAKE_CURRENT_SOURCE_DIR}/src)
+                                                   ${CMAKE_CURRENT_SOURCE_DIR}/src
+                                                   ${PROJECT_SOURCE_DIR}/cli)
   target_compile_definitions(certify_tests PRIVATE
     TENTS_CERTIFY_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
-  target_link_libraries(certify_tests PRIVATE tents_certify tents_meshes GTest::gtest_main)
+  target_link_libraries(certify_tests PRIVATE tents_certify tents_meshes CLI11::CLI11
+                                            GTest::gtest_main)
   gtest_discover_tests(certify_tests TEST_PREFIX "certify." PROPERTIES LABELS certify)
 endif()

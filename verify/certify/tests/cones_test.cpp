@@ -8,6 +8,7 @@
 #include <cmath>
 #include <string>
 
+#include "field_options.hpp"
 #include "test_meshes.hpp"
 
 namespace tents::verify {
@@ -198,6 +199,117 @@ TEST(Weld, DifferentMetricsAreDifferentCones) {
 
 TEST(Weld, WithoutWeldingNothingIsChecked) {
   EXPECT_NO_THROW(certify(tent_soup({"1", "1", "1", "1", "1", "1/2"}), CertifyOptions{}));
+}
+
+// ---- certify --field: pitch's named fields, evaluated at each vertex.
+
+SpaceTimeMeshData points_1d(const std::vector<std::pair<std::string, std::string>>& xt) {
+  std::vector<std::vector<Rational>> points;
+  for (const auto& [x, t] : xt) points.push_back({q(x), q(t)});
+  return make_mesh(1, points, {});
+}
+
+TEST(NamedField, RampIsExact) {
+  const auto cones = cli::named_field_cones("ramp:0.1,1/3", points_1d({{"0", "0"}, {"0.2", "5"}}));
+  ASSERT_EQ(cones.size(), 2u);
+  EXPECT_EQ(cones[0].slope, q("1/10"));  // the decimal is the rational it spells
+  EXPECT_EQ(cones[1].slope, q("1/10") + q("1/3") * q("1/5"));
+  EXPECT_TRUE(cones[1].isotropic);
+}
+
+TEST(NamedField, LayeredIsExact) {
+  const auto cones = cli::named_field_cones(
+      "layered:1,2,0,1", points_1d({{"-1", "0"}, {"0", "0"}, {"1/4", "0"}, {"3", "0"}}));
+  ASSERT_EQ(cones.size(), 4u);
+  EXPECT_EQ(cones[0].slope, q("1"));
+  EXPECT_EQ(cones[1].slope, q("3/2"));             // s = 1/2: s^2 (3 - 2s) = 1/2
+  EXPECT_EQ(cones[2].slope, q("1") + q("27/32"));  // s = 3/4: 9/16 x 3/2
+  EXPECT_EQ(cones[3].slope, q("2"));
+}
+
+TEST(NamedField, RampThatTurnsNegativeNamesTheVertex) {
+  try {
+    (void)cli::named_field_cones("ramp:1,-1", points_1d({{"0", "0"}, {"2", "0"}}));
+    FAIL() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_TRUE(mentions(e.what(), "gives slope -1 at vertex 1")) << e.what();
+    EXPECT_EQ(e.line(), 6);
+  }
+}
+
+TEST(NamedField, BadSpecIsInputErrorAsForPitch) {
+  EXPECT_THROW(cli::named_field_cones("ramp:1", points_1d({{"0", "0"}})), InputError);
+  EXPECT_THROW(cli::named_field_cones("sine:1,1.5,1", points_1d({{"0", "0"}})), InputError);
+  EXPECT_THROW(cli::named_field_cones("wave:1", points_1d({{"0", "0"}})), InputError);
+}
+
+// sin(2 pi K x) at points where it is known exactly: the bound is below the value, by less
+// than 2 ulps, and a double.
+TEST(NamedField, SineIsARigorousLowerBound) {
+  const auto cones = cli::named_field_cones(
+      "sine:1,0.5,1", points_1d({{"1/4", "0"}, {"1/12", "0"}, {"0", "0"}, {"1000001/4", "7"}}));
+  const double expected[] = {1.5, 1.25, 1.0, 1.5};  // sin = 1, 1/2, 0, 1
+  for (int v = 0; v < 4; ++v) {
+    double d = 0;
+    ASSERT_TRUE(exactly_double(cones[v].slope, &d)) << v;
+    EXPECT_LE(d, expected[v]) << v;
+    EXPECT_GE(d, std::nextafter(std::nextafter(expected[v], 0.0), 0.0)) << v;
+  }
+}
+
+TEST(NamedField, SineInTwoDimensionsSumsTheCoordinates) {
+  SpaceTimeMeshData mesh = make_mesh(2, {{q("1/8"), q("1/8"), q("3")}}, {});
+  const auto cones = cli::named_field_cones("sine:2,-0.25,1", mesh);  // sin(pi/2) = 1
+  EXPECT_LE(cones[0].slope, q("1.5"));
+  EXPECT_GT(cones[0].slope, q("1.5") - q("1e-15"));
+}
+
+// pulse is time-dependent: sin(W t) at each vertex's own t, with W t large as well.
+TEST(NamedField, PulseIsARigorousLowerBoundAtEachTime) {
+  const std::vector<std::string> times = {"0", "1", "0.5", "123456.75", "-3"};
+  std::vector<std::pair<std::string, std::string>> xt;
+  for (const auto& t : times) xt.push_back({"0", t});
+  const auto cones = cli::named_field_cones("pulse:1,0.75,3", points_1d(xt));
+  for (std::size_t v = 0; v < times.size(); ++v) {
+    const long double t = std::stold(times[v]);
+    const long double value = 1.0L + 0.75L * std::sin(3.0L * t);
+    const long double bound = nearest_double(cones[v].slope);
+    EXPECT_LE(bound, value + 1e-17L) << times[v];
+    EXPECT_GT(bound, value - 1e-15L) << times[v];
+  }
+  EXPECT_EQ(cones[0].slope, q("1"));  // sin(0) = 0 exactly enclosed: 1 is the double below
+}
+
+// aniso: the metric is rounded up (a stricter cone), by very little, and stays definite.
+TEST(NamedField, AnisoMetricIsRoundedUp) {
+  const auto cones = cli::named_field_cones("aniso:2,0.5,0.3", points_1d({{"0", "0"}}));
+  ASSERT_EQ(cones.size(), 1u);
+  const ExactCone& c = cones[0];
+  EXPECT_FALSE(c.isotropic);
+  EXPECT_EQ(c.slope, q("2"));
+  const long double cs = std::cos(0.3L), sn = std::sin(0.3L), across = 4.0L;
+  const long double m00 = cs * cs + across * sn * sn, m01 = cs * sn * (1 - across),
+                    m11 = sn * sn + across * cs * cs;
+  const long double d00 = nearest_double(c.metric[0]), d01 = nearest_double(c.metric[1]),
+                    d11 = nearest_double(c.metric[2]);
+  EXPECT_NEAR(d00, m00, 1e-14L);
+  EXPECT_NEAR(d01, m01, 1e-14L);
+  EXPECT_NEAR(d11, m11, 1e-14L);
+  // D - M dominated by its diagonal: positive semi-definite.
+  EXPECT_GE(d00 - m00, std::fabs(d01 - m01) - 1e-18L);
+  EXPECT_GE(d11 - m11, std::fabs(d01 - m01) - 1e-18L);
+  EXPECT_EQ(c.metric[5], q("1"));
+  EXPECT_EQ(c.metric[3], q("0"));
+}
+
+TEST(NamedField, CertifyTakesTheFieldThroughTheOptions) {
+  cli::FieldOptions field;
+  field.named = "ramp:1,0";
+  const SpaceTimeMeshData mesh = two_tents();
+  CertifyOptions options;
+  options.cones = cli::certify_cones(field, mesh);
+  ASSERT_EQ(options.cones.size(), 5u);
+  EXPECT_TRUE(certify(mesh, options).certified);
 }
 
 // ---- --lipschitz L: the smallest slope the field can reach on the face.
