@@ -423,6 +423,24 @@ RatioBounds bounds_of(const Quantities<Number, N>& q, const ConeFace<N, Input>& 
   return {std::min(ratio.lo, kMax), std::min(ratio.hi, kMax)};
 }
 
+// x as a long double: the nearest double of x / 2^k times 2^k.
+long double approximate(const Rational& x) {
+  if (x.is_zero()) return 0;
+  const long shift =
+      static_cast<long>(msb(abs(numerator(x)))) - static_cast<long>(msb(denominator(x)));
+  Rational y = x;
+  mpq_ptr p = y.backend().data();
+  if (shift > 0) {
+    mpq_div_2exp(p, p, static_cast<mp_bitcnt_t>(shift));
+  } else {
+    mpq_mul_2exp(p, p, static_cast<mp_bitcnt_t>(-shift));
+  }
+  return std::ldexp(static_cast<long double>(nearest_double(y)), static_cast<int>(shift));
+}
+long double approximate(double x) {
+  return x;
+}
+
 // NaN and infinity are never decided: only the rational stage sees them, and it rejects
 // them (std::domain_error), as the kernel's predicates do. A degenerate projection must not
 // decide a face whose times are not numbers.
@@ -457,11 +475,46 @@ class RatioComparer {
         if (const auto s = compare_at(*dyadic_, face_, classes_, lipschitz_, x)) return *s;
       }
     }
-    if (!exact_) exact_ = quantities<Rational, N>(face_, classes_, distances);
-    return *compare_at(*exact_, face_, classes_, lipschitz_, x);
+    return *compare_at(exact(), face_, classes_, lipschitz_, x);
+  }
+
+  // A guess of the ratio from the exact quantities in long double (whose exponents reach far
+  // beyond the doubles'), for faces whose filter bounds say little: it only saves bisection
+  // steps, the comparisons decide.
+  RatioBounds estimate() {
+    const Quantities<Rational, N>& q = exact();
+    const long double nt = std::fabs(approximate(q.normal[N]));
+    long double ratio = 0;
+    if (!lipschitz_) {
+      for (int v = 0; v <= N; ++v) {
+        const BasicCone<Input>& c = face_.cones[v];
+        ratio = std::max(ratio, approximate(c.speed) *
+                                    std::sqrt(approximate(q.quadratic[classes_.metric[v]])) /
+                                    (approximate(c.slope) * nt));
+      }
+    } else {
+      long double gradient = 0, sigma = HUGE_VALL, diameter = 0;
+      for (int v = 0; v <= N; ++v) {
+        if (classes_.metric[v] == v)
+          gradient = std::max(gradient, std::sqrt(approximate(q.quadratic[v])) / nt);
+        sigma =
+            std::min(sigma, approximate(face_.cones[v].slope) / approximate(face_.cones[v].speed));
+      }
+      for (const Rational& d : q.distance) diameter = std::max(diameter, approximate(d));
+      const long double bound = sigma - approximate(lipschitz_->exact) * std::sqrt(diameter);
+      ratio = bound > 0 ? gradient / bound : static_cast<long double>(kMax);
+    }
+    if (!(ratio >= 0)) return {};  // NaN: no guess
+    const double guess = static_cast<double>(std::min(ratio, static_cast<long double>(kMax)));
+    return {guess * (1 - 0x1p-40), std::min(guess * (1 + 0x1p-40), kMax)};
   }
 
  private:
+  const Quantities<Rational, N>& exact() {
+    if (!exact_) exact_ = quantities<Rational, N>(face_, classes_, lipschitz_ != nullptr);
+    return *exact_;
+  }
+
   const ConeFace<N, Input>& face_;
   Classes<N, Input> classes_;
   const Lipschitz* lipschitz_;
@@ -548,6 +601,7 @@ template <int N, class Input>
 double rounded_ratio(const ConeFace<N, Input>& face, const Lipschitz* lipschitz,
                      RatioBounds bounds) {
   RatioComparer<N, Input> compare(face, lipschitz);
+  if (!(bounds.hi <= bounds.lo * (1 + 0x1p-30))) bounds = compare.estimate();
   // Bisection on the bit patterns of non-negative doubles (ordered like the doubles) for
   // the largest double a <= ratio, keeping double_of(lo) <= ratio < double_of(hi); hi = the
   // pattern of infinity stands for "above every double".
