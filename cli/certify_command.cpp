@@ -4,6 +4,7 @@
 #include <cctype>
 #include <charconv>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <tuple>
 
@@ -31,6 +32,7 @@ struct CertifyArguments {
   std::string weld = "on";
   bool quiet = false;
   FieldOptions field;
+  std::string lipschitz;
 };
 
 // K is a group size: a count, so digits only. A negative K used to mean "no bound", which
@@ -49,10 +51,29 @@ long parse_max_group(const std::string& text) {
   return value;
 }
 
+// The certificate has no field for --lipschitz yet (certify.hpp belongs to the coverage
+// work): the report states it as its first member, "lipschitz": {"exact", "decimal"} or null.
+std::string with_lipschitz(const std::string& json, const std::optional<Rational>& lipschitz) {
+  const std::string value = lipschitz ? "{\"exact\": \"" + exact_text(*lipschitz) +
+                                            "\", \"decimal\": \"" +
+                                            approximate_decimal(*lipschitz, 20) + "\"}"
+                                      : "null";
+  const std::size_t brace = json.find('{');
+  if (brace == std::string::npos) return json;
+  return json.substr(0, brace + 1) + "\n  \"lipschitz\": " + value + "," + json.substr(brace + 1);
+}
+}
+
 int run_certify(const CertifyArguments& args) {
   const SpaceTimeMeshData data = read_spacetime_mesh(args.mesh);
   verify::CertifyOptions options;
-  options.cones = certify_cones(args.field, data.vertex_count());
+  options.cones = certify_cones(args.field, data);
+  if (!args.lipschitz.empty()) {
+    const auto l = parse_rational(args.lipschitz);
+    if (!l || *l < 0)
+      throw InputError("--lipschitz", 0, "'" + args.lipschitz + "' is not a number >= 0");
+    options.lipschitz = *l;
+  }
   if (args.k_given) options.max_group = parse_max_group(args.k);
   if (!args.domain_volume.empty()) {
     const auto v = parse_rational(args.domain_volume);
@@ -91,10 +112,19 @@ int run_certify(const CertifyArguments& args) {
   }
   if (!args.report.empty()) {
     TempOutput out(args.report);
-    verify::write_json_report(certificate, *out.stream());
+    std::ostringstream report;
+    verify::write_json_report(certificate, report);
+    *out.stream() << with_lipschitz(report.str(), options.lipschitz);
     out.commit();
   }
-  if (!args.quiet) verify::write_summary(certificate, std::cout);
+  if (!args.quiet) {
+    verify::write_summary(certificate, std::cout);
+    if (options.lipschitz) {
+      std::cout << "  lipschitz: " << exact_text(*options.lipschitz)
+                << " (each interior face decided against its smallest slope minus L x its "
+                   "space diameter)\n";
+    }
+  }
   return certificate.certified ? kSuccess : kNotCompleted;
 }
 
@@ -106,7 +136,7 @@ void add_certify_command(CLI::App& app, int* exit_code) {
       "certify", "Decide exactly: volumes, conformity, causality, groups (k), order, coverage");
   certify->add_option("SPACETIME_MESH", args->mesh, "Space-time mesh (.msh, .vtk, .vtu, .stm)")
       ->required();
-  args->field.add_to(*certify, false);
+  args->field.add_to(*certify, true, kCertifyFieldNote);
   certify->add_option("--k", args->k, "Largest coupled group allowed, K >= 0 (part of the verdict)")
       ->each([args](const std::string&) { args->k_given = true; });
   certify->add_option("--domain-volume", args->domain_volume,
@@ -123,13 +153,18 @@ void add_certify_command(CLI::App& app, int* exit_code) {
   certify->add_option("--weld", args->weld,
                       "Merge points with exactly equal coordinates: on (default, every format) "
                       "or off; auto is on");
+  certify->add_option("--lipschitz", args->lipschitz,
+                      "A Lipschitz constant L of the slope in space: decide each interior face "
+                      "against the smallest slope at its vertices minus L x the face's space "
+                      "diameter (exactly)");
   certify->add_flag("-q,--quiet", args->quiet, "No summary on stdout");
   certify->footer(
       "Examples:\n"
       "  tents certify slab.stm\n"
       "  tents certify slab.stm --domain space.sm --t1 1\n"
       "  tents certify slab.msh --wave-speed 2 --k 6 --domain-volume 3/4 --order order.txt\n"
-      "  tents certify ngstents.vtk --wave-speed 1 --numbers double");
+      "  tents certify ngstents.vtk --wave-speed 1 --numbers double\n"
+      "  tents certify slab.stm --field ramp:1,0.5 --lipschitz 0.5");
   certify->callback([args, exit_code] { *exit_code = run_certify(*args); });
 }
 

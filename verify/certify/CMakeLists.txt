@@ -8,6 +8,7 @@ add_library(tents_certify STATIC
   src/face_table.cpp
   src/coverage.cpp
   src/causality.cpp
+  src/cone_test.cpp
   src/groups.cpp
   src/order.cpp
   src/report.cpp
@@ -26,10 +27,17 @@ if(TENTS_BUILD_TESTS)
     tests/report_test.cpp
     tests/gmsh_box_test.cpp
     tests/attacks_test.cpp
+    tests/cones_test.cpp
+    tests/causality_formulation_test.cpp
+    # certify --field is evaluated in the CLI; its tests are with the cones'.
+    ${PROJECT_SOURCE_DIR}/cli/field_options.cpp
   )
-  target_include_directories(certify_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  target_include_directories(certify_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests
+                                                   ${CMAKE_CURRENT_SOURCE_DIR}/src
+                                                   ${PROJECT_SOURCE_DIR}/cli)
   target_compile_definitions(certify_tests PRIVATE
     TENTS_CERTIFY_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
-  target_link_libraries(certify_tests PRIVATE tents_certify tents_meshes GTest::gtest_main)
+  target_link_libraries(certify_tests PRIVATE tents_certify tents_meshes CLI11::CLI11
+                                            GTest::gtest_main)
   gtest_discover_tests(certify_tests TEST_PREFIX "certify." PROPERTIES LABELS certify)
 endif()

@@ -5,6 +5,7 @@
 // otherwise). Each .cpp instantiates its templates for the six combinations.
 
 #include <array>
+#include <optional>
 #include <vector>
 
 #include "tents/number/rational.hpp"
@@ -20,6 +21,10 @@ struct Work {
   std::vector<Input> coordinates;       // (n + 1) per vertex, time last
   std::vector<int> simplices;           // (n + 2) per simplex
   std::vector<BasicCone<Input>> cones;  // one for every vertex, or one per vertex
+  // Cones (cone_test.hpp, prepare.cpp, weld.cpp): the mesh the numbers came from (file
+  // name and vertex lines for messages), and --lipschitz.
+  const SpaceTimeMeshData* source = nullptr;
+  std::optional<Rational> lipschitz;
 
   long vertex_count() const { return static_cast<long>(coordinates.size()) / (n + 1); }
   long simplex_count() const { return static_cast<long>(simplices.size()) / (n + 2); }
@@ -55,8 +60,10 @@ struct FaceTable {
 struct FaceDecision {
   bool conforming = false;  // the opposite vertices lie strictly on opposite sides
   bool causal = false;
-  int below = -1;      // 0 or 1: the side whose simplex lies below the face
-  double ratio = 0.0;  // face slope / cone bound (largest over the face's vertices)
+  int below = -1;  // 0 or 1: the side whose simplex lies below the face
+  // Face slope / cone bound, the largest over the face's vertices (cone_test.hpp); rounded
+  // correctly wherever it can be the largest of the mesh, within its bounds elsewhere.
+  double ratio = 0.0;
 };
 
 // An edge of the group graph: from the group below a causal face to the group above it.
@@ -71,10 +78,14 @@ Work<double> prepare_doubles(const SpaceTimeMeshData& mesh, const std::vector<Ex
 Work<Rational> prepare_exact(const SpaceTimeMeshData& mesh, const std::vector<ExactCone>& cones);
 // True when every coordinate and every cone entry is exactly a double.
 bool all_exact_doubles(const SpaceTimeMeshData& mesh, const std::vector<ExactCone>& cones);
-// The cones the run decides with: options.cones, or the file's slopes and metrics.
+// The cones the run decides with: options.cones, or the file's slopes and metrics; throws
+// InputError for a cone that is not positive or a metric that is not positive definite.
+// certify.cpp passes the options to this call only, so it also hands options.lipschitz to
+// the next prepare_* on this thread (into Work::lipschitz).
 std::vector<ExactCone> resolve_cones(const SpaceTimeMeshData& mesh, const CertifyOptions& options);
 
 // Merges vertices with exactly equal coordinates; returns how many points were merged.
+// Throws InputError when two merged points carry different cones.
 template <class Input>
 long weld(Work<Input>& work);
 
