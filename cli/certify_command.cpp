@@ -62,7 +62,6 @@ std::string with_lipschitz(const std::string& json, const std::optional<Rational
   if (brace == std::string::npos) return json;
   return json.substr(0, brace + 1) + "\n  \"lipschitz\": " + value + "," + json.substr(brace + 1);
 }
-}
 
 int run_certify(const CertifyArguments& args) {
   const SpaceTimeMeshData data = read_spacetime_mesh(args.mesh);
