@@ -10,7 +10,7 @@
 
 set(TENTS_FUZZ_TARGETS
   gmsh_space gmsh_spacetime vtk_legacy vtu native_space native_spacetime slope off obj
-  number orientation causal_face acute pitcher certifier)
+  number orientation causal_face acute pitcher certifier causality_formulations)
 
 # The dictionary of each text target (fuzz/dict/<format>.dict); campaign.sh has the same map.
 set(tents_dict_gmsh_space gmsh)
@@ -53,6 +53,15 @@ foreach(target IN LISTS TENTS_FUZZ_TARGETS)
     target_link_libraries(fuzz_${target} PRIVATE ${TENTS_FUZZ_LIBS})
   endif()
 endforeach()
+
+# causality_formulations holds the certifier's own cone test (a private header of
+# verify/certify) against the kernel's.
+target_include_directories(causality_formulations_replay PRIVATE
+                           ${PROJECT_SOURCE_DIR}/verify/certify/src)
+if(tents_fuzzers)
+  target_include_directories(fuzz_causality_formulations PRIVATE
+                             ${PROJECT_SOURCE_DIR}/verify/certify/src)
+endif()
 
 set(corpus_dir ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
 set(regression_dir ${CMAKE_CURRENT_SOURCE_DIR}/regressions)
