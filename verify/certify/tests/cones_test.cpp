@@ -198,7 +198,9 @@ TEST(Weld, DifferentMetricsAreDifferentCones) {
 }
 
 TEST(Weld, WithoutWeldingNothingIsChecked) {
-  EXPECT_NO_THROW(certify(tent_soup({"1", "1", "1", "1", "1", "1/2"}), CertifyOptions{}));
+  CertifyOptions apart;
+  apart.weld = false;  // welding is on by default
+  EXPECT_NO_THROW(certify(tent_soup({"1", "1", "1", "1", "1", "1/2"}), apart));
 }
 
 // ---- certify --field: pitch's named fields, evaluated at each vertex.
