@@ -75,7 +75,7 @@ void write_summary(const Certificate& c, std::ostream& out) {
       << " in cracks); " << c.winding_faces << " codimension-2 faces not wound once\n";
   out << "  3 causality: " << c.causal_faces << " causal, " << c.noncausal_faces
       << " non-causal interior faces; largest slope ratio " << shortest(c.largest_slope_ratio)
-      << " (non-vertical faces; evaluated in doubles for information, the decisions are exact)\n";
+      << " (non-vertical faces; correctly rounded from the exact ratio)\n";
   out << "  4 groups: " << c.groups << ", k = " << c.k;
   if (c.max_group && c.k_ok) {
     out << " (K = " << *c.max_group << (*c.k_ok ? ", ok)" : ", EXCEEDED)");
