@@ -10,7 +10,7 @@
 
 set(TENTS_FUZZ_TARGETS
   gmsh_space gmsh_spacetime vtk_legacy vtu native_space native_spacetime slope off obj
-  number orientation causal_face acute pitcher certifier)
+  number orientation causal_face acute pitcher certifier coverage)
 
 # The dictionary of each text target (fuzz/dict/<format>.dict); campaign.sh has the same map.
 set(tents_dict_gmsh_space gmsh)

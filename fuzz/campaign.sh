@@ -26,7 +26,7 @@ while [ $# -gt 0 ]; do
   esac
 done
 all=(gmsh_space gmsh_spacetime vtk_legacy vtu native_space native_spacetime slope off obj
-     number orientation causal_face acute pitcher certifier)
+     number orientation causal_face acute pitcher certifier coverage)
 [ ${#targets[@]} -gt 0 ] || targets=("${all[@]}")
 
 # The dictionary of each text target (the same map as in fuzz/CMakeLists.txt).
