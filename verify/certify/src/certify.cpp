@@ -164,6 +164,12 @@ Certificate certify(const SpaceTimeMeshData& mesh, const CertifyOptions& options
          {},
          "k = " + std::to_string(out.k) + " > K = " + std::to_string(*options.max_group)});
   }
+  // The coverage theorem assumes checks 1-3 (docs/certificate.md): coverage holds only with
+  // them, so that the report never says "covered exactly once" of a mesh that fails them.
+  if (out.coverage_ok && (out.zero_volume > 0 || out.nonconforming_faces > 0 ||
+                          out.winding_faces > 0)) {
+    out.coverage_ok = false;
+  }
   if (out.simplices == 0) {
     out.violations.push_back({"empty", -1, -1, {}, "the mesh has no simplices"});
   }
