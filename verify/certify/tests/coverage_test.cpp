@@ -123,22 +123,30 @@ TEST(Coverage, ShearedSlab) {
   EXPECT_FALSE(certify(m, with_domain()).certified);
 }
 
-// Five triangles around c whose outer vertices are visited as a pentagram: every shared edge
-// has its two triangles on opposite sides, yet they wind twice around c.
-SpaceTimeMeshData pentagram_fan() {
-  // A pentagon around c = (0, 0) with rational vertices (roughly on a circle).
-  return make_mesh(1,
-                   {{q("0"), q("0")},
-                    {q("1"), q("0")},
-                    {q("3/10"), q("19/20")},
-                    {q("-4/5"), q("3/5")},
-                    {q("-4/5"), q("-3/5")},
-                    {q("3/10"), q("-19/20")}},
-                   {{0, 1, 3}, {0, 3, 5}, {0, 5, 2}, {0, 2, 4}, {0, 4, 1}});
+// A pentagon around c = (0, 0) with rational vertices (roughly on a circle).
+const std::vector<std::vector<Rational>>& pentagon() {
+  static const std::vector<std::vector<Rational>> ring = {{q("1"), q("0")},
+                                                          {q("3/10"), q("19/20")},
+                                                          {q("-4/5"), q("3/5")},
+                                                          {q("-4/5"), q("-3/5")},
+                                                          {q("3/10"), q("-19/20")}};
+  return ring;
+}
+
+// Five triangles (c, P_i, P_(i + step)) around c: step 1 winds once; step 2 visits the
+// pentagon as a pentagram, every shared edge has its two triangles on opposite sides, yet
+// they wind twice around c.
+SpaceTimeMeshData pentagon_fan(int step) {
+  std::vector<std::vector<Rational>> points = {{q("0"), q("0")}};
+  points.insert(points.end(), pentagon().begin(), pentagon().end());
+  std::vector<std::vector<int>> triangles;
+  for (int i = 0; i < 5; ++i)
+    triangles.push_back({0, 1 + (step * i) % 5, 1 + (step * i + step) % 5});
+  return make_mesh(1, points, triangles);
 }
 
 TEST(Coverage, FanWindingTwiceAroundAVertex) {
-  const Certificate c = certify(pentagram_fan(), wave_speed_one());
+  const Certificate c = certify(pentagon_fan(2), wave_speed_one());
   EXPECT_EQ(c.nonconforming_faces, 0);  // each shared edge looks fine on its own
   EXPECT_EQ(c.winding_faces, 1);
   ASSERT_FALSE(of_kind(c, "winding").empty());
@@ -147,14 +155,7 @@ TEST(Coverage, FanWindingTwiceAroundAVertex) {
 }
 
 TEST(Coverage, FanWindingOnceIsFine) {
-  const SpaceTimeMeshData m = make_mesh(1,
-                                        {{q("0"), q("0")},
-                                         {q("1"), q("0")},
-                                         {q("3/10"), q("19/20")},
-                                         {q("-4/5"), q("3/5")},
-                                         {q("-4/5"), q("-3/5")},
-                                         {q("3/10"), q("-19/20")}},
-                                        {{0, 1, 2}, {0, 2, 3}, {0, 3, 4}, {0, 4, 5}, {0, 5, 1}});
+  const SpaceTimeMeshData m = pentagon_fan(1);
   const Certificate c = certify(m, wave_speed_one());
   EXPECT_EQ(c.winding_faces, 0);
   EXPECT_EQ(c.nonconforming_faces, 0);
@@ -162,13 +163,8 @@ TEST(Coverage, FanWindingOnceIsFine) {
 
 // The same pentagram around a vertical edge in 2D x TIME: tetrahedra (c0, c1, P_a, P_b).
 TEST(Coverage, TetrahedraWindingTwiceAroundAnEdge) {
-  const std::vector<std::vector<Rational>> ring = {{q("1"), q("0")},
-                                                   {q("3/10"), q("19/20")},
-                                                   {q("-4/5"), q("3/5")},
-                                                   {q("-4/5"), q("-3/5")},
-                                                   {q("3/10"), q("-19/20")}};
   std::vector<std::vector<Rational>> points = {{q("0"), q("0"), q("0")}, {q("0"), q("0"), q("1")}};
-  for (const auto& p : ring) points.push_back({p[0], p[1], q("1/2")});
+  for (const auto& p : pentagon()) points.push_back({p[0], p[1], q("1/2")});
   std::vector<std::vector<int>> twice, once;
   for (int i = 0; i < 5; ++i) {
     twice.push_back({0, 1, 2 + (2 * i) % 5, 2 + (2 * i + 2) % 5});
