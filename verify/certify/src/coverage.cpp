@@ -51,6 +51,14 @@ void overlapping_boxes(const std::vector<Points<Dim, Input>>& simplices, const V
   }
 }
 
+bool all_doubles(const SpaceMeshData& mesh) {
+  double d = 0.0;
+  for (const Rational& x : mesh.coordinates) {
+    if (!exactly_double(x, &d)) return false;
+  }
+  return true;
+}
+
 FaceKey sorted_key(const int* ids, int count) {
   FaceKey key{-1, -1, -1, -1};
   for (int i = 0; i < count; ++i) key[i] = ids[i];
@@ -583,11 +591,13 @@ class CoverageCheck {
       return domain.bottom.empty() ? lo_ : domain.bottom[sv];
     };
     std::vector<unsigned char> has_bottom(domain.components, 0);
+    long unlocated = 0;
     for (const BoundaryFace& f : table_.boundary_faces) {
       std::array<int, N + 1> sv{};
       bool located = true;
       for (int i = 0; i <= N && located; ++i) located = (sv[i] = space_vertex(f.key[i])) >= 0;
       if (!located) {
+        ++unlocated;
         classify(f, Place::elsewhere);
         continue;
       }
@@ -632,6 +642,15 @@ class CoverageCheck {
         if (orientation_sign<N>(p) > 0) place = Place::lateral;
       }
       classify(f, place);
+    }
+    if (unlocated > 0 && !options_.numbers_as_doubles && !all_doubles(*options_.domain)) {
+      // The common trap: tents pitch rounds a domain's decimals to doubles, and exact
+      // comparison then finds the slab's points over none of the domain's vertices.
+      report("domain-rounding", -1, -1, {},
+             std::to_string(unlocated) +
+                 " boundary faces have a vertex over no domain vertex, and the domain's "
+                 "coordinates are not all doubles: tents pitch used their nearest doubles; "
+                 "certify with --numbers double to compare with those");
     }
     for (int c = 0; c < domain.components; ++c) {
       if (!has_bottom[c]) {

@@ -256,6 +256,26 @@ TEST(Cracks, ConcatenatedSlabsAreOneScheduleWhenWelded) {
   EXPECT_EQ(apart.cracked_faces, 2);  // the two elements of the shared front
 }
 
+TEST(Domain, DecimalsThatAreNotDoublesGetAHint) {
+  // tents pitch rounds the domain's 1/10 to double(0.1): compared exactly, the slab's corner
+  // is over no domain vertex; with --numbers double the domain is rounded the same way.
+  const Rational d = to_rational(0.1);
+  const SpaceTimeMeshData m = make_mesh(
+      1, {{q("0"), q("0")}, {d, q("0")}, {d, q("1")}, {q("0"), q("1")}}, {{0, 1, 2}, {0, 2, 3}});
+  CertifyOptions o = with_domain();
+  o.domain->coordinates = {q("0"), q("1/10")};
+  o.domain->vertex_lines = {4, 5};
+  o.domain->simplices = {0, 1};
+  o.domain->simplex_lines = {7};
+  const Certificate exact = certify(m, o);
+  EXPECT_FALSE(exact.certified);
+  EXPECT_FALSE(of_kind(exact, "domain-rounding").empty());
+  o.numbers_as_doubles = true;
+  const Certificate rounded = certify(m, o);
+  EXPECT_TRUE(rounded.coverage_ok.value_or(false));
+  EXPECT_TRUE(rounded.certified);
+}
+
 TEST(Domain, NonEmbeddedDomainIsRefused) {
   CertifyOptions o = with_domain();
   o.domain->coordinates.push_back(q("1/2"));
