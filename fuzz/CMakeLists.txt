@@ -36,7 +36,9 @@ if(TENTS_BUILD_FUZZ)
   # The libraries are defined in other directories; setting their options from here keeps
   # the fuzz flags out of every other build. INTERFACE link options reach everything that
   # links them (the CLI too), which then needs the sanitizer runtimes.
-  foreach(lib IN LISTS TENTS_FUZZ_LIBS)
+  # tents_kernel is an INTERFACE target over the per-layer libraries: instrument those.
+  foreach(lib IN ITEMS tents_number tents_mesh tents_field tents_pitch tents_meshes
+                       tents_certify tents_support)
     target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link ${sanitizers})
     target_link_options(${lib} INTERFACE -fsanitize=address,undefined)
   endforeach()
