@@ -16,6 +16,7 @@
 #include <optional>
 
 #include "cone_test.hpp"
+#include "instantiate.hpp"
 #include "internal.hpp"
 #include "tents/predicates/orientation.hpp"
 
@@ -127,12 +128,7 @@ std::vector<FaceDecision> decide_faces(const Work<Input>& work, const FaceTable&
 
 #define TENTS_INSTANTIATE(N, T) \
   template std::vector<FaceDecision> decide_faces<N, T>(const Work<T>&, const FaceTable&);
-TENTS_INSTANTIATE(1, double)
-TENTS_INSTANTIATE(2, double)
-TENTS_INSTANTIATE(3, double)
-TENTS_INSTANTIATE(1, Rational)
-TENTS_INSTANTIATE(2, Rational)
-TENTS_INSTANTIATE(3, Rational)
+TENTS_FOR_EACH_DIMENSION_AND_INPUT(TENTS_INSTANTIATE)
 #undef TENTS_INSTANTIATE
 
 }  // namespace tents::verify::detail

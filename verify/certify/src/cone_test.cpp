@@ -11,6 +11,7 @@
 #include <optional>
 #include <type_traits>
 
+#include "instantiate.hpp"
 #include "tents/number/dyadic.hpp"
 #include "tents/number/sign.hpp"
 #include "tents/predicates/linear_algebra.hpp"
@@ -636,12 +637,7 @@ double rounded_ratio(const ConeFace<N, Input>& face, const Lipschitz* lipschitz,
   template ConeTest test_face<N, T>(const ConeFace<N, T>&, const Lipschitz*);        \
   template int compare_ratio<N, T>(const ConeFace<N, T>&, const Lipschitz*, double); \
   template double rounded_ratio<N, T>(const ConeFace<N, T>&, const Lipschitz*, RatioBounds);
-TENTS_INSTANTIATE(1, double)
-TENTS_INSTANTIATE(2, double)
-TENTS_INSTANTIATE(3, double)
-TENTS_INSTANTIATE(1, Rational)
-TENTS_INSTANTIATE(2, Rational)
-TENTS_INSTANTIATE(3, Rational)
+TENTS_FOR_EACH_DIMENSION_AND_INPUT(TENTS_INSTANTIATE)
 #undef TENTS_INSTANTIATE
 
 }  // namespace tents::verify::detail

@@ -9,6 +9,7 @@
 #include <numeric>
 #include <string>
 
+#include "instantiate.hpp"
 #include "internal.hpp"
 #include "overlap.hpp"
 #include "tents/number/error.hpp"
@@ -796,12 +797,7 @@ void check_coverage(const Work<Input>& work, const FaceTable& table,
   template void check_coverage<N, T>(const Work<T>&, const FaceTable&,                       \
                                      const std::vector<signed char>&, const CertifyOptions&, \
                                      Certificate&);
-TENTS_INSTANTIATE(1, double)
-TENTS_INSTANTIATE(2, double)
-TENTS_INSTANTIATE(3, double)
-TENTS_INSTANTIATE(1, Rational)
-TENTS_INSTANTIATE(2, Rational)
-TENTS_INSTANTIATE(3, Rational)
+TENTS_FOR_EACH_DIMENSION_AND_INPUT(TENTS_INSTANTIATE)
 #undef TENTS_INSTANTIATE
 
 }  // namespace tents::verify::detail

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <type_traits>
 
+#include "instantiate.hpp"
 #include "internal.hpp"
 #include "tents/predicates/linear_algebra.hpp"
 
@@ -135,12 +136,7 @@ void decide_volumes(const Work<Input>& work, const CertifyOptions& options, Cert
 #define TENTS_INSTANTIATE(N, T)                                                           \
   template void decide_volumes<N, T>(const Work<T>&, const CertifyOptions&, Certificate&, \
                                      std::vector<signed char>&);
-TENTS_INSTANTIATE(1, double)
-TENTS_INSTANTIATE(2, double)
-TENTS_INSTANTIATE(3, double)
-TENTS_INSTANTIATE(1, Rational)
-TENTS_INSTANTIATE(2, Rational)
-TENTS_INSTANTIATE(3, Rational)
+TENTS_FOR_EACH_DIMENSION_AND_INPUT(TENTS_INSTANTIATE)
 #undef TENTS_INSTANTIATE
 
 }  // namespace tents::verify::detail
