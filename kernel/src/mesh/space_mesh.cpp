@@ -97,6 +97,8 @@ int SpaceMesh::local_index(int s, int v) const {
 SpaceMesh SpaceMesh::build(const SpaceMeshData& data, const MeshOptions& options) {
   SpaceMesh mesh;
   mesh.file_ = data.file;
+  mesh.vertex_lines_ = data.vertex_lines;
+  mesh.simplex_lines_ = data.simplex_lines;
   const int dim = data.dimension;
   if (dim < 1 || dim > 3) {
     throw InputError(data.file, 0, "space dimension must be 1, 2 or 3, not " + std::to_string(dim));

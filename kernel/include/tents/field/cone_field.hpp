@@ -20,6 +20,15 @@ class ConeField {
   // The cone at space vertex `vertex` (position x) and time t. Throws tents::FieldError when
   // the field gives a slope that is not finite and positive there.
   virtual Cone at(int vertex, std::span<const double> x, double t) const = 0;
+  // A cone at least as loose as at(vertex, x, t) for every t in [t_low, t_high] (every front
+  // gradient admitted by some at(vertex, x, t) is admitted by it), or nullopt when the field
+  // cannot bound itself over time. Time-independent fields return at(vertex, x, t_low). The
+  // pitcher uses it to prove that no time in an interval is causal at its own cone.
+  virtual std::optional<Cone> loosest_cone(int vertex, std::span<const double> x, double t_low,
+                                           double t_high) const {
+    (void)vertex, (void)x, (void)t_low, (void)t_high;
+    return std::nullopt;
+  }
   // A Lipschitz constant of the slope tan(alpha) in space, when the field knows one.
   virtual std::optional<double> slope_lipschitz() const { return std::nullopt; }
   // Bounds of the slope (tan(alpha_0), tan(alpha_1)) when known.

@@ -80,11 +80,17 @@ class SpaceMesh {
   double largest_edge() const { return largest_edge_; }
   int largest_star() const { return largest_star_; }
   const std::string& file() const { return file_; }
+  // The file's line of vertex v / simplex s (for messages), 0 when the reader gave none.
+  long vertex_line(int v) const { return line_at(vertex_lines_, v); }
+  long simplex_line(int s) const { return line_at(simplex_lines_, s); }
 
  private:
   static std::span<const int> slice(const std::vector<int>& offsets, const std::vector<int>& items,
                                     int v) {
     return {items.data() + offsets[v], static_cast<std::size_t>(offsets[v + 1] - offsets[v])};
+  }
+  static long line_at(const std::vector<long>& lines, int i) {
+    return i >= 0 && static_cast<std::size_t>(i) < lines.size() ? lines[i] : 0;
   }
   void build_adjacency();
   void check_facets(const SpaceMeshData& data);
@@ -92,6 +98,7 @@ class SpaceMesh {
   void compute_sizes();
 
   std::string file_;
+  std::vector<long> vertex_lines_, simplex_lines_;
   int dimension_ = 0;
   std::vector<double> coordinates_;
   std::vector<int> simplices_;

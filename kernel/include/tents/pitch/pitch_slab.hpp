@@ -12,6 +12,7 @@
 // left.
 
 #include <span>
+#include <vector>
 
 #include "tents/field/cone_field.hpp"
 #include "tents/pitch/pitcher.hpp"
@@ -22,6 +23,10 @@ struct SlabResult {
   bool completed = false;  // false: the front got stuck before T
   PitchStats stats;
   int stuck_vertex = -1;  // a vertex below T when not completed
+  // When not completed: the legal bases (local minima of the front below T) that no apex
+  // above could be found for, the first few (at most kStuckBasesListed).
+  std::vector<int> stuck_bases;
+  static constexpr int kStuckBasesListed = 8;
   // Times a base was passed over because no apex above it was found causal at its own cone
   // (time-dependent or anisotropic fields); a neighbour's tent brings it back.
   long set_aside = 0;
