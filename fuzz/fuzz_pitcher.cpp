@@ -1,12 +1,20 @@
 // End-to-end target for the pitcher: a small acute mesh (1D: 2..12 points; 2D: a jittered
 // equilateral patch; 3D: a jittered icosahedral star), a valid cone field and a slab end
-// from the bytes; pitch_slab must complete, and its output must certify (non-zero volumes,
-// conforming, acyclic, k <= the largest star, volume = measure x height on a flat front).
+// from the bytes, optionally scaled by 2^e (e in [-1000, 1000], space and time together, so
+// the same cones) and/or moved to a far start (+-1e300, 2e77, +-1e15, 2^+-1000); pitch_slab
+// must complete, and its output must certify (non-zero volumes, conforming, acyclic, k <=
+// the largest star, volume = measure x height on a flat front).
 // A mesh the jitter made non-acute is rejected by SpaceMesh::build (InputError): skipped;
 // a non-causal initial front is rejected by make_pitcher (InputError): skipped. With an
-// anisotropic or a time-dependent cone the front may legally get stuck, but only when no
-// front vertex has a causal apex left (checked by sampling); the partial mesh must certify.
+// anisotropic or a time-dependent cone, or on a coarse slab (a double's ulp there within 2^20
+// of a tent layer, where no double apex need exist), the front may legally get stuck, but
+// only when no front vertex has a causal apex left (checked by sampling, the double right
+// above the base included); the partial mesh must certify. No input may hang (libFuzzer's
+// -timeout) or throw anything but InputError.
+#include <algorithm>
 #include <charconv>
+#include <cmath>
+#include <optional>
 #include <map>
 #include <memory>
 #include <string>
@@ -96,9 +104,12 @@ bool causal_apex_exists(const SpaceMesh& mesh, const ConeField& field, const Sin
     const double bottom = time(top[v]);
     bool legal = mesh.active(v) && bottom < end_time;
     for (const int q : mesh.neighbours(v)) legal = legal && time(top[q]) >= bottom;
-    for (int k = 0; legal && k < 1000; ++k) {
+    for (int k = 0; legal && k <= 1000; ++k) {
       const double fraction = k < 500 ? (k + 1) / 500.0 : std::ldexp(1.0, -(k - 499) / 10);
-      const double t = bottom + (end_time - bottom) * fraction;
+      // The last probe is the double right above the base: at a coarse slab the only one.
+      const double t =
+          k == 1000 ? std::nextafter(bottom, HUGE_VAL) : bottom + (end_time - bottom) * fraction;
+      if (t > end_time) continue;
       if (!(t > bottom)) continue;
       const Cone apex_cone = field.at(v, mesh.point(v), t);
       bool causal = true;
@@ -167,25 +178,62 @@ struct FieldChoice {
   bool may_get_stuck = false;
 };
 
-FieldChoice fuzz_field(fuzz::FuzzInput& in, const SpaceMesh& mesh) {
-  const int kind = in.byte() % 8;
-  const double s = in.unit_range(0.05, 20);
-  switch (kind) {
+// The field's kind and parameters as decoded (in the byte order of the first campaigns, so
+// that their corpus and regressions keep their meaning); built once the scale is known.
+struct FieldParameters {
+  int kind = 0;
+  double s = 1, a = 0, k = 0, s2 = 1, x0 = 0, w = 1, r = 1, theta = 0;
+  std::vector<double> slopes;
+};
+
+FieldParameters decode_field(fuzz::FuzzInput& in, const SpaceMesh& mesh) {
+  FieldParameters f;
+  f.kind = in.byte() % 8;
+  f.s = in.unit_range(0.05, 20);
+  switch (f.kind) {
+    case 2:
+      for (int v = 0; v < mesh.vertex_count(); ++v) f.slopes.push_back(in.unit_range(0.1, 10));
+      break;
+    case 3:
+      f.k = in.unit_range(-2, 2);
+      break;
+    case 4:
+      f.a = in.unit_range(-0.9, 0.9);
+      f.k = in.unit_range(0, 3);
+      break;
+    case 5:
+      f.a = in.unit_range(-0.9, 0.9);
+      f.w = in.unit_range(0, 10);
+      break;
+    case 6:
+      f.r = in.unit_range(0.2, 5);
+      f.theta = in.unit_range(-4, 4);
+      break;
+    case 7:
+      f.s2 = in.unit_range(0.05, 20);
+      f.x0 = in.unit_range(-2, 2);
+      f.w = in.unit_range(0.01, 2);
+      break;
+    default:
+      break;
+  }
+  return f;
+}
+
+// The field on a mesh whose space and time were scaled by 2^e: the same cones at the same
+// scaled points (ramp's K, sine's K and pulse's W scale by 2^-e, layered's X0 and W by 2^e).
+FieldChoice build_field(const FieldParameters& f, const SpaceMesh& mesh, int e) {
+  const double s = f.s;
+  switch (f.kind) {
     case 0:
       return {constant_slope_field(s), s};
     case 1:
       return {wave_speed_field(s), 1 / s};
-    case 2: {
-      std::vector<double> slopes;
-      double smallest = HUGE_VAL;
-      for (int v = 0; v < mesh.vertex_count(); ++v) {
-        slopes.push_back(in.unit_range(0.1, 10));
-        smallest = std::min(smallest, slopes.back());
-      }
-      return {per_vertex_slope_field(slopes), smallest};
-    }
+    case 2:
+      return {per_vertex_slope_field(f.slopes),
+              *std::min_element(f.slopes.begin(), f.slopes.end())};
     case 3: {  // ramp S0 + K x: only where it stays positive at every vertex
-      const double k = in.unit_range(-2, 2);
+      const double k = std::ldexp(f.k, -e);
       double smallest = HUGE_VAL;
       for (int v = 0; v < mesh.vertex_count(); ++v) {
         smallest = std::min(smallest, s + k * mesh.point(v)[0]);
@@ -193,57 +241,54 @@ FieldChoice fuzz_field(fuzz::FuzzInput& in, const SpaceMesh& mesh) {
       if (!(smallest > 0.01)) return {};
       return {named_field("ramp:" + text(s) + "," + text(k)), smallest};
     }
-    case 4: {
-      const double a = in.unit_range(-0.9, 0.9);
-      const double k = in.unit_range(0, 3);
-      return {named_field("sine:" + text(s) + "," + text(a) + "," + text(k)),
-              s * (1 - std::fabs(a))};
-    }
-    case 5: {
-      const double a = in.unit_range(-0.9, 0.9);
-      const double w = in.unit_range(0, 10);
+    case 4:
+      return {named_field("sine:" + text(s) + "," + text(f.a) + "," + text(std::ldexp(f.k, -e))),
+              s * (1 - std::fabs(f.a))};
+    case 5:
       // A cone that tightens in time can leave no causal apex above a base whose faces sit
       // on the older, wider cone: then the kernel may stop (exit 1). It may not stop while a
       // causal apex exists (regressions pulse-adjust-*: it did, see causal_apex_exists).
-      return {named_field("pulse:" + text(s) + "," + text(a) + "," + text(w)),
-              s * (1 - std::fabs(a)), true};
-    }
-    case 6: {
-      const double r = in.unit_range(0.2, 5);
-      const double theta = in.unit_range(-4, 4);
-      return {named_field("aniso:" + text(s) + "," + text(r) + "," + text(theta)),
-              s * std::min(1.0, r), true};
-    }
-    default: {
-      const double s2 = in.unit_range(0.05, 20);
-      const double x0 = in.unit_range(-2, 2);
-      const double w = in.unit_range(0.01, 2);
-      return {named_field("layered:" + text(s) + "," + text(s2) + "," + text(x0) + "," + text(w)),
-              std::min(s, s2)};
-    }
+      return {named_field("pulse:" + text(s) + "," + text(f.a) + "," + text(std::ldexp(f.w, -e))),
+              s * (1 - std::fabs(f.a)), true};
+    case 6:
+      return {named_field("aniso:" + text(s) + "," + text(f.r) + "," + text(f.theta)),
+              s * std::min(1.0, f.r), true};
+    default:
+      return {named_field("layered:" + text(s) + "," + text(f.s2) + "," +
+                          text(std::ldexp(f.x0, e)) + "," + text(std::ldexp(f.w, e))),
+              std::min(s, f.s2)};
   }
+}
+
+// x 2^e when that is exact (no overflow, no loss to subnormals).
+std::optional<double> scaled_exactly(double x, int e) {
+  const double y = std::ldexp(x, e);
+  if (!std::isfinite(y) || std::ldexp(y, -e) != x) return std::nullopt;
+  return y;
 }
 
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   fuzz::FuzzInput in(data, size);
+  SpaceMeshData space = fuzz_mesh(in);
   SpaceMesh mesh;
   try {
-    mesh = SpaceMesh::build(fuzz_mesh(in), MeshOptions{true});
+    mesh = SpaceMesh::build(space, MeshOptions{true});
   } catch (const InputError&) {
     return 0;  // the jitter made it non-acute (or degenerate)
   }
-  FieldChoice choice = fuzz_field(in, mesh);
+  const FieldParameters parameters = decode_field(in, mesh);
+  FieldChoice choice = build_field(parameters, mesh, 0);
   if (!choice.field) return 0;
 
   PitchOptions options;
   options.heuristic = static_cast<Heuristic>(in.byte() % 4);
   options.split_1d = mesh.dimension() == 1 && in.flag();
   static constexpr double kStarts[] = {0.0, 1.0, -1.0, 0.5, 1000.0};
-  const double start = kStarts[in.byte() % 5];
+  double start = kStarts[in.byte() % 5];
   // Slab heights of up to ~4 tent layers at the smallest slope and edge.
-  const double layer = choice.smallest_slope * mesh.smallest_height();
+  double layer = choice.smallest_slope * mesh.smallest_height();
   options.end_time = start + layer * in.range(1, 32) / 8.0;
   if (!(options.end_time > start)) return 0;
   std::vector<double> initial;
@@ -253,18 +298,64 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
   }
 
+  // Extreme scales and starts (read last, so that inputs of the first campaigns decode as
+  // they did): space and time scaled by 2^e exactly (the same slab, the same cones), and/or
+  // the slab moved to a start where a double's ulp may be as large as a tent.
+  const int extreme = in.byte() % 4;
+  if ((extreme & 1) != 0) {
+    const int e = in.range(-1000, 1000);
+    for (Rational& c : space.coordinates) {
+      const auto x = scaled_exactly(nearest_double(c), e);
+      if (!x) return 0;
+      c = to_rational(*x);
+    }
+    try {
+      mesh = SpaceMesh::build(space, MeshOptions{true});
+    } catch (const InputError&) {
+      return 0;
+    }
+    const auto scaled_start = scaled_exactly(start, e);
+    const auto scaled_end = scaled_exactly(options.end_time, e);
+    if (!scaled_start || !scaled_end) return 0;
+    start = *scaled_start;
+    options.end_time = *scaled_end;
+    for (double& t : initial) {
+      const auto scaled = scaled_exactly(t, e);
+      if (!scaled) return 0;
+      t = *scaled;
+    }
+    layer = std::ldexp(layer, e);
+    choice = build_field(parameters, mesh, e);
+    if (!choice.field) return 0;
+  }
+  if ((extreme & 2) != 0) {
+    static constexpr double kFarStarts[] = {-1e300, 1e300, 1e15, -1e15, 2e77, -2, 3,
+                                            0x1p1000, -0x1p-1000, 0x1p-1000};
+    const double far = kFarStarts[in.byte() % 10];
+    const double height = options.end_time - start;
+    for (double& t : initial) t = far + (t - start);
+    start = far;
+    options.end_time = far + height;
+    if (!(options.end_time > start) || !std::isfinite(options.end_time)) return 0;
+  }
+  // Coarse: a double's ulp at the slab is within 2^20 of a tent layer, so the front may
+  // legally stop (no double apex above a base) and may need many tents.
+  const double far_end = std::max(std::fabs(start), std::fabs(options.end_time));
+  const bool coarse = std::ldexp(std::nextafter(far_end, HUGE_VAL) - far_end, 20) > layer;
+
   Sink sink;
   SlabResult result;
   try {
     result = pitch_slab(mesh, *choice.field, initial, start, options, sink);
   } catch (const TooManyTents&) {
+    if (coarse) return 0;
     fuzz::finding("pitcher: more tents than the slab height allows (no progress?)");
   } catch (const InputError&) {
     require(!initial.empty(), "pitch_slab rejected a flat front");
     return 0;
   }
   if (!result.completed) {
-    require(choice.may_get_stuck, "pitch_slab did not complete on an acute mesh");
+    require(choice.may_get_stuck || coarse, "pitch_slab did not complete on an acute mesh");
     const bool could_go_on = with_dimension(mesh.dimension(), [&](auto d) {
       return causal_apex_exists<decltype(d)::value>(mesh, *choice.field, sink, options.end_time);
     });
