@@ -361,6 +361,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     });
     require(!could_go_on, "pitch_slab stopped although a front vertex has a causal apex");
   }
+  // A front stopped before its first tent (a coarse slab): an empty mesh, never CERTIFIED.
+  if (sink.simplices.empty()) return 0;
   for (std::size_t s = 0; s * (sink.n + 2) < sink.simplices.size(); ++s) {
     const long* ids = sink.simplices.data() + s * (sink.n + 2);
     int sign = 0;
