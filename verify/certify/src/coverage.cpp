@@ -11,8 +11,8 @@
 
 #include "instantiate.hpp"
 #include "internal.hpp"
-#include "overlap.hpp"
 #include "tents/number/error.hpp"
+#include "tents/predicates/simplex_overlap.hpp"
 
 namespace tents::verify::detail {
 namespace {
@@ -25,7 +25,8 @@ Rational exact(const Input& x) {
 // Pairs of simplices whose bounding boxes overlap with positive measure, by a sweep along
 // the first coordinate; `visit(i, j)` for each. Boxes are exact (Input comparisons).
 template <int Dim, class Input, class Visit>
-void overlapping_boxes(const std::vector<Points<Dim, Input>>& simplices, const Visit& visit) {
+void overlapping_boxes(const std::vector<SimplexPoints<Dim, Input>>& simplices,
+                       const Visit& visit) {
   const std::size_t count = simplices.size();
   std::vector<std::array<Input, Dim>> lo(count), hi(count);
   for (std::size_t s = 0; s < count; ++s) {
@@ -179,7 +180,7 @@ Domain<Input> build_domain(const SpaceMeshData& mesh, const Input& flat_bottom, 
   }
 
   // Every simplex non-degenerate, oriented positively (swap two ids when negative).
-  std::vector<Points<N, Input>> points(simplices);
+  std::vector<SimplexPoints<N, Input>> points(simplices);
   for (int s = 0; s < simplices; ++s) {
     int* ids = d.simplices.data() + static_cast<std::size_t>(s) * (N + 1);
     SimplexPoints<N, Input> p;
@@ -264,7 +265,7 @@ Domain<Input> build_domain(const SpaceMeshData& mesh, const Input& flat_bottom, 
   // Embedded: no two simplices with overlapping interiors (pairs with overlapping boxes are
   // decided exactly; a shared facet or vertex separates neighbours at the first try).
   overlapping_boxes<N, Input>(points, [&](std::size_t i, std::size_t j) {
-    if (interiors_overlap<N, Input>(points[i], points[j])) {
+    if (simplex_interiors_overlap<N, Input>(points[i], points[j])) {
       throw InputError(file, line(static_cast<int>(j)),
                        "domain simplices " + std::to_string(i) + " and " + std::to_string(j) +
                            " overlap: the domain mesh is not embedded");
@@ -398,11 +399,11 @@ class CoverageCheck {
     constexpr int D = N + 1;
     int drop = 0;  // a coordinate the hyperplane is not parallel to: projection is injective
     while (entries[begin].plane[drop].is_zero()) ++drop;
-    std::vector<Points<N, Input>> projected;
+    std::vector<SimplexPoints<N, Input>> projected;
     std::vector<int> faces;
     for (std::size_t i = begin; i < end; ++i) {
       const FaceKey& key = table_.boundary_faces[entries[i].face].key;
-      Points<N, Input> p;
+      SimplexPoints<N, Input> p;
       for (int v = 0; v <= N; ++v) {
         for (int j = 0, c = 0; j < D; ++j) {
           if (j != drop) p[v][c++] = work_.coordinate(key[v], j);
@@ -412,7 +413,7 @@ class CoverageCheck {
       faces.push_back(entries[i].face);
     }
     overlapping_boxes<N, Input>(projected, [&](std::size_t i, std::size_t j) {
-      if (!interiors_overlap<N, Input>(projected[i], projected[j])) return;
+      if (!simplex_interiors_overlap<N, Input>(projected[i], projected[j])) return;
       const BoundaryFace& a = table_.boundary_faces[faces[i]];
       const BoundaryFace& b = table_.boundary_faces[faces[j]];
       ++out_.cracked_faces;

@@ -1,6 +1,7 @@
 #pragma once
 // Do two non-degenerate simplices in R^Dim (Dim = 1..3) have overlapping interiors? Decided
-// exactly, by orientation signs only.
+// exactly, by orientation signs only. Used by the kernel (the space mesh must be embedded)
+// and by the certifier (a domain mesh, cracks between boundary faces).
 //
 // Two convex polytopes have disjoint interiors iff a hyperplane H has one in each closed
 // half-space. The set of such (normal, offset) pairs is a pointed polyhedral cone (it holds
@@ -11,19 +12,16 @@
 // pairs of a mesh, and the general search is then rare.
 
 #include <array>
-#include <utility>
 
 #include "tents/predicates/orientation.hpp"
 
-namespace tents::verify::detail {
-
-template <int Dim, class Input>
-using Points = std::array<std::array<Input, Dim>, Dim + 1>;
+namespace tents {
+namespace simplex_overlap_detail {
 
 // Signs of every vertex of a and b against the hyperplane through `through`.
 template <int Dim, class Input>
 bool separates(const std::array<const std::array<Input, Dim>*, Dim>& through,
-               const Points<Dim, Input>& a, const Points<Dim, Input>& b) {
+               const SimplexPoints<Dim, Input>& a, const SimplexPoints<Dim, Input>& b) {
   SimplexPoints<Dim, Input> probe;
   for (int i = 0; i < Dim; ++i) probe[i] = *through[i];
   bool a_below = true, a_above = true, b_below = true, b_above = true, any = false;
@@ -47,8 +45,11 @@ bool separates(const std::array<const std::array<Input, Dim>*, Dim>& through,
   return any && ((a_below && b_above) || (a_above && b_below));
 }
 
+}  // namespace simplex_overlap_detail
+
 template <int Dim, class Input>
-bool interiors_overlap(const Points<Dim, Input>& a, const Points<Dim, Input>& b) {
+bool simplex_interiors_overlap(const SimplexPoints<Dim, Input>& a,
+                               const SimplexPoints<Dim, Input>& b) {
   if constexpr (Dim == 1) {
     const auto& lo_a = a[0][0] < a[1][0] ? a[0][0] : a[1][0];
     const auto& hi_a = a[0][0] < a[1][0] ? a[1][0] : a[0][0];
@@ -70,7 +71,7 @@ bool interiors_overlap(const Points<Dim, Input>& a, const Points<Dim, Input>& b)
         for (int i = 0, j = 0; i <= Dim; ++i) {
           if (i != skip) through[j++] = all[base + i];
         }
-        if (separates<Dim>(through, a, b)) return false;
+        if (simplex_overlap_detail::separates<Dim>(through, a, b)) return false;
       }
     }
     // Every Dim-subset of the 2 (Dim + 1) vertices (a bitmask walk: at most C(8, 3) = 56).
@@ -80,10 +81,10 @@ bool interiors_overlap(const Points<Dim, Input>& a, const Points<Dim, Input>& b)
       for (int i = 0, j = 0; i < kPoints; ++i) {
         if (mask & (1 << i)) through[j++] = all[i];
       }
-      if (separates<Dim>(through, a, b)) return false;
+      if (simplex_overlap_detail::separates<Dim>(through, a, b)) return false;
     }
     return true;
   }
 }
 
-}  // namespace tents::verify::detail
+}  // namespace tents
