@@ -25,7 +25,10 @@ target_link_libraries(tents_predicates INTERFACE tents_number)
 add_library(tents_mesh_data INTERFACE)
 target_link_libraries(tents_mesh_data INTERFACE tents_number)
 
-add_library(tents_mesh STATIC src/mesh/space_mesh.cpp)
+add_library(tents_mesh STATIC
+  src/mesh/space_mesh.cpp
+  src/mesh/space_mesh_validation.cpp
+)
 target_link_libraries(tents_mesh PUBLIC tents_mesh_data tents_predicates tents_number)
 
 # The cone type a field hands out is tents/predicates/cone.hpp (a plain struct), hence the

@@ -2,6 +2,7 @@ add_executable(kernel_tests
   number_test.cpp
   predicates_test.cpp
   space_mesh_test.cpp
+  space_mesh_embedding_test.cpp
   pitcher_test.cpp
   apex_search_test.cpp
   distinct_cones_test.cpp

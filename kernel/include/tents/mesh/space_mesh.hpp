@@ -50,8 +50,10 @@ class SpaceMesh {
   // coordinates outside the double range, duplicate vertices, degenerate simplices, a facet
   // in more than two simplices or two simplices on the same side of a facet
   // (non-conforming), a vertex whose star is not connected through facets (non-manifold),
-  // and, with require_acute, non-acute simplices (NonAcuteError: how many, and the first
-  // few with their largest angles).
+  // a mesh that is not embedded (simplices winding other than once around an interior
+  // vertex in 2D or edge in 3D, two simplices overlapping without sharing a facet), and,
+  // with require_acute, non-acute simplices (NonAcuteError: how many, and the first few
+  // with their largest angles). The checks are src/mesh/space_mesh_validation.hpp.
   static SpaceMesh build(const SpaceMeshData& data, const MeshOptions& options);
 
   int dimension() const { return dimension_; }
@@ -93,8 +95,9 @@ class SpaceMesh {
     return i >= 0 && static_cast<std::size_t>(i) < lines.size() ? lines[i] : 0;
   }
   void build_adjacency();
-  void check_facets(const SpaceMeshData& data);
-  void check_stars(const SpaceMeshData& data);
+  // Boundary vertices: those of facets in one simplex (`across`: the neighbour across each
+  // facet, from the validation).
+  void mark_boundary(const std::vector<int>& across);
   void compute_sizes();
 
   std::string file_;

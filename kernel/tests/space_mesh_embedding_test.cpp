@@ -1,0 +1,245 @@
+// The space mesh must be embedded (issue 17, item 4), and the manifold check costs
+// O(k log k) in the star size k (item 9): regressions for both.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <random>
+#include <string>
+
+#include "tents/mesh/space_mesh.hpp"
+#include "tents/number/error.hpp"
+#include "test_meshes.hpp"
+
+namespace tents {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Reader-like data with file lines: a header line, the vertices from line 2, then the
+// simplices.
+SpaceMeshData with_lines(int dim, const std::vector<double>& x, const std::vector<int>& s) {
+  SpaceMeshData data = testing::mesh_data(dim, x, s);
+  data.file = "m.sm";
+  const long vertices = static_cast<long>(data.vertex_lines.size());
+  for (long v = 0; v < vertices; ++v) data.vertex_lines[v] = 2 + v;
+  for (std::size_t t = 0; t < data.simplex_lines.size(); ++t)
+    data.simplex_lines[t] = 2 + vertices + static_cast<long>(t);
+  return data;
+}
+
+struct Refusal {
+  std::string message;
+  long line = -1;
+};
+
+Refusal refusal(const SpaceMeshData& data, bool acute) {
+  try {
+    SpaceMesh::build(data, MeshOptions{acute});
+  } catch (const InputError& e) {
+    return {e.what(), e.line()};
+  }
+  return {"", -1};
+}
+
+// A fan around vertex 0 at the origin: rim vertices at the given angles (degrees) and radii,
+// triangle k joining rim k and rim k + 1 (closed: the last joins the first).
+SpaceMeshData fan(const std::vector<double>& degrees, const std::vector<double>& radii,
+                  bool closed) {
+  std::vector<double> x{0.0, 0.0};
+  for (std::size_t k = 0; k < degrees.size(); ++k) {
+    x.push_back(radii[k] * std::cos(degrees[k] * kPi / 180));
+    x.push_back(radii[k] * std::sin(degrees[k] * kPi / 180));
+  }
+  const int rim = static_cast<int>(degrees.size());
+  std::vector<int> s;
+  for (int k = 0; k < (closed ? rim : rim - 1); ++k) {
+    s.insert(s.end(), {0, 1 + k, 1 + (k + 1) % rim});
+  }
+  return with_lines(2, x, s);
+}
+
+TEST(SpaceMeshEmbedding, TwoAcuteTrianglesOverlappingWithoutSharingAnEdgeAreRefused) {
+  // Both acute (angles about 58, 58 and 64 degrees); the second's first vertex is inside
+  // the first.
+  const SpaceMeshData data =
+      with_lines(2, {0, 0, 1, 0, 0.5, 0.8, 0.5, 0.3, 1.5, 0.3, 1.0, 1.1}, {0, 1, 2, 3, 4, 5});
+  for (const bool acute : {true, false}) {
+    const Refusal r = refusal(data, acute);
+    EXPECT_EQ(r.message,
+              "triangles 0 (line 8) and 1 (line 9) overlap without sharing an edge (the space "
+              "mesh must be embedded)");
+    EXPECT_EQ(r.line, 9);
+  }
+}
+
+TEST(SpaceMeshEmbedding, TenAcuteTrianglesWindingTwiceAroundAVertexAreRefused) {
+  // Every facet is conforming and every triangle acute (72 degrees at the centre), but the
+  // angles at vertex 0 add up to 720 degrees. Radii differ between the turns so that no two
+  // vertices coincide.
+  std::vector<double> degrees, radii;
+  for (int k = 0; k < 10; ++k) {
+    degrees.push_back(72.0 * k);
+    radii.push_back(k < 5 ? 1.0 : 1.1);
+  }
+  const SpaceMeshData data = fan(degrees, radii, true);
+  for (const bool acute : {true, false}) {
+    const Refusal r = refusal(data, acute);
+    EXPECT_EQ(r.message,
+              "the 10 triangles around vertex 0 (line 2) wind 2 times around it (the space mesh "
+              "must be embedded)");
+    EXPECT_EQ(r.line, 2);
+  }
+}
+
+TEST(SpaceMeshEmbedding, FiveTrianglesWindingOnceAreAccepted) {
+  const SpaceMesh mesh =
+      SpaceMesh::build(fan({0, 72, 144, 216, 288}, {1, 1, 1, 1, 1}, true), MeshOptions{true});
+  EXPECT_FALSE(mesh.on_boundary(0));
+  EXPECT_EQ(mesh.star(0).size(), 5u);
+}
+
+TEST(SpaceMeshEmbedding, OpenFanWrappingPastAFullTurnIsRefused) {
+  // The centre is on the boundary, so no winding is asked of it; the first and the last
+  // triangles cover the same wedge and share only the centre.
+  std::vector<double> degrees, radii;
+  for (int k = 0; k <= 7; ++k) {
+    degrees.push_back(60.0 * k);
+    radii.push_back(1.0 + 0.05 * k);
+  }
+  const Refusal r = refusal(fan(degrees, radii, false), true);
+  EXPECT_NE(r.message.find("triangles 0 (line 11) and 6 (line 17) overlap without sharing an edge"),
+            std::string::npos)
+      << r.message;
+}
+
+TEST(SpaceMeshEmbedding, MeasureOfAnEmbeddedMeshIsItsArea) {
+  // The unit square cut into four triangles at its centre (right angles there: not acute).
+  const SpaceMesh mesh = SpaceMesh::build(
+      with_lines(2, {0, 0, 1, 0, 1, 1, 0, 1, 0.5, 0.5}, {0, 1, 4, 1, 2, 4, 2, 3, 4, 3, 0, 4}),
+      MeshOptions{false});
+  EXPECT_EQ(mesh.measure(), Rational(1));
+}
+
+TEST(SpaceMeshEmbedding, OverlappingSegmentsAreRefused) {
+  // [0, 1], [1, 2] and, apart from them, [0.5, 1.5].
+  const Refusal r = refusal(with_lines(1, {0, 1, 2, 0.5, 1.5}, {0, 1, 1, 2, 3, 4}), true);
+  EXPECT_EQ(r.message,
+            "segments 0 (line 7) and 2 (line 9) overlap without sharing a vertex (the space mesh "
+            "must be embedded)");
+  EXPECT_EQ(r.line, 9);
+}
+
+TEST(SpaceMeshEmbedding, SegmentsFoldingBackAreRefused) {
+  // 0 -> 2 -> 1: the two segments at vertex 2 lie on the same side of it.
+  EXPECT_NE(refusal(with_lines(1, {0, 1, 2}, {0, 2, 2, 1}), true).message.find("non-conforming"),
+            std::string::npos);
+}
+
+TEST(SpaceMeshEmbedding, TwoOverlappingTetrahedraAreRefused) {
+  std::vector<double> x{0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1};
+  for (int i = 0; i < 12; ++i) x.push_back(x[i] + 0.2);
+  const Refusal r = refusal(with_lines(3, x, {0, 1, 2, 3, 4, 5, 6, 7}), false);
+  EXPECT_EQ(r.message,
+            "tetrahedra 0 (line 10) and 1 (line 11) overlap without sharing a face (the space "
+            "mesh must be embedded)");
+  EXPECT_EQ(r.line, 11);
+}
+
+// Tetrahedra around the edge from (0, 0, -1) to (0, 0, 1) (vertices 0 and 1), their other
+// vertices in the plane z = 0 at the given angles and radii, closed around the edge.
+SpaceMeshData edge_fan(const std::vector<double>& degrees, const std::vector<double>& radii) {
+  std::vector<double> x{0, 0, -1, 0, 0, 1};
+  for (std::size_t k = 0; k < degrees.size(); ++k) {
+    x.insert(x.end(), {radii[k] * std::cos(degrees[k] * kPi / 180),
+                       radii[k] * std::sin(degrees[k] * kPi / 180), 0.0});
+  }
+  const int rim = static_cast<int>(degrees.size());
+  std::vector<int> s;
+  for (int k = 0; k < rim; ++k) s.insert(s.end(), {0, 1, 2 + k, 2 + (k + 1) % rim});
+  return with_lines(3, x, s);
+}
+
+TEST(SpaceMeshEmbedding, TenTetrahedraWindingTwiceAroundAnEdgeAreRefused) {
+  std::vector<double> degrees, radii;
+  for (int k = 0; k < 10; ++k) {
+    degrees.push_back(72.0 * k);
+    radii.push_back(k < 5 ? 1.0 : 1.1);
+  }
+  const Refusal r = refusal(edge_fan(degrees, radii), false);
+  EXPECT_EQ(r.message,
+            "the 10 tetrahedra around edge 0-1 (vertex lines 2 and 3) wind 2 times around it "
+            "(the space mesh must be embedded)");
+  EXPECT_EQ(r.line, 2);
+}
+
+TEST(SpaceMeshEmbedding, FiveTetrahedraWindingOnceAreAccepted) {
+  const SpaceMesh mesh =
+      SpaceMesh::build(edge_fan({0, 72, 144, 216, 288}, {1, 1, 1, 1, 1}), MeshOptions{false});
+  EXPECT_EQ(mesh.simplex_count(), 5);
+}
+
+TEST(SpaceMeshEmbedding, EmbeddedLatticesAndTheIcosahedralStarAreAccepted) {
+  EXPECT_EQ(SpaceMesh::build(testing::equilateral_patch(20, 20), {}).simplex_count(), 800);
+  EXPECT_EQ(SpaceMesh::build(testing::icosahedral_star(), {}).simplex_count(), 20);
+  EXPECT_EQ(SpaceMesh::build(testing::interval(100), {}).simplex_count(), 100);
+}
+
+// A closed fan of `count` thin acute triangles around one centre, with vertex ids and
+// simplex order shuffled (the order that made the old star check cubic).
+SpaceMeshData shuffled_fan(int count, unsigned seed) {
+  std::mt19937 random(seed);
+  std::vector<int> id(count + 1);
+  std::iota(id.begin(), id.end(), 0);
+  std::shuffle(id.begin(), id.end(), random);
+  std::vector<double> x(2 * (count + 1));
+  for (int k = 1; k <= count; ++k) {
+    x[2 * id[k]] = std::cos(2 * kPi * (k - 1) / count);
+    x[2 * id[k] + 1] = std::sin(2 * kPi * (k - 1) / count);
+  }
+  std::vector<int> order(count);
+  std::iota(order.begin(), order.end(), 0);
+  std::shuffle(order.begin(), order.end(), random);
+  std::vector<int> s;
+  for (const int k : order) s.insert(s.end(), {id[0], id[1 + k], id[1 + (k + 1) % count]});
+  return with_lines(2, x, s);
+}
+
+TEST(SpaceMeshManifold, LargeShuffledFanIsAccepted) {
+  const SpaceMeshData data = shuffled_fan(4000, 17);
+  int centre = 0;
+  while (data.coordinates[2 * centre] != 0 || data.coordinates[2 * centre + 1] != 0) ++centre;
+  const SpaceMesh mesh = SpaceMesh::build(data, MeshOptions{true});
+  EXPECT_EQ(mesh.star(centre).size(), 4000u);
+  EXPECT_EQ(mesh.largest_star(), 4000);
+  EXPECT_FALSE(mesh.on_boundary(centre));
+}
+
+TEST(SpaceMeshManifold, TwoFansTouchingAtTheirCentreAreRefused) {
+  // Two closed fans of five triangles around vertex 0, sharing no edge: its star falls into
+  // two pieces (checked before the winding, which is 2).
+  SpaceMeshData data = fan({0, 72, 144, 216, 288, 36, 108, 180, 252, 324},
+                           {1, 1, 1, 1, 1, 1.2, 1.2, 1.2, 1.2, 1.2}, false);
+  data.simplices = {0, 1, 2, 0, 2, 3, 0, 3, 4, 0, 4, 5,  0, 5,  1,
+                    0, 6, 7, 0, 7, 8, 0, 8, 9, 0, 9, 10, 0, 10, 6};
+  data.simplex_lines.assign(10, 20);
+  const Refusal r = refusal(data, true);
+  EXPECT_NE(r.message.find("non-manifold: the simplices around vertex 0"), std::string::npos)
+      << r.message;
+  EXPECT_EQ(r.line, 2);
+}
+
+TEST(SpaceMeshManifold, AnEdgeInThreeTrianglesIsRefused) {
+  const double h = std::sqrt(3.0) / 2;
+  const Refusal r = refusal(
+      with_lines(2, {0, 0, 1, 0, 0.5, h, 0.5, -h, 0.5, 0.3}, {0, 1, 2, 1, 0, 3, 0, 1, 4}), false);
+  EXPECT_NE(r.message.find("non-manifold: a facet of simplex 2 lies in more than two simplices"),
+            std::string::npos)
+      << r.message;
+  EXPECT_EQ(r.line, 9);
+}
+
+}  // namespace
+}  // namespace tents
