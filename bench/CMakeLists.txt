@@ -4,3 +4,5 @@ if(TARGET tents_certify AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_certify.cpp
   add_executable(bench_certify bench_certify.cpp)
   target_link_libraries(bench_certify PRIVATE tents_certify tents_support benchmark::benchmark)
 endif()
+add_executable(bench_space_mesh bench_space_mesh.cpp)
+target_link_libraries(bench_space_mesh PRIVATE tents_kernel tents_support benchmark::benchmark)

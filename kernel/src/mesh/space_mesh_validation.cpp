@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdint>
+#include <limits>
+#include <numeric>
 #include <string>
 
 #include "tents/mesh/dimension.hpp"
@@ -182,139 +183,211 @@ void check_winding_3d(const SpaceMesh& mesh, const std::vector<int>& across) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Overlap: pairs of simplices whose bounding boxes overlap (with positive measure), found by
-// bucketing the boxes into a uniform grid of about one simplex per cell (sorted cell keys), so
-// that a mesh of well-shaped simplices costs n log n and not the n^(2 - 1/d) of a sweep along
-// one axis. The grid only finds candidates: its doubles need not be exact, only monotone
-// (a box overlapping another gets an overlapping range of cells); every candidate is decided
-// by the exact test.
+// Overlap: pairs of simplices whose bounding boxes overlap (with positive measure), found in
+// a tree of boxes (median splits along the longest side, a few simplices per leaf) walked
+// against itself, so that well-shaped meshes cost about n log n whether uniform or graded.
+// The tree only finds candidates, with exact comparisons of doubles; every candidate is
+// decided by the exact overlap test.
+//
+// Pairs sharing a vertex off the boundary need no test. In 2D that vertex is an interior
+// codimension-2 face, the triangles around it wind once (checked first), so they lie in
+// disjoint wedges. In 3D the tetrahedra around it are cones over its link, a closed surface
+// (every facet at it is in two tetrahedra, every edge at it is interior and winds once); the
+// radial projection of the link onto a sphere around the vertex is then a local
+// homeomorphism of a connected closed surface (the star is connected), hence a covering of
+// the sphere, hence one-to-one: the cones are disjoint. A node of the tree records the
+// interior vertices all its simplices share, so that a fan around one vertex costs k log k
+// and not k^2 box tests.
+
+template <int Dim>
+struct Box {
+  std::array<double, Dim> lo, hi;
+  // Overlapping with positive measure (touching boxes hold no overlapping interiors).
+  bool overlaps(const Box& o) const {
+    for (int k = 0; k < Dim; ++k) {
+      if (!(lo[k] < o.hi[k] && o.lo[k] < hi[k])) return false;
+    }
+    return true;
+  }
+  void add(const Box& o) {
+    for (int k = 0; k < Dim; ++k) {
+      lo[k] = std::min(lo[k], o.lo[k]);
+      hi[k] = std::max(hi[k], o.hi[k]);
+    }
+  }
+};
+
+// Up to Dim + 1 vertex ids, ascending, padded with kNone.
+template <int Dim>
+struct Hubs {
+  static constexpr int kNone = std::numeric_limits<int>::max();
+  std::array<int, Dim + 1> ids;
+  bool empty() const { return ids[0] == kNone; }
+  Hubs common(const Hubs& o) const {
+    Hubs out;
+    out.ids.fill(kNone);
+    for (int i = 0, j = 0, n = 0; i <= Dim && j <= Dim && ids[i] != kNone;) {
+      if (ids[i] == o.ids[j]) {
+        out.ids[n++] = ids[i++];
+        ++j;
+      } else if (ids[i] < o.ids[j]) {
+        ++i;
+      } else {
+        ++j;
+      }
+    }
+    return out;
+  }
+  bool meets(const Hubs& o) const { return !common(o).empty(); }
+};
+
+template <int Dim>
+class BoxTree {
+ public:
+  // hubs[s]: the vertices of simplex s off the boundary (a pair sharing one needs no test).
+  BoxTree(std::vector<Box<Dim>> boxes, std::vector<Hubs<Dim>> hubs)
+      : boxes_(std::move(boxes)), hubs_(std::move(hubs)) {
+    order_.resize(boxes_.size());
+    std::iota(order_.begin(), order_.end(), 0);
+    nodes_.reserve(2 * boxes_.size() / kLeaf + 2);
+    build(0, static_cast<int>(order_.size()));
+  }
+  const Box<Dim>& box(int s) const { return boxes_[s]; }
+
+  // visit(i, j) once for every pair i != j whose boxes overlap and which share no hub.
+  template <class Visit>
+  void pairs(const Visit& visit) const {
+    if (!nodes_.empty()) self(0, visit);
+  }
+
+ private:
+  static constexpr int kLeaf = 4;
+  struct Node {
+    Box<Dim> box;
+    Hubs<Dim> hubs;  // shared by every simplex of the node
+    int begin, end;
+    int left = -1, right = -1;
+  };
+
+  int build(int begin, int end) {
+    const int index = static_cast<int>(nodes_.size());
+    nodes_.push_back({boxes_[order_[begin]], hubs_[order_[begin]], begin, end});
+    Box<Dim> all = boxes_[order_[begin]];
+    for (int i = begin + 1; i < end; ++i) all.add(boxes_[order_[i]]);
+    nodes_[index].box = all;
+    if (end - begin <= kLeaf) {
+      Hubs<Dim> shared = hubs_[order_[begin]];
+      for (int i = begin + 1; i < end; ++i) shared = shared.common(hubs_[order_[i]]);
+      nodes_[index].hubs = shared;
+      return index;
+    }
+    int axis = 0;  // the longest side, in halves so that no difference overflows
+    for (int k = 1; k < Dim; ++k) {
+      if (all.hi[k] * 0.5 - all.lo[k] * 0.5 > all.hi[axis] * 0.5 - all.lo[axis] * 0.5) axis = k;
+    }
+    const int middle = begin + (end - begin) / 2;
+    const auto centre = [&](int s) { return boxes_[s].lo[axis] * 0.5 + boxes_[s].hi[axis] * 0.5; };
+    std::nth_element(order_.begin() + begin, order_.begin() + middle, order_.begin() + end,
+                     [&](int a, int b) { return centre(a) < centre(b); });
+    const int left = build(begin, middle);
+    const int right = build(middle, end);
+    nodes_[index].left = left;
+    nodes_[index].right = right;
+    nodes_[index].hubs = nodes_[left].hubs.common(nodes_[right].hubs);
+    return index;
+  }
+
+  template <class Visit>
+  void self(int n, const Visit& visit) const {
+    const Node& node = nodes_[n];
+    if (!node.hubs.empty()) return;
+    if (node.left < 0) {
+      for (int i = node.begin; i < node.end; ++i) {
+        for (int j = i + 1; j < node.end; ++j) candidate(order_[i], order_[j], visit);
+      }
+      return;
+    }
+    self(node.left, visit);
+    self(node.right, visit);
+    across(node.left, node.right, visit);
+  }
+
+  template <class Visit>
+  void across(int a, int b, const Visit& visit) const {
+    const Node& x = nodes_[a];
+    const Node& y = nodes_[b];
+    if (!x.box.overlaps(y.box) || x.hubs.meets(y.hubs)) return;
+    if (x.left < 0 && y.left < 0) {
+      for (int i = x.begin; i < x.end; ++i) {
+        for (int j = y.begin; j < y.end; ++j) candidate(order_[i], order_[j], visit);
+      }
+      return;
+    }
+    // Split the larger side (by count): the depth of the walk stays that of the tree.
+    if (y.left < 0 || (x.left >= 0 && x.end - x.begin >= y.end - y.begin)) {
+      across(x.left, b, visit);
+      across(x.right, b, visit);
+    } else {
+      across(a, y.left, visit);
+      across(a, y.right, visit);
+    }
+  }
+
+  template <class Visit>
+  void candidate(int i, int j, const Visit& visit) const {
+    if (boxes_[i].overlaps(boxes_[j]) && !hubs_[i].meets(hubs_[j])) visit(i, j);
+  }
+
+  std::vector<Box<Dim>> boxes_;
+  std::vector<Hubs<Dim>> hubs_;
+  std::vector<int> order_;
+  std::vector<Node> nodes_;
+};
 
 template <int Dim>
 void check_overlaps(const SpaceMesh& mesh) {
   const int n = mesh.simplex_count();
-  std::vector<std::array<double, Dim>> lo(n), hi(n);
-  std::array<double, Dim> low{}, high{};
+  std::vector<Box<Dim>> boxes(n);
+  std::vector<Hubs<Dim>> hubs(n);
   for (int s = 0; s < n; ++s) {
     const auto ids = mesh.simplex(s);
-    for (int k = 0; k < Dim; ++k) lo[s][k] = hi[s][k] = mesh.point(ids[0])[k];
+    hubs[s].ids.fill(Hubs<Dim>::kNone);
+    for (int i = 0, h = 0; i <= Dim; ++i) {
+      if (!mesh.on_boundary(ids[i])) hubs[s].ids[h++] = ids[i];
+    }
+    std::sort(hubs[s].ids.begin(), hubs[s].ids.end());
+    for (int k = 0; k < Dim; ++k) boxes[s].lo[k] = boxes[s].hi[k] = mesh.point(ids[0])[k];
     for (int i = 1; i <= Dim; ++i) {
       for (int k = 0; k < Dim; ++k) {
-        lo[s][k] = std::min(lo[s][k], mesh.point(ids[i])[k]);
-        hi[s][k] = std::max(hi[s][k], mesh.point(ids[i])[k]);
+        boxes[s].lo[k] = std::min(boxes[s].lo[k], mesh.point(ids[i])[k]);
+        boxes[s].hi[k] = std::max(boxes[s].hi[k], mesh.point(ids[i])[k]);
       }
     }
-    for (int k = 0; k < Dim; ++k) {
-      low[k] = s == 0 ? lo[s][k] : std::min(low[k], lo[s][k]);
-      high[k] = s == 0 ? hi[s][k] : std::max(high[k], hi[s][k]);
-    }
   }
-  // Halves, so that a span from -1e308 to 1e308 stays finite; positive: no simplex is flat.
-  std::array<double, Dim> span{};
-  std::array<long, Dim> cells{};
-  for (int k = 0; k < Dim; ++k) {
-    span[k] = high[k] * 0.5 - low[k] * 0.5;
-    cells[k] = 1;
-    if (!(span[k] > 0.0)) continue;  // only for subnormal spans, where halving loses them
-    double relative = 0.0;           // mean box extent over the span, in [0, 1]
-    for (int s = 0; s < n; ++s) relative += (hi[s][k] * 0.5 - lo[s][k] * 0.5) / span[k];
-    relative /= n;
-    constexpr double kMaxCells = 1 << 20;
-    if (relative * kMaxCells > 1.0) cells[k] = static_cast<long>(std::floor(1.0 / relative));
-    if (!(relative * kMaxCells > 1.0)) cells[k] = static_cast<long>(kMaxCells);
-  }
-  // Monotone in x: x / 2 - low / 2 is in [0, span] (rounding keeps the order), and so on.
-  const auto cell = [&](double x, int k) -> long {
-    if (cells[k] == 1) return 0;
-    const double position = (x * 0.5 - low[k] * 0.5) / span[k] * static_cast<double>(cells[k]);
-    return std::min(cells[k] - 1, static_cast<long>(std::max(0.0, std::floor(position))));
-  };
-  // A few simplices far larger than the rest would each cover many cells: coarsen the grid
-  // until the entries stay within a constant per simplex.
-  const long budget = (4L << Dim) * static_cast<long>(n);
-  std::vector<std::array<long, Dim>> first(n), last(n);
-  for (;;) {
-    long entries = 0;
-    for (int s = 0; s < n && entries <= budget; ++s) {
-      long product = 1;
-      for (int k = 0; k < Dim; ++k) {
-        first[s][k] = cell(lo[s][k], k);
-        last[s][k] = cell(hi[s][k], k);
-        product *= last[s][k] - first[s][k] + 1;
-      }
-      entries += product;
-    }
-    bool coarsest = true;
-    for (int k = 0; k < Dim; ++k) coarsest = coarsest && cells[k] == 1;
-    if (entries <= budget || coarsest) break;
-    for (int k = 0; k < Dim; ++k) cells[k] = std::max(1L, cells[k] / 2);
-  }
-  struct Entry {
-    std::uint64_t key;
-    int simplex;
-    bool operator<(const Entry& o) const {
-      return key != o.key ? key < o.key : simplex < o.simplex;
-    }
-  };
-  std::vector<Entry> entries;
-  for (int s = 0; s < n; ++s) {
-    std::array<long, Dim> c = first[s];
-    for (;;) {
-      std::uint64_t key = 0;
-      for (int k = 0; k < Dim; ++k) key = key * static_cast<std::uint64_t>(cells[k]) + c[k];
-      entries.push_back({key, s});
-      int k = 0;
-      while (k < Dim && c[k] == last[s][k]) {
-        c[k] = first[s][k];
-        ++k;
-      }
-      if (k == Dim) break;
-      ++c[k];
-    }
-  }
-  std::sort(entries.begin(), entries.end());
-
-  const auto test = [&](int i, int j, const std::array<long, Dim>& at) {
-    for (int k = 0; k < Dim; ++k) {
-      if (!(lo[i][k] < hi[j][k] && lo[j][k] < hi[i][k])) return;
-      // Each pair once: in the cell of the low corner of the boxes' intersection.
-      if (std::max(first[i][k], first[j][k]) != at[k]) return;
-    }
-    // A shared facet: the facet check put them on opposite sides of it. A shared
-    // codimension-2 face with a vertex off the boundary: that face is interior and the
-    // simplices around it wind once (checked first), so they lie in disjoint wedges.
+  const BoxTree<Dim> tree(std::move(boxes), std::move(hubs));
+  // The first overlapping pair in simplex order, so that the message does not depend on
+  // the tree's shape.
+  int first = -1, second = -1;
+  tree.pairs([&](int i, int j) {
+    const int a = std::min(i, j), b = std::max(i, j);
+    if (first >= 0 && (b > second || (b == second && a > first))) return;
+    // A shared facet: the facet check put them on opposite sides of it.
     int shared = 0;
-    bool interior_vertex = false;
-    for (const int x : mesh.simplex(i)) {
-      for (const int y : mesh.simplex(j)) {
-        if (x == y) {
-          ++shared;
-          interior_vertex = interior_vertex || !mesh.on_boundary(x);
-        }
-      }
+    for (const int x : mesh.simplex(a)) {
+      for (const int y : mesh.simplex(b)) shared += x == y ? 1 : 0;
     }
-    if (shared == Dim || (Dim >= 2 && shared == Dim - 1 && interior_vertex)) return;
-    if (simplex_interiors_overlap<Dim, double>(simplex_points<Dim>(mesh, i),
-                                               simplex_points<Dim>(mesh, j))) {
-      const int a = std::min(i, j), b = std::max(i, j);
-      not_embedded(mesh, mesh.simplex_line(b),
-                   simplex_noun(Dim, true) + " " + simplex_with_line(mesh, a) + " and " +
-                       simplex_with_line(mesh, b) + " overlap without sharing " +
-                       (Dim == 2 ? "an " : "a ") + facet_noun(Dim));
+    if (shared == Dim) return;
+    if (simplex_interiors_overlap<Dim, double>(simplex_points<Dim>(mesh, a),
+                                               simplex_points<Dim>(mesh, b))) {
+      first = a;
+      second = b;
     }
-  };
-  for (std::size_t begin = 0; begin < entries.size();) {
-    std::size_t end = begin + 1;
-    while (end < entries.size() && entries[end].key == entries[begin].key) ++end;
-    std::array<long, Dim> at{};  // the group's cell
-    std::uint64_t key = entries[begin].key;
-    for (int k = Dim - 1; k >= 0; --k) {
-      at[k] = static_cast<long>(key % static_cast<std::uint64_t>(cells[k]));
-      key /= static_cast<std::uint64_t>(cells[k]);
-    }
-    for (std::size_t x = begin; x < end; ++x) {
-      for (std::size_t y = x + 1; y < end; ++y) test(entries[x].simplex, entries[y].simplex, at);
-    }
-    begin = end;
+  });
+  if (first >= 0) {
+    not_embedded(mesh, mesh.simplex_line(second),
+                 simplex_noun(Dim, true) + " " + simplex_with_line(mesh, first) + " and " +
+                     simplex_with_line(mesh, second) + " overlap without sharing " +
+                     (Dim == 2 ? "an " : "a ") + facet_noun(Dim));
   }
 }
 
