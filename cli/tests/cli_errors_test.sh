@@ -99,5 +99,9 @@ if [ "$code" -ne 1 ]; then echo "FAIL k-0: exit $code"; failures=$((failures + 1
 "$tents" --version | grep -q "^tents " && passes=$((passes + 1)) || { echo "FAIL version"; failures=$((failures + 1)); }
 "$tents" --help | grep -q "Examples" && passes=$((passes + 1)) || { echo "FAIL help"; failures=$((failures + 1)); }
 
+# The space mesh must be embedded (issue 17): two acute triangles overlapping, apart.
+sm overlap.sm "tents-space 1" "dimension 2" "vertices 6" "0 0" "1 0" "0.5 0.8" "0.5 0.3" "1.5 0.3" "1.0 1.1" "simplices 2" "0 1 2" "3 4 5"
+expect_error not-embedded "overlap.sm:12: triangles 0 (line 11) and 1 (line 12) overlap without sharing an edge" -- pitch "$work/overlap.sm" --until 1 --slope 1 -o "$work/out.stm"
+
 echo "cli: $passes passed, $failures failed"
 [ "$failures" -eq 0 ]
