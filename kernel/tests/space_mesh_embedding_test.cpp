@@ -187,6 +187,96 @@ TEST(SpaceMeshEmbedding, EmbeddedLatticesAndTheIcosahedralStarAreAccepted) {
   EXPECT_EQ(SpaceMesh::build(testing::interval(100), {}).simplex_count(), 100);
 }
 
+// Fans whose angles add up to a random number of turns: accepted exactly when they turn
+// once (closed) or less than once (open); a closed fan turning w times is named with w.
+std::vector<double> random_steps(std::mt19937& random, int count, double total) {
+  std::uniform_real_distribution<double> step(5.0, 150.0);
+  for (;;) {
+    std::vector<double> degrees{0.0};
+    for (int k = 1; k < count; ++k) degrees.push_back(degrees.back() + step(random));
+    const double last = total - degrees.back();
+    if (total == 0.0 || (last >= 5.0 && last <= 150.0)) return degrees;
+  }
+}
+
+TEST(SpaceMeshEmbedding, RandomClosedFansAreAcceptedExactlyWhenTheyWindOnce) {
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> radius(1.0, 2.0);
+  for (int trial = 0; trial < 60; ++trial) {
+    const int turns = 1 + trial % 3;
+    const int count = 3 * turns + 1 + static_cast<int>(random() % 8);
+    const std::vector<double> degrees = random_steps(random, count, 360.0 * turns);
+    std::vector<double> radii;
+    for (int k = 0; k < count; ++k) radii.push_back(radius(random));
+    for (const bool space :
+         {false, true}) {  // triangles around a vertex, tetrahedra around an edge
+      const SpaceMeshData data = space ? edge_fan(degrees, radii) : fan(degrees, radii, true);
+      const std::string message = refusal(data, false).message;
+      if (turns == 1) {
+        EXPECT_EQ(message, "") << "trial " << trial;
+      } else {
+        EXPECT_NE(message.find("wind " + std::to_string(turns) + " times"), std::string::npos)
+            << "trial " << trial << ": " << message;
+      }
+    }
+  }
+}
+
+TEST(SpaceMeshEmbedding, RandomOpenFansAreAcceptedExactlyWhenTheyTurnLessThanOnce) {
+  std::mt19937 random(8);
+  std::uniform_real_distribution<double> radius(1.0, 2.0);
+  int accepted = 0, refused = 0;
+  for (int trial = 0; trial < 100; ++trial) {
+    const int count = 3 + static_cast<int>(random() % 10);
+    const std::vector<double> degrees = random_steps(random, count, 0.0);
+    const double total = degrees.back();
+    if (std::fabs(total - 360.0) < 1.0 || std::fabs(total - 720.0) < 1.0) continue;
+    std::vector<double> radii;
+    for (int k = 0; k < count; ++k) radii.push_back(radius(random));
+    const std::string message = refusal(fan(degrees, radii, false), false).message;
+    if (total < 360.0) {
+      EXPECT_EQ(message, "") << "trial " << trial << ", " << total << " degrees";
+      ++accepted;
+    } else {
+      EXPECT_NE(message.find("overlap without sharing an edge"), std::string::npos)
+          << "trial " << trial << ", " << total << " degrees: " << message;
+      ++refused;
+    }
+  }
+  EXPECT_GT(accepted, 10);
+  EXPECT_GT(refused, 10);
+}
+
+// The same verdicts at the extremes of the double range (the checks are orientation signs
+// and exact comparisons: no scale to get wrong).
+SpaceMeshData scaled(SpaceMeshData data, int exponent) {
+  for (Rational& x : data.coordinates)
+    x *= exponent >= 0 ? Rational(Integer(1) << exponent)
+                       : Rational(1) / Rational(Integer(1) << -exponent);
+  return data;
+}
+
+TEST(SpaceMeshEmbedding, VerdictsHoldAtExtremeScales) {
+  const SpaceMeshData overlap =
+      with_lines(2, {0, 0, 1, 0, 0.5, 0.8, 0.5, 0.3, 1.5, 0.3, 1.0, 1.1}, {0, 1, 2, 3, 4, 5});
+  std::vector<double> degrees, radii;
+  for (int k = 0; k < 10; ++k) {
+    degrees.push_back(72.0 * k);
+    radii.push_back(k < 5 ? 1.0 : 1.1);
+  }
+  const SpaceMeshData twice = fan(degrees, radii, true);
+  const SpaceMeshData once = fan({0, 72, 144, 216, 288}, {1, 1, 1, 1, 1}, true);
+  for (const int exponent : {-1000, -500, 500, 1000}) {
+    EXPECT_NE(refusal(scaled(overlap, exponent), true).message.find("overlap without sharing"),
+              std::string::npos)
+        << exponent;
+    EXPECT_NE(refusal(scaled(twice, exponent), true).message.find("wind 2 times"),
+              std::string::npos)
+        << exponent;
+    EXPECT_EQ(refusal(scaled(once, exponent), true).message, "") << exponent;
+  }
+}
+
 // A closed fan of `count` thin acute triangles around one centre, with vertex ids and
 // simplex order shuffled (the order that made the old star check cubic).
 SpaceMeshData shuffled_fan(int count, unsigned seed) {
