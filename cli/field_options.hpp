@@ -28,8 +28,10 @@ struct FieldOptions {
   }
 };
 
-// The field for the pitcher. `file_slopes`: per-vertex slopes stored in the mesh file (used
-// when no option is given). Throws InputError on bad values.
+// The field for the pitcher, every number read exactly: the kernel gets the exact cone, or
+// the nearest stricter double cone (kernel_cone in tents/field/exact_cone.hpp), and the
+// writers store that cone. `file_slopes`: per-vertex slopes stored in the mesh file (used
+// when no option is given). Throws InputError on bad values, naming the option or file.
 std::unique_ptr<ConeField> pitch_field(const FieldOptions& options, std::size_t vertex_count,
                                        const std::optional<std::vector<Rational>>& file_slopes,
                                        const std::string& mesh_file);
@@ -38,11 +40,12 @@ std::unique_ptr<ConeField> pitch_field(const FieldOptions& options, std::size_t 
 std::vector<BasicCone<Rational>> certify_cones(const FieldOptions& options,
                                                const SpaceTimeMeshData& mesh);
 
-// certify --field SPEC: the cone of pitch's named field SPEC at every vertex (x, t) of the
-// mesh, from the parameters as the rationals they denote. Exact for ramp and layered; for
-// sine and pulse a rigorous lower bound of the slope; for aniso a rigorous upper bound of the
-// metric (both stricter cones than the field's own). Throws InputError for a bad spec or a
-// slope that is not positive at some vertex.
+// certify --field SPEC: exact_cone (tents/field/exact_cone.hpp) of pitch's named field SPEC
+// at every vertex (x, t) of the mesh (one cone for aniso, the same everywhere), from the
+// parameters as the rationals they denote. Exact for ramp and layered; for sine and pulse a
+// rigorous lower bound of the slope; for aniso a rigorous upper bound of the metric. pitch
+// hands the kernel kernel_cone of the same cones, never looser. Throws InputError for a bad
+// spec or a slope that is not positive at some vertex.
 std::vector<BasicCone<Rational>> named_field_cones(const std::string& spec,
                                                    const SpaceTimeMeshData& mesh);
 // What certify's --field computes, for its help.

@@ -30,7 +30,11 @@ target_link_libraries(tents_mesh PUBLIC tents_mesh_data tents_predicates tents_n
 
 # The cone type a field hands out is tents/predicates/cone.hpp (a plain struct), hence the
 # header-only predicates.
-add_library(tents_field STATIC src/field/cone_field.cpp)
+add_library(tents_field STATIC
+  src/field/cone_field.cpp
+  src/field/exact_cone.cpp
+  src/field/enclosure.cpp
+)
 target_link_libraries(tents_field PUBLIC tents_predicates tents_number)
 
 add_library(tents_pitch STATIC

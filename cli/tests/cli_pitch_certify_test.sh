@@ -107,8 +107,7 @@ for i, s in enumerate(slopes):
 PY
 }
 
-# Every vertex's stored cone equals the kernel's cone exactly: the given slope / speed as
-# doubles.
+# Every vertex's stored cone equals the kernel's cone exactly: the given slope / speed.
 check_stored_cones() {  # NAME EXPECTED_LINE FIELD...
   local name=$1 expected=$2
   shift 2
@@ -136,12 +135,11 @@ check 3d icosahedron-star.sm 2 --slope 1
 check 2d-third strip-equilateral.sm 1 --wave-speed 3
 check 1d-tenth interval-10.sm 1 --slope 0.1
 
-# The stored cone of every vertex, exactly: the double nearest 0.1; 1 / (the double nearest
-# 3) (not a double: .msh and .vtu store slope 1 and speed 3); 1/2 (a double: slope 0.5).
-tenth=$(/usr/bin/python3 -c "from fractions import Fraction; print(Fraction(0.1))")
-third=$(/usr/bin/python3 -c "from fractions import Fraction; print(1 / Fraction(3.0))")
-check_stored_cones tenth "$tenth" --slope 0.1
-check_stored_cones third "$third" --wave-speed 3
+# The stored cone of every vertex, exactly: 1/10 (the cone --slope 0.1 names: speed 10,
+# slope 1); 1/3 (not a double: .msh and .vtu store slope 1 and speed 3); 1/2 (a double:
+# slope 0.5).
+check_stored_cones tenth "1/10" --slope 0.1
+check_stored_cones third "1/3" --wave-speed 3
 check_stored_cones half "1/2" --wave-speed 2
 # Anisotropic cones: .msh and .vtu store the same slopes and metrics as the exact .stm.
 for ext in stm msh vtu; do

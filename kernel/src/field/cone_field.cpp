@@ -4,7 +4,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "tents/number/parse.hpp"
+#include "enclosure.hpp"
 #include "tents/number/rational.hpp"
 
 namespace tents {
@@ -23,170 +23,176 @@ void require_slope(double slope, const char* what) {
   }
 }
 
+Rational finite_rational(double value, const char* what) {
+  if (!std::isfinite(value))
+    throw FieldError(std::string(what) + " must be finite, got " + show(value));
+  return to_rational(value);
+}
+
+// The safe-side double cone of `exact`; on failure the message starts with `where` (when
+// given: a constant field's option or file says where it is).
+Cone kernel_cone_of(const ExactCone& exact, const std::string& where = "") {
+  try {
+    return kernel_cone(exact);
+  } catch (const FieldError& e) {
+    if (where.empty()) throw;
+    throw FieldError(where + ": " + e.what());
+  }
+}
+
+Rational positive(const Rational& value, const std::string& what) {
+  if (value <= 0) {
+    throw FieldError(what + " must be positive, got " + exact_number_text(value));
+  }
+  return value;
+}
+
+// One cone everywhere and at all times, rounded once.
 class ConstantCone final : public ConeField {
  public:
-  ConstantCone(Cone cone, std::string description, double slope)
-      : cone_(cone), description_(std::move(description)), slope_(slope) {}
+  ConstantCone(Cone cone, std::string description)
+      : cone_(cone), description_(std::move(description)) {}
   Cone at(int, std::span<const double>, double) const override { return cone_; }
+  std::optional<Cone> loosest_cone(int, std::span<const double>, double, double) const override {
+    return cone_;
+  }
   std::optional<double> slope_lipschitz() const override { return 0.0; }
   std::optional<std::pair<double, double>> slope_bounds() const override {
-    return std::make_pair(slope_, slope_);
+    if (!cone_.isotropic) return std::nullopt;
+    const double s = cone_.slope / cone_.speed;  // approximate (a report figure)
+    return std::make_pair(s, s);
   }
   std::string description() const override { return description_; }
 
  private:
   Cone cone_;
   std::string description_;
-  double slope_;
 };
 
-class PerVertexSlope final : public ConeField {
+class PerVertexCone final : public ConeField {
  public:
-  explicit PerVertexSlope(std::vector<double> slopes) : slopes_(std::move(slopes)) {}
+  explicit PerVertexCone(std::vector<Cone> cones) : cones_(std::move(cones)) {}
   Cone at(int vertex, std::span<const double>, double) const override {
-    return Cone::from_slope(slopes_.at(static_cast<std::size_t>(vertex)));
+    return cones_.at(static_cast<std::size_t>(vertex));
+  }
+  std::optional<Cone> loosest_cone(int vertex, std::span<const double>, double,
+                                   double) const override {
+    return cones_.at(static_cast<std::size_t>(vertex));
   }
   std::string description() const override { return "per-vertex slopes"; }
 
  private:
-  std::vector<double> slopes_;
+  std::vector<Cone> cones_;
 };
 
-// A scalar slope as a function of position and time.
-class ScalarSlopeField final : public ConeField {
+std::vector<Rational> exact_point(std::span<const double> x) {
+  std::vector<Rational> out;
+  out.reserve(x.size());
+  for (const double xi : x) out.push_back(finite_rational(xi, "a field's point"));
+  return out;
+}
+
+// A named field that varies: evaluated exactly at every call (the pitcher asks once per
+// front vertex it creates, and during the apex search of time-dependent fields).
+class NamedField final : public ConeField {
  public:
-  using Function = double (*)(const double* parameters, std::span<const double> x, double t);
-  ScalarSlopeField(Function f, std::vector<double> parameters, double lipschitz, std::string name)
-      : f_(f), parameters_(std::move(parameters)), lipschitz_(lipschitz), name_(std::move(name)) {}
+  NamedField(FieldSpec spec, std::optional<double> lipschitz)
+      : spec_(std::move(spec)), lipschitz_(lipschitz) {}
   Cone at(int vertex, std::span<const double> x, double t) const override {
-    const double slope = f_(parameters_.data(), x, t);
-    if (!std::isfinite(slope) || slope <= 0.0) {
-      std::ostringstream message;
-      message.precision(17);
-      message << "field " << name_ << " gives slope " << slope << " at vertex " << vertex
-              << " (x0 = " << x[0] << ", t = " << t << "); slopes must be finite and positive";
-      throw FieldError(message.str());
+    const std::vector<Rational> point = exact_point(x);
+    return rounded(exact_cone(spec_, point, finite_rational(t, "a field's time"), vertex), vertex);
+  }
+  std::optional<Cone> loosest_cone(int vertex, std::span<const double> x, double t_low,
+                                   double t_high) const override {
+    if (!spec_.depends_on_time()) return at(vertex, x, t_low);
+    if (!(std::isfinite(t_low) && std::isfinite(t_high) && t_low <= t_high)) {
+      const auto& p = spec_.parameters;  // pulse, at any time: S0 (1 + |A|)
+      return loose_kernel_cone(ExactCone::from_slope(p[0] * (1 + abs(p[1]))));
     }
-    return Cone::from_slope(slope);
+    const std::vector<Rational> point = exact_point(x);
+    return loose_kernel_cone(
+        loosest_exact_cone(spec_, point, to_rational(t_low), to_rational(t_high), vertex));
   }
   std::optional<double> slope_lipschitz() const override { return lipschitz_; }
-  std::string description() const override { return name_; }
+  std::string description() const override { return spec_.text; }
 
  private:
-  Function f_;
-  std::vector<double> parameters_;
-  double lipschitz_;
-  std::string name_;
+  Cone rounded(const ExactCone& exact, int vertex) const {
+    return kernel_cone_of(exact, "field " + spec_.text + " at vertex " + std::to_string(vertex));
+  }
+  FieldSpec spec_;
+  std::optional<double> lipschitz_;
 };
 
-class AnisotropicField final : public ConeField {
- public:
-  AnisotropicField(Cone cone, std::string name) : cone_(cone), name_(std::move(name)) {}
-  Cone at(int, std::span<const double>, double) const override { return cone_; }
-  std::optional<double> slope_lipschitz() const override { return 0.0; }
-  std::string description() const override { return name_; }
-
- private:
-  Cone cone_;
-  std::string name_;
-};
-
-std::vector<double> parse_parameters(const std::string& list, std::size_t count,
-                                     const std::string& name) {
-  std::vector<double> values;
-  std::stringstream stream(list);
-  std::string item;
-  while (std::getline(stream, item, ',')) {
-    const auto v = parse_double(item);
-    if (!v) throw FieldError("field " + name + ": '" + item + "' is not a number");
-    values.push_back(*v);
+// Lipschitz constants in space of the slope, rounded up (pi < 355/113, sqrt(3) < 1.7321).
+std::optional<double> lipschitz_of(const FieldSpec& spec) {
+  const auto& p = spec.parameters;
+  Rational bound;
+  switch (spec.kind) {
+    case FieldSpec::Kind::ramp:
+      bound = abs(p[1]);
+      break;
+    case FieldSpec::Kind::layered:
+      bound = Rational(3, 2) * abs(Rational(p[1] - p[0])) / p[3];
+      break;
+    case FieldSpec::Kind::sine:
+      bound = p[0] * abs(p[1]) * 2 * Rational(355, 113) * abs(p[2]) * Rational(17321, 10000);
+      break;
+    case FieldSpec::Kind::pulse:
+    case FieldSpec::Kind::aniso:
+      bound = 0;
+      break;
   }
-  if (values.size() != count) {
-    throw FieldError("field " + name + " takes " + std::to_string(count) + " parameters, got " +
-                     std::to_string(values.size()));
-  }
-  return values;
-}
-
-double ramp(const double* p, std::span<const double> x, double) {
-  return p[0] + p[1] * x[0];
-}
-double layered(const double* p, std::span<const double> x, double) {
-  const double s = std::clamp((x[0] - p[2]) / p[3] + 0.5, 0.0, 1.0);
-  return p[0] + (p[1] - p[0]) * s * s * (3.0 - 2.0 * s);
-}
-double sine(const double* p, std::span<const double> x, double) {
-  double phase = 0.0;
-  for (double xi : x) phase += xi;
-  return p[0] * (1.0 + p[1] * std::sin(2.0 * M_PI * p[2] * phase));
-}
-double pulse(const double* p, std::span<const double>, double t) {
-  return p[0] * (1.0 + p[1] * std::sin(p[2] * t));
+  return field_detail::double_above(bound);
 }
 
 }  // namespace
 
+std::unique_ptr<ConeField> constant_slope_field(const Rational& slope) {
+  const Cone cone = kernel_cone_of(ExactCone::from_slope(positive(slope, "slope")));
+  return std::make_unique<ConstantCone>(cone, "slope " + exact_number_text(slope));
+}
+
 std::unique_ptr<ConeField> constant_slope_field(double slope) {
-  require_slope(slope, "slope");
-  return std::make_unique<ConstantCone>(Cone::from_slope(slope), "slope " + show(slope), slope);
+  return constant_slope_field(finite_rational(slope, "slope"));
+}
+
+std::unique_ptr<ConeField> wave_speed_field(const Rational& speed) {
+  const Cone cone = kernel_cone_of(ExactCone::from_wave_speed(positive(speed, "wave speed")));
+  return std::make_unique<ConstantCone>(cone, "wave speed " + exact_number_text(speed));
 }
 
 std::unique_ptr<ConeField> wave_speed_field(double speed) {
-  require_slope(speed, "wave speed");
-  return std::make_unique<ConstantCone>(Cone::from_wave_speed(speed), "wave speed " + show(speed),
-                                        1.0 / speed);
+  return wave_speed_field(finite_rational(speed, "wave speed"));
 }
 
-std::unique_ptr<ConeField> per_vertex_slope_field(std::vector<double> slopes) {
-  for (double s : slopes) require_slope(s, "every per-vertex slope");
-  return std::make_unique<PerVertexSlope>(std::move(slopes));
+std::unique_ptr<ConeField> per_vertex_slope_field(std::span<const Rational> slopes) {
+  std::vector<Cone> cones;
+  cones.reserve(slopes.size());
+  for (std::size_t v = 0; v < slopes.size(); ++v) {
+    const std::string what = "the slope of vertex " + std::to_string(v);
+    cones.push_back(kernel_cone_of(ExactCone::from_slope(positive(slopes[v], what)),
+                                   "vertex " + std::to_string(v)));
+  }
+  return std::make_unique<PerVertexCone>(std::move(cones));
 }
 
-std::unique_ptr<ConeField> named_field(const std::string& spec) {
-  const auto colon = spec.find(':');
-  const std::string name = spec.substr(0, colon);
-  const std::string list = colon == std::string::npos ? "" : spec.substr(colon + 1);
-  if (name == "ramp") {
-    auto p = parse_parameters(list, 2, name);
-    require_slope(p[0], "ramp: S0");
-    return std::make_unique<ScalarSlopeField>(ramp, p, std::fabs(p[1]), spec);
-  }
-  if (name == "layered") {
-    auto p = parse_parameters(list, 4, name);
-    require_slope(p[0], "layered: S1");
-    require_slope(p[1], "layered: S2");
-    require_slope(p[3], "layered: W");
-    return std::make_unique<ScalarSlopeField>(layered, p, 1.5 * std::fabs(p[1] - p[0]) / p[3],
-                                              spec);
-  }
-  if (name == "sine") {
-    auto p = parse_parameters(list, 3, name);
-    require_slope(p[0], "sine: S0");
-    if (!(std::fabs(p[1]) < 1.0)) throw FieldError("sine: |A| must be below 1");
-    return std::make_unique<ScalarSlopeField>(
-        sine, p, p[0] * std::fabs(p[1]) * 2.0 * M_PI * std::fabs(p[2]) * std::sqrt(3.0), spec);
-  }
-  if (name == "pulse") {
-    auto p = parse_parameters(list, 3, name);
-    require_slope(p[0], "pulse: S0");
-    if (!(std::fabs(p[1]) < 1.0)) throw FieldError("pulse: |A| must be below 1");
-    return std::make_unique<ScalarSlopeField>(pulse, p, 0.0, spec);
-  }
-  if (name == "aniso") {
-    auto p = parse_parameters(list, 3, name);
-    require_slope(p[0], "aniso: S");
-    require_slope(p[1], "aniso: R");
-    // g^T M g <= S^2 with M = R(theta) diag(1, 1/R^2) R(theta)^T in the x-y plane and 1 on z.
-    const double c = std::cos(p[2]), s = std::sin(p[2]);
-    const double across = 1.0 / (p[1] * p[1]);
-    Cone cone = Cone::from_slope(p[0]);
-    cone.isotropic = false;
-    cone.metric = {
-        c * c + across * s * s, c * s * (1.0 - across), s * s + across * c * c, 0.0, 0.0, 1.0};
+std::unique_ptr<ConeField> per_vertex_slope_field(const std::vector<double>& slopes) {
+  std::vector<Rational> exact;
+  exact.reserve(slopes.size());
+  for (const double s : slopes) exact.push_back(finite_rational(s, "every per-vertex slope"));
+  return per_vertex_slope_field(std::span<const Rational>(exact));
+}
+
+std::unique_ptr<ConeField> named_field(const std::string& text) {
+  FieldSpec spec = parse_field_spec(text);
+  if (spec.kind == FieldSpec::Kind::aniso) {  // the same cone everywhere: rounded once
+    const Cone cone = kernel_cone_of(exact_cone(spec, {}, Rational(0), 0), "field " + text);
     validate_cone(cone, 3);
-    return std::make_unique<AnisotropicField>(cone, spec);
+    return std::make_unique<ConstantCone>(cone, text);
   }
-  throw FieldError("unknown field '" + name + "' (known: ramp, layered, sine, pulse, aniso)");
+  const std::optional<double> lipschitz = lipschitz_of(spec);
+  return std::make_unique<NamedField>(std::move(spec), lipschitz);
 }
 
 std::string named_field_help() {
