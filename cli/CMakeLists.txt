@@ -19,6 +19,10 @@ if(TENTS_BUILD_TESTS)
   add_test(NAME cli.pitch_certifies COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_pitch_certify_test.sh
                                             $<TARGET_FILE:tents> ${PROJECT_SOURCE_DIR}/meshes/data)
   set_tests_properties(cli.pitch_certifies PROPERTIES LABELS cli)
+  # Issue 17: one number, one cone (certify with the field, the stored cones, pitch --certify).
+  add_test(NAME cli.one_cone COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_one_cone_test.sh
+                                     $<TARGET_FILE:tents> ${PROJECT_SOURCE_DIR}/meshes/data)
+  set_tests_properties(cli.one_cone PROPERTIES LABELS cli)
 endif()
 if(TENTS_BUILD_TESTS)
   # The failures that no input provokes on purpose (out of memory, a bug) are shown here.
