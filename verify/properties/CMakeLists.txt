@@ -24,3 +24,18 @@ gtest_discover_tests(property_tests
     LABELS properties
     TIMEOUT 600
     ENVIRONMENT "RC_PARAMS=max_success=${TENTS_PROPERTY_CASES};TENTS_COUNTEREXAMPLES=${CMAKE_CURRENT_BINARY_DIR}/counterexamples")
+
+# One number, one cone (issue 17): a property over the `tents` program itself (pitch, then
+# three certificates), so it needs the CLI built; fewer cases, each runs four processes.
+add_executable(cli_property_tests one_cone_three_ways.cpp)
+target_link_libraries(cli_property_tests PRIVATE
+  tents_support tents_number rapidcheck rapidcheck_gtest GTest::gtest_main)
+add_dependencies(cli_property_tests tents)
+set(TENTS_CLI_PROPERTY_CASES 100 CACHE STRING "RapidCheck cases per CLI property under ctest")
+gtest_discover_tests(cli_property_tests
+  TEST_PREFIX "properties."
+  DISCOVERY_TIMEOUT 60
+  PROPERTIES
+    LABELS "properties;cli"
+    TIMEOUT 900
+    ENVIRONMENT "RC_PARAMS=max_success=${TENTS_CLI_PROPERTY_CASES};TENTS_BIN=$<TARGET_FILE:tents>")
