@@ -147,9 +147,9 @@ int run_pitch(const PitchArguments& args) {
 
   if (!result.completed) {
     writer->abort();
-    std::cerr << "error: " << args.mesh << ": the front got stuck at vertex " << result.stuck_vertex
-              << " before t = " << args.until
-              << " (no apex above it keeps every new face causal)\n";
+    std::cerr << "error: " << args.mesh << ": the front got stuck before t = " << args.until
+              << " at " << describe_stuck_bases(result)
+              << " (no apex above a stuck base keeps every new face causal)\n";
     return kNotCompleted;
   }
   writer->finish();

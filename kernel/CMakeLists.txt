@@ -36,6 +36,7 @@ target_link_libraries(tents_field PUBLIC tents_predicates tents_number)
 add_library(tents_pitch STATIC
   src/pitch/pitcher.cpp
   src/pitch/pitch_slab.cpp
+  src/pitch/apex_for_own_cone.cpp
 )
 target_link_libraries(tents_pitch PUBLIC tents_mesh tents_field tents_predicates tents_number)
 

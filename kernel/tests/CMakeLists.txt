@@ -3,7 +3,7 @@ add_executable(kernel_tests
   predicates_test.cpp
   space_mesh_test.cpp
   pitcher_test.cpp
-  apex_search_test.cpp
+  largest_true_double_test.cpp
   distinct_cones_test.cpp
 )
 # The pitch layer's internal headers (the apex search, the distinct cones of a face) are

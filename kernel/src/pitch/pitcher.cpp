@@ -6,9 +6,9 @@
 #include <stdexcept>
 #include <vector>
 
-#include "apex_search.hpp"
 #include "distinct_cones.hpp"
 #include "indexed_heap.hpp"
+#include "largest_true_double.hpp"
 #include "tents/mesh/dimension.hpp"
 #include "tents/number/error.hpp"
 #include "tents/pitch/apex_guess.hpp"
@@ -77,35 +77,48 @@ class PitcherImpl final : public Pitcher {
         heap_.remove(p);
         continue;
       }
-      const std::optional<double> apex = highest_apex(p, options_.end_time, {});
+      const std::optional<double> apex = highest_apex(p, time_[p], options_.end_time, {});
       if (!apex || *apex <= time_[p]) {
         heap_.remove(p);  // stuck for now; a neighbour's tent may free it (refresh)
         continue;
       }
       tent.apex = *apex;
       tent.capped = tent.apex == options_.end_time;
-      remember(tent);
+      remember(tent.base, tent.apex, nullptr);
       return tent;
     }
     return std::nullopt;
   }
 
   bool satisfies(const TentProposal& tent, const Cone& apex_cone) const override {
-    if (built_here(tent) && adds_no_constraint(tent.base, apex_cone)) return true;
+    if (built_here(tent) && (adds_no_constraint(tent.base, apex_cone) || built_for(apex_cone))) {
+      return true;
+    }
     const Cone extra[1] = {apex_cone};
     return all_faces_causal(tent.base, tent.apex, extra);
+  }
+
+  std::optional<double> highest_causal_apex(int base, double low, double high,
+                                            const Cone& cone) override {
+    if (base < 0 || base >= mesh_.vertex_count() || !legal(base)) return std::nullopt;
+    const double floor = std::max(low, time_[base]);
+    const Cone extra[1] = {cone};
+    const std::optional<double> apex = highest_apex(base, floor, high, extra);
+    if (!apex || *apex <= time_[base]) return std::nullopt;
+    remember(base, *apex, &cone);
+    return apex;
   }
 
   void set_aside(int base) override { heap_.remove(base); }
 
   bool adjust(TentProposal& tent, const Cone& apex_cone) override {
     const Cone extra[1] = {apex_cone};
-    const std::optional<double> apex = highest_apex(tent.base, tent.apex, extra);
+    const std::optional<double> apex = highest_apex(tent.base, tent.bottom, tent.apex, extra);
     if (!apex || *apex <= tent.bottom) return false;
     tent.apex = *apex;
     tent.capped = tent.apex == options_.end_time;
     ++tent.adjustments;
-    remember(tent);
+    remember(tent.base, tent.apex, &apex_cone);
     return true;
   }
 
@@ -197,17 +210,23 @@ class PitcherImpl final : public Pitcher {
   const PitchStats& stats() const override { return stats_; }
 
  private:
-  // The apex of the last proposal or adjustment is known causal at e's cones for the front
-  // as it was then; the front changes only in commit, which bumps the version.
-  void remember(const TentProposal& tent) { built_ = {tent.base, tent.apex, front_version_}; }
+  // The apex of the last proposal or search is known causal at e's cones (and at the cone it
+  // was searched for, if any) for the front as it was then; the front changes only in
+  // commit, which bumps the version.
+  void remember(int base, double apex, const Cone* cone) {
+    built_ = {base, apex, front_version_, cone != nullptr, cone != nullptr ? *cone : Cone{}};
+  }
   bool built_here(const TentProposal& tent) const {
     return built_.base == tent.base && built_.apex == tent.apex &&
            built_.version == front_version_ && tent.bottom == time_[tent.base];
   }
+  bool built_for(const Cone& cone) const { return built_.has_cone && same_cone(built_.cone, cone); }
   struct BuiltApex {
     int base = -1;
     double apex = 0.0;
     unsigned long version = 0;
+    bool has_cone = false;
+    Cone cone;
   };
   BuiltApex built_;
   unsigned long front_version_ = 0;
@@ -240,7 +259,7 @@ class PitcherImpl final : public Pitcher {
     }
     for (int v = 0; v < nv; ++v) {
       if (!std::isfinite(time_[v]) || time_[v] > options_.end_time) {
-        throw InputError(mesh_.file(), 0,
+        throw InputError(mesh_.file(), mesh_.vertex_line(v),
                          "initial time of vertex " + std::to_string(v) +
                              " is not finite or lies above the slab end");
       }
@@ -255,7 +274,7 @@ class PitcherImpl final : public Pitcher {
         cones[i] = cone_[v];
       }
       if (!face_is_causal<Dim, double, double>(face, cones)) {
-        throw InputError(mesh_.file(), 0,
+        throw InputError(mesh_.file(), mesh_.simplex_line(s),
                          "the initial front is not causal on simplex " + std::to_string(s));
       }
     }
@@ -343,14 +362,17 @@ class PitcherImpl final : public Pitcher {
     return best;
   }
 
-  // The largest double t in [time(p), ceiling] at which every new face is causal (exact),
-  // or nullopt when there is none. The neighbours' cones alone admit t = time(p) (the front
-  // is causal), but an extra cone that is tighter than the front may admit only an interval
-  // above it; the guessed window says where to look (apex_search.hpp).
-  std::optional<double> highest_apex(int p, double ceiling, std::span<const Cone> extra) const {
-    return highest_causal_time(time_[p], std::min(ceiling, options_.end_time),
-                               guess_window(p, extra),
-                               [&](double t) { return all_faces_causal(p, t, extra); });
+  // The largest double t in [floor, ceiling] (ceiling at most T) at which every new face is
+  // causal (exact), or nullopt when there is none. floor and ceiling are finite (front times,
+  // T, or doubles between them), so no probe is ever NaN or infinite: the predicates are
+  // never handed a value they refuse. The neighbours' cones alone admit t = time(p) (the
+  // front is causal), but an extra cone tighter than the front may admit only an interval
+  // above it; the guessed window's top says where to look first (largest_true_double.hpp:
+  // a guess that is not finite is not used).
+  std::optional<double> highest_apex(int p, double floor, double ceiling,
+                                     std::span<const Cone> extra) const {
+    return largest_true_double([&](double t) { return all_faces_causal(p, t, extra); }, floor,
+                               std::min(ceiling, options_.end_time), guess_window(p, extra).high);
   }
 
   // Re-keys vertex v after a change in its neighbourhood. Keys are heuristics, so they come

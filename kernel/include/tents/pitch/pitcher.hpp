@@ -39,7 +39,9 @@ struct PitchOptions {
   // 1D only: replace the vertical diagonal of each two-triangle tent by the diagonal between
   // its neighbours when that gives two positive triangles and a causal diagonal (k = 1).
   bool split_1d = false;
-  // The largest number of times pitch_slab lowers one apex for its own cone.
+  // For callers that run Fig. 5's adjustment loop themselves (propose / adjust / commit):
+  // how many times to lower one apex before giving up. pitch_slab does not iterate; it uses
+  // apex_for_own_cone (pitch_slab.hpp).
   int max_adjustments = 64;
 };
 
@@ -96,6 +98,14 @@ class Pitcher {
   // Lowers the apex to the largest double at which every new face is also causal at
   // `apex_cone`. False (tent unchanged) when no apex above the base qualifies.
   virtual bool adjust(TentProposal& tent, const Cone& apex_cone) = 0;
+  // The largest double t in [max(low, bottom), min(high, T)] at which every new face of the
+  // tent at `base` (a legal base) is causal at its neighbours' cones and at `cone`, or
+  // nullopt when there is none above the base. Exact: the causal set at fixed cones is an
+  // interval (apex_guess.hpp), found by largest_true_double from the guessed top; an
+  // interval that contains neither the floor, the guess, the ceiling nor a probe can be
+  // missed (kernel/src/pitch/largest_true_double.hpp states the contract).
+  virtual std::optional<double> highest_causal_apex(int base, double low, double high,
+                                                    const Cone& cone) = 0;
   // Takes `base` out of the candidates until a neighbour's tent changes its neighbourhood
   // (used when no apex above it is causal at its own cone).
   virtual void set_aside(int base) = 0;
