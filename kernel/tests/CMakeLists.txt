@@ -5,6 +5,7 @@ add_executable(kernel_tests
   pitcher_test.cpp
   largest_true_double_test.cpp
   distinct_cones_test.cpp
+  own_cone_apex_test.cpp
 )
 # The pitch layer's internal headers (the apex search, the distinct cones of a face) are
 # tested on their own.
@@ -32,3 +33,10 @@ if(TENTS_LOCALEDEF AND EXISTS /usr/share/i18n/locales/de_DE)
 endif()
 gtest_discover_tests(kernel_tests TEST_PREFIX "kernel." PROPERTIES LABELS kernel
                      ${kernel_test_environment})
+
+# Watchdog tests (extreme scales and starts): each must end quickly, so they run on their own
+# with a timeout instead of hanging a CI run.
+add_executable(kernel_watchdog_tests extreme_scale_watchdog_test.cpp)
+target_link_libraries(kernel_watchdog_tests PRIVATE tents_kernel tents_support GTest::gtest_main)
+gtest_discover_tests(kernel_watchdog_tests TEST_PREFIX "kernel.watchdog." PROPERTIES LABELS kernel
+                     TIMEOUT 60)

@@ -1,5 +1,6 @@
 #include "tents/pitch/pitch_slab.hpp"
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,17 @@ SlabResult pitch_slab(const SpaceMesh& mesh, const ConeField& field,
   }
   std::vector<double> times(initial_times.begin(), initial_times.end());
   if (times.empty()) times.assign(nv, start_time);
+  // (make_pitcher checks these too, but the field must not be asked about such a time.)
+  if (!std::isfinite(options.end_time)) {
+    throw InputError(mesh.file(), 0, "the slab end time must be finite");
+  }
+  for (int v = 0; v < nv; ++v) {
+    if (!(std::isfinite(times[v]) && times[v] <= options.end_time)) {
+      throw InputError(mesh.file(), initial_times.empty() ? 0 : mesh.vertex_line(v),
+                       "initial time of vertex " + std::to_string(v) +
+                           " is not finite or lies above the slab end");
+    }
+  }
   std::vector<Cone> cones(nv);
   for (int v = 0; v < nv; ++v) {
     cones[v] = field.at(v, mesh.point(v), times[v]);
