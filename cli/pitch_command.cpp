@@ -176,6 +176,8 @@ int run_pitch(const PitchArguments& args) {
   report["levels"] = s.levels;
   report["adjustments"] = s.adjustments;
   report["bases_set_aside"] = result.set_aside;  // time-dependent fields: see pitch_slab.hpp
+  // Apexes only a local top (a field without a bound over time): see pitch_slab.hpp.
+  report["apexes_not_proved_largest"] = result.apexes_not_proved_largest;
   report["capped_at_end"] = s.capped;
   report["split_tents"] = s.split_tents;
   report["min_tent_height"] = s.tents ? s.min_height : 0.0;

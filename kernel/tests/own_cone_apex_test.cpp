@@ -103,6 +103,27 @@ ReplayCounts replay(const SpaceMesh& mesh, const ConeField& field, const Collect
   return counts;
 }
 
+// Counts what the pitcher asks of a field.
+class CountingField final : public ConeField {
+ public:
+  explicit CountingField(const ConeField& inner) : inner_(inner) {}
+  Cone at(int v, std::span<const double> x, double t) const override {
+    ++at_calls;
+    return inner_.at(v, x, t);
+  }
+  std::optional<Cone> loosest_cone(int v, std::span<const double> x, double lo,
+                                   double hi) const override {
+    ++bound_calls;
+    return inner_.loosest_cone(v, x, lo, hi);
+  }
+  std::string description() const override { return inner_.description(); }
+  mutable long at_calls = 0;
+  mutable long bound_calls = 0;
+
+ private:
+  const ConeField& inner_;
+};
+
 SpaceMeshData interval_10() {  // meshes/data/interval-10.sm
   return testing::mesh_data(1, {0, 0.09, 0.2, 0.3, 0.41, 0.5, 0.6, 0.69, 0.8, 0.9, 1},
                             {0, 1, 1, 2, 2, 3, 3, 4, 4, 5, 5, 6, 6, 7, 7, 8, 8, 9, 9, 10});
@@ -122,7 +143,8 @@ ReplayCounts pitch_and_replay(const SpaceMeshData& data, const ConeField& field,
 
 TEST(PulseApexesAreMaximal, OneDimensionInterval10) {
   // The case: pulse:1,0.9,20 on interval-10.sm up to T = 2.
-  const BoundedPulseField field(1.0, 0.9, 20.0);
+  const BoundedPulseField pulse(1.0, 0.9, 20.0);
+  const CountingField field(pulse);
   SlabResult result;
   const ReplayCounts c = pitch_and_replay<1>(interval_10(), field, 2.0, result);
   EXPECT_GT(c.tents, 100);
@@ -131,6 +153,8 @@ TEST(PulseApexesAreMaximal, OneDimensionInterval10) {
   EXPECT_EQ(c.next_up_causal, 0);
   EXPECT_EQ(c.could_rise, 0) << "of " << c.tents << " tents";
   EXPECT_EQ(result.apexes_not_proved_largest, 0);
+  // The proof's cost: a few tens of bounds per lowered apex (about 17 when written).
+  EXPECT_LT(field.bound_calls, 64 * c.lowered);
 }
 
 TEST(PulseApexesAreMaximal, TwoDimensionPatch) {
@@ -169,27 +193,6 @@ TEST(UnboundedField, ApexIsALocalTopAndSaysSo) {
   EXPECT_GT(result.apexes_not_proved_largest, 0);
   EXPECT_LE(result.apexes_not_proved_largest, c.lowered);
 }
-
-// Counts what the pitcher asks of a field.
-class CountingField final : public ConeField {
- public:
-  explicit CountingField(const ConeField& inner) : inner_(inner) {}
-  Cone at(int v, std::span<const double> x, double t) const override {
-    ++at_calls;
-    return inner_.at(v, x, t);
-  }
-  std::optional<Cone> loosest_cone(int v, std::span<const double> x, double lo,
-                                   double hi) const override {
-    ++bound_calls;
-    return inner_.loosest_cone(v, x, lo, hi);
-  }
-  std::string description() const override { return inner_.description(); }
-  mutable long at_calls = 0;
-  mutable long bound_calls = 0;
-
- private:
-  const ConeField& inner_;
-};
 
 TEST(OwnConeApex, ConstantFieldAsksOneConePerTentAndNoBound) {
   const auto constant = constant_slope_field(1.0);

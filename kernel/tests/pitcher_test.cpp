@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <set>
 #include <span>
 #include <stdexcept>
@@ -207,15 +208,26 @@ TEST(AdvancingFront, BurgersConeComputedAfterEachTent) {
 // Slope 1 on the initial front (t <= 0), then 0.1 + 0.8 t (unit spacing): the first apex
 // (t = 1) sees slope 0.9, lower than its neighbours', and every lowering lands on a point
 // whose cone is tighter still, so Fig. 5's adjustment iterates t <- 0.1 + 0.8 t towards the
-// fixed point 0.5 from above and never reaches it (about 170 steps to the last bit). The
-// kernel must then scan for an apex causal at its own cone instead of stopping (the shape of
-// the fuzz regressions pulse-adjust-limit-1d and pulse-adjust-gives-up-*).
+// fixed point 0.5 from above and never reaches it (about 170 steps to the last bit): the
+// shape of the fuzz regressions pulse-adjust-limit-1d and pulse-adjust-gives-up-*, where
+// the old iteration gave up. The slope only grows with t, and doubles round monotonically,
+// so the cone at the top of an interval bounds it (when `bounded`).
 class DipThenWiden final : public ConeField {
  public:
+  explicit DipThenWiden(bool bounded = false) : bounded_(bounded) {}
   Cone at(int, std::span<const double>, double t) const override {
     return Cone::from_slope(t <= 0.0 ? 1.0 : 0.1 + 0.8 * t);
   }
+  std::optional<Cone> loosest_cone(int v, std::span<const double> x, double lo,
+                                   double hi) const override {
+    if (!bounded_) return std::nullopt;
+    const Cone top = at(v, x, hi);
+    return lo <= 0.0 && top.slope < 1.0 ? Cone::from_slope(1.0) : top;
+  }
   std::string description() const override { return "dip, then widen"; }
+
+ private:
+  bool bounded_;
 };
 
 template <int Dim>
@@ -227,20 +239,25 @@ void expect_cones_from_field(const CollectingSink& sink, const ConeField& field)
   }
 }
 
-TEST(TimeDependentField, SlowAdjustmentFallsBackToTheScan) {
-  const DipThenWiden field;
-  for (const int limit : {1, 64}) {
+TEST(TimeDependentField, SlowFixedPointStillGivesAnApex) {
+  for (const bool bounded : {false, true}) {
+    const DipThenWiden field(bounded);
     CollectingSink sink;
     const SpaceMesh mesh = SpaceMesh::build(testing::interval(4, 4.0), {});
     sink.dimension = 1;
     PitchOptions options;
     options.end_time = 2.0;
     options.heuristic = Heuristic::lowest_node;
-    options.max_adjustments = limit;
     const SlabResult r = pitch_slab(mesh, field, {}, 0.0, options, sink);
-    ASSERT_TRUE(r.completed) << "limit " << limit;
+    ASSERT_TRUE(r.completed) << "bounded " << bounded;
     EXPECT_EQ(r.set_aside, 0);
     EXPECT_GT(r.stats.adjustments, 0);
+    // With the bound every apex is proved the largest; without it, a local top.
+    if (bounded) {
+      EXPECT_EQ(r.apexes_not_proved_largest, 0);
+    } else {
+      EXPECT_GT(r.apexes_not_proved_largest, 0);
+    }
     expect_valid_slab<1>(sink);
     expect_cones_from_field<1>(sink, field);
   }
@@ -255,6 +272,67 @@ TEST(TimeDependentField, PulseCompletesOnEveryHeuristic) {
     ASSERT_TRUE(r.completed) << heuristic_name(h);
     expect_valid_slab<1>(sink);
     expect_cones_from_field<1>(sink, *field);
+  }
+}
+
+// A slope times edge length below one ulp of the time: no double above the flat front keeps
+// a face causal, so every vertex is a stuck base (issue 17, item 7: the message named
+// vertex 0 instead of the stuck bases).
+TEST(PitchSlab, StuckBasesAreNamed) {
+  const auto field = constant_slope_field(1e-3);
+  PitchOptions options;
+  options.end_time = 1e15 + 2;
+  {
+    const SpaceMesh mesh = SpaceMesh::build(testing::interval(4), {});
+    CollectingSink sink;
+    const SlabResult r = pitch_slab(mesh, *field, {}, 1e15, options, sink);
+    ASSERT_FALSE(r.completed);
+    EXPECT_EQ(r.stuck_bases, (std::vector<int>{0, 1, 2, 3, 4}));
+    EXPECT_EQ(r.stuck_base_count, 5);
+    EXPECT_EQ(r.stuck_vertex, 0);
+    EXPECT_EQ(describe_stuck_bases(r), "bases 0, 1, 2, 3 and 4");
+  }
+  {
+    const SpaceMesh mesh = SpaceMesh::build(testing::interval(20), {});
+    CollectingSink sink;
+    const SlabResult r = pitch_slab(mesh, *field, {}, 1e15, options, sink);
+    ASSERT_FALSE(r.completed);
+    EXPECT_EQ(r.stuck_bases.size(), static_cast<std::size_t>(SlabResult::kStuckBasesListed));
+    EXPECT_EQ(r.stuck_base_count, 21);
+    EXPECT_EQ(describe_stuck_bases(r), "bases 0, 1, 2, 3, 4, 5, 6, 7, ... (21 in all)");
+  }
+}
+
+TEST(Pitcher, InitialFrontErrorsNameTheFileLine) {
+  SpaceMeshData data = testing::interval(2);
+  data.file = "front.sm";
+  data.vertex_lines = {4, 5, 6};
+  data.simplex_lines = {8, 9};
+  const SpaceMesh mesh = SpaceMesh::build(data, {});
+  const std::vector<Cone> cones(3, Cone::from_slope(1.0));
+  PitchOptions options;
+  options.end_time = 10.0;
+  CollectingSink sink;
+  try {
+    make_pitcher(mesh, std::vector<double>{0.0, 5.0, 0.0}, cones, options, sink);
+    ADD_FAILURE() << "a non-causal front was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 8) << e.what();  // simplex 0 (vertices 0 and 1)
+    EXPECT_NE(std::string(e.what()).find("simplex 0"), std::string::npos) << e.what();
+  }
+  try {
+    make_pitcher(mesh, std::vector<double>{0.0, NAN, 0.0}, cones, options, sink);
+    ADD_FAILURE() << "a NaN time was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 5) << e.what();
+  }
+  const auto field = constant_slope_field(1.0);
+  options.end_time = 1.0;
+  try {
+    pitch_slab(mesh, *field, std::vector<double>{0.0, 0.0, 2.0}, 0.0, options, sink);
+    ADD_FAILURE() << "a time above T was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 6) << e.what();
   }
 }
 

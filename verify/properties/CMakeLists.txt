@@ -10,6 +10,7 @@ add_executable(property_tests
   theorem1_termination.cpp
   exactness.cpp
   certifier_order.cpp
+  apex_maximality.cpp
 )
 target_link_libraries(property_tests PRIVATE
   tents_support tents_certify tents_kernel rapidcheck rapidcheck_gtest GTest::gtest_main)

@@ -43,9 +43,12 @@ struct OwnConeApex {
 OwnConeApex apex_for_own_cone(Pitcher& pitcher, const SpaceMesh& mesh, const ConeField& field,
                               const TentProposal& proposal);
 
-// An upper bound on the intervals the proof visits per tent: a bound tight to a few ulps on
-// short intervals needs a few intervals per level of the 64-level key bisection; beyond
-// this the bound is too loose to prove anything in time and the weaker guarantee is taken.
-inline constexpr int kMaxBoundSteps = 256;
+// An upper bound on the intervals the proof visits per tent. The proof decides one by one
+// the doubles just above the answer that the bound's slack (a few ulps of the slope, for a
+// bound that is tight on short intervals) leaves causal at the bound: slack / (the rate at
+// which the faces outgrow the cone) doubles, typically tens to a few hundred, plus a few
+// intervals per level of the 64-level key bisection. Beyond this the bound is too loose to
+// prove anything in time and the weaker guarantee is taken.
+inline constexpr int kMaxBoundSteps = 1024;
 
 }  // namespace tents

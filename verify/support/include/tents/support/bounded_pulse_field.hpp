@@ -27,24 +27,24 @@ class BoundedPulseField final : public ConeField {
     return Cone::from_slope(slope(t));
   }
 
-  // With f(t) = S0 (1 + A sin(W t)) exactly and f~ its computed value:
-  //  |f~(t) - f(t)| <= e(t) = S0 |A| (u W |t| + u) + 4 u S0 (1 + |A|), u = 2^-52 (the
-  //  rounding of W t moves the argument by u W |t|, sin is within 1 ulp, and four operations);
-  //  max of f on [lo, hi] <= max(f(lo), f(hi)) + (hi - lo)^2 / 8 * max |f''| (linear
+  // With f(t) = S0 (1 + A sin(W t)) exactly, f~ its computed value and u = 2^-53:
+  //  |f~(t) - f(t)| <= e(t) = S0 |A| u W |t| + 4 u S0 (1 + |A|) (the rounding of W t moves
+  //  the argument by u W |t|; sin within one ulp, 2u; A s, 1 + A s and S0 (...) one rounding
+  //  each); max of f on [lo, hi] <= max(f(lo), f(hi)) + (hi - lo)^2 / 8 * max |f''| (linear
   //  interpolation), max |f''| = S0 |A| W^2, and f <= S0 (1 + |A|) everywhere.
   // So max f~ <= min(max(f~(lo), f~(hi)) + curvature, S0 (1 + |A|)) + 2 e; the bound's own
-  // arithmetic is covered by a relative 2^-48 on top.
+  // arithmetic (a handful of roundings of positive terms) is covered by a relative 2^-50.
   std::optional<Cone> loosest_cone(int, std::span<const double>, double lo,
                                    double hi) const override {
     if (!bounded_) return std::nullopt;
-    constexpr double u = 0x1p-52;
+    constexpr double u = 0x1p-53;
     const double amplitude = s0_ * std::fabs(a_);
-    const double error = amplitude * (u * w_ * std::max(std::fabs(lo), std::fabs(hi)) + u) +
-                         4 * u * (s0_ + amplitude);
+    const double error =
+        amplitude * u * w_ * std::max(std::fabs(lo), std::fabs(hi)) + 4 * u * (s0_ + amplitude);
     const double width = hi - lo;
     const double curvature = width * width / 8 * amplitude * w_ * w_;
     const double highest = std::min(std::max(slope(lo), slope(hi)) + curvature, s0_ + amplitude);
-    return Cone::from_slope((highest + 2 * error) * (1 + 0x1p-48));
+    return Cone::from_slope((highest + 2 * error) * (1 + 0x1p-50));
   }
 
   std::string description() const override { return "bounded pulse (test field)"; }
