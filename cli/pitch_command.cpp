@@ -147,9 +147,9 @@ int run_pitch(const PitchArguments& args) {
 
   if (!result.completed) {
     writer->abort();
-    std::cerr << "error: " << args.mesh << ": the front got stuck at vertex " << result.stuck_vertex
-              << " before t = " << args.until
-              << " (no apex above it keeps every new face causal)\n";
+    std::cerr << "error: " << args.mesh << ": the front got stuck before t = " << args.until
+              << " at " << describe_stuck_bases(result)
+              << " (no apex above a stuck base keeps every new face causal)\n";
     return kNotCompleted;
   }
   writer->finish();
@@ -176,6 +176,8 @@ int run_pitch(const PitchArguments& args) {
   report["levels"] = s.levels;
   report["adjustments"] = s.adjustments;
   report["bases_set_aside"] = result.set_aside;  // time-dependent fields: see pitch_slab.hpp
+  // Apexes only a local top (a field without a bound over time): see pitch_slab.hpp.
+  report["apexes_not_proved_largest"] = result.apexes_not_proved_largest;
   report["capped_at_end"] = s.capped;
   report["split_tents"] = s.split_tents;
   report["min_tent_height"] = s.tents ? s.min_height : 0.0;
