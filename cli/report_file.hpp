@@ -9,9 +9,11 @@
 #include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "tents/meshes/spacetime_writer.hpp"
+#include "tents/meshes/temp_files.hpp"
 #include "tents/number/error.hpp"
 
 namespace tents::cli {
@@ -22,6 +24,7 @@ class TempOutput {
     if (path_.empty()) return;
     target_ = output_target(path_);
     temp_ = target_ + ".tents-tmp-" + std::to_string(getpid());
+    registration_.emplace(temp_);
     stream_ = std::make_unique<std::ofstream>(temp_);
     if (!*stream_) throw InputError(path_, 0, "cannot write file");
   }
@@ -49,6 +52,7 @@ class TempOutput {
   std::string path_;    // as given: the name in messages
   std::string target_;  // what the finished file replaces
   std::string temp_;
+  std::optional<TempFileRegistration> registration_;  // a fatal signal removes the file too
   std::unique_ptr<std::ofstream> stream_;
 };
 

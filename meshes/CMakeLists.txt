@@ -10,9 +10,11 @@ add_library(tents_meshes STATIC
   src/xml_scanner.cpp
   src/vtu_reader.cpp
   src/off_obj_reader.cpp
+  src/ply_header.cpp
   src/openmesh_reader.cpp
   src/slope_file.cpp
   src/read_mesh.cpp
+  src/temp_files.cpp
   src/temp_part.cpp
   src/spacetime_writer.cpp
   src/gmsh_writer.cpp

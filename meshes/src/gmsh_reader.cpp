@@ -105,6 +105,7 @@ struct GmshContent {
   int top_dimension = 0;
   bool has_nodes = false;
   bool has_elements = false;
+  long elements_line = 0;  // the $Elements line
   std::vector<View> node_views;
   std::vector<View> element_views;
 };
@@ -132,6 +133,7 @@ class GmshParser {
       } else if (section == "$Elements") {
         if (content_.has_elements) scan_.fail("more than one $Elements section");
         content_.has_elements = true;
+        content_.elements_line = scan_.line();
         version_ == Version::v2 ? parse_elements_v2() : parse_elements_v41();
       } else if (section == "$NodeData") {
         // "speed" and "metric" complete the cone where a slope alone cannot hold it exactly
@@ -207,6 +209,12 @@ class GmshParser {
     return detail::parse_count(token, what, file(), scan_.line());
   }
 
+  // On a header line: `count` entries of at least `min_bytes` each must fit in the rest of
+  // the file before any is read (a lying header costs nothing).
+  void require_room(std::size_t count, std::size_t min_bytes, const char* what) {
+    detail::ByteBudget(scan_.bytes_left()).take(count, min_bytes, what, file(), scan_.line());
+  }
+
   long long tag(std::string_view token, const char* what) {
     return detail::parse_integer(token, what, 1, std::numeric_limits<long long>::max(), file(),
                                  scan_.line());
@@ -239,6 +247,7 @@ class GmshParser {
   void parse_nodes_v2() {
     expect_tokens(1, "the number of nodes", "$Nodes");
     const std::size_t n = count(scan_.tokens()[0], "number of nodes");
+    require_room(n, 8, "nodes");  // tag x y z
     reserve_nodes(n);
     for (std::size_t i = 0; i < n; ++i) {
       entry_line("$Nodes");
@@ -254,6 +263,10 @@ class GmshParser {
     expect_tokens(4, "'numEntityBlocks numNodes minNodeTag maxNodeTag'", "$Nodes");
     const std::size_t blocks = count(scan_.tokens()[0], "number of entity blocks");
     const std::size_t total = count(scan_.tokens()[1], "number of nodes");
+    // A block header has 4 numbers; a node a tag line and a line of 3 coordinates.
+    detail::ByteBudget budget(scan_.bytes_left());
+    budget.take(blocks, 8, "node blocks", file(), scan_.line());
+    budget.take(total, 8, "nodes", file(), scan_.line());
     reserve_nodes(total);
     std::vector<long long> block_tags;
     for (std::size_t block = 0; block < blocks; ++block) {
@@ -264,6 +277,7 @@ class GmshParser {
       const auto parametric =
           detail::parse_integer(header[2], "parametric flag", 0, 1, file(), scan_.line());
       const std::size_t in_block = count(header[3], "number of nodes in block");
+      require_room(in_block, 8, "nodes");
       const std::size_t coordinates = 3 + (parametric ? static_cast<std::size_t>(entity_dim) : 0);
       block_tags.clear();
       block_tags.reserve(capped_reserve(in_block));
@@ -321,6 +335,7 @@ class GmshParser {
   void parse_elements_v2() {
     expect_tokens(1, "the number of elements", "$Elements");
     const std::size_t n = count(scan_.tokens()[0], "number of elements");
+    require_room(n, 6, "elements");  // tag type numTags at least
     for (std::size_t i = 0; i < n; ++i) {
       entry_line("$Elements");
       const auto& tokens = scan_.tokens();
@@ -340,6 +355,10 @@ class GmshParser {
     expect_tokens(4, "'numEntityBlocks numElements minElementTag maxElementTag'", "$Elements");
     const std::size_t blocks = count(scan_.tokens()[0], "number of entity blocks");
     const std::size_t total = count(scan_.tokens()[1], "number of elements");
+    // A block header has 4 numbers, an element a tag and at least one node.
+    detail::ByteBudget budget(scan_.bytes_left());
+    budget.take(blocks, 8, "element blocks", file(), scan_.line());
+    budget.take(total, 4, "elements", file(), scan_.line());
     std::size_t seen = 0;
     for (std::size_t block = 0; block < blocks; ++block) {
       expect_tokens(4, "'entityDim entityTag elementType numElementsInBlock'", "$Elements");
@@ -347,6 +366,7 @@ class GmshParser {
       const long long type =
           detail::parse_integer(header[2], "element type", 1, 1000000, file(), scan_.line());
       const std::size_t in_block = count(header[3], "number of elements in block");
+      require_room(in_block, 4, "elements");
       for (std::size_t i = 0; i < in_block; ++i) {
         entry_line("$Elements");
         add_element(tag(scan_.tokens()[0], "element tag"), type, 1);
@@ -370,6 +390,7 @@ class GmshParser {
     view.line = scan_.line();
     expect_tokens(1, "the number of string tags", section);
     const std::size_t strings = count(scan_.tokens()[0], "number of string tags");
+    require_room(strings, 2, "string tags");
     for (std::size_t i = 0; i < strings; ++i) {
       scan_.expect_line(section);
       if (i == 0) {
@@ -386,9 +407,11 @@ class GmshParser {
     }
     expect_tokens(1, "the number of real tags", section);
     const std::size_t reals = count(scan_.tokens()[0], "number of real tags");
+    require_room(reals, 2, "real tags");
     for (std::size_t i = 0; i < reals; ++i) scan_.expect_line(section);
     expect_tokens(1, "the number of integer tags", section);
     const std::size_t integers = count(scan_.tokens()[0], "number of integer tags");
+    require_room(integers, 2, "integer tags");
     if (integers < 3) scan_.fail("expected at least 3 integer tags in " + std::string(section));
     std::size_t components = 0;
     std::size_t entries = 0;
@@ -404,6 +427,7 @@ class GmshParser {
                  std::to_string(components));
     }
     view.components = components;
+    require_room(entries, 2 * (components + 1), "entries");
     for (std::size_t i = 0; i < entries; ++i) {
       entry_line(section);
       if (scan_.tokens().size() != components + 1) {
@@ -566,7 +590,7 @@ SpaceMeshData read_space_gmsh(std::istream& in, const std::string& name) {
   mesh.file = name;
   const int dimension = content.top_dimension;
   if (dimension == 0) {
-    throw InputError(name, 0, "no line, triangle or tetrahedron elements");
+    throw InputError(name, content.elements_line, "no line, triangle or tetrahedron elements");
   }
   check_top_dimension(content, name, std::to_string(dimension) + "D space");
   mesh.dimension = dimension;
@@ -595,7 +619,7 @@ SpaceTimeMeshData read_spacetime_gmsh(std::istream& in, const std::string& name)
   mesh.file = name;
   const int top = content.top_dimension;
   if (top < 2) {
-    throw InputError(name, 0,
+    throw InputError(name, content.elements_line,
                      "no triangles (1D x TIME) or tetrahedra (2D x TIME) in this space-time mesh");
   }
   const int n = top - 1;
@@ -617,7 +641,8 @@ SpaceTimeMeshData read_spacetime_gmsh(std::istream& in, const std::string& name)
   mesh.slopes = node_slopes(content, name);
   mesh.metrics = node_metrics(content, n, name);
   if (mesh.metrics && !mesh.slopes) {
-    throw InputError(name, 0, "$NodeData \"metric\" without a \"slope\" view");
+    const View* metric = single_view(content.node_views, "metric", name, "$NodeData");
+    throw InputError(name, metric->line, "$NodeData \"metric\" without a \"slope\" view");
   }
 
   if (const View* view = single_view(content.element_views, "tent", name, "$ElementData")) {

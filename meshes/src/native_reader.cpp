@@ -68,9 +68,17 @@ class NativeParser {
     }
   }
 
+  // Called on the section's keyword line: `count` lines of `per_line` tokens must fit in the
+  // rest of the file before anything is reserved for them.
+  void require_room(std::size_t count, std::size_t per_line, const char* section) {
+    detail::ByteBudget(scan_.bytes_left())
+        .take(count, 2 * per_line, section, scan_.name(), scan_.line());
+  }
+
   // Reads `count` lines of `per_line` numbers each.
   void numbers(std::size_t count, std::size_t per_line, const char* what, const char* section,
                std::vector<Rational>* out, std::vector<long>* lines) {
+    require_room(count, per_line, section);
     out->reserve(detail::capped_reserve(count) * per_line);
     if (lines != nullptr) lines->reserve(detail::capped_reserve(count));
     for (std::size_t i = 0; i < count; ++i) {
@@ -90,13 +98,17 @@ class NativeParser {
   void vertices(std::size_t per_line, std::vector<Rational>* coordinates,
                 std::vector<long>* lines) {
     const std::size_t count = keyword("vertices");
+    require_room(count, per_line, "vertices");
     if (count > static_cast<std::size_t>(detail::kMaxVertices)) scan_.fail("too many vertices");
     numbers(count, per_line, "coordinate", "vertices", coordinates, lines);
   }
 
-  void simplices(std::size_t per_line, std::size_t vertex_count, std::vector<int>* ids,
-                 std::vector<long>* lines) {
+  // `at_least_one`: a space mesh without simplices has nothing to pitch on.
+  void simplices(std::size_t per_line, std::size_t vertex_count, bool at_least_one,
+                 std::vector<int>* ids, std::vector<long>* lines) {
     const std::size_t count = keyword("simplices");
+    if (at_least_one && count == 0) scan_.fail("the mesh has no simplices");
+    require_room(count, per_line, "simplices");
     ids->reserve(detail::capped_reserve(count) * per_line);
     lines->reserve(detail::capped_reserve(count));
     for (std::size_t i = 0; i < count; ++i) {
@@ -138,6 +150,7 @@ class NativeParser {
 
   std::vector<long> tents(std::size_t simplex_count) {
     check_count(count_after_keyword(), simplex_count, "simplices");
+    require_room(simplex_count, 1, "tents");
     std::vector<long> ids;
     ids.reserve(detail::capped_reserve(simplex_count));
     for (std::size_t i = 0; i < simplex_count; ++i) {
@@ -165,6 +178,8 @@ class NativeParser {
     if (section) scan_.fail("section '" + std::string(scan_.tokens().front()) + "' appears twice");
   }
 
+  long line() const { return scan_.line(); }
+
   [[noreturn]] void unknown_section(const std::string& keyword, const char* expected) {
     scan_.fail("unknown section " + detail::quoted(keyword) + " (expected " + expected + ")");
   }
@@ -183,11 +198,12 @@ SpaceMeshData read_space_native(std::istream& in, const std::string& name) {
   mesh.dimension = parser.dimension();
   const auto n = static_cast<std::size_t>(mesh.dimension);
   parser.vertices(n, &mesh.coordinates, &mesh.vertex_lines);
-  parser.simplices(n + 1, mesh.vertex_count(), &mesh.simplices, &mesh.simplex_lines);
+  parser.simplices(n + 1, mesh.vertex_count(), true, &mesh.simplices, &mesh.simplex_lines);
   std::string keyword;
   while (parser.next_section(&keyword)) {
     if (keyword == "times") {
       parser.once(mesh.times);
+      mesh.times_line = parser.line();
       parser.check_count(parser.count_after_keyword(), mesh.vertex_count(), "vertices");
       std::vector<Rational> times;
       parser.numbers(mesh.vertex_count(), 1, "time", "times", &times, nullptr);
@@ -210,7 +226,7 @@ SpaceTimeMeshData read_spacetime_native(std::istream& in, const std::string& nam
   mesh.space_dimension = parser.dimension();
   const auto n = static_cast<std::size_t>(mesh.space_dimension);
   parser.vertices(n + 1, &mesh.coordinates, &mesh.vertex_lines);
-  parser.simplices(n + 2, mesh.vertex_count(), &mesh.simplices, &mesh.simplex_lines);
+  parser.simplices(n + 2, mesh.vertex_count(), false, &mesh.simplices, &mesh.simplex_lines);
   std::string keyword;
   while (parser.next_section(&keyword)) {
     if (keyword == "slopes") {

@@ -85,6 +85,28 @@ std::size_t parse_count(std::string_view token, std::string_view what, const std
       parse_integer(token, what, 0, std::numeric_limits<long long>::max(), file, line));
 }
 
+ByteBudget::ByteBudget(std::optional<std::uintmax_t> bytes_left, bool text)
+    : bytes_left_(bytes_left) {
+  if (bytes_left_) {
+    const bool spare = text && *bytes_left_ < std::numeric_limits<std::uintmax_t>::max();
+    room_ = *bytes_left_ + (spare ? 1 : 0);
+  }
+}
+
+void ByteBudget::take(std::uintmax_t count, std::uintmax_t min_bytes, std::string_view what,
+                      const std::string& file, long line) {
+  if (!bytes_left_ || min_bytes == 0) return;
+  const std::uintmax_t fits = room_ / min_bytes;
+  if (count > fits) {
+    throw InputError(file, line,
+                     "header announces " + std::to_string(count) + " " + std::string(what) +
+                         ", but the rest of the file (" + std::to_string(*bytes_left_) +
+                         " bytes) holds at most " + std::to_string(fits) + " (at least " +
+                         std::to_string(min_bytes) + " bytes each)");
+  }
+  room_ -= count * min_bytes;
+}
+
 void require_positive_slope(const Rational& slope, const std::string& file, long line) {
   if (slope <= 0) throw InputError(file, line, "slope must be positive");
 }

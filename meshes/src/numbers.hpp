@@ -2,6 +2,8 @@
 // Turning one token into an exact number or an integer, with short specific messages
 // ("not a number: 'abc'", "NaN is not a coordinate"). Shared by all text readers.
 
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -31,6 +33,27 @@ constexpr std::size_t kMaxReserve = std::size_t{1} << 20;
 inline std::size_t capped_reserve(std::size_t count) {
   return count < kMaxReserve ? count : kMaxReserve;
 }
+
+// What the rest of a file can hold: a header's count is refused before anything is read or
+// allocated for it when its items cannot fit in the bytes that follow, so that a lying
+// header costs milliseconds and no memory. Each item needs at least `min_bytes` (a text item
+// of k tokens: 2k, its tokens and their separators). Items taken from one budget share it
+// (OFF vertices, then faces). Unknown sizes (pipes) check nothing.
+class ByteBudget {
+ public:
+  // `text`: the last item needs no separator after it (binary data has no separators).
+  explicit ByteBudget(std::optional<std::uintmax_t> bytes_left, bool text = true);
+  // Throws InputError(file, line, "header announces COUNT WHAT, but ...") when the items do
+  // not fit; otherwise takes their room from the budget.
+  void take(std::uintmax_t count, std::uintmax_t min_bytes, std::string_view what,
+            const std::string& file, long line);
+
+ private:
+  std::optional<std::uintmax_t> bytes_left_;
+  // Room for the items: in text, one byte more than is left, since the last item needs no
+  // separator after it.
+  std::uintmax_t room_ = 0;
+};
 
 // Vertex ids are stored as int: larger meshes are rejected up front.
 constexpr long long kMaxVertices = 2147483647;

@@ -68,7 +68,12 @@ SpaceMeshData read_space_off(std::istream& in, const std::string& name) {
       detail::parse_count(counts[first_count], "vertex count", name, scan.line());
   const std::size_t faces =
       detail::parse_count(counts[first_count + 1], "face count", name, scan.line());
+  // A vertex line has 3 coordinates, a face line a size and 3 indices.
+  detail::ByteBudget budget(scan.bytes_left());
+  budget.take(vertices, 6, "vertices", name, scan.line());
+  budget.take(faces, 8, "faces", name, scan.line());
   if (vertices > static_cast<std::size_t>(detail::kMaxVertices)) scan.fail("too many vertices");
+  if (faces == 0) scan.fail("the mesh has no faces");
   mesh.coordinates.reserve(2 * detail::capped_reserve(vertices));
   mesh.vertex_lines.reserve(detail::capped_reserve(vertices));
   for (std::size_t i = 0; i < vertices; ++i) {
@@ -126,6 +131,7 @@ SpaceMeshData read_space_obj(std::istream& in, const std::string& name) {
     }
     // Normals, texture coordinates, groups, materials, lines and points carry nothing we use.
   }
+  if (mesh.simplex_lines.empty()) scan.fail("the mesh has no faces ('f' lines)");
   mesh.simplices.reserve(corners.size());
   for (std::size_t i = 0; i < corners.size(); ++i) {
     if (corners[i] >= static_cast<long long>(mesh.vertex_count())) {

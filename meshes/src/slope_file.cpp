@@ -1,5 +1,6 @@
 // Per-vertex slope files: one exact number per line, in the mesh's vertex order.
 
+#include <algorithm>
 #include <fstream>
 
 #include "numbers.hpp"
@@ -13,7 +14,11 @@ std::vector<Rational> read_slope_stream(std::istream& in, const std::string& nam
                                         std::size_t expected_count) {
   detail::TextScanner scan(in, name, true);
   std::vector<Rational> slopes;
-  slopes.reserve(detail::capped_reserve(expected_count));
+  // The count comes from the mesh, not from this file: a short file is reported where it
+  // ends, but nothing is reserved beyond what its bytes can hold.
+  const auto left = scan.bytes_left();
+  const std::size_t can_hold = left ? static_cast<std::size_t>(*left / 2 + 1) : expected_count;
+  slopes.reserve(detail::capped_reserve(std::min(expected_count, can_hold)));
   while (scan.next_line()) {
     if (scan.tokens().size() != 1) {
       scan.fail("expected one slope per line, got " + std::to_string(scan.tokens().size()) +

@@ -63,6 +63,7 @@ class StreamingWriter : public SpaceTimeWriter {
   std::string path_;    // as given: the name in messages
   std::string target_;  // what the finished file replaces (output_target)
   std::string assembly_path_;
+  TempFileRegistration assembly_registration_{assembly_path_};  // see temp_files.hpp
   int space_dimension_;
   std::vector<std::unique_ptr<TempPart>> parts_;
   long vertex_count_ = 0;

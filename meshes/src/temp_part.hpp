@@ -1,10 +1,12 @@
 #pragma once
 // A temporary file beside an output file that collects one part of it (vertex lines,
 // simplex lines, ...), so that memory stays bounded while a mesh streams out. The file is
-// removed when the part is destroyed.
+// removed when the part is destroyed, and by a fatal signal (temp_files.hpp).
 
 #include <fstream>
 #include <string>
+
+#include "tents/meshes/temp_files.hpp"
 
 namespace tents::detail {
 
@@ -28,6 +30,7 @@ class TempPart {
  private:
   std::string path_;
   std::string output_;
+  TempFileRegistration registration_{path_};  // a fatal signal removes the file too
   std::ofstream stream_;
 };
 

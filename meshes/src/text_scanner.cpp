@@ -12,7 +12,32 @@ bool is_blank(char c) {
 }  // namespace
 
 TextScanner::TextScanner(std::istream& in, std::string name, bool hash_comments)
-    : in_(in), name_(std::move(name)), hash_comments_(hash_comments) {}
+    : in_(in), name_(std::move(name)), hash_comments_(hash_comments) {
+  size_ = stream_size(in_);
+}
+
+std::optional<std::uintmax_t> stream_size(std::istream& in) {
+  std::streambuf* buffer = in.rdbuf();
+  if (buffer == nullptr) return std::nullopt;
+  const auto start = buffer->pubseekoff(0, std::ios::cur, std::ios::in);
+  if (start == std::streampos(-1)) return std::nullopt;
+  const auto end = buffer->pubseekoff(0, std::ios::end, std::ios::in);
+  if (buffer->pubseekpos(start, std::ios::in) != start || end == std::streampos(-1) ||
+      end < start) {
+    return std::nullopt;
+  }
+  return static_cast<std::uintmax_t>(end - start);
+}
+
+std::optional<std::uintmax_t> TextScanner::bytes_left() const {
+  if (!size_) return std::nullopt;
+  std::uintmax_t left = *size_ > consumed_ ? *size_ - consumed_ : 0;
+  if (next_token_ < tokens_.size()) {
+    const auto offset = static_cast<std::size_t>(tokens_[next_token_].data() - line_.data());
+    left += line_.size() - offset + (line_has_newline_ ? 1 : 0);
+  }
+  return left;
+}
 
 bool TextScanner::load_line() {
   line_.clear();
@@ -23,13 +48,16 @@ bool TextScanner::load_line() {
   int c = buffer->sbumpc();
   if (c == std::char_traits<char>::eof()) return false;
   ++line_number_;
+  ++consumed_;
   while (c != std::char_traits<char>::eof() && c != '\n') {
     if (line_.size() >= kMaxLineLength) {
       fail("line longer than " + std::to_string(kMaxLineLength) + " characters");
     }
     line_.push_back(static_cast<char>(c));
     c = buffer->sbumpc();
+    if (c != std::char_traits<char>::eof()) ++consumed_;
   }
+  line_has_newline_ = c == '\n';
   return true;
 }
 
@@ -98,6 +126,8 @@ std::string_view TextScanner::expect_token(std::string_view context) {
 }
 
 void TextScanner::fail(const std::string& message) const {
+  // Line 0 is for errors that no line of the file causes: nothing read means nothing there.
+  if (line_number_ == 0) throw InputError(name_, 1, "the file is empty (" + message + ")");
   throw InputError(name_, line_number_, message);
 }
 

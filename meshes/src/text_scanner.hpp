@@ -5,12 +5,18 @@
 //  - token mode (next_token): formats where numbers may wrap lines freely (VTK legacy).
 // Tokens are views into the current line: copy them before reading further.
 
+#include <cstdint>
 #include <istream>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 namespace tents::detail {
+
+// The bytes from the stream's position to its end, when the stream can seek (files and
+// strings can; pipes cannot). The position is left where it was.
+std::optional<std::uintmax_t> stream_size(std::istream& in);
 
 class TextScanner {
  public:
@@ -41,6 +47,11 @@ class TextScanner {
   bool peek_token(std::string_view* token);
 
   const std::string& name() const { return name_; }
+  // The bytes of the input not read yet: after the current line in line mode, from the
+  // next token on in token mode. Unknown when the stream cannot tell its size.
+  std::optional<std::uintmax_t> bytes_left() const;
+  // The bytes read so far, up to the end of the current line (its newline included).
+  std::uintmax_t bytes_read() const { return consumed_; }
   // The 1-based number of the current line (0 before the first one).
   long line() const { return line_number_; }
   [[noreturn]] void fail(const std::string& message) const;
@@ -57,6 +68,9 @@ class TextScanner {
   std::vector<std::string_view> tokens_;
   std::size_t next_token_ = 0;
   long line_number_ = 0;
+  std::optional<std::uintmax_t> size_;  // bytes from the starting position to the end
+  std::uintmax_t consumed_ = 0;
+  bool line_has_newline_ = false;
 };
 
 }  // namespace tents::detail

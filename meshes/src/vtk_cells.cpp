@@ -84,7 +84,7 @@ std::vector<std::size_t> assemble_vtk_mesh(VtkPoints&& points, const VtkCells& c
     top = std::max(top, dimension);
   }
   if (top < 2) {
-    throw InputError(file, 0,
+    throw InputError(file, cells.types_line,
                      "no triangles (1D x TIME) or tetrahedra (2D x TIME) in this space-time mesh");
   }
   const long long simplex_type = top == 2 ? 5 : 10;

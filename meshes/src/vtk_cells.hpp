@@ -23,6 +23,7 @@ struct VtkCells {
   std::vector<long> connectivity_lines;
   std::vector<long long> types;
   std::vector<long> type_lines;
+  long types_line = 0;  // where the cell types start (CELL_TYPES, the types DataArray)
 
   std::size_t size() const { return offsets.size() - 1; }
   // The line where cell i starts (0 when unknown).

@@ -121,6 +121,22 @@ class VtkLegacyParser {
     return detail::parse_count(token, "count", file(), scan_.line());
   }
 
+  // After a header's count: `count` items of `tokens` numbers each must fit in the rest of
+  // the file before any is read.
+  void require_room(std::size_t count, std::size_t tokens, const char* what) {
+    detail::ByteBudget(scan_.bytes_left()).take(count, 2 * tokens, what, file(), scan_.line());
+  }
+
+  // count x per_item, refused when it does not fit in a size_t (it could not fit in the
+  // file either).
+  std::size_t product(std::size_t count, std::size_t per_item, const char* what) {
+    if (per_item != 0 && count > std::numeric_limits<std::size_t>::max() / per_item) {
+      scan_.fail("header announces " + std::to_string(count) + " x " + std::to_string(per_item) +
+                 " " + what + ", more than any file holds");
+    }
+    return count * per_item;
+  }
+
   long long integer(const char* context) {
     const std::string_view token = value_token(context);
     return detail::parse_integer(token, "integer", 0, std::numeric_limits<long long>::max(), file(),
@@ -130,6 +146,7 @@ class VtkLegacyParser {
   void points() {
     if (point_count_) scan_.fail("more than one POINTS section");
     const std::size_t n = count("POINTS");
+    require_room(n, 3, "points");
     if (n > static_cast<std::size_t>(detail::kMaxVertices)) scan_.fail("too many points");
     scan_.expect_token("POINTS");  // data type: the values are read exactly whatever it says
     points_.points.reserve(detail::capped_reserve(n));
@@ -151,6 +168,9 @@ class VtkLegacyParser {
     has_cells_ = true;
     const std::size_t first = count("CELLS");
     const std::size_t second = count("CELLS");
+    // Classic: `second` integers in all; VTK 5.x: `first` offsets and `second` ids. Either
+    // way at least the larger count of integers follows.
+    require_room(std::max(first, second), 1, first > second ? "cell offsets" : "cell integers");
     std::string_view next;
     if (scan_.peek_token(&next) && uppercase(next) == "OFFSETS") {
       cells_with_offsets(first, second);
@@ -209,6 +229,8 @@ class VtkLegacyParser {
   void cell_types() {
     if (cell_count_) scan_.fail("more than one CELL_TYPES section");
     const std::size_t n = count("CELL_TYPES");
+    cells_.types_line = scan_.line();
+    require_room(n, 1, "cell types");
     cells_.types.reserve(detail::capped_reserve(n));
     for (std::size_t i = 0; i < n; ++i) {
       cells_.types.push_back(integer("CELL_TYPES"));
@@ -241,25 +263,25 @@ class VtkLegacyParser {
       } else if (keyword == "VECTORS" || keyword == "NORMALS") {
         scan_.next_token(&token);
         skip_words(2, section);
-        skip_values(3 * n, section);
+        skip_values(product(n, 3, "values"), section);
       } else if (keyword == "TENSORS") {
         scan_.next_token(&token);
         skip_words(2, section);
-        skip_values(9 * n, section);
+        skip_values(product(n, 9, "values"), section);
       } else if (keyword == "TEXTURE_COORDINATES") {
         scan_.next_token(&token);
         skip_words(1, section);
         const std::size_t dim = count(section);
         skip_words(1, section);
-        skip_values(dim * n, section);
+        skip_values(product(dim, n, "values"), section);
       } else if (keyword == "COLOR_SCALARS") {
         scan_.next_token(&token);
         skip_words(1, section);
-        skip_values(count(section) * n, section);
+        skip_values(product(count(section), n, "values"), section);
       } else if (keyword == "LOOKUP_TABLE") {
         scan_.next_token(&token);
         skip_words(1, section);
-        skip_values(4 * count(section), section);
+        skip_values(product(count(section), 4, "values"), section);
       } else if (keyword == "GLOBAL_IDS" || keyword == "PEDIGREE_IDS") {
         scan_.next_token(&token);
         skip_words(2, section);
@@ -278,6 +300,7 @@ class VtkLegacyParser {
   }
 
   void skip_values(std::size_t values, const char* section) {
+    require_room(values, 1, "values");
     for (std::size_t i = 0; i < values; ++i) value_token(section);
   }
 
@@ -314,6 +337,7 @@ class VtkLegacyParser {
              std::optional<detail::VtkValues>* out) {
     scan_.expect_token(section);
     const std::size_t arrays = count(section);
+    require_room(arrays, 4, "arrays");  // name components tuples type
     for (std::size_t a = 0; a < arrays; ++a) {
       const std::string name(scan_.expect_token(section));
       if (uppercase(name) == "NULL_ARRAY") continue;
@@ -332,7 +356,7 @@ class VtkLegacyParser {
                   const char* section, const std::vector<std::string>& wanted,
                   std::optional<detail::VtkValues>* out) {
     if (out == nullptr || !is_wanted(name, wanted)) {
-      skip_values(tuples * components, section);
+      skip_values(product(tuples, components, "values"), section);
       return;
     }
     if (components != 1) {
@@ -340,6 +364,7 @@ class VtkLegacyParser {
                  std::to_string(components));
     }
     if (*out) scan_.fail("more than one array " + detail::quoted(name) + " in " + section);
+    require_room(tuples, 1, "values");
     detail::VtkValues array;
     array.values.reserve(detail::capped_reserve(tuples));
     for (std::size_t i = 0; i < tuples; ++i) {

@@ -4,6 +4,7 @@
 // Binary and appended data are rejected: their numbers are not text we can read exactly.
 
 #include <limits>
+#include <map>
 #include <optional>
 #include <vector>
 
@@ -63,6 +64,11 @@ class VtuParser {
     if (point_count_) scan_.fail("more than one Piece is not supported");
     point_count_ = count_attribute(tag, "NumberOfPoints");
     cell_count_ = count_attribute(tag, "NumberOfCells");
+    piece_line_ = tag.line;
+    // A point is 3 numbers; a cell at least an offset and a type.
+    detail::ByteBudget budget(scan_.bytes_left());
+    budget.take(*point_count_, 6, "points (NumberOfPoints)", file(), tag.line);
+    budget.take(*cell_count_, 4, "cells (NumberOfCells)", file(), tag.line);
     if (*point_count_ > static_cast<std::size_t>(detail::kMaxVertices)) {
       scan_.fail("too many points");
     }
@@ -93,6 +99,7 @@ class VtuParser {
       scan_.fail("DataArray outside a <Piece>");
     }
     if (!tag.self_closing) {
+      array_lines_[parent + "/" + name] = tag.line;
       if (parent == "Points") {
         points(tag);
       } else if (parent == "Cells" && name == "connectivity") {
@@ -177,9 +184,15 @@ class VtuParser {
     *out = std::move(array);
   }
 
-  void check_size(std::size_t got, std::size_t expected, const char* what) {
+  // The line where the array `parent/name` starts (the Piece when there is none).
+  long line_of(const std::string& array) const {
+    const auto found = array_lines_.find(array);
+    return found == array_lines_.end() ? piece_line_ : found->second;
+  }
+
+  void check_size(std::size_t got, std::size_t expected, const char* what, long line) {
     if (got != expected) {
-      throw InputError(file(), 0,
+      throw InputError(file(), line,
                        std::string(what) + " has " + std::to_string(got) + " values, expected " +
                            std::to_string(expected));
     }
@@ -191,29 +204,35 @@ class VtuParser {
     if (!has_connectivity_ || !has_offsets_ || !has_types_) {
       scan_.fail("<Cells> needs connectivity, offsets and types arrays");
     }
-    check_size(offsets_.size(), *cell_count_, "Cells offsets");
-    check_size(cells_.types.size(), *cell_count_, "Cells types");
+    const long offsets_line = line_of("Cells/offsets");
+    check_size(offsets_.size(), *cell_count_, "Cells offsets", offsets_line);
+    check_size(cells_.types.size(), *cell_count_, "Cells types", line_of("Cells/types"));
     // VTU offsets are the cell ends; VtkCells wants the starts too.
     for (const long long end : offsets_) {
       const auto offset = static_cast<std::size_t>(end);
       if (offset < cells_.offsets.back() || offset > cells_.connectivity.size()) {
-        throw InputError(file(), 0, "Cells offsets must increase up to the connectivity size");
+        throw InputError(file(), offsets_line,
+                         "Cells offsets must increase up to the connectivity size");
       }
       cells_.offsets.push_back(offset);
     }
     if (cells_.offsets.back() != cells_.connectivity.size()) {
-      throw InputError(file(), 0, "the last offset must equal the connectivity size");
+      throw InputError(file(), offsets_line, "the last offset must equal the connectivity size");
     }
+    cells_.types_line = line_of("Cells/types");
     SpaceTimeMeshData mesh;
     const auto kept = detail::assemble_vtk_mesh(std::move(points_), cells_, file(), &mesh);
     if (slopes_) {
-      check_size(slopes_->values.size(), *point_count_, "PointData \"slope\"");
+      check_size(slopes_->values.size(), *point_count_, "PointData \"slope\"",
+                 line_of("PointData/slope"));
       mesh.slopes = detail::vtk_slopes(std::move(*slopes_), file());
     }
     if (speeds_) {
       // slope / speed exactly: a wave-speed slope 1/3 is stored as slope 1, speed 3.
-      if (!mesh.slopes) throw InputError(file(), 0, "PointData \"speed\" without \"slope\"");
-      check_size(speeds_->values.size(), *point_count_, "PointData \"speed\"");
+      const long speed_line = line_of("PointData/speed");
+      if (!mesh.slopes)
+        throw InputError(file(), speed_line, "PointData \"speed\" without \"slope\"");
+      check_size(speeds_->values.size(), *point_count_, "PointData \"speed\"", speed_line);
       for (std::size_t i = 0; i < speeds_->values.size(); ++i) {
         if (speeds_->values[i] <= 0) {
           throw InputError(file(), speeds_->lines[i], "speed must be positive");
@@ -224,18 +243,24 @@ class VtuParser {
     if (metrics_) {
       const int n = mesh.space_dimension;
       const auto packed = static_cast<std::size_t>(n * (n + 1) / 2);
-      if (!mesh.slopes) throw InputError(file(), 0, "PointData \"metric\" without \"slope\"");
+      const long metric_line = line_of("PointData/metric");
+      if (!mesh.slopes) {
+        throw InputError(file(), metric_line, "PointData \"metric\" without \"slope\"");
+      }
       if (metric_components_ != packed) {
-        throw InputError(file(), 0,
+        throw InputError(file(), metric_line,
                          "PointData \"metric\" has " + std::to_string(metric_components_) +
                              " components; a " + std::to_string(n) + "D metric has " +
                              std::to_string(packed));
       }
-      check_size(metrics_->values.size(), *point_count_ * packed, "PointData \"metric\"");
+      check_size(metrics_->values.size(), *point_count_ * packed, "PointData \"metric\"",
+                 metric_line);
       mesh.metrics = std::move(metrics_->values);
     }
     if (tents_) {
-      check_size(tents_->values.size(), *cell_count_, "CellData \"tent\"");
+      check_size(
+          tents_->values.size(), *cell_count_, "CellData \"tent\"",
+          line_of(array_lines_.count("CellData/tent") ? "CellData/tent" : "CellData/tentnumber"));
       mesh.tents = detail::vtk_tents(*tents_, kept, file());
     }
     return mesh;
@@ -245,6 +270,8 @@ class VtuParser {
   std::vector<std::string> open_;  // the elements enclosing the current position
   std::optional<std::size_t> point_count_;
   std::optional<std::size_t> cell_count_;
+  long piece_line_ = 0;
+  std::map<std::string, long> array_lines_;  // "parent/Name" -> line of its <DataArray>
   detail::VtkPoints points_;
   detail::VtkCells cells_;
   std::vector<long long> offsets_;

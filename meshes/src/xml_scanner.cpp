@@ -3,6 +3,7 @@
 #include <cctype>
 
 #include "tents/number/error.hpp"
+#include "text_scanner.hpp"
 
 namespace tents::detail {
 namespace {
@@ -47,7 +48,13 @@ std::string XmlTag::attribute(const std::string& key, const std::string& fallbac
   return found == attributes.end() ? fallback : found->second;
 }
 
-XmlScanner::XmlScanner(std::istream& in, std::string name) : in_(in), name_(std::move(name)) {}
+XmlScanner::XmlScanner(std::istream& in, std::string name)
+    : in_(in), name_(std::move(name)), size_(stream_size(in)) {}
+
+std::optional<std::uintmax_t> XmlScanner::bytes_left() const {
+  if (!size_) return std::nullopt;
+  return *size_ > consumed_ ? *size_ - consumed_ : 0;
+}
 
 int XmlScanner::peek() {
   return in_.rdbuf() == nullptr ? kEnd : in_.rdbuf()->sgetc();
@@ -55,6 +62,7 @@ int XmlScanner::peek() {
 
 int XmlScanner::get() {
   const int c = in_.rdbuf() == nullptr ? kEnd : in_.rdbuf()->sbumpc();
+  if (c != kEnd) ++consumed_;
   if (c == '\n') ++line_;
   return c;
 }

@@ -5,8 +5,10 @@
 // are tracked for messages. Tag and token sizes are capped so hostile input cannot exhaust
 // memory.
 
+#include <cstdint>
 #include <istream>
 #include <map>
+#include <optional>
 #include <string>
 
 namespace tents::detail {
@@ -37,6 +39,8 @@ class XmlScanner {
 
   const std::string& name() const { return name_; }
   long line() const { return line_; }
+  // The bytes not read yet, when the stream can tell its size (see stream_size).
+  std::optional<std::uintmax_t> bytes_left() const;
   [[noreturn]] void fail(const std::string& message) const;
 
  private:
@@ -48,6 +52,8 @@ class XmlScanner {
   std::istream& in_;
   std::string name_;
   long line_ = 1;
+  std::optional<std::uintmax_t> size_;
+  std::uintmax_t consumed_ = 0;
 };
 
 }  // namespace tents::detail

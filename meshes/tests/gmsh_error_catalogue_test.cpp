@@ -128,6 +128,8 @@ $Nodes
 1 3 1 3
 2 1 0 3
 1 2
+$Padding so that the three announced nodes would fit: the error is the line, not the count
+$EndPadding
 )");
       },
       7, "expected one node tag, got 2 numbers");

@@ -232,15 +232,20 @@ TEST(GmshReaderErrors, NotAGmshFile) {
 
 TEST(GmshReaderErrors, TruncatedNodes) {
   const std::string text = std::string(kSquare22).substr(0, std::string(kSquare22).find("40 0"));
-  expect_input_error([&] { read_text(read_space_gmsh, text); }, 12,
+  // The count is checked against the bytes left first: 5 nodes cannot fit in 33 bytes.
+  expect_input_error([&] { read_text(read_space_gmsh, text); }, 9,
+                     "header announces 5 nodes, but the rest of the file (33 bytes) holds at "
+                     "most 4 (at least 8 bytes each)");
+  // Nodes that fit in the bytes but are not all there: the end of the file is the error.
+  expect_input_error([&] { read_text(read_space_gmsh, text + "\n\n\n\n\n\n\n\n\n"); }, 21,
                      "unexpected end of file in $Nodes");
 }
 
 TEST(GmshReaderErrors, CountLargerThanDataIsAClearErrorNotAnAllocation) {
   std::string text = kSquare22;
   text.replace(text.find("$Nodes\n5\n"), 9, "$Nodes\n999999999999999\n");
-  expect_input_error([&] { read_text(read_space_gmsh, text); }, 15,
-                     "unexpected $EndNodes in $Nodes");
+  expect_input_error([&] { read_text(read_space_gmsh, text); }, 9,
+                     "header announces 999999999999999 nodes, but the rest of the file");
 }
 
 TEST(GmshReaderErrors, NoElementsSection) {
@@ -354,7 +359,7 @@ $Elements
 $EndElements
 )");
       },
-      0, "no triangles (1D x TIME) or tetrahedra (2D x TIME)");
+      9, "no triangles (1D x TIME) or tetrahedra (2D x TIME)");
 }
 
 TEST(GmshSpacetimeReaderErrors, PrismIsNotSupported) {

@@ -51,10 +51,14 @@ TEST(NativeErrorCatalogue, EntryLineWithTheWrongNumberCount) {
 }
 
 TEST(NativeErrorCatalogue, EndOfFileInsideASection) {
-  expect_input_error([] { read_spacetime(kSpacetime + "slopes 3\n1\n"); }, 10,
+  expect_input_error([] { read_spacetime(kSpacetime + "slopes 3\n1\n# padding\n"); }, 11,
                      "unexpected end of file in slopes");
-  expect_input_error([] { read_spacetime(kSpacetime + "tents 1\n"); }, 9,
+  expect_input_error([] { read_spacetime(kSpacetime + "tents 1\n#\n"); }, 10,
                      "unexpected end of file in tents");
+  // Counts the rest of the file cannot hold are refused on their own line.
+  expect_input_error(
+      [] { read_spacetime(kSpacetime + "slopes 3\n1\n"); }, 9,
+      "header announces 3 slopes, but the rest of the file (2 bytes) holds at most 1");
 }
 
 }  // namespace

@@ -145,14 +145,19 @@ TEST(NativeReaderErrors, SlopeMustBePositive) {
 
 TEST(NativeReaderErrors, TruncatedFile) {
   const std::string text = std::string(kSquare).substr(0, std::string(kSquare).find("0 1/3"));
-  expect_input_error([&] { read_text(read_space_native, text); }, 8,
+  expect_input_error([&] { read_text(read_space_native, text); }, 4,
+                     "header announces 4 vertices, but the rest of the file (13 bytes) holds at "
+                     "most 3 (at least 4 bytes each)");
+  expect_input_error([&] { read_text(read_space_native, text + "#\n#\n"); }, 10,
                      "unexpected end of file in vertices");
 }
 
 TEST(NativeReaderErrors, CountLargerThanTheData) {
   expect_input_error(
-      [] { read_text(read_space_native, square_with("vertices 4", "vertices 4000000")); }, 10,
-      "unexpected 'simplices' in section 'vertices'");
+      [] { read_text(read_space_native, square_with("vertices 4", "vertices 4000000")); }, 4,
+      "header announces 4000000 vertices, but the rest of the file (86 bytes) holds at most 21");
+  expect_input_error([] { read_text(read_space_native, square_with("vertices 4", "vertices 5")); },
+                     10, "unexpected 'simplices' in section 'vertices'");
 }
 
 TEST(NativeReaderErrors, TentIdsAreNonNegativeIntegers) {

@@ -36,7 +36,7 @@ TEST(OffErrorCatalogue, OffVariant) {
 }
 
 TEST(OffErrorCatalogue, FaceWithTooFewVertexIndices) {
-  expect_input_error([] { read_off(off_with("3 0 1 2\n", "3 0 1\n")); }, 6,
+  expect_input_error([] { read_off(off_with("3 0 1 2\n", "3 0 1\n# padding\n")); }, 6,
                      "expected 3 vertex indices, got 2");
 }
 
@@ -59,9 +59,9 @@ TEST(OffErrorCatalogue, NonZeroZ) {
 // The OFF reader accepts a file without faces; the mesh it gives is then refused by
 // SpaceMesh::build (the next step of the `off` fuzz target and of `tents pitch`).
 TEST(OffErrorCatalogue, NoFacesIsNoMesh) {
-  const SpaceMeshData data = read_text(read_space_off, "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n");
-  expect_input_error([&] { SpaceMesh::build(data, MeshOptions{}); }, 0,
-                     "the mesh has no triangles");
+  // Refused by the reader, on the line of the counts.
+  expect_input_error([] { read_text(read_space_off, "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n"); }, 2,
+                     "the mesh has no faces");
 }
 
 }  // namespace

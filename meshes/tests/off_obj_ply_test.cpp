@@ -111,26 +111,33 @@ TEST(PlyReader, ThroughOpenMesh) {
   EXPECT_EQ(mesh.coordinates,
             (std::vector<Rational>{q(0), q(0), q(1, 2), q(0), q(1, 2), q(1, 4), q(0), q(1, 4)}));
   EXPECT_EQ(mesh.simplices, (std::vector<int>{0, 1, 2, 0, 2, 3}));
-  EXPECT_EQ(mesh.vertex_lines, (std::vector<long>{0, 0, 0, 0}));
+  // OpenMesh tells no lines: vertices and faces name the header line of their element.
+  EXPECT_EQ(mesh.vertex_lines, (std::vector<long>{3, 3, 3, 3}));
+  EXPECT_EQ(mesh.simplex_lines, (std::vector<long>{7, 7}));
 }
 
 TEST(PlyReaderErrors, ZMustBeZeroAndOnlyTriangles) {
   ScratchDir dir;
   std::string lifted = kPly;
   lifted.replace(lifted.find("0 0.25 0\n"), 9, "0 0.25 1\n");
-  expect_input_error([&] { read_space_mesh(dir.write("lifted.ply", lifted)); }, 0,
-                     "z = 1 must be 0 in a 2D mesh");
+  expect_input_error([&] { read_space_mesh(dir.write("lifted.ply", lifted)); }, 3,
+                     "vertex 3: z = 1 must be 0 in a 2D mesh");
   std::string quad = kPly;
   quad.replace(quad.find("element face 2"), 14, "element face 1");
   quad.replace(quad.find("3 0 1 2\n3 0 2 3\n"), 16, "4 0 1 2 3\n");
-  expect_input_error([&] { read_space_mesh(dir.write("quad.ply", quad)); }, 0,
-                     "only triangles are supported");
+  expect_input_error([&] { read_space_mesh(dir.write("quad.ply", quad)); }, 7,
+                     "face 0 has 4 vertices: only triangles are supported");
 }
 
 TEST(PlyReaderErrors, GarbageIsACleanError) {
   ScratchDir dir;
-  expect_input_error([&] { read_space_mesh(dir.write("garbage.ply", "ply\nnonsense\n")); }, 0,
-                     "OpenMesh cannot read this file");
+  expect_input_error([&] { read_space_mesh(dir.write("garbage.ply", "ply\nnonsense\n")); }, 2,
+                     "unexpected line in the PLY header: 'nonsense'");
+  // A header OpenMesh accepts with data it cannot read.
+  std::string bad = kPly;
+  bad.replace(bad.find("3 0 1 2\n"), 8, "x y z w\n");
+  expect_input_error([&] { read_space_mesh(dir.write("bad-data.ply", bad)); }, 7,
+                     "OpenMesh changed the mesh while reading it");
 }
 
 }  // namespace

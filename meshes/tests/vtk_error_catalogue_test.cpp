@@ -86,7 +86,8 @@ TEST(VtkLegacyErrorCatalogue, MissingSection) {
 }
 
 TEST(VtkLegacyErrorCatalogue, TooManyPoints) {
-  expect_input_error([] { read(kHeader + "POINTS 2147483648 double\n"); }, 5, "too many points");
+  expect_input_error([] { read(kHeader + "POINTS 2147483648 double\n"); }, 5,
+                     "header announces 2147483648 points, but the rest of the file (7 bytes)");
 }
 
 // A keyword where a value should be: the header announced more values than the section holds.
@@ -116,13 +117,14 @@ TEST(VtkLegacyErrorCatalogue, EndOfFileInsideASection) {
                      "unexpected end of file in the VTK header");
   expect_input_error([] { read("# vtk DataFile Version 3.0\ncatalogue\nASCII\n"); }, 3,
                      "unexpected end of file in the VTK header");
-  expect_input_error([] { read(kHeader + kPoints + "CELLS 1 4\n3 0 1\n"); }, 8,
+  // Trailing blanks so that the announced values would fit: the end of the file is the error.
+  expect_input_error([] { read(kHeader + kPoints + "CELLS 1 4\n3 0 1  \n"); }, 8,
                      "unexpected end of file in CELLS");
   expect_input_error([] { read(kHeader + kPoints + "CELLS 2 3\nOFFSETS vtktypeint64\n0\n"); }, 9,
                      "unexpected end of file in OFFSETS");
   expect_input_error(
-      [] { read(kMesh + "POINT_DATA 3\nSCALARS slope double\nLOOKUP_TABLE default\n1 1\n"); }, 14,
-      "unexpected end of file in POINT_DATA");
+      [] { read(kMesh + "POINT_DATA 3\nSCALARS slope double\nLOOKUP_TABLE default\n1 1   \n"); },
+      14, "unexpected end of file in POINT_DATA");
   expect_input_error([] { read(kMesh + "CELL_DATA 1\nSCALARS tent int\n"); }, 12,
                      "unexpected end of file in CELL_DATA");
   expect_input_error([] { read(kMesh + "FIELD FieldData\n"); }, 11,

@@ -150,7 +150,7 @@ TEST(VtkLegacyReaderErrors, TruncatedPoints) {
 TEST(VtkLegacyReaderErrors, HugeCountGivesEndOfFileNotAnAllocation) {
   expect_input_error(
       [] { read_text(read_spacetime_vtk_legacy, ngstents_with("POINTS 5", "POINTS 2000000000")); },
-      10, "unexpected CELLS in POINTS");
+      5, "header announces 2000000000 points, but the rest of the file");
 }
 
 TEST(VtkLegacyReaderErrors, CellsSizeMismatch) {

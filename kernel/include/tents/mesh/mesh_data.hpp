@@ -21,6 +21,7 @@ struct SpaceMeshData {
   std::vector<long> vertex_lines;               // source line of each vertex (0 if none)
   std::vector<long> simplex_lines;              // source line of each simplex (0 if none)
   std::optional<std::vector<Rational>> times;   // non-flat initial front, one per vertex
+  long times_line = 0;                          // where the times section starts (0 if none)
   std::optional<std::vector<Rational>> slopes;  // per-vertex slope, one per vertex
 
   std::size_t vertex_count() const { return vertex_lines.size(); }
