@@ -19,6 +19,9 @@ if(TENTS_BUILD_TESTS)
   add_test(NAME cli.pitch_certifies COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_pitch_certify_test.sh
                                             $<TARGET_FILE:tents> ${PROJECT_SOURCE_DIR}/meshes/data)
   set_tests_properties(cli.pitch_certifies PROPERTIES LABELS cli)
+  add_test(NAME cli.cleanup COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_cleanup_test.sh
+                                    $<TARGET_FILE:tents> ${PROJECT_SOURCE_DIR}/meshes/generate_lattice.py)
+  set_tests_properties(cli.cleanup PROPERTIES LABELS cli)
 endif()
 if(TENTS_BUILD_TESTS)
   # The failures that no input provokes on purpose (out of memory, a bug) are shown here.

@@ -7,6 +7,7 @@
 #include "exit_codes.hpp"
 #include "pitch_command.hpp"
 #include "run_guarded.hpp"
+#include "tents/meshes/temp_files.hpp"
 #include "version.hpp"
 
 namespace {
@@ -50,5 +51,8 @@ int run(int argc, char** argv) {
 // Everything runs under the guard, the construction of the command line included: no
 // exception escapes main (that would abort with no `error:` line).
 int main(int argc, char** argv) {
+  // SIGINT, SIGTERM, ... remove the temporary parts of the outputs before the program dies
+  // (no destructor runs then); every other path removes them through their owners.
+  tents::install_temp_file_cleanup();
   return tents::cli::run_guarded([&] { return run(argc, argv); }, std::cerr);
 }

@@ -1,8 +1,11 @@
 #include "pitch_command.hpp"
 
+#include <unistd.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -30,6 +33,7 @@ struct PitchArguments {
   std::string until;
   std::string output;
   std::string start = "0";
+  bool start_given = false;  // --start on the command line (a times section excludes it)
   std::string heuristic = "lowest-apex";
   std::string report;
   std::string tents_file;
@@ -107,9 +111,66 @@ SpaceMesh build_space_mesh(const SpaceMeshData& data, bool allow_non_acute) {
   }
 }
 
+// Every output is checked before any work, so that an unusable path costs no pitch and
+// leaves no finished mesh behind: the file it replaces (through symbolic links) is not a
+// directory, and its directory exists and is writable. Two outputs naming the same file
+// would overwrite each other.
+void check_outputs(const std::vector<std::pair<const char*, std::string>>& outputs) {
+  namespace fs = std::filesystem;
+  std::vector<std::pair<const char*, fs::path>> seen;
+  for (const auto& [option, path] : outputs) {
+    if (path.empty()) continue;
+    const fs::path target(output_target(path));
+    std::error_code error;
+    if (fs::is_directory(target, error)) {
+      throw InputError(path, 0, std::string("the ") + option + " output is a directory");
+    }
+    const fs::path directory = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+    if (!fs::is_directory(directory, error)) {
+      throw InputError(path, 0,
+                       std::string("cannot write the ") + option + " output: the directory " +
+                           directory.string() + " does not exist");
+    }
+    if (access(directory.c_str(), W_OK | X_OK) != 0) {
+      throw InputError(path, 0,
+                       std::string("cannot write the ") + option + " output: the directory " +
+                           directory.string() + " is not writable");
+    }
+    const fs::path canonical = fs::weakly_canonical(target, error);
+    for (const auto& [other_option, other] : seen) {
+      if (!error && canonical == other) {
+        throw InputError(path, 0,
+                         std::string(option) + " and " + other_option + " name the same file");
+      }
+    }
+    seen.emplace_back(option, canonical);
+  }
+}
+
+// A flat front from which no vertex can rise by one double: the kernel found no apex above
+// any base, and from a flat front every base can rise by some real amount (its faces are
+// flat and its cone is open), so it is the doubles that cannot hold the slab there.
+[[noreturn]] void unrepresentable_slab(const PitchArguments& args, double start, double end) {
+  const double ulp = std::nextafter(start, end) - start;
+  std::ostringstream message;
+  message << "the slab from t = " << args.start << " to t = " << args.until
+          << " cannot be represented in doubles: no vertex of the initial front can rise by "
+             "one ulp (at t = "
+          << start << " one ulp is " << ulp
+          << ", more than slope x edge length at every base); use a larger slope or a start "
+             "time nearer 0";
+  throw InputError(args.mesh, 0, message.str());
+}
+
 int run_pitch(const PitchArguments& args) {
   const auto started = std::chrono::steady_clock::now();
+  check_outputs({{"-o", args.output}, {"--report", args.report}, {"--tents", args.tents_file}});
   const SpaceMeshData data = read_space_mesh(args.mesh);
+  if (data.times && args.start_given) {
+    throw InputError(args.mesh, data.times_line,
+                     "the mesh has a 'times' section (its initial front): --start would be "
+                     "ignored; drop --start or the section");
+  }
   const SpaceMesh mesh = build_space_mesh(data, args.allow_non_acute);
   const auto heuristic = heuristic_from_name(args.heuristic);
   if (!heuristic) {
@@ -136,6 +197,8 @@ int run_pitch(const PitchArguments& args) {
 
   auto writer = make_spacetime_writer(args.output, mesh.dimension());
   TempOutput tents_output(args.tents_file);
+  // Opened before pitching too: a report that cannot be written stops the run here.
+  TempOutput report_output(args.report);
   Progress progress(args.quiet);
   WriterSink sink(*writer, tents_output.stream(), mesh.dimension(), progress);
   filter_stats() = {};
@@ -145,6 +208,10 @@ int run_pitch(const PitchArguments& args) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   const FilterStats filter = filter_stats();
 
+  if (!result.completed && result.stats.tents == 0 && times.empty()) {
+    writer->abort();
+    unrepresentable_slab(args, start, options.end_time);
+  }
   if (!result.completed) {
     writer->abort();
     std::cerr << "error: " << args.mesh << ": the front got stuck at vertex " << result.stuck_vertex
@@ -159,7 +226,16 @@ int run_pitch(const PitchArguments& args) {
   const PitchStats& s = result.stats;
   int active = 0;
   for (int v = 0; v < mesh.vertex_count(); ++v) active += mesh.active(v) ? 1 : 0;
-  const double slab = options.end_time - start;
+  // The time the vertices cover: T - start each for a flat front, T - t0(v) for a front from
+  // the mesh's times section.
+  double vertex_time = 0.0;
+  if (times.empty()) {
+    vertex_time = active * (options.end_time - start);
+  } else {
+    for (int v = 0; v < mesh.vertex_count(); ++v) {
+      if (mesh.active(v)) vertex_time += options.end_time - times[v];
+    }
+  }
   report["mesh"] = args.mesh;
   report["output"] = args.output;
   report["dimension"] = mesh.dimension();
@@ -180,8 +256,7 @@ int run_pitch(const PitchArguments& args) {
   report["split_tents"] = s.split_tents;
   report["min_tent_height"] = s.tents ? s.min_height : 0.0;
   report["mean_tent_height"] = s.tents ? s.total_height / static_cast<double>(s.tents) : 0.0;
-  report["tents_per_vertex_per_unit_time"] =
-      slab > 0 && active > 0 ? s.tents / (active * slab) : 0.0;
+  report["tents_per_vertex_per_unit_time"] = vertex_time > 0 ? s.tents / vertex_time : 0.0;
   report["filter_decisions"] = filter.decided_by_filter;
   report["exact_fallbacks"] = filter.needed_exact;
   report["wall_seconds"] = seconds;
@@ -224,7 +299,10 @@ int run_pitch(const PitchArguments& args) {
       code = kNotCompleted;
     }
   }
-  if (!args.report.empty()) write_report_file(args.report, report);
+  if (!args.report.empty()) {
+    *report_output.stream() << report.dump(2) << "\n";
+    report_output.commit();
+  }
   if (!args.quiet) {
     std::cerr << "pitched " << s.tents << " tents (" << s.simplices
               << " simplices, k = " << s.largest_group << ", " << s.levels << " levels, "
@@ -246,7 +324,9 @@ void add_pitch_command(CLI::App& app, int* exit_code) {
       ->required();
   pitch->add_option("-o,--output", args->output, "Output (.msh, .vtu, .stm by extension)")
       ->required();
-  pitch->add_option("--start", args->start, "Start time of a flat initial front (default 0)");
+  CLI::Option* start = pitch->add_option(
+      "--start", args->start,
+      "Start time of a flat initial front (default 0; not with a mesh that has a times section)");
   args->field.add_to(*pitch, true);
   pitch->add_option("--heuristic", args->heuristic,
                     "Base choice: lowest-apex (default), face-angle, max-volume, lowest-node");
@@ -267,7 +347,10 @@ void add_pitch_command(CLI::App& app, int* exit_code) {
       "  tents pitch meshes/data/interval-10.sm --until 1 --slope 1 -o slab.msh\n"
       "  tents pitch meshes/data/strip-equilateral.sm --until 2 --field sine:0.8,0.3,1 -o slab.vtu "
       "--certify");
-  pitch->callback([args, exit_code] { *exit_code = run_pitch(*args); });
+  pitch->callback([args, exit_code, start] {
+    args->start_given = start->count() > 0;
+    *exit_code = run_pitch(*args);
+  });
 }
 
 }  // namespace tents::cli

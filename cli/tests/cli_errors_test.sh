@@ -72,6 +72,38 @@ expect_error no-field "no cone field" -- pitch "$work/segment.sm" --until 1 -o "
 expect_error bad-until "--until" -- pitch "$work/segment.sm" --until abc --slope 1 -o "$work/out.stm"
 expect_error unknown-option "usage" -- pitch "$work/segment.sm" --until 1 --slope 1 -o "$work/out.stm" --frobnicate
 expect_error output-format "unknown" -- pitch "$work/segment.sm" --until 1 --slope 1 -o "$work/out.txt"
+# A slab the doubles cannot hold: no vertex of the flat front can rise by one ulp.
+sm short.sm "tents-space 1" "dimension 1" "vertices 3" "0" "0.1" "0.2" "simplices 2" "0 1" "1 2"
+expect_error slab-tiny-slope "short.sm: the slab from t = 0 to t = 1 cannot be represented in doubles: no vertex of the initial front can rise by one ulp" -- pitch "$work/short.sm" --until 1 --slope 5e-324 -o "$work/out.stm"
+expect_error slab-far-start "cannot be represented in doubles" -- pitch "$work/short.sm" --start 1e15 --until 1000000000000002 --slope 1 -o "$work/out.stm"
+expect_error slab-huge-negative-start "one ulp is 1.48702e+284" -- pitch "$work/short.sm" --start -1e300 --until 1 --slope 1 -o "$work/out.stm"
+# Every error names its file and line: empty files and meshes without simplices.
+for ext in sm msh off obj ply; do
+  : >"$work/empty.$ext"
+  expect_error "empty-$ext" "empty.$ext:1: the file is empty" -- pitch "$work/empty.$ext" --until 1 --slope 1 -o "$work/out.stm"
+done
+sm nosimplices.sm "tents-space 1" "dimension 1" "vertices 2" "0" "1" "simplices 0"
+expect_error no-simplices "nosimplices.sm:6: the mesh has no simplices" -- pitch "$work/nosimplices.sm" --until 1 --slope 1 -o "$work/out.stm"
+printf 'OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n' >"$work/nofaces.off"
+expect_error no-faces-off "nofaces.off:2: the mesh has no faces" -- pitch "$work/nofaces.off" --until 1 --slope 1 -o "$work/out.stm"
+# --start and a times section both describe the initial front.
+sm times.sm "tents-space 1" "dimension 1" "vertices 2" "0" "1" "simplices 1" "0 1" "times 2" "0" "0"
+expect_error start-with-times "times.sm:8: the mesh has a 'times' section" -- pitch "$work/times.sm" --start 0 --until 1 --slope 1 -o "$work/out.stm"
+# Headers announcing more than the file holds: refused on their line, in milliseconds.
+for count in 1000000000000000000 4294967300 1000000000; do
+  printf 'ply\nformat ascii 1.0\nelement vertex %s\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n' "$count" >"$work/huge.ply"
+  expect_error "ply-vertices-$count" "huge.ply:3: header announces $count vertices, but the rest of the file" -- pitch "$work/huge.ply" --until 1 --slope 1 -o "$work/out.stm"
+  printf 'ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face %s\nproperty list uchar int vertex_indices\nend_header\n' "$count" >"$work/huge-binary.ply"
+  head -c 36 /dev/zero >>"$work/huge-binary.ply"  # the three vertices, no room for a face
+  expect_error "ply-binary-faces-$count" "huge-binary.ply:7: header announces $count faces, but the rest of the file (36 bytes) holds at most 0 (at least 1 bytes each)" -- pitch "$work/huge-binary.ply" --until 1 --slope 1 -o "$work/out.stm"
+  sm huge.sm "tents-space 1" "dimension 1" "vertices $count" "0" "1" "simplices 1" "0 1"
+  expect_error "sm-vertices-$count" "huge.sm:3: header announces $count vertices" -- pitch "$work/huge.sm" --until 1 --slope 1 -o "$work/out.stm"
+  printf 'OFF\n3 %s 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n' "$count" >"$work/huge.off"
+  expect_error "off-faces-$count" "huge.off:2: header announces $count faces" -- pitch "$work/huge.off" --until 1 --slope 1 -o "$work/out.stm"
+  printf '$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n%s\n1 0 0 0\n$EndNodes\n' "$count" >"$work/huge.msh"
+  expect_error "msh-nodes-$count" "huge.msh:5: header announces $count nodes" -- pitch "$work/huge.msh" --until 1 --slope 1 -o "$work/out.stm"
+done
+
 # --k is a group size: a negative K is not "no bound", and K is an integer.
 printf '%s\n' "tents-spacetime 1" "dimension 1" "vertices 3" "0 0" "1 0" "0.5 0.25" \
   "simplices 1" "0 1 2" >"$work/triangle.stm"
