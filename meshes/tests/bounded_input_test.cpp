@@ -69,6 +69,34 @@ TEST(BoundedInput, PlyBinaryCountsUseTheElementSizes) {
                      "most 4 (at least 12 bytes each)");
 }
 
+// OpenMesh reserves for a list's count before reading its items: a count the rest of the
+// file cannot hold is refused first (it took 27 s and ended "out of memory").
+TEST(BoundedInput, PlyListCountsBeyondTheFile) {
+  ScratchDir dir;
+  std::string header = ply("ascii", "3", "1", "");
+  header.replace(header.find("list uchar int"), 14, "list int int");
+  expect_input_error(
+      [&] {
+        read_space_mesh(dir.write("a.ply", header + "0 0 0\n1 0 0\n0 1 0\n2000000000 0 1 2\n"));
+      },
+      13, "face 0: a list of 2000000000 items, but the rest of the file (6 bytes) holds at most 3");
+  std::string binary = header;
+  binary.replace(binary.find("ascii"), 5, "binary_little_endian");
+  std::string data(36, '\0');
+  data += std::string("\x00\x94\x35\x77", 4);  // 2000000000, little-endian
+  data += std::string(12, '\0');
+  expect_input_error([&] { read_space_mesh(dir.write("b.ply", binary + data)); }, 7,
+                     "face 0: a list of 2000000000 items, but the rest of the file (12 bytes) "
+                     "holds at most 3");
+  std::string big = binary;
+  big.replace(big.find("binary_little_endian"), 20, "binary_big_endian");
+  std::string negative(36, '\0');
+  negative += std::string("\xff\xff\xff\xfd", 4);  // -3
+  negative += std::string(12, '\0');
+  expect_input_error([&] { read_space_mesh(dir.write("c.ply", big + negative)); }, 7,
+                     "face 0: a list of negative length");
+}
+
 TEST(BoundedInput, PlyHeaderErrorsNameTheirLine) {
   ScratchDir dir;
   expect_input_error([&] { read_space_mesh(dir.write("a.ply", "ply\nformat ascii 1.0\n")); }, 2,

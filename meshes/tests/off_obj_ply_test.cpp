@@ -133,10 +133,21 @@ TEST(PlyReaderErrors, GarbageIsACleanError) {
   ScratchDir dir;
   expect_input_error([&] { read_space_mesh(dir.write("garbage.ply", "ply\nnonsense\n")); }, 2,
                      "unexpected line in the PLY header: 'nonsense'");
-  // A header OpenMesh accepts with data it cannot read.
+  // A list count that is no count: found when the lists are checked, before OpenMesh.
   std::string bad = kPly;
   bad.replace(bad.find("3 0 1 2\n"), 8, "x y z w\n");
-  expect_input_error([&] { read_space_mesh(dir.write("bad-data.ply", bad)); }, 7,
+  expect_input_error([&] { read_space_mesh(dir.write("bad-data.ply", bad)); }, 14,
+                     "not an integer: 'x'");
+  // A list longer than the rest of the file.
+  std::string short_face = kPly;
+  short_face.replace(short_face.find("3 0 2 3\n"), 8, "3 0 2\n");
+  expect_input_error(
+      [&] { read_space_mesh(dir.write("short.ply", short_face)); }, 15,
+      "face 1: a list of 3 items, but the rest of the file (4 bytes) holds at most 2");
+  // A mesh OpenMesh repairs (the same face twice): the header's counts give it away.
+  std::string twice = kPly;
+  twice.replace(twice.find("3 0 2 3\n"), 8, "3 0 1 2\n");
+  expect_input_error([&] { read_space_mesh(dir.write("twice.ply", twice)); }, 7,
                      "OpenMesh changed the mesh while reading it");
 }
 
