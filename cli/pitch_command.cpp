@@ -189,6 +189,19 @@ int run_pitch(const PitchArguments& args) {
   std::vector<double> times;
   if (data.times) {
     for (const auto& t : *data.times) times.push_back(nearest_double(t));
+    // Checked here, where the section's line is known (the kernel checks them again).
+    for (std::size_t v = 0; v < times.size(); ++v) {
+      if (!std::isfinite(times[v])) {
+        throw InputError(
+            args.mesh, data.times_line,
+            "the initial time of vertex " + std::to_string(v) + " is outside the range of doubles");
+      }
+      if (times[v] > options.end_time) {
+        throw InputError(args.mesh, data.times_line,
+                         "the initial time of vertex " + std::to_string(v) +
+                             " lies above the slab end --until " + args.until);
+      }
+    }
   }
   if (times.empty() && !(options.end_time > start)) {
     throw InputError("--until", 0, "the slab end must lie above the start time");

@@ -89,6 +89,8 @@ expect_error no-faces-off "nofaces.off:2: the mesh has no faces" -- pitch "$work
 # --start and a times section both describe the initial front.
 sm times.sm "tents-space 1" "dimension 1" "vertices 2" "0" "1" "simplices 1" "0 1" "times 2" "0" "0"
 expect_error start-with-times "times.sm:8: the mesh has a 'times' section" -- pitch "$work/times.sm" --start 0 --until 1 --slope 1 -o "$work/out.stm"
+sm late.sm "tents-space 1" "dimension 1" "vertices 2" "0" "1" "simplices 1" "0 1" "times 2" "0" "2"
+expect_error time-above-until "late.sm:8: the initial time of vertex 1 lies above the slab end --until 1" -- pitch "$work/late.sm" --until 1 --slope 1 -o "$work/out.stm"
 # Headers announcing more than the file holds: refused on their line, in milliseconds.
 for count in 1000000000000000000 4294967300 1000000000; do
   printf 'ply\nformat ascii 1.0\nelement vertex %s\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n' "$count" >"$work/huge.ply"
