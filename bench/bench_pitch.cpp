@@ -4,6 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <string>
 
 #include "tents/field/cone_field.hpp"
 #include "tents/number/sign.hpp"
@@ -64,6 +65,37 @@ void BM_Pitch2D_LowestApex(benchmark::State& state) {
 void BM_Pitch3D_IcosahedralStar(benchmark::State& state) {
   pitch_benchmark(state, support::icosahedral_star(), 100.0, Heuristic::lowest_node);
 }
+// The same meshes scaled by 2^k in space and time (the same geometry: the slope is a ratio,
+// so the tents are the same): the filters must decide as often at any scale. Compare the
+// time per tent and exact_share between k = 0 and the scaled runs.
+SpaceMeshData scaled(SpaceMeshData data, int k) {
+  const Rational factor = to_rational(std::ldexp(1.0, k));
+  for (Rational& x : data.coordinates) x *= factor;
+  return data;
+}
+void pitch_scaled_benchmark(benchmark::State& state, const SpaceMeshData& data, double until,
+                            Heuristic heuristic) {
+  const int k = static_cast<int>(state.range(0));
+  state.SetLabel("scale 2^" + std::to_string(k));
+  pitch_benchmark(state, scaled(data, k), std::ldexp(until, k), heuristic);
+  state.counters["us/tent"] =
+      benchmark::Counter(state.counters["tents"] * static_cast<double>(state.iterations()) * 1e-6,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+void BM_Pitch2D_LowestApex_Scaled(benchmark::State& state) {
+  pitch_scaled_benchmark(state, support::equilateral_patch(20, 20), 10.0, Heuristic::lowest_apex);
+}
+void BM_Pitch3D_IcosahedralStar_Scaled(benchmark::State& state) {
+  pitch_scaled_benchmark(state, support::icosahedral_star(), 100.0, Heuristic::lowest_apex);
+}
+// 2^997 is about 1.3e300.
+BENCHMARK(BM_Pitch2D_LowestApex_Scaled)->Arg(0)->Arg(997)->Arg(-997)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Pitch3D_IcosahedralStar_Scaled)
+    ->Arg(0)
+    ->Arg(500)
+    ->Arg(-500)
+    ->Unit(benchmark::kMillisecond);
+
 BENCHMARK(BM_Pitch1D)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Pitch2D_LowestNode)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Pitch2D_LowestApex)->Unit(benchmark::kMillisecond);

@@ -214,19 +214,39 @@ class PitcherImpl final : public Pitcher {
 
   using Gradient = std::array<double, Dim>;
 
+  // Per simplex s: the barycentric gradients times 2^space_exponent_[s] and the measure
+  // times 2^-(Dim space_exponent_[s]), computed on the edge vectors scaled by the power of
+  // two that brings the longest to [1, 2). Near 1 at any scale (a double gradient ~1/h or
+  // measure ~h^Dim would overflow or underflow for coordinates near 1e300 or 1e-300), and
+  // the same numbers for a mesh scaled by any power of two. Constructions: guesses and keys.
   void precompute_gradients() {
-    gradient_.resize(static_cast<std::size_t>(mesh_.simplex_count()) * (Dim + 1));
+    const auto count = static_cast<std::size_t>(mesh_.simplex_count());
+    gradient_.resize(count * (Dim + 1));
+    space_exponent_.resize(count);
+    scaled_measure_.resize(count);
+    constexpr double kFactorial = Dim == 1 ? 1.0 : Dim == 2 ? 2.0 : 6.0;
     for (int s = 0; s < mesh_.simplex_count(); ++s) {
-      SimplexPoints<Dim, double> points{};
-      for (int i = 0; i <= Dim; ++i) {
-        const auto x = mesh_.point(mesh_.simplex(s)[i]);
-        for (int j = 0; j < Dim; ++j) points[i][j] = x[j];
+      const auto ids = mesh_.simplex(s);
+      Matrix<double, Dim> rows{};
+      double largest = 0.0;
+      for (int i = 0; i < Dim; ++i) {
+        for (int j = 0; j < Dim; ++j) {
+          rows[i][j] = mesh_.point(ids[i + 1])[j] - mesh_.point(ids[0])[j];
+          largest = std::max(largest, std::fabs(rows[i][j]));
+        }
       }
-      const auto scaled = scaled_barycentric_gradients<double, Dim>(points);
-      const double det = orientation_determinant<double, Dim>(points);
+      const int exponent = largest > 0.0 && std::isfinite(largest) ? scale_exponent(largest) : 0;
+      const double factor = power_of_two(-exponent);
+      for (auto& row : rows) {
+        for (double& x : row) x *= factor;
+      }
+      const auto scaled = barycentric_gradients_from_rows<double, Dim>(rows);
+      const double det = determinant<double, Dim>(rows);
       for (int i = 0; i <= Dim; ++i) {
         for (int j = 0; j < Dim; ++j) gradient_[s * (Dim + 1) + i][j] = scaled[i][j] / det;
       }
+      space_exponent_[s] = exponent;
+      scaled_measure_[s] = std::fabs(det) / kFactorial;
     }
   }
 
@@ -316,22 +336,11 @@ class PitcherImpl final : public Pitcher {
     ApexWindow best{-HUGE_VAL, HUGE_VAL};
     for (int element : mesh_.star(p)) {
       const auto ids = mesh_.simplex(element);
-      Gradient a{};
-      Gradient b{};
-      for (int i = 0; i <= Dim; ++i) {
-        const Gradient& g = gradient_[element * (Dim + 1) + i];
-        const int v = ids[i];
-        for (int j = 0; j < Dim; ++j) {
-          if (v == p) {
-            b[j] = g[j];
-          } else {
-            a[j] += time_[v] * g[j];
-          }
-        }
-      }
+      const auto [a, b] = scaled_front_gradient(element, p);
       auto consider = [&](const Cone& c) {
-        const ApexWindow w = guess_apex_window<Dim>(std::span<const double, Dim>(a),
-                                                    std::span<const double, Dim>(b), c);
+        const ApexWindow w =
+            guess_apex_window<Dim>(time_[p], std::span<const double, Dim>(a),
+                                   std::span<const double, Dim>(b), space_exponent_[element], c);
         best.high = std::isnan(w.high) ? -HUGE_VAL : std::min(best.high, w.high);
         if (!std::isnan(w.low)) best.low = std::max(best.low, w.low);
       };
@@ -384,43 +393,80 @@ class PitcherImpl final : public Pitcher {
   }
 
   // V(p) = sum over the star of (alpha_p(e) - beta_p(e)): the steepest angle the cones of e
-  // allow minus the angle of the face built (doubles: a heuristic, not a decision).
+  // allow minus the angle of the face built (doubles: a heuristic, not a decision). |g| is
+  // taken in the elements' scaled frames, so that it is the same number at any scale.
   double face_angle_deficit(int p, double apex) const {
     double deficit = 0.0;
+    const double rise = apex - time_[p];
     for (int element : mesh_.star(p)) {
       const auto ids = mesh_.simplex(element);
-      Gradient g{};
       double steepest = HUGE_VAL;
-      for (int i = 0; i <= Dim; ++i) {
-        const int v = ids[i];
-        const double t = v == p ? apex : time_[v];
-        for (int j = 0; j < Dim; ++j) g[j] += t * gradient_[element * (Dim + 1) + i][j];
+      for (int v : ids) {
         if (v != p) steepest = std::min(steepest, cone_[v].slope / cone_[v].speed);
       }
-      double norm2 = 0.0;
-      for (double gj : g) norm2 += gj * gj;
-      deficit += std::atan(steepest) - std::atan(std::sqrt(norm2));
+      const auto [a, b] = scaled_front_gradient(element, p);
+      Gradient g{};
+      double largest = 0.0;
+      for (int j = 0; j < Dim; ++j) {
+        g[j] = a[j] + rise * b[j];
+        largest = std::max(largest, std::fabs(g[j]));
+      }
+      double norm = 0.0;
+      if (largest > 0.0 && std::isfinite(largest)) {
+        const int e = scale_exponent(largest);
+        double norm2 = 0.0;
+        for (double gj : g) norm2 += (gj * power_of_two(-e)) * (gj * power_of_two(-e));
+        norm = std::ldexp(std::sqrt(norm2), e - space_exponent_[element]);
+      } else if (largest > 0.0) {
+        norm = HUGE_VAL;
+      }
+      deficit += std::atan(steepest) - std::atan(norm);
     }
     return deficit;
   }
 
-  // Tent volume over (mean star element measure)^((n+1)/n): favours tall tents without
-  // favouring large elements.
-  double normalised_volume(int p, double apex) const {
-    double measure = 0.0;
-    for (int element : mesh_.star(p)) measure += element_measure(element);
-    const double mean = measure / static_cast<double>(mesh_.star(p).size());
-    const double volume = measure * (apex - time_[p]) / (Dim + 1);
-    return volume / std::pow(mean, (Dim + 1.0) / Dim);
+  // On element e of p's star, with p raised by tau: the front gradient is
+  // 2^-space_exponent_[e] (a + tau b), a = sum over e's other vertices of (t_v - t_p) times
+  // their scaled gradients, b = p's (the gradients sum to zero, so only time differences
+  // enter: the same numbers at any scale and any start time).
+  struct ScaledFrontGradient {
+    Gradient a;
+    Gradient b;
+  };
+  ScaledFrontGradient scaled_front_gradient(int element, int p) const {
+    const auto ids = mesh_.simplex(element);
+    Gradient a{};
+    Gradient b{};
+    for (int i = 0; i <= Dim; ++i) {
+      const Gradient& g = gradient_[element * (Dim + 1) + i];
+      const int v = ids[i];
+      if (v == p) {
+        b = g;
+      } else {
+        const double rise = time_[v] - time_[p];
+        for (int j = 0; j < Dim; ++j) a[j] += rise * g[j];
+      }
+    }
+    return {a, b};
   }
 
-  double element_measure(int s) const {
-    SimplexPoints<Dim, double> points{};
-    for (int i = 0; i <= Dim; ++i) {
-      for (int j = 0; j < Dim; ++j) points[i][j] = mesh_.point(mesh_.simplex(s)[i])[j];
+  // Tent volume over (mean star element measure)^((n+1)/n): favours tall tents without
+  // favouring large elements. With the measures m_e = m'_e 2^(n k_e) (precompute_gradients)
+  // and K the largest k_e of the star, S = sum of m'_e 2^(n (k_e - K)) and c elements:
+  // volume / mean^((n+1)/n) = S (apex - t_p) / (n+1) / (S / c)^((n+1)/n) * 2^-K, in which
+  // every factor is near 1 or a power of two: it neither overflows nor underflows at any
+  // scale, and it is the same number for a mesh and times scaled by any power of two.
+  double normalised_volume(int p, double apex) const {
+    const auto star = mesh_.star(p);
+    int largest = std::numeric_limits<int>::min();
+    for (int element : star) largest = std::max(largest, space_exponent_[element]);
+    double measure = 0.0;
+    for (int element : star) {
+      measure += std::ldexp(scaled_measure_[element], Dim * (space_exponent_[element] - largest));
     }
-    const double factorial = Dim == 1 ? 1.0 : Dim == 2 ? 2.0 : 6.0;
-    return std::fabs(orientation_determinant<double, Dim>(points)) / factorial;
+    const double mean = measure / static_cast<double>(star.size());
+    const double shape = measure / (Dim + 1) / std::pow(mean, (Dim + 1.0) / Dim);
+    return shape * std::ldexp(apex - time_[p], -largest);
   }
 
   // 1D: triangles (q1, q2, p) below and (q1, q2, p') above, when both are positive and the
@@ -468,7 +514,9 @@ class PitcherImpl final : public Pitcher {
   std::vector<long> vertex_id_;
   std::vector<long> last_tent_;
   std::vector<long> last_level_;
-  std::vector<Gradient> gradient_;
+  std::vector<Gradient> gradient_;   // scaled barycentric gradients (precompute_gradients)
+  std::vector<int> space_exponent_;  // per simplex: the power of two they are scaled by
+  std::vector<double> scaled_measure_;
   IndexedHeap heap_;
   PitchStats stats_;
   std::vector<long> dependencies_;

@@ -12,7 +12,9 @@
 // (1 - u); the final factor (1 + 2^-49) covers k <= 8 such losses. Overflow gives inf or NaN,
 // and then no sign is certain.
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <limits>
 #include <optional>
@@ -80,6 +82,90 @@ inline std::optional<int> certain_sign(const Filtered& x) {
   if (-x.value > x.error) return -1;
   if (x.value == 0.0 && x.error == 0.0) return 0;
   return std::nullopt;
+}
+
+// Scaling by exact powers of two, so that a homogeneous predicate can be filtered on inputs
+// brought near 1 whatever their magnitude: products of numbers near 1 neither overflow nor
+// fall into the subnormal range, where the filter's absolute underflow term would swamp them.
+
+// floor(log2 |x|) for a finite non-zero x (subnormals included: -1074 for the smallest).
+inline int binary_exponent(double x) {
+  const std::uint64_t bits = std::bit_cast<std::uint64_t>(x) & ~(std::uint64_t{1} << 63);
+  const int biased = static_cast<int>(bits >> 52);
+  if (biased != 0) return biased - 1023;
+  return -1074 + (63 - std::countl_zero(bits));  // subnormal: the highest set bit
+}
+
+// 2^k exactly, for k in [-1022, 1023] (normal doubles only: a factor that is itself normal
+// keeps a product exact whenever the product is normal).
+inline double power_of_two(int k) {
+  return std::bit_cast<double>(static_cast<std::uint64_t>(k + 1023) << 52);
+}
+
+// x * factor with factor = power_of_two(k), and a bound that still holds. The products are
+// exact unless one falls below the normal range (or overflows: the value is then infinite or
+// NaN, the bound too, and no sign is certain). Below the normal range each of the value and
+// the bound is rounded by at most 2^-1075, so 2^-1074 more bound covers both; it is added
+// with room (2^-1072, then the factor 1 + 2^-49) so that the rounding of that sum and product
+// cannot take it back. A number that is exactly zero stays exactly zero.
+inline Filtered scaled(const Filtered& x, double factor) {
+  using namespace filtered_detail;
+  constexpr double kSmallestNormal = 0x1p-1022;
+  Filtered r{x.value * factor, x.error * factor};
+  const bool value_rounded = x.value != 0.0 && std::fabs(r.value) < kSmallestNormal;
+  const bool error_rounded = x.error != 0.0 && r.error < kSmallestNormal;
+  if (value_rounded || error_rounded) r.error = (r.error + 0x1p-1072) * kInflate;
+  if (!std::isfinite(r.value)) r.error = HUGE_VAL;
+  return r;
+}
+
+// x = mantissa * 2^exponent with |mantissa| in [1, 2), exactly, for a finite non-zero x
+// (subnormals included).
+struct PowerOfTwoSplit {
+  double mantissa = 0.0;
+  int exponent = 0;
+};
+inline PowerOfTwoSplit split_power_of_two(double x) {
+  if (std::fabs(x) >= 0x1p-1022) {
+    const int e = binary_exponent(x);
+    return {x * power_of_two(-e), e};
+  }
+  const double normal = x * 0x1p64;  // exact: a subnormal enlarged
+  const int e = binary_exponent(normal);
+  return {normal * power_of_two(-e), e - 64};
+}
+
+// The exponent k of a largest magnitude m (finite, non-zero) such that the normal factor
+// power_of_two(-k) brings m to [1, 2): floor(log2 m), clamped to [-1023, 1022] so that the
+// factor stays normal (an m of at least 2^1023 then lands in [2, 4), a subnormal m in
+// [2^-51, 1)).
+inline int scale_exponent(double largest) {
+  const int k = binary_exponent(largest);
+  return k > 1022 ? 1022 : (k < -1023 ? -1023 : k);
+}
+
+// The certain sign of a * 2^ea - b * 2^eb (a, b with their bounds), or nullopt. Otherwise
+// the side with the smaller exponent is shrunk (never enlarged: nothing can overflow);
+// shrunk by more than 2^-1022 it is at most (|value| + bound) * 2^-1022, a bound around zero.
+inline std::optional<int> certain_sign_of_difference(const Filtered& a, long ea, const Filtered& b,
+                                                     long eb) {
+  using namespace filtered_detail;
+  auto shrink = [](const Filtered& x, long by) {
+    if (by <= 1022) return scaled(x, power_of_two(static_cast<int>(-by)));
+    const double magnitude = (std::fabs(x.value) + x.error) * kInflate;
+    return scaled(Filtered(0.0, magnitude), 0x1p-1022);
+  };
+  if (!std::isfinite(a.value) || !std::isfinite(b.value)) return std::nullopt;
+  // Signs that decide alone (a side that is certainly zero, or opposite signs) need no
+  // shrinking, which would blur a side far smaller than the other into an uncertain zero.
+  const std::optional<int> sa = certain_sign(a);
+  const std::optional<int> sb = certain_sign(b);
+  if (sa && sb) {
+    if (*sb == 0) return *sa;
+    if (*sa == 0) return -*sb;
+    if (*sa != *sb) return *sa;
+  }
+  return ea >= eb ? certain_sign(a - shrink(b, ea - eb)) : certain_sign(shrink(a, eb - ea) - b);
 }
 
 }  // namespace tents

@@ -2,9 +2,11 @@
 // Constructions for the apex (never trusted: every result is confirmed or corrected by the
 // exact predicate in the pitcher).
 
+#include <array>
 #include <cmath>
 #include <span>
 
+#include "tents/number/filtered.hpp"
 #include "tents/predicates/cone.hpp"
 
 namespace tents {
@@ -13,44 +15,69 @@ namespace tents {
 // times on e, b = grad lambda_p). speed^2 g^T M g <= slope^2 is a convex quadratic condition
 // in t, so the causal times form an interval [low, high] (tent-pitching.md:
 // T_e = phi_e(F) + w_p sqrt(s^2 - |grad phi_e|^2) is `high`). Both NaN when it is empty.
-// Plain arithmetic in long double (x87 extended on x86-64): a guess a few ulps closer saves
-// exact evaluations in the search that follows.
 struct ApexWindow {
   double low = NAN;
   double high = NAN;
 };
 
+// The window of one face and one cone, at any scale. The caller works relative to the base:
+// with tau = t - base and e's barycentric gradients stored as 2^exponent grad lambda (near
+// 1 whatever the element's size), g(t) = 2^-exponent (a + tau b) where
+// a = sum over e's other vertices of (t_v - base) 2^exponent grad lambda_v and
+// b = 2^exponent grad lambda_p. The quadratic is solved in the frame where the cone's radius
+// slope / speed is near 1: tau = 2^k tau' with k = exponent + (exponent of slope) -
+// (exponent of speed), so that no square overflows or underflows even when the coordinates
+// are near 1e300 or 1e-300, and the window scales exactly with the mesh and the times (the
+// heuristics keep their order at any scale). Plain arithmetic in long double (x87 extended
+// on x86-64): a guess a few ulps closer saves exact evaluations in the search that follows.
 template <int Dim>
-ApexWindow guess_apex_window(std::span<const double, Dim> a, std::span<const double, Dim> b,
-                             const Cone& cone) {
+ApexWindow guess_apex_window(double base, std::span<const double, Dim> a,
+                             std::span<const double, Dim> b, int exponent, const Cone& cone) {
   using Wide = long double;
-  auto form = [&](std::span<const double, Dim> u, std::span<const double, Dim> v) {
+  if (!(std::isfinite(cone.slope) && std::isfinite(cone.speed)) || cone.slope == 0.0 ||
+      cone.speed == 0.0) {
+    return {};
+  }
+  const PowerOfTwoSplit slope = split_power_of_two(std::fabs(cone.slope));
+  const PowerOfTwoSplit speed = split_power_of_two(std::fabs(cone.speed));
+  const int k = exponent + slope.exponent - speed.exponent;
+  std::array<Wide, Dim> u{};  // a in the scaled frame
+  std::array<Wide, Dim> v{};  // b
+  for (int i = 0; i < Dim; ++i) {
+    u[i] = std::ldexp(Wide(a[i]), -k);
+    v[i] = Wide(b[i]);
+  }
+  auto form = [&](const std::array<Wide, Dim>& x, const std::array<Wide, Dim>& y) {
     Wide sum = 0.0L;
     for (int i = 0; i < Dim; ++i) {
       for (int j = 0; j < Dim; ++j) {
         const Wide m =
             cone.isotropic ? (i == j ? 1.0L : 0.0L) : Wide(cone.metric[packed_index(i, j)]);
-        sum += Wide(u[i]) * m * Wide(v[j]);
+        sum += x[i] * m * y[j];
       }
     }
     return sum;
   };
-  const Wide radius = Wide(cone.slope) / Wide(cone.speed);
-  const Wide quadratic = form(b, b);
-  const Wide linear = form(a, b);
-  const Wide constant = form(a, a) - radius * radius;
+  const Wide radius = Wide(slope.mantissa) / Wide(speed.mantissa);
+  const Wide quadratic = form(v, v);
+  const Wide linear = form(u, v);
+  const Wide constant = form(u, u) - radius * radius;
   const Wide discriminant = linear * linear - quadratic * constant;
   if (!(discriminant >= 0.0L) || !(quadratic > 0.0L)) return {};
+  // The roots without cancellation: q = -(linear + sign(linear) root) has no cancellation,
+  // and the roots are q / quadratic and constant / q.
   const Wide root = std::sqrt(discriminant);
-  return {static_cast<double>((-linear - root) / quadratic),
-          static_cast<double>((-linear + root) / quadratic)};
-}
-
-// The largest causal t (the window's high end), or NaN.
-template <int Dim>
-double guess_apex_time(std::span<const double, Dim> a, std::span<const double, Dim> b,
-                       const Cone& cone) {
-  return guess_apex_window<Dim>(a, b, cone).high;
+  const Wide q = linear > 0.0L ? -(linear + root) : root - linear;
+  Wide low = 0.0L;
+  Wide high = 0.0L;
+  if (q != 0.0L) {
+    const Wide r1 = q / quadratic;
+    const Wide r2 = constant / q;
+    low = r1 < r2 ? r1 : r2;
+    high = r1 < r2 ? r2 : r1;
+  }
+  auto absolute = [&](Wide rise) { return static_cast<double>(Wide(base) + std::ldexp(rise, k)); };
+  return {absolute(low), absolute(high)};
 }
 
 }  // namespace tents

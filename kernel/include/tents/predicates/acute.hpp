@@ -16,15 +16,10 @@
 
 namespace tents {
 
-template <class Number, int Dim, class Input>
-std::array<std::array<Number, Dim>, Dim + 1> scaled_barycentric_gradients(
-    const SimplexPoints<Dim, Input>& p) {
-  Matrix<Number, Dim> rows{};
-  for (int i = 0; i < Dim; ++i) {
-    for (int j = 0; j < Dim; ++j) {
-      rows[i][j] = as_number<Number>(p[i + 1][j]) - as_number<Number>(p[0][j]);
-    }
-  }
+// The gradients times det(E), from the rows of E.
+template <class Number, int Dim>
+std::array<std::array<Number, Dim>, Dim + 1> barycentric_gradients_from_rows(
+    const Matrix<Number, Dim>& rows) {
   const Matrix<Number, Dim> adj = adjugate<Number, Dim>(rows);
   std::array<std::array<Number, Dim>, Dim + 1> gradients{};
   for (int j = 0; j < Dim; ++j) {
@@ -38,18 +33,49 @@ std::array<std::array<Number, Dim>, Dim + 1> scaled_barycentric_gradients(
   return gradients;
 }
 
+template <class Number, int Dim, class Input>
+std::array<std::array<Number, Dim>, Dim + 1> scaled_barycentric_gradients(
+    const SimplexPoints<Dim, Input>& p) {
+  Matrix<Number, Dim> rows{};
+  for (int i = 0; i < Dim; ++i) {
+    for (int j = 0; j < Dim; ++j) {
+      rows[i][j] = as_number<Number>(p[i + 1][j]) - as_number<Number>(p[0][j]);
+    }
+  }
+  return barycentric_gradients_from_rows<Number, Dim>(rows);
+}
+
+template <class Number, int Dim>
+Number gradient_dot(const std::array<std::array<Number, Dim>, Dim + 1>& g, int i, int j) {
+  Number dot = g[i][0] * g[j][0];
+  for (int k = 1; k < Dim; ++k) dot += g[i][k] * g[j][k];
+  return dot;
+}
+
 // Sign of grad(lambda_i) . grad(lambda_j) (times det^2): negative iff the dihedral angle
 // between the facets opposite vertices i and j is acute, zero iff it is right.
 template <int Dim, class Input>
 int dihedral_cosine_sign(const SimplexPoints<Dim, Input>& p, int i, int j) {
   // cos(angle) = -grad_i . grad_j / (|grad_i| |grad_j|): return the sign of the cosine.
-  return -decide_sign<Input>([&](auto tag) {
+  const auto formula = [&](auto tag) {
     using Number = typename decltype(tag)::type;
-    const auto g = scaled_barycentric_gradients<Number, Dim>(p);
-    Number dot = g[i][0] * g[j][0];
-    for (int k = 1; k < Dim; ++k) dot += g[i][k] * g[j][k];
-    return dot;
-  });
+    return gradient_dot<Number, Dim>(scaled_barycentric_gradients<Number, Dim>(p), i, j);
+  };
+  if constexpr (std::is_same_v<Input, double>) {
+    // The dot product is a form of degree 2 (Dim - 1) in the rows: filtered on rows scaled
+    // by one power of two (orientation.hpp), it keeps its sign at any scale.
+    const auto rows = scaled_difference_rows<Dim>(p, false);
+    const std::optional<int> quick =
+        rows ? certain_sign(gradient_dot<Filtered, Dim>(
+                   barycentric_gradients_from_rows<Filtered, Dim>(*rows), i, j))
+             : std::optional<int>{};
+    if (quick) {
+      ++filter_stats().decided_by_filter;
+      return -*quick;
+    }
+    ++filter_stats().needed_exact;
+  }
+  return -decide_sign_exactly<Input>(formula);
 }
 
 // True iff the simplex is non-degenerate and every dihedral angle is strictly acute.

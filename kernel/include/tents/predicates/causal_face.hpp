@@ -10,8 +10,10 @@
 // (margin == 0: exactly on the cone). A face is causal when it is causal at the cone of
 // EVERY one of its vertices. No division, no square root: every decision is exact.
 
-#include <cmath>
+#include <algorithm>
 #include <array>
+#include <cmath>
+#include <optional>
 #include <span>
 
 #include "tents/predicates/cone.hpp"
@@ -74,6 +76,123 @@ Number cone_margin(const FaceGradient<Number, Dim>& gradient, const BasicCone<Sc
   return slope * slope * gradient.det * gradient.det - speed * speed * quadratic;
 }
 
+namespace causal_face_detail {
+
+// The certain sign of slope^2 det'^2 2^(2 shift) - speed^2 w'^T M w' (see below), or nullopt.
+template <int Dim>
+std::optional<int> scaled_margin_sign(const Filtered& det, const std::array<Filtered, Dim>& w,
+                                      long shift, const Cone& cone) {
+  if (!(std::isfinite(cone.slope) && std::isfinite(cone.speed)) || cone.slope == 0.0 ||
+      cone.speed == 0.0) {
+    return std::nullopt;  // never a valid cone: left to the exact stages
+  }
+  Filtered quadratic = w[0] * w[0];
+  long metric_exponent = 0;
+  if (cone.isotropic) {
+    for (int i = 1; i < Dim; ++i) quadratic += w[i] * w[i];
+  } else {
+    constexpr int kEntries = Dim * (Dim + 1) / 2;
+    double largest = 0.0;
+    for (int k = 0; k < kEntries; ++k) {
+      if (!std::isfinite(cone.metric[k])) return std::nullopt;
+      largest = std::max(largest, std::fabs(cone.metric[k]));
+    }
+    std::array<Filtered, kEntries> m{};
+    if (largest != 0.0) {
+      const int em = scale_exponent(largest);
+      metric_exponent = em;
+      for (int k = 0; k < kEntries; ++k) m[k] = scaled(Filtered(cone.metric[k]), power_of_two(-em));
+    }
+    quadratic = quadratic * m[0];
+    for (int j = 1; j < Dim; ++j) {
+      quadratic += w[j] * w[j] * m[packed_index(j, j)];
+      for (int i = 0; i < j; ++i) {
+        const Filtered cross = w[i] * w[j] * m[packed_index(i, j)];
+        quadratic += cross + cross;
+      }
+    }
+  }
+  const PowerOfTwoSplit slope = split_power_of_two(cone.slope);
+  const PowerOfTwoSplit speed = split_power_of_two(cone.speed);
+  const Filtered root = Filtered(slope.mantissa) * det;
+  const Filtered speed_mantissa(speed.mantissa);
+  return certain_sign_of_difference(root * root, 2L * slope.exponent + 2L * shift,
+                                    speed_mantissa * speed_mantissa * quadratic,
+                                    2L * speed.exponent + metric_exponent);
+}
+
+}  // namespace causal_face_detail
+
+// The filter of face_is_causal on double inputs: the certain answer, or nullopt. It works
+// at any scale because the margin is homogeneous. Only differences enter (translation is
+// free), and with the space differences scaled by 2^-ks and the time differences by 2^-kt
+// (exact powers of two bringing the largest of each to [1, 2)), det = det' 2^(Dim ks) and
+// w = w' 2^((Dim-1) ks + kt); divided by the positive 2^(2 (Dim-1) ks + 2 kt) the margin is
+//
+//     slope^2 det'^2 2^(2 ks - 2 kt) - speed^2 w'^T M w'.
+//
+// slope, speed and M are split into mantissas near 1 and exponents the same way, and the two
+// sides are compared with their exponents apart (certain_sign_of_difference): no product of
+// the filter overflows or underflows whatever the magnitudes of the coordinates, the times
+// and the cone. Soundness: the differences are rounded once (Filtered's subtraction bounds
+// that), the scalings are exact but below the normal range (scaled() bounds that), and the
+// rest is Filtered arithmetic; so each certain sign is the sign of the exact margin.
+template <int Dim>
+std::optional<bool> face_causality_by_filter(const FaceCoordinates<Dim, double>& face,
+                                             std::span<const Cone> cones) {
+  Matrix<Filtered, Dim> rows{};
+  std::array<Filtered, Dim> rise{};
+  double largest_space = 0.0;
+  double largest_time = 0.0;
+  bool finite = true;
+  for (int i = 0; i < Dim; ++i) {
+    for (int j = 0; j < Dim; ++j) {
+      rows[i][j] = Filtered(face.space[i + 1][j]) - Filtered(face.space[0][j]);
+      finite = finite && std::isfinite(rows[i][j].value);
+      largest_space = std::max(largest_space, std::fabs(rows[i][j].value));
+    }
+    rise[i] = Filtered(face.time[i + 1]) - Filtered(face.time[0]);
+    finite = finite && std::isfinite(rise[i].value);
+    largest_time = std::max(largest_time, std::fabs(rise[i].value));
+  }
+  // A NaN or infinite input (or a difference that overflows) goes to the exact stages, which
+  // decide overflow correctly and reject NaN and infinity (std::domain_error) instead of
+  // letting a degenerate projection decide the face without its times.
+  if (!finite) return std::nullopt;
+  if (largest_space == 0.0) return false;  // every y_i the same: det is exactly 0
+  const int ks = scale_exponent(largest_space);
+  const int kt = largest_time == 0.0 ? 0 : scale_exponent(largest_time);
+  const double space_factor = power_of_two(-ks);
+  const double time_factor = power_of_two(-kt);
+  for (auto& row : rows) {
+    for (Filtered& x : row) x = scaled(x, space_factor);
+  }
+  for (Filtered& r : rise) r = scaled(r, time_factor);
+
+  const Filtered det = determinant<Filtered, Dim>(rows);
+  const std::optional<int> det_sign = certain_sign(det);
+  if (!det_sign) return std::nullopt;
+  if (*det_sign == 0) return false;
+  const Matrix<Filtered, Dim> adj = adjugate<Filtered, Dim>(rows);
+  std::array<Filtered, Dim> w{};
+  for (int i = 0; i < Dim; ++i) {
+    w[i] = adj[i][0] * rise[0];
+    for (int j = 1; j < Dim; ++j) w[i] += adj[i][j] * rise[j];
+  }
+
+  bool uncertain = false;
+  for (const Cone& cone : cones) {
+    const std::optional<int> s = causal_face_detail::scaled_margin_sign<Dim>(det, w, ks - kt, cone);
+    if (!s) {
+      uncertain = true;
+    } else if (*s < 0) {
+      return false;
+    }
+  }
+  if (uncertain) return std::nullopt;
+  return true;
+}
+
 // True iff the face is causal at every cone in `cones` (and its projection is not
 // degenerate). Filter first; a face whose filter is unsure is redone exactly once.
 // NaN or infinite coordinates throw std::domain_error; they are never decided.
@@ -81,33 +200,10 @@ template <int Dim, class Input, class Scalar>
 bool face_is_causal(const FaceCoordinates<Dim, Input>& face,
                     std::span<const BasicCone<Scalar>> cones) {
   if constexpr (std::is_same_v<Input, double> && std::is_same_v<Scalar, double>) {
-    const FaceGradient<Filtered, Dim> quick = face_gradient<Filtered, Dim>(face);
-    // A non-finite gradient (a NaN or infinite time, or overflow) goes to the exact stages,
-    // which decide overflow correctly and reject NaN and infinity (std::domain_error)
-    // instead of letting a degenerate projection decide the face without its times.
-    bool gradient_finite = true;
-    for (const Filtered& wi : quick.w) gradient_finite = gradient_finite && std::isfinite(wi.value);
-    const std::optional<int> det_sign =
-        gradient_finite ? certain_sign(quick.det) : std::optional<int>{};
-    if (det_sign) {
-      if (*det_sign == 0) {
-        ++filter_stats().decided_by_filter;
-        return false;
-      }
-      bool uncertain = false;
-      for (const auto& cone : cones) {
-        const std::optional<int> s = certain_sign(cone_margin(quick, cone));
-        if (!s) {
-          uncertain = true;
-        } else if (*s < 0) {
-          ++filter_stats().decided_by_filter;
-          return false;
-        }
-      }
-      if (!uncertain) {
-        ++filter_stats().decided_by_filter;
-        return true;
-      }
+    const std::optional<bool> quick = face_causality_by_filter<Dim>(face, cones);
+    if (quick) {
+      ++filter_stats().decided_by_filter;
+      return *quick;
     }
     ++filter_stats().needed_exact;
     const FaceGradient<Dyadic, Dim> dyadic = face_gradient<Dyadic, Dim>(face);

@@ -27,6 +27,18 @@ Number as_number(const Input& x) {
   }
 }
 
+// The exact stages alone: Dyadic for double inputs (Rational when it overflows), Rational
+// for rational inputs. For predicates that run a filter of their own first.
+template <class Input, class Formula>
+int decide_sign_exactly(const Formula& formula) {
+  if constexpr (std::is_same_v<Input, double>) {
+    const Dyadic exact = formula(NumberTag<Dyadic>{});
+    if (!exact.overflow()) return exact.sign();
+    ++filter_stats().needed_rational;
+  }
+  return exact_sign(formula(NumberTag<Rational>{}));
+}
+
 // Runs `formula` (a generic callable taking a NumberTag and returning a number) with the
 // filter when the inputs are doubles, and exactly when the filter is unsure or the inputs
 // are rationals. Returns the exact sign.
@@ -39,11 +51,8 @@ int decide_sign(const Formula& formula) {
       return *quick;
     }
     ++filter_stats().needed_exact;
-    const Dyadic exact = formula(NumberTag<Dyadic>{});
-    if (!exact.overflow()) return exact.sign();
-    ++filter_stats().needed_rational;
   }
-  return exact_sign(formula(NumberTag<Rational>{}));
+  return decide_sign_exactly<Input>(formula);
 }
 
 }  // namespace tents
