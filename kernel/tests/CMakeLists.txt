@@ -5,6 +5,7 @@ add_executable(kernel_tests
   pitcher_test.cpp
   apex_search_test.cpp
   distinct_cones_test.cpp
+  scale_invariance_test.cpp
 )
 # The pitch layer's internal headers (the apex search, the distinct cones of a face) are
 # tested on their own.

@@ -248,6 +248,17 @@ class PitcherImpl final : public Pitcher {
       space_exponent_[s] = exponent;
       scaled_measure_[s] = std::fabs(det) / kFactorial;
     }
+    // normalised_volume's unit: the mesh's largest element exponent over the slab's height,
+    // both of which scale with the mesh and the times.
+    int largest = 0;
+    if (!space_exponent_.empty()) {
+      largest = *std::max_element(space_exponent_.begin(), space_exponent_.end());
+    }
+    double lowest = options_.end_time;
+    for (double t : time_) lowest = std::min(lowest, t);
+    const double height = options_.end_time - lowest;
+    volume_exponent_ =
+        largest - (height > 0.0 && std::isfinite(height) ? scale_exponent(height) : 0);
   }
 
   void check_initial_front() {
@@ -455,7 +466,9 @@ class PitcherImpl final : public Pitcher {
   // and K the largest k_e of the star, S = sum of m'_e 2^(n (k_e - K)) and c elements:
   // volume / mean^((n+1)/n) = S (apex - t_p) / (n+1) / (S / c)^((n+1)/n) * 2^-K, in which
   // every factor is near 1 or a power of two: it neither overflows nor underflows at any
-  // scale, and it is the same number for a mesh and times scaled by any power of two.
+  // scale. Taken in the unit 2^volume_exponent_ (one power of two for every key, so the
+  // order is the same) it is the same number for a mesh scaled by any power of two, with or
+  // without the times: no key falls into the subnormal range at one scale and not another.
   double normalised_volume(int p, double apex) const {
     const auto star = mesh_.star(p);
     int largest = std::numeric_limits<int>::min();
@@ -466,7 +479,7 @@ class PitcherImpl final : public Pitcher {
     }
     const double mean = measure / static_cast<double>(star.size());
     const double shape = measure / (Dim + 1) / std::pow(mean, (Dim + 1.0) / Dim);
-    return shape * std::ldexp(apex - time_[p], -largest);
+    return shape * std::ldexp(apex - time_[p], volume_exponent_ - largest);
   }
 
   // 1D: triangles (q1, q2, p) below and (q1, q2, p') above, when both are positive and the
@@ -517,6 +530,7 @@ class PitcherImpl final : public Pitcher {
   std::vector<Gradient> gradient_;   // scaled barycentric gradients (precompute_gradients)
   std::vector<int> space_exponent_;  // per simplex: the power of two they are scaled by
   std::vector<double> scaled_measure_;
+  int volume_exponent_ = 0;
   IndexedHeap heap_;
   PitchStats stats_;
   std::vector<long> dependencies_;
