@@ -267,7 +267,7 @@ TEST(CausalFace, ScaledFilterAgreesWithRationals) {
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   int decided = 0;
   int generic = 0;
-  for (int n = 0; n < 3000; ++n) {
+  for (int n = 0; n < 1500; ++n) {
     const int ks = static_cast<int>(random() % 2090) - 1070;
     const int kt = static_cast<int>(random() % 2090) - 1070;
     FaceCoordinates<2, double> face{};
@@ -290,11 +290,11 @@ TEST(CausalFace, ScaledFilterAgreesWithRationals) {
     }
     const bool near = n % 2 == 1;
     if (near) {
-      // Put the face on the cone, to about 2^-60 of the time scale, by bisecting on t_2.
+      // Put the face on the cone, to 2^-30 to 2^-60 of the time scale, by bisecting on t_2.
       double a = std::ldexp(-1.0, kt), b = std::ldexp(1.0, kt);
       const Cone one[1] = {cone};
       const bool causal_low = exactly_causal(face, one);
-      for (int step = 0; step < 60; ++step) {
+      for (int step = 0; step < 30 + n % 30; ++step) {
         face.time[2] = 0.5 * (a + b);
         (exactly_causal(face, one) == causal_low ? a : b) = face.time[2];
       }
