@@ -121,6 +121,29 @@ std::optional<int> scaled_margin_sign(const Filtered& det, const std::array<Filt
                                     2L * speed.exponent + metric_exponent);
 }
 
+// True when the largest space and time differences are within 2^+-64 and so are the
+// slopes, speeds and metric entries (or zero): the margin, a polynomial of degree at most
+// 2 Dim + 2 <= 8 in them, then stays far inside the normal range, and the filter can run
+// on the inputs as they are.
+template <class Cones>
+bool moderate(int ks, int kt, const Cones& cones) {
+  constexpr int kLimit = 64;
+  auto near_one = [](double x) {
+    const double m = std::fabs(x);
+    return m >= 0x1p-64 && m <= 0x1p64;
+  };
+  if (ks < -kLimit || ks > kLimit || kt < -kLimit || kt > kLimit) return false;
+  for (const Cone& cone : cones) {
+    if (!near_one(cone.slope) || !near_one(cone.speed)) return false;
+    if (!cone.isotropic) {
+      for (double m : cone.metric) {
+        if (m != 0.0 && !near_one(m)) return false;
+      }
+    }
+  }
+  return true;
+}
+
 }  // namespace causal_face_detail
 
 // The filter of face_is_causal on double inputs: the certain answer, or nullopt. It works
@@ -162,6 +185,24 @@ std::optional<bool> face_causality_by_filter(const FaceCoordinates<Dim, double>&
   if (largest_space == 0.0) return false;  // every y_i the same: det is exactly 0
   const int ks = scale_exponent(largest_space);
   const int kt = largest_time == 0.0 ? 0 : scale_exponent(largest_time);
+  if (causal_face_detail::moderate(ks, kt, cones)) {
+    // Near 1 nothing can overflow or underflow: the unscaled margin, which costs less.
+    const FaceGradient<Filtered, Dim> quick = face_gradient<Filtered, Dim>(face);
+    const std::optional<int> det_sign = certain_sign(quick.det);
+    if (!det_sign) return std::nullopt;
+    if (*det_sign == 0) return false;
+    bool unsure = false;
+    for (const Cone& cone : cones) {
+      const std::optional<int> s = certain_sign(cone_margin(quick, cone));
+      if (!s) {
+        unsure = true;
+      } else if (*s < 0) {
+        return false;
+      }
+    }
+    if (unsure) return std::nullopt;
+    return true;
+  }
   const double space_factor = power_of_two(-ks);
   const double time_factor = power_of_two(-kt);
   for (auto& row : rows) {
