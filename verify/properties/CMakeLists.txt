@@ -32,6 +32,7 @@ add_executable(cli_property_tests one_cone_three_ways.cpp)
 target_link_libraries(cli_property_tests PRIVATE
   tents_support tents_number rapidcheck rapidcheck_gtest GTest::gtest_main)
 add_dependencies(cli_property_tests tents)
+target_compile_definitions(cli_property_tests PRIVATE TENTS_BIN_PATH="$<TARGET_FILE:tents>")
 set(TENTS_CLI_PROPERTY_CASES 100 CACHE STRING "RapidCheck cases per CLI property under ctest")
 gtest_discover_tests(cli_property_tests
   TEST_PREFIX "properties."
@@ -39,4 +40,4 @@ gtest_discover_tests(cli_property_tests
   PROPERTIES
     LABELS "properties;cli"
     TIMEOUT 900
-    ENVIRONMENT "RC_PARAMS=max_success=${TENTS_CLI_PROPERTY_CASES};TENTS_BIN=$<TARGET_FILE:tents>")
+    ENVIRONMENT "RC_PARAMS=max_success=${TENTS_CLI_PROPERTY_CASES}")

@@ -7,7 +7,7 @@
 //   2. `tents certify OUT` (the cones stored in the file: the kernel's own),
 //   3. `tents pitch ... --certify` (the pitch re-read and certified in the same run),
 // all three against the domain (the space mesh, t0 = start, t1 = T): CERTIFIED each time.
-// The property runs the `tents` program (TENTS_BIN), so it checks exactly what users run.
+// The property runs the `tents` program of this build (or $TENTS_BIN), so it checks exactly what users run.
 
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
@@ -174,8 +174,8 @@ std::string quoted(const std::string& s) { return "'" + s + "'"; }
 
 // Runs `tents ARGS` quietly; returns its exit status (-1: killed by a signal).
 int tents(const std::vector<std::string>& args) {
-  const char* bin = std::getenv("TENTS_BIN");
-  std::string command = quoted(bin != nullptr ? bin : "tents");
+  const char* bin = std::getenv("TENTS_BIN");  // to run another build's program
+  std::string command = quoted(bin != nullptr ? bin : TENTS_BIN_PATH);
   for (const auto& a : args) command += " " + quoted(a);
   command += " >/dev/null 2>&1";
   const int status = std::system(command.c_str());
