@@ -14,9 +14,9 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <optional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -329,8 +329,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (!choice.field) return 0;
   }
   if ((extreme & 2) != 0) {
-    static constexpr double kFarStarts[] = {-1e300, 1e300, 1e15, -1e15, 2e77, -2, 3,
-                                            0x1p1000, -0x1p-1000, 0x1p-1000};
+    static constexpr double kFarStarts[] = {-1e300, 1e300, 1e15,     -1e15,      2e77,
+                                            -2,     3,     0x1p1000, -0x1p-1000, 0x1p-1000};
     const double far = kFarStarts[in.byte() % 10];
     const double height = options.end_time - start;
     for (double& t : initial) t = far + (t - start);

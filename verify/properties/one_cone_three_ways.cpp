@@ -7,7 +7,8 @@
 //   2. `tents certify OUT` (the cones stored in the file: the kernel's own),
 //   3. `tents pitch ... --certify` (the pitch re-read and certified in the same run),
 // all three against the domain (the space mesh, t0 = start, t1 = T): CERTIFIED each time.
-// The property runs the `tents` program of this build (or $TENTS_BIN), so it checks exactly what users run.
+// The property runs the `tents` program of this build (or $TENTS_BIN), so it checks exactly what
+// users run.
 
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
@@ -32,10 +33,14 @@ namespace fs = std::filesystem;
 
 // Every number on a command line or in a file is the double's exact decimal: certify reads
 // decimals exactly, so a shortest round-trip decimal would name another number there.
-std::string shortest(double v) { return exact_decimal(v); }
+std::string shortest(double v) {
+  return exact_decimal(v);
+}
 
 // m x 10^e as decimal text.
-std::string decimal(int m, int e) { return std::to_string(m) + "e" + std::to_string(e); }
+std::string decimal(int m, int e) {
+  return std::to_string(m) + "e" + std::to_string(e);
+}
 Rational decimal_value(int m, int e) {
   Rational ten_power(1);
   for (int i = 0; i < std::abs(e); ++i) ten_power *= 10;
@@ -49,12 +54,12 @@ Rational power_of_two(int k) {
 
 struct Case {
   int dimension = 1;
-  int scale = 0;                 // coordinates and times x 2^scale
-  std::vector<double> points;    // dimension per vertex
-  std::vector<int> simplices;    // dimension + 1 per simplex
+  int scale = 0;                   // coordinates and times x 2^scale
+  std::vector<double> points;      // dimension per vertex
+  std::vector<int> simplices;      // dimension + 1 per simplex
   std::vector<std::string> field;  // the field option, as argv words
-  double slope_floor = 0;        // a lower bound of every slope the field gives (doubles)
-  bool may_get_stuck = false;    // time-dependent or anisotropic cones
+  double slope_floor = 0;          // a lower bound of every slope the field gives (doubles)
+  bool may_get_stuck = false;      // time-dependent or anisotropic cones
   double start = 0;
   double end = 0;
   bool far_start = false;
@@ -170,7 +175,9 @@ rc::Gen<Case> gen_case() {
   });
 }
 
-std::string quoted(const std::string& s) { return "'" + s + "'"; }
+std::string quoted(const std::string& s) {
+  return "'" + s + "'";
+}
 
 // Runs `tents ARGS` quietly; returns its exit status (-1: killed by a signal).
 int tents(const std::vector<std::string>& args) {
@@ -198,15 +205,15 @@ void write_space_mesh(const Case& c, const fs::path& file) {
 RC_GTEST_PROP(OneNumberOneCone, PitchAndTheThreeCertificatesAgree, ()) {
   const Case c = *gen_case();
   RC_PRE(std::isfinite(c.end) && c.end > c.start);
-  RC_TAG(c.dimension, c.field[0] == "--field" ? c.field[1].substr(0, c.field[1].find(':'))
-                                             : c.field[0]);
+  RC_TAG(c.dimension,
+         c.field[0] == "--field" ? c.field[1].substr(0, c.field[1].find(':')) : c.field[0]);
   const fs::path dir = fs::temp_directory_path() / ("tents-one-cone-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const fs::path mesh = dir / "space.sm", out = dir / "slab.stm", again = dir / "again.stm";
   fs::remove(out);
   fs::remove(again);
   write_space_mesh(c, mesh);
-  std::vector<std::string> pitch = {"pitch", mesh.string(), "--until", shortest(c.end),
+  std::vector<std::string> pitch = {"pitch",   mesh.string(),     "--until", shortest(c.end),
                                     "--start", shortest(c.start), "--quiet"};
   pitch.insert(pitch.end(), c.field.begin(), c.field.end());
   std::vector<std::string> first = pitch;
@@ -221,8 +228,8 @@ RC_GTEST_PROP(OneNumberOneCone, PitchAndTheThreeCertificatesAgree, ()) {
     RC_ASSERT(!fs::exists(out));
     return;
   }
-  const std::vector<std::string> domain = {"--domain", mesh.string(), "--t0", shortest(c.start),
-                                           "--t1", shortest(c.end)};
+  const std::vector<std::string> domain = {"--domain",        mesh.string(), "--t0",
+                                           shortest(c.start), "--t1",        shortest(c.end)};
   std::vector<std::string> with_field = {"certify", out.string()};
   with_field.insert(with_field.end(), c.field.begin(), c.field.end());
   with_field.insert(with_field.end(), domain.begin(), domain.end());
