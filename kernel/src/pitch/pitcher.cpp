@@ -366,7 +366,10 @@ class PitcherImpl final : public Pitcher {
     ApexWindow best{-HUGE_VAL, HUGE_VAL};
     for (int element : mesh_.star(p)) {
       const auto ids = mesh_.simplex(element);
-      const auto [a, b] = scaled_front_gradient(element, p);
+      // Named members, not a structured binding: clang 14 cannot capture bindings in a lambda.
+      const auto gradient = scaled_front_gradient(element, p);
+      const auto& a = gradient.a;
+      const auto& b = gradient.b;
       auto consider = [&](const Cone& c) {
         const ApexWindow w =
             guess_apex_window<Dim>(time_[p], std::span<const double, Dim>(a),
