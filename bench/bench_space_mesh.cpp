@@ -6,8 +6,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
-#include <random>
 
 #include "tents/mesh/space_mesh.hpp"
 #include "tents/support/acute_meshes.hpp"
@@ -15,8 +13,6 @@
 namespace {
 
 using namespace tents;
-
-constexpr double kPi = 3.14159265358979323846;
 
 // The unit cube lattice, each cube cut into six tetrahedra around its main diagonal (not
 // acute: built with require_acute off).
@@ -47,25 +43,6 @@ SpaceMeshData kuhn_cubes(int m) {
   return support::mesh_data(3, x, s);
 }
 
-// A closed fan of `count` thin acute triangles, vertex ids and simplex order shuffled.
-SpaceMeshData shuffled_fan(int count) {
-  std::mt19937 random(17);
-  std::vector<int> id(count + 1);
-  std::iota(id.begin(), id.end(), 0);
-  std::shuffle(id.begin(), id.end(), random);
-  std::vector<double> x(2 * (count + 1));
-  for (int k = 1; k <= count; ++k) {
-    x[2 * id[k]] = std::cos(2 * kPi * (k - 1) / count);
-    x[2 * id[k] + 1] = std::sin(2 * kPi * (k - 1) / count);
-  }
-  std::vector<int> order(count);
-  std::iota(order.begin(), order.end(), 0);
-  std::shuffle(order.begin(), order.end(), random);
-  std::vector<int> s;
-  for (const int k : order) s.insert(s.end(), {id[0], id[1 + k], id[1 + (k + 1) % count]});
-  return support::mesh_data(2, x, s);
-}
-
 void build(benchmark::State& state, const SpaceMeshData& data, bool acute) {
   for (auto _ : state) benchmark::DoNotOptimize(SpaceMesh::build(data, MeshOptions{acute}));
   state.counters["simplices"] = static_cast<double>(data.simplex_count());
@@ -81,7 +58,7 @@ void BM_Build3D_Cubes(benchmark::State& state) {
   build(state, kuhn_cubes(30), false);
 }
 void BM_Build2D_ShuffledFan(benchmark::State& state) {
-  build(state, shuffled_fan(static_cast<int>(state.range(0))), true);
+  build(state, support::shuffled_fan(static_cast<int>(state.range(0)), 17), true);
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 
 #include "tents/mesh/space_mesh.hpp"
 #include "tents/number/error.hpp"
+#include "tents/support/acute_meshes.hpp"
 #include "test_meshes.hpp"
 
 namespace tents {
@@ -277,28 +278,9 @@ TEST(SpaceMeshEmbedding, VerdictsHoldAtExtremeScales) {
   }
 }
 
-// A closed fan of `count` thin acute triangles around one centre, with vertex ids and
-// simplex order shuffled (the order that made the old star check cubic).
-SpaceMeshData shuffled_fan(int count, unsigned seed) {
-  std::mt19937 random(seed);
-  std::vector<int> id(count + 1);
-  std::iota(id.begin(), id.end(), 0);
-  std::shuffle(id.begin(), id.end(), random);
-  std::vector<double> x(2 * (count + 1));
-  for (int k = 1; k <= count; ++k) {
-    x[2 * id[k]] = std::cos(2 * kPi * (k - 1) / count);
-    x[2 * id[k] + 1] = std::sin(2 * kPi * (k - 1) / count);
-  }
-  std::vector<int> order(count);
-  std::iota(order.begin(), order.end(), 0);
-  std::shuffle(order.begin(), order.end(), random);
-  std::vector<int> s;
-  for (const int k : order) s.insert(s.end(), {id[0], id[1 + k], id[1 + (k + 1) % count]});
-  return with_lines(2, x, s);
-}
-
 TEST(SpaceMeshManifold, LargeShuffledFanIsAccepted) {
-  const SpaceMeshData data = shuffled_fan(4000, 17);
+  SpaceMeshData data = support::shuffled_fan(4000, 17);
+  data.file = "m.sm";
   int centre = 0;
   while (data.coordinates[2 * centre] != 0 || data.coordinates[2 * centre + 1] != 0) ++centre;
   const SpaceMesh mesh = SpaceMesh::build(data, MeshOptions{true});

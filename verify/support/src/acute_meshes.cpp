@@ -1,7 +1,10 @@
 #include "tents/support/acute_meshes.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <numeric>
+#include <random>
 
 namespace tents::support {
 
@@ -73,6 +76,25 @@ SpaceMeshData icosahedral_star() {
     }
   }
   return mesh_data(3, x, s);
+}
+
+SpaceMeshData shuffled_fan(int count, unsigned seed) {
+  constexpr double kPi = 3.14159265358979323846;
+  std::mt19937 random(seed);
+  std::vector<int> id(count + 1);
+  std::iota(id.begin(), id.end(), 0);
+  std::shuffle(id.begin(), id.end(), random);
+  std::vector<double> x(2 * (count + 1));
+  for (int k = 1; k <= count; ++k) {
+    x[2 * id[k]] = std::cos(2 * kPi * (k - 1) / count);
+    x[2 * id[k] + 1] = std::sin(2 * kPi * (k - 1) / count);
+  }
+  std::vector<int> order(count);
+  std::iota(order.begin(), order.end(), 0);
+  std::shuffle(order.begin(), order.end(), random);
+  std::vector<int> s;
+  for (const int k : order) s.insert(s.end(), {id[0], id[1 + k], id[1 + (k + 1) % count]});
+  return mesh_data(2, x, s);
 }
 
 }  // namespace tents::support

@@ -19,6 +19,11 @@ SpaceMeshData interval(int cells, double length = 1.0);
 // two equilateral triangles: every angle is 60 degrees.
 SpaceMeshData equilateral_patch(int nx, int ny, double h = 1.0);
 
+// A closed fan of `count` thin acute triangles around vertex id[0] on the unit circle, with
+// vertex ids and simplex order shuffled by `seed` (the order that made a quadratic-per-star
+// check cubic).
+SpaceMeshData shuffled_fan(int count, unsigned seed);
+
 // The 20 tetrahedra joining the centre of a regular icosahedron to its faces (all acute).
 SpaceMeshData icosahedral_star();
 
