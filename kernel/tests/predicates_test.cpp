@@ -63,6 +63,25 @@ TEST(CausalFace, OneDimensionalSlopes) {
   EXPECT_FALSE((face_is_causal<1, double, double>(vertical, cones)));
 }
 
+// Found by fuzz_causal_face (regressions/causal_face/slope-dbl-max-mantissa-lost): a slope
+// of at least 2^1023 lost its mantissa in the scaled filter (2^-1023 is no normal factor), so
+// a face far inside the cone was decided "not causal" by the filter.
+TEST(CausalFace, SlopesAtTheTopOfTheDoubleRange) {
+  FaceCoordinates<1, double> face{};
+  face.space = {{{0x1.032303230323p+2}, {-0x1.ef41ef41ef42p+0}}};
+  face.time = {-0x1.12b992b992b9ap+1, 0x1.c4b9c4b9c4bap-3};
+  for (const double slope : {0x1p1023, 0x1.fffffffffffffp+1023}) {
+    Cone cone = Cone::from_slope(slope);
+    cone.speed = 0x1.bdb1858cp+14;
+    const Cone cones[1] = {cone};
+    EXPECT_TRUE((face_is_causal<1, double, double>(face, cones))) << slope;
+    const std::optional<bool> quick = face_causality_by_filter<1>(face, cones);
+    EXPECT_TRUE(!quick || *quick) << slope;
+  }
+  const PowerOfTwoSplit top = split_power_of_two(0x1.fffffffffffffp+1023);
+  EXPECT_EQ(std::ldexp(top.mantissa, top.exponent), 0x1.fffffffffffffp+1023);
+}
+
 // Faces within an ulp of the cone: for each triangle the largest causal apex time (found by
 // bisection on the exact predicate) and its two neighbouring doubles. Plain double
 // evaluation of |g|^2 <= s^2 misjudges a good share of them (it is why ngstents tests with

@@ -12,6 +12,7 @@
 // (1 - u); the final factor (1 + 2^-49) covers k <= 8 such losses. Overflow gives inf or NaN,
 // and then no sign is certain.
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -119,15 +120,16 @@ inline Filtered scaled(const Filtered& x, double factor) {
   return r;
 }
 
-// x = mantissa * 2^exponent with |mantissa| in [1, 2), exactly, for a finite non-zero x
-// (subnormals included).
+// x = mantissa * 2^exponent with |mantissa| in [1, 2) (in [2, 4) from 2^1023 on), exactly,
+// for a finite non-zero x (subnormals included).
 struct PowerOfTwoSplit {
   double mantissa = 0.0;
   int exponent = 0;
 };
 inline PowerOfTwoSplit split_power_of_two(double x) {
   if (std::fabs(x) >= 0x1p-1022) {
-    const int e = binary_exponent(x);
+    // 2^-1023 is not a normal factor: x of at least 2^1023 keeps a mantissa in [2, 4).
+    const int e = std::min(binary_exponent(x), 1022);
     return {x * power_of_two(-e), e};
   }
   const double normal = x * 0x1p64;  // exact: a subnormal enlarged
