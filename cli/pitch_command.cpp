@@ -35,6 +35,8 @@ struct PitchArguments {
   std::string start = "0";
   bool start_given = false;  // --start on the command line (a times section excludes it)
   std::string heuristic = "lowest-apex";
+  std::string mode = "auto";
+  std::string erickson_eps = "0.5";
   std::string report;
   std::string tents_file;
   bool certify = false;
@@ -101,14 +103,34 @@ double parse_time(const std::string& text, const char* option) {
   return *value;
 }
 
-// The kernel reports which simplices are not acute; how to go on anyway is the command
-// line's to say.
-SpaceMesh build_space_mesh(const SpaceMeshData& data, bool allow_non_acute) {
-  try {
-    return SpaceMesh::build(data, MeshOptions{!allow_non_acute});
-  } catch (const NonAcuteError& e) {
-    throw InputError(e.file(), e.line(), e.message("pass --allow-non-acute to try anyway"));
+// The kernel reports which simplices are not acute; how to go on is the command line's to
+// say. auto: the paper's mode on an acute mesh, the box rule on any other (*mode is set).
+SpaceMesh build_space_mesh(const SpaceMeshData& data, const std::string& mode_name,
+                           bool allow_non_acute, ProgressMode* mode) {
+  if (mode_name != "auto") {
+    const auto named = progress_mode_from_name(mode_name);
+    if (!named) {
+      throw InputError("--mode", 0,
+                       "unknown mode '" + mode_name +
+                           "' (auto, paper, box, hybrid, erickson, ngstents-edge, ngstents-vol)");
+    }
+    *mode = *named;
   }
+  const bool paper = mode_name == "paper" || (mode_name == "auto" && allow_non_acute);
+  if (!paper && mode_name != "auto") return SpaceMesh::build(data, MeshOptions{false});
+  try {
+    SpaceMesh mesh = SpaceMesh::build(data, MeshOptions{!allow_non_acute});
+    if (mode_name == "auto") *mode = ProgressMode::paper;
+    return mesh;
+  } catch (const NonAcuteError& e) {
+    if (paper) {
+      throw InputError(e.file(), e.line(),
+                       e.message("use --mode box (any mesh) or pass --allow-non-acute to try "
+                                 "the paper's mode anyway"));
+    }
+  }
+  *mode = ProgressMode::box;
+  return SpaceMesh::build(data, MeshOptions{false});
 }
 
 // Every output is checked before any work, so that an unusable path costs no pitch and
@@ -171,7 +193,8 @@ int run_pitch(const PitchArguments& args) {
                      "the mesh has a 'times' section (its initial front): --start would be "
                      "ignored; drop --start or the section");
   }
-  const SpaceMesh mesh = build_space_mesh(data, args.allow_non_acute);
+  ProgressMode mode = ProgressMode::paper;
+  const SpaceMesh mesh = build_space_mesh(data, args.mode, args.allow_non_acute, &mode);
   const auto heuristic = heuristic_from_name(args.heuristic);
   if (!heuristic) {
     throw InputError("--heuristic", 0,
@@ -181,6 +204,16 @@ int run_pitch(const PitchArguments& args) {
   PitchOptions options;
   options.end_time = parse_time(args.until, "--until");
   options.heuristic = *heuristic;
+  options.mode = mode;
+  {
+    const auto eps = parse_rational(args.erickson_eps);
+    double eps_double = 0.0;
+    if (!eps || *eps <= 0 || *eps > Rational(1, 2) || !exactly_double(*eps, &eps_double)) {
+      throw InputError("--erickson-eps", 0,
+                       "'" + args.erickson_eps + "' is not a double in (0, 1/2]");
+    }
+    options.erickson_eps = eps_double;
+  }
   options.split_1d = args.split;
   if (args.split && mesh.dimension() != 1) {
     throw InputError("--split", 0, "the diagonal split is for 1D x TIME meshes only");
@@ -228,8 +261,9 @@ int run_pitch(const PitchArguments& args) {
   if (!result.completed) {
     writer->abort();
     std::cerr << "error: " << args.mesh << ": the front got stuck before t = " << args.until
-              << " at " << describe_stuck_bases(result)
-              << " (no apex above a stuck base keeps every new face causal)\n";
+              << " in " << progress_mode_name(mode) << " mode at " << describe_stuck_bases(result)
+              << " (no apex above a stuck base keeps every new face causal within the rule):\n"
+              << describe_stuck_details(result);
     return kNotCompleted;
   }
   writer->finish();
@@ -254,6 +288,9 @@ int run_pitch(const PitchArguments& args) {
   report["dimension"] = mesh.dimension();
   report["field"] = field->description();
   report["heuristic"] = heuristic_name(options.heuristic);
+  report["mode"] = progress_mode_name(mode);
+  if (mode == ProgressMode::erickson) report["erickson_eps"] = exact_decimal(options.erickson_eps);
+  if (result.tent_bound) report["tent_bound"] = *result.tent_bound;
   report["until"] = exact_decimal(options.end_time);
   report["space_vertices"] = active;
   report["space_simplices"] = mesh.simplex_count();
@@ -345,6 +382,15 @@ void add_pitch_command(CLI::App& app, int* exit_code) {
   args->field.add_to(*pitch, true);
   pitch->add_option("--heuristic", args->heuristic,
                     "Base choice: lowest-apex (default), face-angle, max-volume, lowest-node");
+  pitch
+      ->add_option("--mode", args->mode,
+                   "Progress rule: auto (paper on acute meshes, box otherwise), paper, box, "
+                   "hybrid, erickson, ngstents-edge, ngstents-vol (docs/progress-rules.md)")
+      ->capture_default_str();
+  pitch
+      ->add_option("--erickson-eps", args->erickson_eps,
+                   "erickson: eps in (0, 1/2] of tau' <= max tau + (1 - eps) h")
+      ->capture_default_str();
   pitch->add_option("--report", args->report, "Write a JSON report");
   pitch->add_option(
       "--tents", args->tents_file,

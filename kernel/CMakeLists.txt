@@ -44,6 +44,10 @@ add_library(tents_pitch STATIC
   src/pitch/pitcher.cpp
   src/pitch/pitch_slab.cpp
   src/pitch/apex_for_own_cone.cpp
+  src/pitch/progress_mode.cpp
+  src/pitch/box_rule.cpp
+  src/pitch/erickson_rule.cpp
+  src/pitch/ngstents_rules.cpp
 )
 target_link_libraries(tents_pitch PUBLIC tents_mesh tents_field tents_predicates tents_number)
 

@@ -56,6 +56,9 @@ class ConstantCone final : public ConeField {
   std::optional<Cone> loosest_cone(int, std::span<const double>, double, double) const override {
     return cone_;
   }
+  std::optional<Cone> tightest_cone(int, std::span<const double>, double, double) const override {
+    return cone_;
+  }
   std::optional<double> slope_lipschitz() const override { return 0.0; }
   std::optional<std::pair<double, double>> slope_bounds() const override {
     if (!cone_.isotropic) return std::nullopt;
@@ -77,6 +80,10 @@ class PerVertexCone final : public ConeField {
   }
   std::optional<Cone> loosest_cone(int vertex, std::span<const double>, double,
                                    double) const override {
+    return cones_.at(static_cast<std::size_t>(vertex));
+  }
+  std::optional<Cone> tightest_cone(int vertex, std::span<const double>, double,
+                                    double) const override {
     return cones_.at(static_cast<std::size_t>(vertex));
   }
   std::string description() const override { return "per-vertex slopes"; }
@@ -112,6 +119,13 @@ class NamedField final : public ConeField {
     const std::vector<Rational> point = exact_point(x);
     return loose_kernel_cone(
         loosest_exact_cone(spec_, point, to_rational(t_low), to_rational(t_high), vertex));
+  }
+  std::optional<Cone> tightest_cone(int vertex, std::span<const double> x, double t_low,
+                                    double) const override {
+    if (!spec_.depends_on_time()) return at(vertex, x, t_low);
+    // pulse, at any time: S0 (1 - |A|) (|A| < 1), rounded to the stricter double cone.
+    const auto& p = spec_.parameters;
+    return rounded(ExactCone::from_slope(p[0] * (1 - abs(p[1]))), vertex);
   }
   std::optional<double> slope_lipschitz() const override { return lipschitz_; }
   std::string description() const override { return spec_.text; }

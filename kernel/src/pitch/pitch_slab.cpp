@@ -6,6 +6,7 @@
 
 #include "apex_for_own_cone.hpp"
 #include "tents/number/error.hpp"
+#include "tents/number/format.hpp"
 
 namespace tents {
 
@@ -38,7 +39,24 @@ SlabResult pitch_slab(const SpaceMesh& mesh, const ConeField& field,
     cones[v] = field.at(v, mesh.point(v), times[v]);
     validate_cone(cones[v], mesh.dimension());
   }
-  auto pitcher = make_pitcher(mesh, times, cones, options, sink);
+  // The rules that fix a box or a height per element up front need, at every vertex, a cone
+  // at least as strict as any it will carry in the slab.
+  std::vector<Cone> rule_cones;
+  if (options.mode != ProgressMode::paper) {
+    rule_cones.resize(nv);
+    for (int v = 0; v < nv; ++v) {
+      const std::optional<Cone> strict =
+          field.tightest_cone(v, mesh.point(v), times[v], options.end_time);
+      if (!strict) {
+        throw FieldError(std::string("the ") + progress_mode_name(options.mode) +
+                         " mode needs a field that bounds its cones from below over the slab; " +
+                         field.description() + " does not");
+      }
+      validate_cone(*strict, mesh.dimension());
+      rule_cones[v] = *strict;
+    }
+  }
+  auto pitcher = make_pitcher(mesh, times, cones, options, sink, rule_cones);
   SlabResult result;
   while (auto proposed = pitcher->propose()) {
     // The cone at the apex is known only once the apex is: the tent must be causal at it.
@@ -54,6 +72,7 @@ SlabResult pitch_slab(const SpaceMesh& mesh, const ConeField& field,
     pitcher->commit(*found.tent, found.cone);
   }
   result.stats = pitcher->stats();
+  result.tent_bound = pitcher->tent_bound();
   result.completed = pitcher->finished();
   if (!result.completed) {
     for (int v = 0; v < nv; ++v) {
@@ -66,6 +85,14 @@ SlabResult pitch_slab(const SpaceMesh& mesh, const ConeField& field,
         ++result.stuck_base_count;
         if (result.stuck_bases.size() < static_cast<std::size_t>(SlabResult::kStuckBasesListed)) {
           result.stuck_bases.push_back(v);
+          SlabResult::StuckBase detail;
+          detail.vertex = v;
+          detail.time = pitcher->front_time(v);
+          detail.rule_allows = pitcher->rule_ceiling(v);
+          const Cone own = field.at(v, mesh.point(v), detail.time);
+          const auto causal = pitcher->highest_causal_apex(v, detail.time, options.end_time, own);
+          detail.causality_allows = causal ? *causal : detail.time;
+          result.stuck_details.push_back(detail);
         }
       }
     }
@@ -84,6 +111,16 @@ std::string describe_stuck_bases(const SlabResult& result) {
     out += std::to_string(bases[i]);
   }
   if (!all) out += ", ... (" + std::to_string(result.stuck_base_count) + " in all)";
+  return out;
+}
+
+std::string describe_stuck_details(const SlabResult& result) {
+  std::string out;
+  for (const auto& d : result.stuck_details) {
+    out += "  vertex " + std::to_string(d.vertex) + " at t = " + exact_decimal(d.time) +
+           ": the rule allows up to t = " + exact_decimal(d.rule_allows) +
+           ", causality up to t = " + exact_decimal(d.causality_allows) + "\n";
+  }
   return out;
 }
 

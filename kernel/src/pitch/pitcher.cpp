@@ -9,6 +9,7 @@
 #include "distinct_cones.hpp"
 #include "indexed_heap.hpp"
 #include "largest_true_double.hpp"
+#include "progress_rule.hpp"
 #include "tents/mesh/dimension.hpp"
 #include "tents/number/error.hpp"
 #include "tents/pitch/apex_guess.hpp"
@@ -48,7 +49,7 @@ template <int Dim>
 class PitcherImpl final : public Pitcher {
  public:
   PitcherImpl(const SpaceMesh& mesh, std::span<const double> times, std::span<const Cone> cones,
-              const PitchOptions& options, TentSink& sink)
+              const PitchOptions& options, TentSink& sink, std::span<const Cone> rule_cones)
       : mesh_(mesh),
         options_(options),
         sink_(sink),
@@ -57,9 +58,18 @@ class PitcherImpl final : public Pitcher {
         vertex_id_(mesh.vertex_count(), -1),
         last_tent_(mesh.vertex_count(), -1),
         last_level_(mesh.vertex_count(), -1),
-        heap_(mesh.vertex_count()) {
+        heap_(mesh.vertex_count()),
+        waiting_(mesh.vertex_count()) {
     precompute_gradients();
     check_initial_front();
+    if (!rule_cones.empty() && rule_cones.size() != cone_.size()) {
+      throw std::invalid_argument("make_pitcher: " + std::to_string(rule_cones.size()) +
+                                  " rule cones for " + std::to_string(cone_.size()) +
+                                  " vertices (one per vertex, or none)");
+    }
+    rule_ = make_progress_rule(
+        mesh_, rule_cones.empty() ? std::span<const Cone>(cone_) : rule_cones, options_);
+    if (rule_) tent_bound_ = rule_->tent_bound(front());
     for (int v = 0; v < mesh_.vertex_count(); ++v) {
       if (mesh_.active(v)) vertex_id_[v] = sink_.add_vertex(mesh_.point(v), time_[v], cone_[v]);
     }
@@ -68,18 +78,20 @@ class PitcherImpl final : public Pitcher {
   }
 
   std::optional<TentProposal> propose() override {
-    while (!heap_.empty()) {
-      const int p = heap_.top();
+    // Ready bases first; one that waits (ngstents' readiness) only when none is ready.
+    while (!heap_.empty() || !waiting_.empty()) {
+      IndexedHeap& from = heap_.empty() ? waiting_ : heap_;
+      const int p = from.top();
       TentProposal tent;
       tent.base = p;
       tent.bottom = time_[p];
       if (!legal(p)) {
-        heap_.remove(p);
+        from.remove(p);
         continue;
       }
-      const std::optional<double> apex = highest_apex(p, time_[p], options_.end_time, {});
+      const std::optional<double> apex = highest_apex(p, time_[p], rule_ceiling(p), {});
       if (!apex || *apex <= time_[p]) {
-        heap_.remove(p);  // stuck for now; a neighbour's tent may free it (refresh)
+        from.remove(p);  // stuck for now; a neighbour's tent may free it (refresh)
         continue;
       }
       tent.apex = *apex;
@@ -109,7 +121,10 @@ class PitcherImpl final : public Pitcher {
     return apex;
   }
 
-  void set_aside(int base) override { heap_.remove(base); }
+  void set_aside(int base) override {
+    heap_.remove(base);
+    waiting_.remove(base);
+  }
 
   bool adjust(TentProposal& tent, const Cone& apex_cone) override {
     const Cone extra[1] = {apex_cone};
@@ -208,6 +223,11 @@ class PitcherImpl final : public Pitcher {
   }
   double front_time(int vertex) const override { return time_[vertex]; }
   const PitchStats& stats() const override { return stats_; }
+  double rule_ceiling(int base) const override {
+    if (!rule_ || !legal(base)) return options_.end_time;
+    return std::min(options_.end_time, rule_->ceiling(base, front()));
+  }
+  std::optional<double> tent_bound() const override { return tent_bound_; }
 
  private:
   // The apex of the last proposal or search is known causal at e's cones (and at the cone it
@@ -403,16 +423,23 @@ class PitcherImpl final : public Pitcher {
   void refresh(int v) {
     if (!legal(v)) {
       heap_.remove(v);
+      waiting_.remove(v);
       return;
     }
-    if (options_.heuristic == Heuristic::lowest_node) {
-      heap_.set(v, time_[v]);
-      return;
+    const double ceiling = rule_ceiling(v);
+    double apex = ceiling;
+    if (options_.heuristic != Heuristic::lowest_node || rule_) {
+      apex = guess(v, {});
+      if (!(apex > time_[v])) apex = time_[v];
+      apex = std::min(apex, ceiling);
     }
-    double apex = guess(v, {});
-    if (!(apex > time_[v])) apex = time_[v];
-    heap_.set(v, key(v, std::min(apex, options_.end_time)));
+    const bool ready = !rule_ || rule_->ready(v, apex, front());
+    IndexedHeap& into = ready ? heap_ : waiting_;
+    (ready ? waiting_ : heap_).remove(v);
+    into.set(v, options_.heuristic == Heuristic::lowest_node ? time_[v] : key(v, apex));
   }
+
+  FrontView front() const { return FrontView{mesh_, time_, cone_, options_.end_time}; }
 
   double key(int p, double apex) const {
     switch (options_.heuristic) {
@@ -557,6 +584,9 @@ class PitcherImpl final : public Pitcher {
   std::vector<double> scaled_measure_;
   int volume_exponent_ = 0;
   IndexedHeap heap_;
+  IndexedHeap waiting_;  // legal bases the rule says are not ready yet
+  std::unique_ptr<ProgressRule> rule_;
+  std::optional<double> tent_bound_;
   PitchStats stats_;
   std::vector<long> dependencies_;
   std::vector<long> simplices_;
@@ -566,13 +596,15 @@ class PitcherImpl final : public Pitcher {
 
 std::unique_ptr<Pitcher> make_pitcher(const SpaceMesh& mesh, std::span<const double> initial_times,
                                       std::span<const Cone> initial_cones,
-                                      const PitchOptions& options, TentSink& sink) {
+                                      const PitchOptions& options, TentSink& sink,
+                                      std::span<const Cone> rule_cones) {
   if (!std::isfinite(options.end_time)) {
     throw InputError(mesh.file(), 0, "the slab end time must be finite");
   }
   return with_dimension(mesh.dimension(), [&](auto d) -> std::unique_ptr<Pitcher> {
     constexpr int Dim = decltype(d)::value;
-    return std::make_unique<PitcherImpl<Dim>>(mesh, initial_times, initial_cones, options, sink);
+    return std::make_unique<PitcherImpl<Dim>>(mesh, initial_times, initial_cones, options, sink,
+                                              rule_cones);
   });
 }
 

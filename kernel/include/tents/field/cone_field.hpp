@@ -33,6 +33,16 @@ class ConeField {
     (void)vertex, (void)x, (void)t_low, (void)t_high;
     return std::nullopt;
   }
+  // A cone at least as strict as at(vertex, x, t) for every t in [t_low, t_high] (every
+  // front gradient it admits is admitted by each of them), or nullopt when the field cannot
+  // bound itself so. Time-independent fields return at(vertex, x, t_low). The progress
+  // rules that fix a box or a height per element before pitching (box, hybrid, erickson,
+  // ngstents) are computed from it.
+  virtual std::optional<Cone> tightest_cone(int vertex, std::span<const double> x, double t_low,
+                                            double t_high) const {
+    (void)vertex, (void)x, (void)t_low, (void)t_high;
+    return std::nullopt;
+  }
   // A Lipschitz constant of the slope tan(alpha) in space, when the field knows one.
   virtual std::optional<double> slope_lipschitz() const { return std::nullopt; }
   // Bounds of the slope (tan(alpha_0), tan(alpha_1)) when known.

@@ -18,6 +18,7 @@
 // A base with no apex found is set aside until a neighbour's tent changes it; the slab
 // stops (completed = false) only when no base is left, and then names the stuck bases.
 
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -42,10 +43,23 @@ struct SlabResult {
   // Times a base was passed over because no apex above it was found causal at its own cone
   // (time-dependent or anisotropic fields); a neighbour's tent brings it back.
   long set_aside = 0;
+  // The progress rule's proved bound on the number of tents, when it has one (box).
+  std::optional<double> tent_bound;
+  // When not completed: for each listed stuck base, its time, the largest apex its rule
+  // allows and the largest apex causality allows (the base's time when none above).
+  struct StuckBase {
+    int vertex = -1;
+    double time = 0.0;
+    double rule_allows = 0.0;
+    double causality_allows = 0.0;
+  };
+  std::vector<StuckBase> stuck_details;
 };
 
 // initial_times: one per vertex, or empty for a flat front at start_time. Throws InputError
-// (any other count of times included) / FieldError on bad input.
+// (any other count of times included) / FieldError on bad input. The modes other than paper
+// need ConeField::tightest_cone over [t0(v), T] at every vertex (FieldError if the field
+// has none).
 SlabResult pitch_slab(const SpaceMesh& mesh, const ConeField& field,
                       std::span<const double> initial_times, double start_time,
                       const PitchOptions& options, TentSink& sink);
@@ -53,5 +67,9 @@ SlabResult pitch_slab(const SpaceMesh& mesh, const ConeField& field,
 // "base 3", "bases 3, 7 and 12" or "bases 3, 7, ... (40 in all)": the stuck bases for a
 // message ("vertex V" when none was recorded).
 std::string describe_stuck_bases(const SlabResult& result);
+
+// One line per listed stuck base: "vertex V at t = ..., the rule allows up to ..., causality
+// up to ...".
+std::string describe_stuck_details(const SlabResult& result);
 
 }  // namespace tents

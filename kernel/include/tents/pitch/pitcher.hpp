@@ -19,6 +19,7 @@
 #include <string>
 
 #include "tents/mesh/space_mesh.hpp"
+#include "tents/pitch/progress_mode.hpp"
 #include "tents/predicates/cone.hpp"
 
 namespace tents {
@@ -43,6 +44,11 @@ struct PitchOptions {
   // how many times to lower one apex before giving up. pitch_slab does not iterate; it uses
   // apex_for_own_cone (pitch_slab.hpp).
   int max_adjustments = 64;
+  // The progress rule that bounds each apex beyond causality (progress_mode.hpp).
+  ProgressMode mode = ProgressMode::paper;
+  // erickson: the eps of tau'(p) <= max tau + (1 - eps) h, in (0, 1/2] (a double is the
+  // rational it denotes).
+  double erickson_eps = 0.5;
 };
 
 struct TentProposal {
@@ -116,12 +122,23 @@ class Pitcher {
   virtual bool finished() const = 0;
   virtual double front_time(int vertex) const = 0;
   virtual const PitchStats& stats() const = 0;
+  // The largest double the progress rule lets the legal base reach on the current front
+  // (T in the paper's mode, and for a vertex that is not a legal base).
+  virtual double rule_ceiling(int base) const = 0;
+  // The rule's proved bound on the number of tents from the initial front to T, if any.
+  virtual std::optional<double> tent_bound() const = 0;
 };
 
 // Throws InputError if the initial front is not causal or a time is not finite or above T,
-// std::invalid_argument unless there is one initial time and one cone per vertex.
+// std::invalid_argument unless there is one initial time and one cone per vertex (and one
+// rule cone per vertex, or none).
+// rule_cones: for the modes other than paper, one cone per vertex at least as strict as every
+// cone the vertex will carry in the slab (the box rule's proof of progress rests on them);
+// empty: the initial cones (right for a field that does not change in time). Every apex is
+// confirmed causal at the cones the caller gives, whatever these are.
 std::unique_ptr<Pitcher> make_pitcher(const SpaceMesh& mesh, std::span<const double> initial_times,
                                       std::span<const Cone> initial_cones,
-                                      const PitchOptions& options, TentSink& sink);
+                                      const PitchOptions& options, TentSink& sink,
+                                      std::span<const Cone> rule_cones = {});
 
 }  // namespace tents
