@@ -26,6 +26,10 @@ if(TENTS_BUILD_TESTS)
   add_test(NAME cli.cleanup COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_cleanup_test.sh
                                     $<TARGET_FILE:tents> ${PROJECT_SOURCE_DIR}/meshes/generate_lattice.py)
   set_tests_properties(cli.cleanup PROPERTIES LABELS cli)
+  # Issue 11: the progress modes (auto, box, hybrid, erickson; stalls).
+  add_test(NAME cli.modes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_modes_test.sh
+                                  $<TARGET_FILE:tents> ${PROJECT_SOURCE_DIR}/meshes/data)
+  set_tests_properties(cli.modes PROPERTIES LABELS cli)
 endif()
 if(TENTS_BUILD_TESTS)
   # The failures that no input provokes on purpose (out of memory, a bug) are shown here.

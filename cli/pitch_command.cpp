@@ -291,6 +291,7 @@ int run_pitch(const PitchArguments& args) {
   report["mode"] = progress_mode_name(mode);
   if (mode == ProgressMode::erickson) report["erickson_eps"] = exact_decimal(options.erickson_eps);
   if (result.tent_bound) report["tent_bound"] = *result.tent_bound;
+  report["apexes_below_rule_ceiling"] = result.stats.below_rule_ceiling;
   report["until"] = exact_decimal(options.end_time);
   report["space_vertices"] = active;
   report["space_simplices"] = mesh.simplex_count();

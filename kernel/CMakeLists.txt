@@ -45,6 +45,8 @@ add_library(tents_pitch STATIC
   src/pitch/pitch_slab.cpp
   src/pitch/apex_for_own_cone.cpp
   src/pitch/progress_mode.cpp
+  src/pitch/element_reach.cpp
+  src/pitch/element_reach_rule.cpp
   src/pitch/box_rule.cpp
   src/pitch/erickson_rule.cpp
   src/pitch/ngstents_rules.cpp

@@ -1,12 +1,13 @@
 #include "tents/pitch/pitch_slab.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
 #include "apex_for_own_cone.hpp"
+#include "distinct_cones.hpp"
 #include "tents/number/error.hpp"
-#include "tents/number/format.hpp"
 
 namespace tents {
 
@@ -54,6 +55,13 @@ SlabResult pitch_slab(const SpaceMesh& mesh, const ConeField& field,
       }
       validate_cone(*strict, mesh.dimension());
       rule_cones[v] = *strict;
+      // The hybrid's progress on acute elements (Lemma 1) needs cones that stay put.
+      const std::optional<Cone> loose =
+          field.loosest_cone(v, mesh.point(v), times[v], options.end_time);
+      if (options.mode == ProgressMode::hybrid && !(loose && same_cone(*loose, *strict))) {
+        throw FieldError("the hybrid mode needs a field that does not change in time; " +
+                         field.description() + " does (use --mode box)");
+      }
     }
   }
   auto pitcher = make_pitcher(mesh, times, cones, options, sink, rule_cones);
@@ -115,11 +123,16 @@ std::string describe_stuck_bases(const SlabResult& result) {
 }
 
 std::string describe_stuck_details(const SlabResult& result) {
+  const auto text = [](double t) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.17g", t);
+    return std::string(buffer);
+  };
   std::string out;
   for (const auto& d : result.stuck_details) {
-    out += "  vertex " + std::to_string(d.vertex) + " at t = " + exact_decimal(d.time) +
-           ": the rule allows up to t = " + exact_decimal(d.rule_allows) +
-           ", causality up to t = " + exact_decimal(d.causality_allows) + "\n";
+    out += "  vertex " + std::to_string(d.vertex) + " at t = " + text(d.time) +
+           ": the rule allows up to t = " + text(d.rule_allows) +
+           ", causality up to t = " + text(d.causality_allows) + "\n";
   }
   return out;
 }

@@ -143,6 +143,7 @@ class PitcherImpl final : public Pitcher {
         tent.apex > options_.end_time || !satisfies(tent, apex_cone)) {
       throw std::logic_error("commit: the tent is stale or not causal at its apex cone");
     }
+    if (rule_ && tent.apex < rule_ceiling(p)) ++stats_.below_rule_ceiling;
     const auto star = mesh_.star(p);
     const long top = sink_.add_vertex(mesh_.point(p), tent.apex, apex_cone);
     const long bottom = vertex_id_[p];

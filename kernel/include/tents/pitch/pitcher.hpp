@@ -93,6 +93,10 @@ struct PitchStats {
   double min_height = 0.0;
   double total_height = 0.0;
   long split_tents = 0;
+  // Tents whose apex lies below the progress rule's ceiling: causality, not the rule, held
+  // them down. The box rule proves this never happens (its box is causal; with rule cones
+  // at least as strict as every cone carried); the other rules make no such promise.
+  long below_rule_ceiling = 0;
 };
 
 class Pitcher {
