@@ -146,7 +146,8 @@ TEST(ProgressModes, HybridReachesTOnAMixedMesh) {
   const SlabResult hybrid = pitch(mesh, ProgressMode::hybrid, 1.0, hybrid_sink, *field);
   ASSERT_TRUE(box.completed);
   ASSERT_TRUE(hybrid.completed);
-  EXPECT_FALSE(hybrid.tent_bound.has_value());
+  ASSERT_TRUE(hybrid.tent_bound.has_value());
+  EXPECT_LE(static_cast<double>(hybrid.stats.tents), *hybrid.tent_bound);
   EXPECT_GT(hybrid.stats.below_rule_ceiling, 0);  // the unboxed elements: causality binds
 }
 

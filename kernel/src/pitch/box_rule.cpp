@@ -1,3 +1,5 @@
+#include <vector>
+
 #include "element_reach.hpp"
 #include "element_reach_rule.hpp"
 #include "progress_rule.hpp"
@@ -8,8 +10,15 @@ namespace tents {
 // the paper's Lemma 1 does not cover.
 std::unique_ptr<ProgressRule> make_box_rule(const SpaceMesh& mesh, std::span<const Cone> cones,
                                             bool hybrid) {
-  return make_element_reach_rule(mesh, box_reaches(mesh, cones, hybrid), ReachOver::lowest,
-                                 !hybrid);
+  std::vector<double> reaches = box_reaches(mesh, cones, hybrid);
+  std::vector<double> rises = reaches;
+  if (hybrid) {
+    const std::vector<double> acute = acute_rises(mesh, cones);
+    for (std::size_t i = 0; i < rises.size(); ++i) {
+      if (rises[i] == kNoReach) rises[i] = acute[i];
+    }
+  }
+  return make_element_reach_rule(mesh, std::move(reaches), ReachOver::lowest, std::move(rises));
 }
 
 }  // namespace tents

@@ -131,6 +131,39 @@ std::vector<double> box_reaches(const SpaceMesh& mesh, std::span<const Cone> con
   });
 }
 
+std::vector<double> acute_rises(const SpaceMesh& mesh, std::span<const Cone> cones) {
+  return with_dimension(mesh.dimension(), [&](auto dim) {
+    constexpr int Dim = decltype(dim)::value;
+    std::vector<double> rise(static_cast<std::size_t>(mesh.simplex_count()) * (Dim + 1), 0.0);
+    for (int s = 0; s < mesh.simplex_count(); ++s) {
+      if (!acute_and_isotropic(mesh, cones, s, dim)) continue;
+      const ExactElement<Dim> e = exact_element<Dim>(mesh, cones, s);
+      Rational slope_squared = -1;  // the smallest (slope / speed)^2 of T's cones
+      for (int c = 0; c < e.cone_count; ++c) {
+        const Rational ratio = to_rational(e.cones[c].slope) / to_rational(e.cones[c].speed);
+        if (slope_squared < 0 || ratio * ratio < slope_squared) slope_squared = ratio * ratio;
+      }
+      const auto& g = e.scaled_gradient;
+      for (int i = 0; i <= Dim; ++i) {
+        const Rational gi = gradient_dot<Rational, Dim>(g, i, i);
+        Rational cos_squared = -1;  // min over j != i of c_ij^2 (every c_ij > 0: acute)
+        for (int j = 0; j <= Dim; ++j) {
+          if (j == i) continue;
+          const Rational dot = gradient_dot<Rational, Dim>(g, i, j);
+          const Rational c2 = dot * dot / (gi * gradient_dot<Rational, Dim>(g, j, j));
+          if (cos_squared < 0 || c2 < cos_squared) cos_squared = c2;
+        }
+        // eps^2 = s^2 h_i^2 4c^2 / (1 + 4c^2), h_i^2 = det^2 / |G_i|^2: increasing in c^2.
+        const Rational eps_squared =
+            slope_squared * e.det_squared / gi * 4 * cos_squared / (1 + 4 * cos_squared);
+        rise[static_cast<std::size_t>(s) * (Dim + 1) + i] = largest_double_with_square_below(
+            Rational(1), eps_squared, std::sqrt(static_cast<double>(eps_squared)));
+      }
+    }
+    return rise;
+  });
+}
+
 std::vector<double> erickson_reaches(const SpaceMesh& mesh, std::span<const Cone> cones,
                                      const Rational& factor) {
   return with_dimension(mesh.dimension(), [&](auto dim) {

@@ -31,6 +31,14 @@ inline constexpr double kNoReach = __builtin_huge_val();  // the rule does not b
 std::vector<double> box_reaches(const SpaceMesh& mesh, std::span<const Cone> cones,
                                 bool skip_acute);
 
+// The hybrid's guarantee on the elements box_reaches(..., true) leaves unboxed (acute, with
+// isotropic cones): when i is the lowest vertex of T and the front is causal on T, raising i
+// alone by any amount up to eps(i, T) = s_T h_i 2c / sqrt(1 + 4c^2) keeps T causal, s_T the
+// smallest slope of T's cones and c = min over j != i of -g_i.g_j / (|g_i| |g_j|) > 0
+// (docs/progress-rules.md, "The hybrid"). Per element vertex: the largest double <= eps on
+// those elements, 0 on the others.
+std::vector<double> acute_rises(const SpaceMesh& mesh, std::span<const Cone> cones);
+
 // Erickson et al.: reach(i, T) = the largest double eta with eta <= factor h_i (factor =
 // 1 - eps, a rational in (0, 1)).
 std::vector<double> erickson_reaches(const SpaceMesh& mesh, std::span<const Cone> cones,

@@ -11,8 +11,8 @@ namespace {
 class ElementReachRule final : public ProgressRule {
  public:
   ElementReachRule(const SpaceMesh& mesh, std::vector<double> reaches, ReachOver over,
-                   bool with_bound)
-      : mesh_(mesh), reach_(std::move(reaches)), over_(over), with_bound_(with_bound) {}
+                   std::vector<double> rises)
+      : mesh_(mesh), reach_(std::move(reaches)), over_(over), rise_(std::move(rises)) {}
 
   double ceiling(int p, const FrontView& front) const override {
     double ceiling = front.end_time;
@@ -36,19 +36,20 @@ class ElementReachRule final : public ProgressRule {
   }
 
   // docs/progress-rules.md, "The tent bound": a legal base v below T rises to at least
-  // min(T, rd(tau(v) + delta_v)), delta_v the smallest reach of v, hence by at least
+  // min(T, rd(tau(v) + delta_v)), delta_v the smallest rise of v over its star, hence by at least
   // delta_v - u (u one ulp at the largest time the front can reach), so v carries at most
   // ceil((T - tau_0(v)) / (delta_v - u)) tents. Only when the initial front keeps the box
   // invariant (every tau(x) <= tau(y) + kappa_{x,T}) and every delta_v exceeds u.
   std::optional<double> tent_bound(const FrontView& initial) const override {
-    if (!with_bound_) return std::nullopt;
+    if (rise_.empty()) return std::nullopt;
     const int corners = mesh_.dimension() + 1;
     for (int s = 0; s < mesh_.simplex_count(); ++s) {
       const auto ids = mesh_.simplex(s);
       for (int i = 0; i < corners; ++i) {
         for (int j = 0; j < corners; ++j) {
           const double kappa = reach_[static_cast<std::size_t>(s) * corners + i];
-          if (i != j && initial.time[ids[i]] > add_rounded_down(initial.time[ids[j]], kappa)) {
+          if (i != j && kappa != kNoReach &&
+              initial.time[ids[i]] > add_rounded_down(initial.time[ids[j]], kappa)) {
             return std::nullopt;
           }
         }
@@ -65,8 +66,9 @@ class ElementReachRule final : public ProgressRule {
       for (const int element : mesh_.star(v)) {
         const auto ids = mesh_.simplex(element);
         for (int i = 0; i < corners; ++i) {
-          if (ids[i] == v)
-            delta = std::min(delta, reach_[static_cast<std::size_t>(element) * corners + i]);
+          if (ids[i] == v) {
+            delta = std::min(delta, rise_[static_cast<std::size_t>(element) * corners + i]);
+          }
         }
       }
       const double top = std::max(std::fabs(lowest), std::fabs(initial.end_time) + delta);
@@ -83,15 +85,15 @@ class ElementReachRule final : public ProgressRule {
   const SpaceMesh& mesh_;
   std::vector<double> reach_;
   ReachOver over_;
-  bool with_bound_;
+  std::vector<double> rise_;
 };
 
 }  // namespace
 
 std::unique_ptr<ProgressRule> make_element_reach_rule(const SpaceMesh& mesh,
                                                       std::vector<double> reaches, ReachOver over,
-                                                      bool with_bound) {
-  return std::make_unique<ElementReachRule>(mesh, std::move(reaches), over, with_bound);
+                                                      std::vector<double> rises) {
+  return std::make_unique<ElementReachRule>(mesh, std::move(reaches), over, std::move(rises));
 }
 
 }  // namespace tents

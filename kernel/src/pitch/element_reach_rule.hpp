@@ -4,6 +4,7 @@
 // al.).
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "element_reach.hpp"
@@ -13,10 +14,11 @@ namespace tents {
 
 enum class ReachOver { lowest, highest };
 
-// reaches: element_reach.hpp's, one per element vertex. with_bound: the rule proves the
-// tent bound of docs/progress-rules.md (the box rule with every element boxed).
+// reaches: element_reach.hpp's, one per element vertex. rises: when the rule proves
+// progress, per element vertex a proved lower bound of how far a legal base rises on that
+// element (docs/progress-rules.md, "The tent bound"); empty otherwise.
 std::unique_ptr<ProgressRule> make_element_reach_rule(const SpaceMesh& mesh,
                                                       std::vector<double> reaches, ReachOver over,
-                                                      bool with_bound);
+                                                      std::vector<double> rises);
 
 }  // namespace tents

@@ -16,7 +16,7 @@ std::unique_ptr<ProgressRule> make_erickson_rule(const SpaceMesh& mesh, std::spa
   }
   const Rational factor = 1 - to_rational(eps);
   return make_element_reach_rule(mesh, erickson_reaches(mesh, cones, factor), ReachOver::highest,
-                                 false);
+                                 {});
 }
 
 }  // namespace tents
