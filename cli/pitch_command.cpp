@@ -408,7 +408,10 @@ void add_pitch_command(CLI::App& app, int* exit_code) {
       "Examples:\n"
       "  tents pitch meshes/data/interval-10.sm --until 1 --slope 1 -o slab.msh\n"
       "  tents pitch meshes/data/strip-equilateral.sm --until 2 --field sine:0.8,0.3,1 -o slab.vtu "
-      "--certify");
+      "--certify\n"
+      "  tents pitch gmsh-cube.msh --until 0.5 --slope 1 --mode box -o slab.stm --report r.json\n"
+      "Modes: auto runs the paper's rule on acute meshes and the element-box rule (proved to "
+      "reach T on any valid mesh) otherwise; the report says which ran.");
   pitch->callback([args, exit_code, start] {
     args->start_given = start->count() > 0;
     *exit_code = run_pitch(*args);
