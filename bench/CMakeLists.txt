@@ -6,3 +6,5 @@ if(TARGET tents_certify AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_certify.cpp
 endif()
 add_executable(bench_space_mesh bench_space_mesh.cpp)
 target_link_libraries(bench_space_mesh PRIVATE tents_kernel tents_support benchmark::benchmark)
+add_executable(bench_modes bench_modes.cpp)
+target_link_libraries(bench_modes PRIVATE tents_kernel tents_support benchmark::benchmark)
