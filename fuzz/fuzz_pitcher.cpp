@@ -39,6 +39,8 @@ using tents::fuzz::require;
 
 // More tents than this for the slab heights chosen below means the front is not advancing.
 constexpr long kTentBudget = 4000;
+// The box rule's tents are shorter (and non-acute meshes may have tiny boxes).
+constexpr long kRuleTentBudget = 40000;
 
 struct TooManyTents {};
 
@@ -59,8 +61,9 @@ struct Sink final : TentSink {
     cones.push_back(cone);
     return static_cast<long>(cones.size()) - 1;
   }
+  long budget = kTentBudget;
   void add_tent(const TentView& tent) override {
-    if (++tents > kTentBudget) throw TooManyTents{};
+    if (++tents > budget) throw TooManyTents{};
     require(tent.simplex_size == n + 2, "sink: wrong simplex size");
     simplices.insert(simplices.end(), tent.simplices.begin(), tent.simplices.end());
   }
@@ -273,10 +276,20 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   fuzz::FuzzInput in(data, size);
   SpaceMeshData space = fuzz_mesh(in);
   SpaceMesh mesh;
+  // A jitter that makes the mesh non-acute leaves it to the modes that take any mesh (the
+  // mode is decoded last; old inputs decode to the paper's mode and are skipped as before).
+  bool acute = true;
   try {
     mesh = SpaceMesh::build(space, MeshOptions{true});
+  } catch (const NonAcuteError&) {
+    acute = false;
+    try {
+      mesh = SpaceMesh::build(space, MeshOptions{false});
+    } catch (const InputError&) {
+      return 0;
+    }
   } catch (const InputError&) {
-    return 0;  // the jitter made it non-acute (or degenerate)
+    return 0;  // degenerate
   }
   const FieldParameters parameters = decode_field(in, mesh);
   FieldChoice choice = build_field(parameters, mesh, 0);
@@ -310,7 +323,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       c = to_rational(*x);
     }
     try {
-      mesh = SpaceMesh::build(space, MeshOptions{true});
+      mesh = SpaceMesh::build(space, MeshOptions{acute});
     } catch (const InputError&) {
       return 0;
     }
@@ -338,23 +351,52 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     options.end_time = far + height;
     if (!(options.end_time > start) || !std::isfinite(options.end_time)) return 0;
   }
+  // The progress rule (read last of all): the paper's on acute meshes only.
+  static constexpr ProgressMode kModes[] = {ProgressMode::paper, ProgressMode::box,
+                                            ProgressMode::hybrid, ProgressMode::erickson};
+  options.mode = kModes[in.byte() % 4];
+  if (!acute && options.mode == ProgressMode::paper) return 0;
+  const bool proved_progress = options.mode == ProgressMode::paper ||
+                               options.mode == ProgressMode::box ||
+                               options.mode == ProgressMode::hybrid;
+
   // Coarse: a double's ulp at the slab is within 2^20 of a tent layer, so the front may
   // legally stop (no double apex above a base) and may need many tents.
   const double far_end = std::max(std::fabs(start), std::fabs(options.end_time));
   const bool coarse = std::ldexp(std::nextafter(far_end, HUGE_VAL) - far_end, 20) > layer;
 
   Sink sink;
+  if (options.mode != ProgressMode::paper) sink.budget = kRuleTentBudget;
   SlabResult result;
   try {
     result = pitch_slab(mesh, *choice.field, initial, start, options, sink);
   } catch (const TooManyTents&) {
-    if (coarse) return 0;
+    if (coarse || options.mode != ProgressMode::paper) return 0;
     fuzz::finding("pitcher: more tents than the slab height allows (no progress?)");
   } catch (const InputError&) {
     require(!initial.empty(), "pitch_slab rejected a flat front");
     return 0;
+  } catch (const FieldError&) {
+    // The hybrid refuses a field that changes in time; every other mode takes every field.
+    require(options.mode == ProgressMode::hybrid, "pitch_slab refused the field");
+    return 0;
   }
-  if (!result.completed) {
+  if (options.mode == ProgressMode::box) {
+    // docs/progress-rules.md, Lemma B3 and Theorem B.
+    require(result.stats.below_rule_ceiling == 0, "box: an apex below the box's ceiling");
+    if (result.tent_bound) {
+      require(result.stats.tents <= *result.tent_bound, "box: more tents than its bound");
+    }
+  }
+  if (options.mode == ProgressMode::hybrid && result.tent_bound) {
+    require(result.stats.tents <= *result.tent_bound, "hybrid: more tents than its bound");
+  }
+  if (!result.completed && options.mode != ProgressMode::paper) {
+    // box and hybrid stop only where the doubles cannot hold a box (coarse) or the initial
+    // front breaks the box invariant (then they promise nothing: no tent bound).
+    require(!proved_progress || coarse || !result.tent_bound,
+            "box/hybrid stalled although their proof says they reach T");
+  } else if (!result.completed) {
     require(choice.may_get_stuck || coarse, "pitch_slab did not complete on an acute mesh");
     const bool could_go_on = with_dimension(mesh.dimension(), [&](auto d) {
       return causal_apex_exists<decltype(d)::value>(mesh, *choice.field, sink, options.end_time);
