@@ -85,7 +85,7 @@ TEST(EricksonReach, IsTheLargestDoubleBelowTheScaledConeHeight) {
   // Right triangle, slope 2: h_1 = slope x distance = 2, eps = 1/2: eta_1 = 1 exactly.
   const SpaceMesh mesh = build(support::mesh_data(2, {0, 0, 1, 0, 0, 1}, {0, 1, 2}));
   const std::vector<Cone> cones(3, Cone::from_slope(2.0));
-  const std::vector<double> reach = erickson_reaches(mesh, cones, Rational(1, 2));
+  const std::vector<double> reach = erickson_reaches(mesh, cones, 0.5);
   EXPECT_EQ(reach[1], 1.0);
   EXPECT_EQ(reach[2], 1.0);
 }

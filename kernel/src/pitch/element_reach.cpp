@@ -1,5 +1,6 @@
 #include "element_reach.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -7,8 +8,10 @@
 #include "distinct_cones.hpp"
 #include "largest_true_double.hpp"
 #include "tents/mesh/dimension.hpp"
+#include "tents/number/sign.hpp"
 #include "tents/predicates/acute.hpp"
 #include "tents/predicates/linear_algebra.hpp"
+#include "tents/predicates/number_traits.hpp"
 
 namespace tents {
 
@@ -43,26 +46,6 @@ ExactElement<Dim> exact_element(const SpaceMesh& mesh, std::span<const Cone> con
   return e;
 }
 
-// speed^2 v^T M v / slope^2 for v = det * g: det^2 load(g), the largest over the cones.
-template <int Dim>
-Rational scaled_load(const ExactElement<Dim>& e, const Vector<Dim>& v) {
-  Rational largest = 0;
-  for (int c = 0; c < e.cone_count; ++c) {
-    const Cone& cone = e.cones[c];
-    Rational form = 0;
-    for (int a = 0; a < Dim; ++a) {
-      for (int b = 0; b < Dim; ++b) {
-        const double m = cone.isotropic ? (a == b ? 1.0 : 0.0) : cone.metric[packed_index(a, b)];
-        if (m != 0.0) form += to_rational(m) * v[a] * v[b];
-      }
-    }
-    const Rational speed = to_rational(cone.speed);
-    const Rational slope = to_rational(cone.slope);
-    const Rational load = form * speed * speed / (slope * slope);
-    if (load > largest) largest = load;
-  }
-  return largest;
-}
 
 // The largest double x >= 0 with x^2 * a <= b (a, b > 0), from the estimate `guess`: the
 // condition holds on an interval [0, X], so the exact search from the guess finds it.
@@ -75,9 +58,6 @@ double largest_double_with_square_below(const Rational& a, const Rational& b, do
   return largest_true_double(fits, 0.0, std::numeric_limits<double>::max(), hint).value_or(0.0);
 }
 
-double approx_sqrt_ratio(const Rational& b, const Rational& a) {
-  return std::sqrt(static_cast<double>(Rational(b / a)));
-}
 
 bool acute_and_isotropic(const SpaceMesh& mesh, std::span<const Cone> cones, int s, auto dim) {
   constexpr int Dim = decltype(dim)::value;
@@ -90,6 +70,102 @@ bool acute_and_isotropic(const SpaceMesh& mesh, std::span<const Cone> cones, int
   return is_acute<Dim>(points);
 }
 
+// The same element for the filtered decisions: its points, the r_i and its distinct cones,
+// all doubles; every comparison below is a polynomial sign in them (tents/predicates/
+// number_traits.hpp: filter, then Dyadic, then Rational), so no rational is built unless the
+// filter is unsure.
+template <int Dim>
+struct ElementInputs {
+  SimplexPoints<Dim, double> x{};
+  std::array<double, Dim + 1> r{};
+  std::array<Cone, Dim + 1> cones{};
+  int cone_count = 0;
+};
+
+template <int Dim>
+ElementInputs<Dim> element_inputs(const SpaceMesh& mesh, std::span<const Cone> cones, int s) {
+  ElementInputs<Dim> e;
+  const auto ids = mesh.simplex(s);
+  for (int i = 0; i <= Dim; ++i) {
+    for (int j = 0; j < Dim; ++j) e.x[i][j] = mesh.point(ids[i])[j];
+    add_distinct(e.cones, e.cone_count, cones[ids[i]]);
+  }
+  return e;
+}
+
+template <class N, int Dim>
+Matrix<N, Dim> difference_rows(const ElementInputs<Dim>& e) {
+  Matrix<N, Dim> rows{};
+  for (int i = 0; i < Dim; ++i) {
+    for (int j = 0; j < Dim; ++j) rows[i][j] = lift<N>(e.x[i + 1][j]) - lift<N>(e.x[0][j]);
+  }
+  return rows;
+}
+
+// sum over i in subset of r_i G_i (G_i = det g_i); a single vertex when r is not used.
+template <class N, int Dim>
+std::array<N, Dim> corner(const ElementInputs<Dim>& e, unsigned subset, bool weighted) {
+  const auto g = barycentric_gradients_from_rows<N, Dim>(difference_rows<N, Dim>(e));
+  std::array<N, Dim> v{};
+  for (int i = 0; i <= Dim; ++i) {
+    if ((subset >> i & 1u) == 0) continue;
+    const N w = weighted ? lift<N>(e.r[i]) : lift<N>(1.0);
+    for (int j = 0; j < Dim; ++j) v[j] += w * g[i][j];
+  }
+  return v;
+}
+
+// speed^2 v^T M v of cone c (the load's numerator; its denominator is slope^2).
+template <class N, int Dim>
+N cone_form(const Cone& c, const std::array<N, Dim>& v) {
+  N form{};
+  for (int a = 0; a < Dim; ++a) {
+    for (int b = 0; b < Dim; ++b) {
+      if (c.isotropic && a != b) continue;
+      const N term = v[a] * v[b];
+      form += c.isotropic ? term : lift<N>(c.metric[packed_index(a, b)]) * term;
+    }
+  }
+  return lift<N>(c.speed) * lift<N>(c.speed) * form;
+}
+
+// Sign of load_a(corner S) - load_b(corner S'), each load speed^2 v^T M v / slope^2.
+template <int Dim>
+int compare_loads(const ElementInputs<Dim>& e, unsigned sa, int a, unsigned sb, int b) {
+  return decide_sign<double>([&](auto tag) {
+    using N = typename decltype(tag)::type;
+    const Cone& ca = e.cones[a];
+    const Cone& cb = e.cones[b];
+    return cone_form<N, Dim>(ca, corner<N, Dim>(e, sa, true)) * lift<N>(cb.slope) *
+               lift<N>(cb.slope) -
+           cone_form<N, Dim>(cb, corner<N, Dim>(e, sb, true)) * lift<N>(ca.slope) *
+               lift<N>(ca.slope);
+  });
+}
+
+// k^2 load_c(corner S, weighted or a single gradient) <= factor^2 det^2 (factor = w * r_i,
+// or 1 - eps given as one_minus = {1, eps}): decided exactly.
+template <int Dim>
+bool scaled_fits(const ElementInputs<Dim>& e, unsigned subset, bool weighted, int c, double k,
+                 double factor, double minus) {
+  return decide_sign<double>([&](auto tag) {
+           using N = typename decltype(tag)::type;
+           const Cone& cone = e.cones[c];
+           const N det = determinant<N, Dim>(difference_rows<N, Dim>(e));
+           const N f = lift<N>(factor) - lift<N>(minus);
+           return f * f * det * det * lift<N>(cone.slope) * lift<N>(cone.slope) -
+                  lift<N>(k) * lift<N>(k) *
+                      cone_form<N, Dim>(cone, corner<N, Dim>(e, subset, weighted));
+         }) >= 0;
+}
+
+// A double estimate of the load of corner S at cone c (a construction: guesses only).
+template <int Dim>
+double approximate_load(const ElementInputs<Dim>& e, unsigned subset, bool weighted, int c) {
+  const auto v = corner<double, Dim>(e, subset, weighted);
+  const double det = determinant<double, Dim>(difference_rows<double, Dim>(e));
+  return cone_form<double, Dim>(e.cones[c], v) / (e.cones[c].slope * e.cones[c].slope * det * det);
+}
 }  // namespace
 
 std::vector<double> box_reaches(const SpaceMesh& mesh, std::span<const Cone> cones,
@@ -99,32 +175,40 @@ std::vector<double> box_reaches(const SpaceMesh& mesh, std::span<const Cone> con
     std::vector<double> reach(static_cast<std::size_t>(mesh.simplex_count()) * (Dim + 1), kNoReach);
     for (int s = 0; s < mesh.simplex_count(); ++s) {
       if (skip_acute && acute_and_isotropic(mesh, cones, s, dim)) continue;
-      const ExactElement<Dim> e = exact_element<Dim>(mesh, cones, s);
-      // r_i ~ h_i = det / sqrt(det^2 load(g_i)) (a construction: any positive r is sound).
-      std::array<Rational, Dim + 1> r;
+      ElementInputs<Dim> e = element_inputs<Dim>(mesh, cones, s);
+      // r_i ~ h_i = 1 / sqrt(load(g_i)) (a construction: any positive r is sound).
       for (int i = 0; i <= Dim; ++i) {
-        double ri = approx_sqrt_ratio(e.det_squared, scaled_load<Dim>(e, e.scaled_gradient[i]));
-        if (!(ri > 0.0) || !std::isfinite(ri)) ri = std::numeric_limits<double>::min();
-        r[i] = to_rational(ri);
-      }
-      // det^2 m_T: the largest scaled load over the corners of the box (every nonempty
-      // proper subset S of the vertices; the empty set and the whole set give 0).
-      Rational corner_load = 0;
-      for (unsigned subset = 1; subset + 1 < (1u << (Dim + 1)); ++subset) {
-        Vector<Dim> v{};
-        for (int i = 0; i <= Dim; ++i) {
-          if ((subset >> i & 1u) == 0) continue;
-          for (int j = 0; j < Dim; ++j) v[j] += r[i] * e.scaled_gradient[i][j];
+        double load = 0.0;
+        for (int c = 0; c < e.cone_count; ++c) {
+          load = std::max(load, approximate_load<Dim>(e, 1u << i, false, c));
         }
-        const Rational load = scaled_load<Dim>(e, v);
-        if (load > corner_load) corner_load = load;
+        const double ri = 1.0 / std::sqrt(load);
+        e.r[i] = ri > 0.0 && std::isfinite(ri) ? ri : 1.0;
       }
-      // kappa_i <= theta r_i  <=>  kappa^2 (det^2 m_T) <= r_i^2 det^2.
+      // m_T: the largest load over the corners of the box (every nonempty proper subset S
+      // of the vertices; the empty and the whole set give 0) and the cones, decided exactly.
+      unsigned best_subset = 1;
+      int best_cone = 0;
+      for (unsigned subset = 1; subset + 1 < (1u << (Dim + 1)); ++subset) {
+        for (int c = 0; c < e.cone_count; ++c) {
+          if (compare_loads<Dim>(e, subset, c, best_subset, best_cone) > 0) {
+            best_subset = subset;
+            best_cone = c;
+          }
+        }
+      }
+      // kappa_i <= theta r_i  <=>  kappa^2 m_T <= r_i^2 (with the det^2 of G = det g).
+      const double m = approximate_load<Dim>(e, best_subset, true, best_cone);
       for (int i = 0; i <= Dim; ++i) {
-        const Rational bound = r[i] * r[i] * e.det_squared;
-        const double guess = approx_sqrt_ratio(bound, corner_load);
+        const double ri = e.r[i];
+        auto fits = [&](double k) {
+          return scaled_fits<Dim>(e, best_subset, true, best_cone, k, ri, 0.0);
+        };
+        const double guess = ri / std::sqrt(m);
         reach[static_cast<std::size_t>(s) * (Dim + 1) + i] =
-            largest_double_with_square_below(corner_load, bound, guess);
+            largest_true_double(fits, 0.0, std::numeric_limits<double>::max(),
+                                std::isfinite(guess) && guess > 0.0 ? guess : 0.0)
+                .value_or(0.0);
       }
     }
     return reach;
@@ -165,18 +249,29 @@ std::vector<double> acute_rises(const SpaceMesh& mesh, std::span<const Cone> con
 }
 
 std::vector<double> erickson_reaches(const SpaceMesh& mesh, std::span<const Cone> cones,
-                                     const Rational& factor) {
+                                     double eps) {
   return with_dimension(mesh.dimension(), [&](auto dim) {
     constexpr int Dim = decltype(dim)::value;
     std::vector<double> reach(static_cast<std::size_t>(mesh.simplex_count()) * (Dim + 1), kNoReach);
     for (int s = 0; s < mesh.simplex_count(); ++s) {
-      const ExactElement<Dim> e = exact_element<Dim>(mesh, cones, s);
-      // eta <= factor h_i  <=>  eta^2 det^2 load(g_i) <= factor^2 det^2.
+      const ElementInputs<Dim> e = element_inputs<Dim>(mesh, cones, s);
+      // eta <= (1 - eps) h_i  <=>  eta^2 load_c(g_i) <= (1 - eps)^2 at every cone c.
       for (int i = 0; i <= Dim; ++i) {
-        const Rational load = scaled_load<Dim>(e, e.scaled_gradient[i]);
-        const Rational bound = factor * factor * e.det_squared;
+        double load = 0.0;
+        for (int c = 0; c < e.cone_count; ++c) {
+          load = std::max(load, approximate_load<Dim>(e, 1u << i, false, c));
+        }
+        auto fits = [&](double k) {
+          for (int c = 0; c < e.cone_count; ++c) {
+            if (!scaled_fits<Dim>(e, 1u << i, false, c, k, 1.0, eps)) return false;
+          }
+          return true;
+        };
+        const double guess = (1.0 - eps) / std::sqrt(load);
         reach[static_cast<std::size_t>(s) * (Dim + 1) + i] =
-            largest_double_with_square_below(load, bound, approx_sqrt_ratio(bound, load));
+            largest_true_double(fits, 0.0, std::numeric_limits<double>::max(),
+                                std::isfinite(guess) && guess > 0.0 ? guess : 0.0)
+                .value_or(0.0);
       }
     }
     return reach;

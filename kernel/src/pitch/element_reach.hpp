@@ -39,10 +39,10 @@ std::vector<double> box_reaches(const SpaceMesh& mesh, std::span<const Cone> con
 // those elements, 0 on the others.
 std::vector<double> acute_rises(const SpaceMesh& mesh, std::span<const Cone> cones);
 
-// Erickson et al.: reach(i, T) = the largest double eta with eta <= factor h_i (factor =
-// 1 - eps, a rational in (0, 1)).
+// Erickson et al.: reach(i, T) = the largest double eta with eta <= (1 - eps) h_i, eps in
+// (0, 1) (1 - eps taken exactly).
 std::vector<double> erickson_reaches(const SpaceMesh& mesh, std::span<const Cone> cones,
-                                     const Rational& factor);
+                                     double eps);
 
 // The largest double <= a + b (exact: two-sum), a and b finite or b = +inf (then +inf).
 double add_rounded_down(double a, double b);

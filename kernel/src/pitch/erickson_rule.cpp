@@ -14,9 +14,7 @@ std::unique_ptr<ProgressRule> make_erickson_rule(const SpaceMesh& mesh, std::spa
   if (!(eps > 0.0 && eps <= 0.5)) {
     throw std::invalid_argument("erickson: eps must lie in (0, 1/2]");
   }
-  const Rational factor = 1 - to_rational(eps);
-  return make_element_reach_rule(mesh, erickson_reaches(mesh, cones, factor), ReachOver::highest,
-                                 {});
+  return make_element_reach_rule(mesh, erickson_reaches(mesh, cones, eps), ReachOver::highest, {});
 }
 
 }  // namespace tents
