@@ -40,7 +40,7 @@ using tents::fuzz::require;
 // More tents than this for the slab heights chosen below means the front is not advancing.
 constexpr long kTentBudget = 4000;
 // The box rule's tents are shorter (and non-acute meshes may have tiny boxes).
-constexpr long kRuleTentBudget = 40000;
+constexpr long kRuleTentBudget = 10000;
 
 struct TooManyTents {};
 
