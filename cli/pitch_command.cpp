@@ -240,6 +240,26 @@ int run_pitch(const PitchArguments& args) {
     throw InputError("--until", 0, "the slab end must lie above the start time");
   }
   const auto field = pitch_field(args.field, data.vertex_count(), data.slopes, args.mesh);
+  // auto: the paper's Lemma 1 needs isotropic cones as well as an acute mesh (an
+  // orientation-dependent cone can stall the front on an acute triangle: docs/
+  // progress-rules.md); with any anisotropic cone on the initial front, the box rule.
+  std::string auto_reason;
+  if (args.mode == "auto") {
+    auto_reason = mode == ProgressMode::paper ? "acute mesh, isotropic cones" : "non-acute mesh";
+    if (mode == ProgressMode::paper && !args.allow_non_acute) {
+      for (int v = 0; v < mesh.vertex_count(); ++v) {
+        if (!mesh.active(v)) continue;
+        const double t = times.empty() ? start : times[v];
+        if (!field->at(v, mesh.point(v), t).isotropic) {
+          mode = ProgressMode::box;
+          auto_reason = "anisotropic cones";
+          break;
+        }
+      }
+    }
+    if (args.allow_non_acute) auto_reason = "--allow-non-acute: the paper's mode on any mesh";
+    options.mode = mode;
+  }
 
   auto writer = make_spacetime_writer(args.output, mesh.dimension());
   TempOutput tents_output(args.tents_file);
@@ -289,6 +309,7 @@ int run_pitch(const PitchArguments& args) {
   report["field"] = field->description();
   report["heuristic"] = heuristic_name(options.heuristic);
   report["mode"] = progress_mode_name(mode);
+  if (!auto_reason.empty()) report["auto_mode_reason"] = auto_reason;
   if (mode == ProgressMode::erickson) report["erickson_eps"] = exact_decimal(options.erickson_eps);
   if (result.tent_bound) report["tent_bound"] = *result.tent_bound;
   report["apexes_below_rule_ceiling"] = result.stats.below_rule_ceiling;

@@ -49,6 +49,12 @@ check auto-bound /usr/bin/python3 -c 'import json,sys; r=json.load(open(sys.argv
 check auto-box-binds [ "$(field "$work/auto.json" apexes_below_rule_ceiling)" = 0 ]
 "$tents" pitch "$data/hexagon.off" --until 1 --slope 1 -o "$work/hex.stm" --report "$work/hex.json" -q
 check auto-paper [ "$(field "$work/hex.json" mode)" = '"paper"' ]
+# An orientation-dependent cone can stall the paper's mode even on an acute mesh: auto boxes.
+"$tents" pitch "$data/hexagon.off" --until 1 --field aniso:1,0.3,0.5 -o "$work/aniso.stm" \
+  --certify --report "$work/aniso.json" -q
+check auto-aniso-exit [ $? -eq 0 ]
+check auto-aniso-box [ "$(field "$work/aniso.json" mode)" = '"box"' ]
+check auto-aniso-reason [ "$(field "$work/aniso.json" auto_mode_reason)" = '"anisotropic cones"' ]
 
 # Every mode certifies on the obtuse mesh, with a time-independent and a time-dependent field.
 for mode in box hybrid erickson; do
