@@ -9,6 +9,7 @@ add_executable(kernel_tests
   exact_cone_test.cpp
   own_cone_apex_test.cpp
   scale_invariance_test.cpp
+  ngstents_rules_test.cpp
 )
 # The pitch layer's internal headers (the apex search, the distinct cones of a face) are
 # tested on their own.

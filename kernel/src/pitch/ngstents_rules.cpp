@@ -1,15 +1,133 @@
-#include <stdexcept>
+// ngstents' "edge" rule (EdgeGradientPitcher::GetPoleHeight in ngstents' src/tents.cpp):
+// vertex v may rise to min over its neighbours u of tau(u) + |e| / c_e, c_e the largest
+// wave speed on the elements of the edge e = uv; a base is ready when its room
+// kt = that bound - tau(v) exceeds half its reference room (kt at a flat front).
+//
+// Here, with ngstents' defaults (local_ct off, global_ct 1) and without their 1 - eps
+// (every apex is confirmed causal exactly): the ceiling is the largest double t with
+// t - tau(u) <= L_e for every neighbour u, decided exactly as t <= tau(u) or
+// (t - tau(u))^2 <= L_e^2 in rationals. L_e is the largest rise along e that each cone of
+// the edge's elements allows: a front gradient g with speed^2 g^T M g <= slope^2 has
+// g . e <= (slope / speed) sqrt(e^T M^-1 e), which for an isotropic cone is |e| / c with
+// c = speed / slope; L_e^2 = min over those cones of slope^2 e^T M^-1 e / speed^2.
 
+#include <cmath>
+
+#include "ngstents_bounds.hpp"
+#include "ngstents_cones.hpp"
 #include "progress_rule.hpp"
+#include "tents/mesh/dimension.hpp"
 
 namespace tents {
 
-std::unique_ptr<ProgressRule> make_ngstents_edge_rule(const SpaceMesh&, std::span<const Cone>) {
-  throw std::logic_error("the ngstents-edge rule is not built yet");
+namespace {
+
+using ngstents::Interval;
+
+// slope^2 e^T M^-1 e / speed^2 for the edge vector e.
+template <int Dim>
+Rational squared_rise(const Cone& cone, const std::array<Rational, Dim>& e) {
+  const auto m = ngstents::metric_block<Dim>(cone);
+  const auto adj = adjugate<Rational, Dim>(m);
+  Rational form = 0;
+  for (int i = 0; i < Dim; ++i) {
+    for (int j = 0; j < Dim; ++j) form += e[i] * adj[i][j] * e[j];
+  }
+  const Rational slope = to_rational(cone.slope);
+  const Rational speed = to_rational(cone.speed);
+  return slope * slope * form / (determinant<Rational, Dim>(m) * speed * speed);
 }
 
-std::unique_ptr<ProgressRule> make_ngstents_vol_rule(const SpaceMesh&, std::span<const Cone>) {
-  throw std::logic_error("the ngstents-vol rule is not built yet");
+class EdgeRule final : public ProgressRule {
+ public:
+  template <int Dim>
+  static std::unique_ptr<EdgeRule> build(const SpaceMesh& mesh, std::span<const Cone> cones) {
+    auto rule = std::unique_ptr<EdgeRule>(new EdgeRule());
+    const int nv = mesh.vertex_count();
+    rule->offset_.assign(nv + 1, 0);
+    for (int v = 0; v < nv; ++v) {
+      rule->offset_[v + 1] = rule->offset_[v] + static_cast<int>(mesh.neighbours(v).size());
+    }
+    rule->rise2_.resize(rule->offset_[nv]);
+    rule->rise_.resize(rule->offset_[nv]);
+    rule->reference_.assign(nv, HUGE_VAL);
+    std::vector<Cone> edge_cones;
+    for (int v = 0; v < nv; ++v) {
+      const auto nb = mesh.neighbours(v);
+      for (std::size_t i = 0; i < nb.size(); ++i) {
+        const int u = nb[i];
+        edge_cones.clear();
+        for (int element : mesh.star(v)) {
+          const auto ids = mesh.simplex(element);
+          bool has_u = false;
+          for (int w : ids) has_u = has_u || w == u;
+          if (!has_u) continue;
+          for (int w : ids) ngstents::add_constraint(edge_cones, cones[w]);
+        }
+        std::array<Rational, Dim> e{};
+        for (int j = 0; j < Dim; ++j) {
+          e[j] = to_rational(mesh.point(u)[j]) - to_rational(mesh.point(v)[j]);
+        }
+        Rational least;
+        for (std::size_t k = 0; k < edge_cones.size(); ++k) {
+          const Rational r = squared_rise<Dim>(edge_cones[k], e);
+          if (k == 0 || r < least) least = r;
+        }
+        const int slot = rule->offset_[v] + static_cast<int>(i);
+        rule->rise2_[slot] = least;
+        rule->rise_[slot] = ngstents::sqrt_of(ngstents::enclose(least));
+        rule->reference_[v] = std::min(rule->reference_[v], ngstents::middle(rule->rise_[slot]));
+      }
+    }
+    return rule;
+  }
+
+  double ceiling(int p, const FrontView& front) const override {
+    const double tau = front.time[p];
+    if (!(tau < front.end_time)) return tau;
+    const auto nb = front.mesh.neighbours(p);
+    const int base = offset_[p];
+    auto enclosure = [&](int i) { return ngstents::point(front.time[nb[i]]) + rise_[base + i]; };
+    auto exact = [&](int i) {
+      const double below = front.time[nb[i]];
+      const Rational& bound = rise2_[base + i];
+      return [below, &bound](double t) {
+        if (t <= below) return true;
+        const Rational d = to_rational(t) - to_rational(below);
+        return d * d <= bound;
+      };
+    };
+    return ngstents::exact_min_floor(static_cast<int>(nb.size()), tau, front.end_time, enclosure,
+                                     exact);
+  }
+
+  // ngstents' kt > 0.5 refdt. A scheduling choice, not a causality decision (like the heap
+  // keys): taken on the doubles nearest the rises.
+  bool ready(int p, double apex, const FrontView& front) const override {
+    (void)apex;
+    const auto nb = front.mesh.neighbours(p);
+    double room = HUGE_VAL;
+    for (std::size_t i = 0; i < nb.size(); ++i) {
+      room = std::min(room, front.time[nb[i]] + ngstents::middle(rise_[offset_[p] + i]));
+    }
+    return room - front.time[p] > 0.5 * reference_[p];
+  }
+
+ private:
+  EdgeRule() = default;
+  std::vector<int> offset_;        // per vertex: its first slot (one per neighbour, in order)
+  std::vector<Rational> rise2_;    // per slot: L_e^2
+  std::vector<Interval> rise_;     // per slot: an enclosure of L_e
+  std::vector<double> reference_;  // per vertex: refdt, its room at a flat front
+};
+
+}  // namespace
+
+std::unique_ptr<ProgressRule> make_ngstents_edge_rule(const SpaceMesh& mesh,
+                                                      std::span<const Cone> cones) {
+  return with_dimension(mesh.dimension(), [&](auto d) -> std::unique_ptr<ProgressRule> {
+    return EdgeRule::build<decltype(d)::value>(mesh, cones);
+  });
 }
 
 }  // namespace tents

@@ -1,0 +1,360 @@
+// ngstents' "edge" and "vol" progress rules (kernel/src/pitch/ngstents_rules.cpp,
+// ngstents_vol_rule.cpp): exact ceilings on hand-computed cases, readiness, and whole slabs.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "progress_rule.hpp"
+#include "tents/field/cone_field.hpp"
+#include "tents/number/rational.hpp"
+#include "tents/pitch/pitch_slab.hpp"
+#include "test_meshes.hpp"
+
+namespace tents {
+namespace {
+
+using testing::CollectingSink;
+
+// The largest double <= q.
+double largest_double_at_most(const Rational& q) {
+  const double x = nearest_double(q);
+  return to_rational(x) > q ? std::nextafter(x, -HUGE_VAL) : x;
+}
+
+double up(double x) {
+  return std::nextafter(x, HUGE_VAL);
+}
+
+SpaceMesh build(const SpaceMeshData& data) {
+  MeshOptions options;
+  options.require_acute = false;
+  return SpaceMesh::build(data, options);
+}
+
+struct Front {
+  std::vector<double> time;
+  std::vector<Cone> cone;
+  double end_time;
+  FrontView view(const SpaceMesh& mesh) const { return FrontView{mesh, time, cone, end_time}; }
+};
+
+Front flat(const SpaceMesh& mesh, const Cone& cone, double end_time) {
+  return {std::vector<double>(mesh.vertex_count(), 0.0),
+          std::vector<Cone>(mesh.vertex_count(), cone), end_time};
+}
+
+// The vertex of `mesh` at (x, y).
+int vertex_at(const SpaceMesh& mesh, double x, double y) {
+  for (int v = 0; v < mesh.vertex_count(); ++v) {
+    if (mesh.point(v)[0] == x && mesh.point(v)[1] == y) return v;
+  }
+  return -1;
+}
+
+TEST(NgstentsEdge, OneDimensionEdgeOverWaveSpeed) {
+  const SpaceMesh mesh = build(testing::interval(1));
+  for (double speed : {2.0, 3.0, 7.0}) {
+    const Front front = flat(mesh, Cone::from_wave_speed(speed), 100.0);
+    const auto rule = make_ngstents_edge_rule(mesh, front.cone);
+    const double expected = largest_double_at_most(Rational(1) / to_rational(speed));
+    EXPECT_EQ(rule->ceiling(0, front.view(mesh)), expected) << speed;
+    EXPECT_EQ(rule->ceiling(1, front.view(mesh)), expected) << speed;
+  }
+  // 1 / 2 is a double: the ceiling is exactly it.
+  const Front front = flat(mesh, Cone::from_wave_speed(2.0), 100.0);
+  EXPECT_EQ(make_ngstents_edge_rule(mesh, front.cone)->ceiling(0, front.view(mesh)), 0.5);
+}
+
+TEST(NgstentsEdge, CeilingStopsAtTheSlabEnd) {
+  const SpaceMesh mesh = build(testing::interval(1));
+  Front front = flat(mesh, Cone::from_slope(3.0), 1.25);  // the rule allows 3
+  const auto rule = make_ngstents_edge_rule(mesh, front.cone);
+  EXPECT_EQ(rule->ceiling(0, front.view(mesh)), 1.25);
+  front.time = {1.0, 1.25};
+  EXPECT_EQ(rule->ceiling(0, front.view(mesh)), 1.25);
+}
+
+// Edges of length sqrt(2) around vertex (0, 0): the ceiling is the largest double below
+// tau(u) + sqrt(2), checked exactly against the next double up.
+TEST(NgstentsEdge, IrrationalEdgeIsDecidedExactly) {
+  const SpaceMesh mesh = build(testing::mesh_data(2, {0, 0, 1, 1, -1, 1}, {0, 1, 2}));
+  Front front = flat(mesh, Cone{}, 100.0);
+  const auto rule = make_ngstents_edge_rule(mesh, front.cone);
+  const int p = vertex_at(mesh, 0, 0);
+  auto within = [](double t, double below) {
+    const Rational d = to_rational(t) - to_rational(below);
+    return d <= 0 || d * d <= 2;
+  };
+  double t = rule->ceiling(p, front.view(mesh));
+  EXPECT_TRUE(within(t, 0.0));
+  EXPECT_FALSE(within(up(t), 0.0));
+  EXPECT_NEAR(t, std::sqrt(2.0), 1e-15);
+  front.time[vertex_at(mesh, 1, 1)] = 0.1;
+  front.time[vertex_at(mesh, -1, 1)] = 0.3;
+  t = rule->ceiling(p, front.view(mesh));
+  EXPECT_TRUE(within(t, 0.1));
+  EXPECT_FALSE(within(up(t), 0.1));
+  EXPECT_TRUE(within(t, 0.3));
+}
+
+// c_e is the largest wave speed on the edge's elements: the fast vertex 2 slows the edge
+// 1-2 only.
+TEST(NgstentsEdge, WaveSpeedOfAnEdgeIsTheLargestOnItsElements) {
+  const SpaceMesh mesh = build(testing::interval(2, 2.0));
+  Front front = flat(mesh, Cone::from_wave_speed(1.0), 100.0);
+  front.cone[2] = Cone::from_wave_speed(4.0);
+  const auto rule = make_ngstents_edge_rule(mesh, front.cone);
+  EXPECT_EQ(rule->ceiling(0, front.view(mesh)), 1.0);
+  EXPECT_EQ(rule->ceiling(1, front.view(mesh)), 0.25);
+  EXPECT_EQ(rule->ceiling(2, front.view(mesh)), 0.25);
+}
+
+// M = diag(4, 1): the largest rise along a unit edge in x is 1/2, along y it is 1.
+TEST(NgstentsEdge, AnisotropicConeBoundsTheRiseAlongEachEdge) {
+  const SpaceMesh mesh = build(testing::mesh_data(2, {0, 0, 1, 0, 0, 1}, {0, 1, 2}));
+  Cone cone;
+  cone.isotropic = false;
+  cone.metric = {4, 0, 1, 0, 0, 1};
+  Front front = flat(mesh, cone, 100.0);
+  const auto rule = make_ngstents_edge_rule(mesh, front.cone);
+  const int origin = vertex_at(mesh, 0, 0);
+  EXPECT_EQ(rule->ceiling(origin, front.view(mesh)), 0.5);
+  front.time[vertex_at(mesh, 1, 0)] = 0.75;
+  EXPECT_EQ(rule->ceiling(origin, front.view(mesh)), 1.0);
+}
+
+// On a legal base the edge rule's room is never below its flat-front room: always ready.
+TEST(NgstentsEdge, LegalBasesAreReady) {
+  const SpaceMesh mesh = build(testing::interval(2));
+  Front front = flat(mesh, Cone{}, 100.0);
+  const auto rule = make_ngstents_edge_rule(mesh, front.cone);
+  EXPECT_TRUE(rule->ready(1, 0.0, front.view(mesh)));
+  front.time = {0.3, 0.0, 0.01};
+  EXPECT_TRUE(rule->ready(1, 0.0, front.view(mesh)));
+}
+
+TEST(NgstentsVol, OneDimensionConeRoot) {
+  const SpaceMesh mesh = build(testing::interval(1));
+  Front front = flat(mesh, Cone::from_wave_speed(2.0), 100.0);
+  const auto rule = make_ngstents_vol_rule(mesh, front.cone);
+  EXPECT_EQ(rule->ceiling(0, front.view(mesh)), 0.5);
+  front.time[1] = 0.2;
+  EXPECT_EQ(rule->ceiling(0, front.view(mesh)),
+            largest_double_at_most(to_rational(0.2) + Rational(1, 2)));
+}
+
+// In 1D the cone root of the element is tau(u) + |e| / c: vol and edge agree on any front
+// where the base is legal.
+TEST(NgstentsVol, OneDimensionAgreesWithEdge) {
+  const SpaceMesh mesh = build(testing::interval(6, 1.7));
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> uniform(0.0, 0.3);
+  std::vector<Cone> cones(mesh.vertex_count());
+  for (Cone& c : cones) c = Cone::from_wave_speed(1.0 + uniform(random));
+  const auto edge = make_ngstents_edge_rule(mesh, cones);
+  const auto vol = make_ngstents_vol_rule(mesh, cones);
+  for (int trial = 0; trial < 200; ++trial) {
+    Front front{std::vector<double>(mesh.vertex_count()), cones, 100.0};
+    for (double& t : front.time) t = uniform(random);
+    for (int p = 0; p < mesh.vertex_count(); ++p) {
+      bool legal = true;
+      for (int q : mesh.neighbours(p)) legal = legal && front.time[q] >= front.time[p];
+      if (!legal) continue;
+      EXPECT_EQ(vol->ceiling(p, front.view(mesh)), edge->ceiling(p, front.view(mesh)));
+    }
+  }
+}
+
+// The right triangle (0,0), (1,0), (0,1) at slope 1: at the right angle the cone root is
+// 1/sqrt(2) and the local factor sqrt(2) is capped at 1; at (1, 0) the root is 1 and the
+// factor 1/sqrt(2). Both ceilings are the largest double below 1/sqrt(2).
+TEST(NgstentsVol, LocalFactorOnARightTriangle) {
+  const SpaceMesh mesh = build(testing::mesh_data(2, {0, 0, 1, 0, 0, 1}, {0, 1, 2}));
+  const Front front = flat(mesh, Cone{}, 100.0);
+  const auto rule = make_ngstents_vol_rule(mesh, front.cone);
+  auto within = [](double t) { return 2 * to_rational(t) * to_rational(t) <= 1; };
+  for (int p : {vertex_at(mesh, 0, 0), vertex_at(mesh, 1, 0)}) {
+    const double t = rule->ceiling(p, front.view(mesh));
+    EXPECT_TRUE(within(t)) << p;
+    EXPECT_FALSE(within(up(t))) << p;
+  }
+}
+
+// Triangle p = (0,0), a = (1,0), b = (0.5,0.1), obtuse at b: raising a lowers p's cone root
+// (grad phi_p . grad phi_a > 0); at tau(a) = 0.15 p's room (about 0.049) is below half its
+// flat-front room (0.196 / 2), at 0.05 (about 0.149) it is not.
+TEST(NgstentsVol, ReadinessIsHalfTheFlatFrontRoom) {
+  const SpaceMesh mesh = build(testing::mesh_data(2, {0, 0, 1, 0, 0.5, 0.1}, {0, 1, 2}));
+  Front front = flat(mesh, Cone{}, 100.0);
+  const auto rule = make_ngstents_vol_rule(mesh, front.cone);
+  const int p = vertex_at(mesh, 0, 0);
+  EXPECT_TRUE(rule->ready(p, 0.0, front.view(mesh)));
+  front.time[vertex_at(mesh, 1, 0)] = 0.05;
+  EXPECT_TRUE(rule->ready(p, 0.0, front.view(mesh)));
+  front.time[vertex_at(mesh, 1, 0)] = 0.15;
+  EXPECT_FALSE(rule->ready(p, 0.0, front.view(mesh)));
+  // The ceiling there: tau(p) + ct u, ct = |ab| / |pa| = sqrt(0.26); u is about 0.049.
+  const double t = rule->ceiling(p, front.view(mesh));
+  EXPECT_NEAR(t, std::sqrt(0.26) * 0.0489768143232493, 1e-12);
+}
+
+// A front above which the rule cone allows no causal gradient at all on the only element:
+// ngstents' "no real root" case; the vertex does not rise.
+TEST(NgstentsVol, NoConeRootMeansNoRise) {
+  const SpaceMesh mesh = build(testing::mesh_data(2, {0, 0, 1, 0, 0, 1}, {0, 1, 2}));
+  Front front = flat(mesh, Cone{}, 100.0);
+  const auto rule = make_ngstents_vol_rule(mesh, front.cone);
+  // tau(a) - tau(p) = 10, tau(b) = tau(p): raising p by w gives g = (10 - w, -w), and
+  // |g|^2 >= 50 > 1 for every w.
+  front.time[vertex_at(mesh, 1, 0)] = 5.0;
+  front.time[vertex_at(mesh, 0, 1)] = -5.0;
+  const int p = vertex_at(mesh, 0, 0);
+  front.time[p] = -5.0;
+  EXPECT_EQ(rule->ceiling(p, front.view(mesh)), -5.0);
+  EXPECT_FALSE(rule->ready(p, -5.0, front.view(mesh)));
+}
+
+// The pitcher under the rule: every apex at most the rule's ceiling, every face causal.
+template <int Dim>
+void expect_pitch_under_rule(const SpaceMeshData& data, ProgressMode mode, double until) {
+  const SpaceMesh mesh = build(data);
+  const std::vector<double> times(mesh.vertex_count(), 0.0);
+  const std::vector<Cone> cones(mesh.vertex_count(), Cone::from_slope(1.0));
+  PitchOptions options;
+  options.end_time = until;
+  options.mode = mode;
+  CollectingSink sink;
+  sink.dimension = Dim;
+  const auto pitcher = make_pitcher(mesh, times, cones, options, sink);
+  long tents = 0;
+  while (auto tent = pitcher->propose()) {
+    ASSERT_LE(tent->apex, pitcher->rule_ceiling(tent->base));
+    pitcher->commit(*tent, cones[tent->base]);
+    ASSERT_LT(++tents, 1000000);
+  }
+  EXPECT_TRUE(pitcher->finished()) << progress_mode_name(mode);
+  for (const auto& s : sink.simplices) EXPECT_EQ(sink.orientation<Dim>(s), 1);
+}
+
+TEST(NgstentsPitch, EveryApexWithinTheRule) {
+  for (ProgressMode mode : {ProgressMode::ngstents_edge, ProgressMode::ngstents_vol}) {
+    expect_pitch_under_rule<1>(testing::interval(10), mode, 2.0);
+    expect_pitch_under_rule<2>(testing::equilateral_patch(4, 4), mode, 1.0);
+    expect_pitch_under_rule<3>(testing::icosahedral_star(), mode, 1.0);
+  }
+}
+
+SlabResult pitch(const SpaceMeshData& data, const ConeField& field, ProgressMode mode, double until,
+                 CollectingSink& sink) {
+  const SpaceMesh mesh = build(data);
+  sink.dimension = mesh.dimension();
+  PitchOptions options;
+  options.end_time = until;
+  options.mode = mode;
+  return pitch_slab(mesh, field, {}, 0.0, options, sink);
+}
+
+template <int Dim>
+void expect_causal_outer_faces(const CollectingSink& sink) {
+  for (const auto& s : sink.simplices) {
+    ASSERT_EQ(sink.orientation<Dim>(s), 1);
+    for (int drop = 0; drop <= Dim + 1; ++drop) {
+      std::vector<long> face;
+      for (int i = 0; i <= Dim + 1; ++i)
+        if (i != drop) face.push_back(s[i]);
+      bool vertical = false;
+      for (std::size_t a = 0; a < face.size(); ++a)
+        for (std::size_t b = a + 1; b < face.size(); ++b) {
+          bool same = true;
+          for (int j = 0; j < Dim; ++j)
+            same &= sink.vertices[face[a]][j] == sink.vertices[face[b]][j];
+          vertical |= same;
+        }
+      if (!vertical) {
+        EXPECT_TRUE(sink.causal<Dim>(face));
+      }
+    }
+  }
+}
+
+TEST(NgstentsPitch, SlabsReachTheEndOnAcuteMeshes) {
+  for (ProgressMode mode : {ProgressMode::ngstents_edge, ProgressMode::ngstents_vol}) {
+    for (const char* spec : {"", "sine:0.8,0.3,1", "aniso:1.0,0.5,0.3"}) {
+      const auto field = *spec ? named_field(spec) : wave_speed_field(2.0);
+      {
+        CollectingSink sink;
+        const SlabResult r = pitch(testing::interval(10), *field, mode, 1.0, sink);
+        EXPECT_TRUE(r.completed) << progress_mode_name(mode) << " " << spec;
+        expect_causal_outer_faces<1>(sink);
+      }
+      {
+        CollectingSink sink;
+        const SlabResult r = pitch(testing::equilateral_patch(4, 4), *field, mode, 1.0, sink);
+        EXPECT_TRUE(r.completed) << progress_mode_name(mode) << " " << spec;
+        expect_causal_outer_faces<2>(sink);
+      }
+    }
+    CollectingSink sink;
+    const SlabResult r =
+        pitch(testing::icosahedral_star(), *constant_slope_field(1.0), mode, 1.0, sink);
+    EXPECT_TRUE(r.completed) << progress_mode_name(mode);
+    expect_causal_outer_faces<3>(sink);
+  }
+}
+
+// A 3 x 3 grid of unit squares, each cut along one diagonal: right triangles, not acute.
+SpaceMeshData right_triangle_grid(int n) {
+  std::vector<double> xy;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) {
+      xy.push_back(i);
+      xy.push_back(j);
+    }
+  std::vector<int> tri;
+  auto id = [n](int i, int j) { return j * (n + 1) + i; };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      tri.insert(tri.end(), {id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      tri.insert(tri.end(), {id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  return testing::mesh_data(2, xy, tri);
+}
+
+// A fan of four triangles around (0, 0) with one angle of about 127 degrees each side of
+// the x axis: obtuse.
+SpaceMeshData obtuse_fan() {
+  return testing::mesh_data(2, {0, 0, 1, 0, -0.6, 0.8, -1, 0, -0.6, -0.8},
+                            {0, 1, 2, 0, 2, 3, 0, 3, 4, 0, 4, 1});
+}
+
+// Whatever happens on a non-acute mesh, the slab ends: completed, or stopped with its stuck
+// bases named and their heights given.
+void expect_ends(const SlabResult& r) {
+  if (r.completed) return;
+  EXPECT_GT(r.stuck_base_count, 0);
+  EXPECT_FALSE(r.stuck_details.empty());
+  for (const auto& d : r.stuck_details) {
+    EXPECT_LT(d.time, 1.0);
+    EXPECT_GE(d.rule_allows, d.time);
+  }
+}
+
+TEST(NgstentsPitch, NonAcuteMeshes) {
+  const auto field = constant_slope_field(1.0);
+  for (ProgressMode mode : {ProgressMode::ngstents_edge, ProgressMode::ngstents_vol}) {
+    for (const auto& data : {right_triangle_grid(3), obtuse_fan()}) {
+      CollectingSink sink;
+      const SlabResult r = pitch(data, *field, mode, 1.0, sink);
+      expect_ends(r);
+      expect_causal_outer_faces<2>(sink);
+      std::printf("%s on %zu simplices: %s, %ld tents\n", progress_mode_name(mode),
+                  data.simplices.size() / 3, r.completed ? "completed" : "stuck", r.stats.tents);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace tents
