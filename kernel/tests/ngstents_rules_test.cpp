@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <random>
 #include <vector>
 
@@ -77,27 +78,46 @@ TEST(NgstentsEdge, CeilingStopsAtTheSlabEnd) {
   EXPECT_EQ(rule->ceiling(0, front.view(mesh)), 1.25);
 }
 
-// Edges of length sqrt(2) around vertex (0, 0): the ceiling is the largest double below
-// tau(u) + sqrt(2), checked exactly against the next double up.
-TEST(NgstentsEdge, IrrationalEdgeIsDecidedExactly) {
-  const SpaceMesh mesh = build(testing::mesh_data(2, {0, 0, 1, 1, -1, 1}, {0, 1, 2}));
+// The right triangle (0,0), (1,0), (0,1) at slope 1: both edges at the right angle have the
+// local length 1/sqrt(2) (the height of (0,0) over the hypotenuse, below that of the other
+// end, 1). The ceiling is the largest double below tau(u) + 1/sqrt(2), checked exactly
+// against the next double up.
+TEST(NgstentsEdge, IrrationalLengthIsDecidedExactly) {
+  const SpaceMesh mesh = build(testing::mesh_data(2, {0, 0, 1, 0, 0, 1}, {0, 1, 2}));
   Front front = flat(mesh, Cone{}, 100.0);
   const auto rule = make_ngstents_edge_rule(mesh, front.cone);
   const int p = vertex_at(mesh, 0, 0);
   auto within = [](double t, double below) {
     const Rational d = to_rational(t) - to_rational(below);
-    return d <= 0 || d * d <= 2;
+    return d <= 0 || 2 * d * d <= 1;
   };
   double t = rule->ceiling(p, front.view(mesh));
   EXPECT_TRUE(within(t, 0.0));
   EXPECT_FALSE(within(up(t), 0.0));
-  EXPECT_NEAR(t, std::sqrt(2.0), 1e-15);
-  front.time[vertex_at(mesh, 1, 1)] = 0.1;
-  front.time[vertex_at(mesh, -1, 1)] = 0.3;
+  front.time[vertex_at(mesh, 1, 0)] = 0.1;
+  front.time[vertex_at(mesh, 0, 1)] = 0.3;
   t = rule->ceiling(p, front.view(mesh));
   EXPECT_TRUE(within(t, 0.1));
   EXPECT_FALSE(within(up(t), 0.1));
   EXPECT_TRUE(within(t, 0.3));
+}
+
+// The corner tetrahedron: on the edge from the origin to (1,0,0), the face z = 0 gives the
+// origin |P_f grad phi|^2 / |grad phi|^4 = (3 - 1) / 9, the other end 1: the local length
+// is sqrt(2) / 3 on each of the origin's edges.
+TEST(NgstentsEdge, LocalLengthInThreeDimensions) {
+  const SpaceMesh mesh =
+      build(testing::mesh_data(3, {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1}, {0, 1, 2, 3}));
+  const Front front = flat(mesh, Cone{}, 100.0);
+  const auto rule = make_ngstents_edge_rule(mesh, front.cone);
+  int origin = -1;
+  for (int v = 0; v < 4; ++v) {
+    if (mesh.point(v)[0] == 0 && mesh.point(v)[1] == 0 && mesh.point(v)[2] == 0) origin = v;
+  }
+  auto within = [](double t) { return 9 * to_rational(t) * to_rational(t) <= 2; };
+  const double t = rule->ceiling(origin, front.view(mesh));
+  EXPECT_TRUE(within(t));
+  EXPECT_FALSE(within(up(t)));
 }
 
 // c_e is the largest wave speed on the edge's elements: the fast vertex 2 slows the edge
@@ -112,7 +132,8 @@ TEST(NgstentsEdge, WaveSpeedOfAnEdgeIsTheLargestOnItsElements) {
   EXPECT_EQ(rule->ceiling(2, front.view(mesh)), 0.25);
 }
 
-// M = diag(4, 1): the largest rise along a unit edge in x is 1/2, along y it is 1.
+// M = diag(4, 1) halves the rise along x and keeps it along y: on the right triangle the
+// edges at (0,0) allow (1/sqrt(2)) / 2 and 1/sqrt(2).
 TEST(NgstentsEdge, AnisotropicConeBoundsTheRiseAlongEachEdge) {
   const SpaceMesh mesh = build(testing::mesh_data(2, {0, 0, 1, 0, 0, 1}, {0, 1, 2}));
   Cone cone;
@@ -121,9 +142,16 @@ TEST(NgstentsEdge, AnisotropicConeBoundsTheRiseAlongEachEdge) {
   Front front = flat(mesh, cone, 100.0);
   const auto rule = make_ngstents_edge_rule(mesh, front.cone);
   const int origin = vertex_at(mesh, 0, 0);
-  EXPECT_EQ(rule->ceiling(origin, front.view(mesh)), 0.5);
+  auto square_at_most = [](double t, const Rational& bound) {
+    return to_rational(t) * to_rational(t) <= bound;
+  };
+  double t = rule->ceiling(origin, front.view(mesh));
+  EXPECT_TRUE(square_at_most(t, Rational(1, 8)));
+  EXPECT_FALSE(square_at_most(up(t), Rational(1, 8)));
   front.time[vertex_at(mesh, 1, 0)] = 0.75;
-  EXPECT_EQ(rule->ceiling(origin, front.view(mesh)), 1.0);
+  t = rule->ceiling(origin, front.view(mesh));
+  EXPECT_TRUE(square_at_most(t, Rational(1, 2)));
+  EXPECT_FALSE(square_at_most(up(t), Rational(1, 2)));
 }
 
 // On a legal base the edge rule's room is never below its flat-front room: always ready.
@@ -330,28 +358,66 @@ SpaceMeshData obtuse_fan() {
                             {0, 1, 2, 0, 2, 3, 0, 3, 4, 0, 4, 1});
 }
 
-// Whatever happens on a non-acute mesh, the slab ends: completed, or stopped with its stuck
-// bases named and their heights given.
-void expect_ends(const SlabResult& r) {
-  if (r.completed) return;
-  EXPECT_GT(r.stuck_base_count, 0);
-  EXPECT_FALSE(r.stuck_details.empty());
-  for (const auto& d : r.stuck_details) {
-    EXPECT_LT(d.time, 1.0);
-    EXPECT_GE(d.rule_allows, d.time);
+// A deterministic number in [-1, 1) from (seed, i) (splitmix64: the same on every platform,
+// unlike the standard distributions).
+double scatter(std::uint64_t seed, std::uint64_t i) {
+  std::uint64_t z = seed * 0x9e3779b97f4a7c15ULL + i * 0xbf58476d1ce4e5b9ULL + 1;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  z ^= z >> 31;
+  return static_cast<double>(z >> 11) * 0x1p-52 - 1.0;
+}
+
+// right_triangle_grid(n) with the interior vertices moved by up to `amount` in x and y:
+// obtuse triangles.
+SpaceMeshData perturbed_grid(int n, double amount, std::uint64_t seed) {
+  SpaceMeshData data = right_triangle_grid(n);
+  std::vector<double> xy;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) {
+      const bool boundary = i == 0 || j == 0 || i == n || j == n;
+      const auto k = static_cast<std::uint64_t>(2 * (j * (n + 1) + i));
+      xy.push_back(i + (boundary ? 0.0 : amount * scatter(seed, k)));
+      xy.push_back(j + (boundary ? 0.0 : amount * scatter(seed, k + 1)));
+    }
+  std::vector<int> tri(data.simplices.begin(), data.simplices.end());
+  return testing::mesh_data(2, xy, tri);
+}
+
+// Non-acute meshes on which the paper's rule stalls (every seed and amount tried: 1-5,
+// 0.16-0.32, at T = 5): both rules reach T, with every outer face causal.
+TEST(NgstentsPitch, ReachTheEndOnNonAcuteMeshes) {
+  const auto field = constant_slope_field(1.0);
+  for (ProgressMode mode : {ProgressMode::ngstents_edge, ProgressMode::ngstents_vol}) {
+    for (const auto& data : {right_triangle_grid(3), obtuse_fan(), perturbed_grid(8, 0.32, 1),
+                             perturbed_grid(8, 0.24, 2)}) {
+      CollectingSink sink;
+      const SlabResult r = pitch(data, *field, mode, 3.0, sink);
+      EXPECT_TRUE(r.completed) << progress_mode_name(mode) << " " << describe_stuck_details(r);
+      expect_causal_outer_faces<2>(sink);
+    }
   }
 }
 
-TEST(NgstentsPitch, NonAcuteMeshes) {
-  const auto field = constant_slope_field(1.0);
+// No double above the front keeps a face causal (slope times edge below half an ulp of the
+// time, as in PitchSlab.StuckBasesAreNamed): under either rule the slab stops, every base
+// named with its time and what the rule and causality allow (nothing above it).
+TEST(NgstentsPitch, StallEndsWithTheStuckBasesNamed) {
+  const auto field = constant_slope_field(1e-3);
+  const SpaceMesh mesh = build(testing::interval(4));
   for (ProgressMode mode : {ProgressMode::ngstents_edge, ProgressMode::ngstents_vol}) {
-    for (const auto& data : {right_triangle_grid(3), obtuse_fan()}) {
-      CollectingSink sink;
-      const SlabResult r = pitch(data, *field, mode, 1.0, sink);
-      expect_ends(r);
-      expect_causal_outer_faces<2>(sink);
-      std::printf("%s on %zu simplices: %s, %ld tents\n", progress_mode_name(mode),
-                  data.simplices.size() / 3, r.completed ? "completed" : "stuck", r.stats.tents);
+    PitchOptions options;
+    options.end_time = 1e15 + 2;
+    options.mode = mode;
+    CollectingSink sink;
+    const SlabResult r = pitch_slab(mesh, *field, {}, 1e15, options, sink);
+    ASSERT_FALSE(r.completed);
+    EXPECT_EQ(r.stuck_base_count, 5);
+    ASSERT_EQ(r.stuck_details.size(), 5u);
+    for (const auto& d : r.stuck_details) {
+      EXPECT_EQ(d.time, 1e15);
+      EXPECT_EQ(d.rule_allows, 1e15);
+      EXPECT_EQ(d.causality_allows, 1e15);
     }
   }
 }

@@ -1,15 +1,26 @@
-// ngstents' "edge" rule (EdgeGradientPitcher::GetPoleHeight in ngstents' src/tents.cpp):
-// vertex v may rise to min over its neighbours u of tau(u) + |e| / c_e, c_e the largest
-// wave speed on the elements of the edge e = uv; a base is ready when its room
-// kt = that bound - tau(v) exceeds half its reference room (kt at a flat front).
+// ngstents' "edge" rule (EdgeGradientPitcher::GetPoleHeight and CalcLocalCTau in ngstents'
+// src/tents.cpp), with its local factor on (local_ct = True) and without its 1 - eps or
+// global factor (every apex is confirmed causal exactly): vertex v may rise to
+// min over its neighbours u of tau(u) + ct(e) |e| / c_e, c_e the largest wave speed on the
+// elements of the edge e = uv; a base is ready when its room (that bound - tau(v)) exceeds
+// half its room at a flat front.
 //
-// Here, with ngstents' defaults (local_ct off, global_ct 1) and without their 1 - eps
-// (every apex is confirmed causal exactly): the ceiling is the largest double t with
-// t - tau(u) <= L_e for every neighbour u, decided exactly as t <= tau(u) or
-// (t - tau(u))^2 <= L_e^2 in rationals. L_e is the largest rise along e that each cone of
-// the edge's elements allows: a front gradient g with speed^2 g^T M g <= slope^2 has
-// g . e <= (slope / speed) sqrt(e^T M^-1 e), which for an isotropic cone is |e| / c with
-// c = speed / slope; L_e^2 = min over those cones of slope^2 e^T M^-1 e / speed^2.
+// ct(e) |e| is ngstents' local length of the edge: in 2D the least height, over the edge's
+// triangles, of either end of e over its opposite side (1 / |grad phi|); in 3D the least,
+// over the edge's tetrahedra K, the faces f of K through e and the ends w of e, of
+// |P_f grad phi_w| / |grad phi_w|^2 (P_f the projection onto f). ngstents caps the 3D value
+// at 1, a length compared with a number; the cap is left out so that the rule does not
+// depend on the unit (the value is at most the height, hence at most |e|, anyway). In 1D
+// ct = 1, as in ngstents. Without the local factor the bound would never bind: a causal
+// front rises along an edge by at most |e| / c, so it would be paper's rule.
+//
+// Anisotropic cones: a front gradient g with speed^2 g^T M g <= slope^2 rises along e by
+// at most (slope / speed) sqrt(e^T M^-1 e), which is |e| / c for an isotropic cone; so
+// |e| / c_e is read as the least of these over the edge's cones, and the rise allowed is
+// L_e = ct(e) min over those cones of (slope / speed) sqrt(e^T M^-1 e).
+//
+// The ceiling is the largest double t with t <= tau(u) + L_e for every neighbour u, decided
+// exactly as t <= tau(u) or (t - tau(u))^2 <= L_e^2, L_e^2 a rational.
 
 #include <cmath>
 
@@ -23,6 +34,39 @@ namespace tents {
 namespace {
 
 using ngstents::Interval;
+
+// (ct(e) |e|)^2 on element k of the edge vw (2D and 3D), exactly.
+template <int Dim>
+Rational local_length2(const SpaceMesh& mesh, int k, int v, int w) {
+  const auto g = ngstents::barycentric_gradients<Dim>(mesh, k);
+  const auto ids = mesh.simplex(k);
+  Rational least = -1;
+  auto keep = [&least](const Rational& x) {
+    if (least < 0 || x < least) least = x;
+  };
+  for (int end : {v, w}) {
+    const auto& ge = g[mesh.local_index(k, end)];
+    const Rational g2 = ngstents::dot<Dim>(ge, ge);
+    if constexpr (Dim == 2) {
+      keep(1 / g2);
+    } else {
+      for (int third : ids) {
+        if (third == v || third == w) continue;
+        std::array<Rational, 3> a{}, b{};
+        for (int j = 0; j < 3; ++j) {
+          a[j] = to_rational(mesh.point(w)[j]) - to_rational(mesh.point(v)[j]);
+          b[j] = to_rational(mesh.point(third)[j]) - to_rational(mesh.point(v)[j]);
+        }
+        const std::array<Rational, 3> normal{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
+                                             a[0] * b[1] - a[1] * b[0]};
+        const Rational along = ngstents::dot<3>(normal, ge);
+        const Rational in_face2 = g2 - along * along / ngstents::dot<3>(normal, normal);
+        keep(in_face2 / (g2 * g2));
+      }
+    }
+  }
+  return least;
+}
 
 // slope^2 e^T M^-1 e / speed^2 for the edge vector e.
 template <int Dim>
@@ -57,12 +101,17 @@ class EdgeRule final : public ProgressRule {
       for (std::size_t i = 0; i < nb.size(); ++i) {
         const int u = nb[i];
         edge_cones.clear();
+        Rational length2 = -1;  // (ct(e) |e|)^2
         for (int element : mesh.star(v)) {
           const auto ids = mesh.simplex(element);
           bool has_u = false;
           for (int w : ids) has_u = has_u || w == u;
           if (!has_u) continue;
           for (int w : ids) ngstents::add_constraint(edge_cones, cones[w]);
+          if constexpr (Dim > 1) {
+            const Rational l2 = local_length2<Dim>(mesh, element, v, u);
+            if (length2 < 0 || l2 < length2) length2 = l2;
+          }
         }
         std::array<Rational, Dim> e{};
         for (int j = 0; j < Dim; ++j) {
@@ -73,6 +122,8 @@ class EdgeRule final : public ProgressRule {
           const Rational r = squared_rise<Dim>(edge_cones[k], e);
           if (k == 0 || r < least) least = r;
         }
+        // ct(e)^2 = length2 / |e|^2 scales every cone's rise.
+        if constexpr (Dim > 1) least *= length2 / ngstents::dot<Dim>(e, e);
         const int slot = rule->offset_[v] + static_cast<int>(i);
         rule->rise2_[slot] = least;
         rule->rise_[slot] = ngstents::sqrt_of(ngstents::enclose(least));

@@ -30,15 +30,6 @@ namespace {
 using ngstents::Interval;
 using ngstents::point;
 
-Rational squared_distance(std::span<const double> a, std::span<const double> b) {
-  Rational sum = 0;
-  for (std::size_t j = 0; j < a.size(); ++j) {
-    const Rational d = to_rational(a[j]) - to_rational(b[j]);
-    sum += d * d;
-  }
-  return sum;
-}
-
 // a + b sqrt(r) <= 0, exactly (r > 0).
 bool at_most_zero_with_root(const Rational& a, const Rational& b, const Rational& r) {
   if (a <= 0 && b <= 0) return true;
@@ -82,7 +73,7 @@ class VolRule final : public ProgressRule {
     for (int e = 0; e < ne; ++e) {
       element_cones.clear();
       for (int w : mesh.simplex(e)) ngstents::add_constraint(element_cones, cones[w]);
-      const auto gradients = exact_gradients(e);
+      const auto gradients = ngstents::barycentric_gradients<Dim>(mesh, e);
       for (const Cone& cone : element_cones) add_cone(cone, gradients);
       cone_offset_[e + 1] = static_cast<int>(exact_.size());
     }
@@ -146,30 +137,7 @@ class VolRule final : public ProgressRule {
   }
 
  private:
-  using Gradients = std::array<std::array<Rational, Dim>, Dim + 1>;
-
-  // The barycentric gradients of element e: with rows r_i = x_i - x_0, grad(phi_i) for
-  // i >= 1 is column i - 1 of adj(R) / det(R), and grad(phi_0) = -(their sum).
-  Gradients exact_gradients(int e) const {
-    const auto ids = mesh_.simplex(e);
-    Matrix<Rational, Dim> rows{};
-    for (int i = 0; i < Dim; ++i) {
-      for (int j = 0; j < Dim; ++j) {
-        rows[i][j] = to_rational(mesh_.point(ids[i + 1])[j]) - to_rational(mesh_.point(ids[0])[j]);
-      }
-    }
-    const Rational det = determinant<Rational, Dim>(rows);
-    const auto adj = adjugate<Rational, Dim>(rows);
-    Gradients g{};
-    for (int j = 0; j < Dim; ++j) g[0][j] = 0;
-    for (int i = 1; i <= Dim; ++i) {
-      for (int j = 0; j < Dim; ++j) {
-        g[i][j] = adj[j][i - 1] / det;
-        g[0][j] -= g[i][j];
-      }
-    }
-    return g;
-  }
+  using Gradients = ngstents::Gradients<Dim>;
 
   void add_cone(const Cone& cone, const Gradients& g) {
     const auto m = ngstents::metric_block<Dim>(cone);
@@ -202,10 +170,10 @@ class VolRule final : public ProgressRule {
     for (int a : ids) {
       for (int b : ids) {
         if (a == v || b == v || b <= a) continue;
-        const Rational va = squared_distance(mesh_.point(v), mesh_.point(a));
-        const Rational vb = squared_distance(mesh_.point(v), mesh_.point(b));
+        const Rational va = ngstents::squared_distance(mesh_.point(v), mesh_.point(a));
+        const Rational vb = ngstents::squared_distance(mesh_.point(v), mesh_.point(b));
         const Rational ratio =
-            squared_distance(mesh_.point(a), mesh_.point(b)) / (va < vb ? vb : va);
+            ngstents::squared_distance(mesh_.point(a), mesh_.point(b)) / (va < vb ? vb : va);
         if (ratio < least) least = ratio;
       }
     }
