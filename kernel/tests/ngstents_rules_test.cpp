@@ -422,5 +422,36 @@ TEST(NgstentsPitch, StallEndsWithTheStuckBasesNamed) {
   }
 }
 
+// The rules' bounds scale with the mesh, and a power of two scales every double exactly: the
+// same tents, their times scaled, at 2^-600 and 2^600 (the filters work in each element's
+// own unit, so that neither scale falls back to rationals more often).
+TEST(NgstentsPitch, SameTentsAtAnyScale) {
+  const auto field = constant_slope_field(1.0);
+  for (ProgressMode mode : {ProgressMode::ngstents_edge, ProgressMode::ngstents_vol}) {
+    for (int dim : {1, 2, 3}) {
+      std::vector<double> unit_tops;
+      for (int e : {0, -600, 600}) {
+        const double h = std::ldexp(1.0, e);
+        SpaceMeshData data = dim == 1   ? testing::interval(8, h)
+                             : dim == 2 ? perturbed_grid(4, 0.3, 1)
+                                        : testing::icosahedral_star();
+        if (dim > 1) {
+          for (auto& c : data.coordinates) c *= to_rational(h);
+        }
+        CollectingSink sink;
+        const SlabResult r = pitch(data, *field, mode, 2.0 * h, sink);
+        ASSERT_TRUE(r.completed) << progress_mode_name(mode) << " " << dim << " " << e;
+        std::vector<double> tops;
+        for (const auto& t : sink.tents) tops.push_back(std::ldexp(t.top, -e));
+        if (e == 0) {
+          unit_tops = tops;
+        } else {
+          EXPECT_EQ(tops, unit_tops) << progress_mode_name(mode) << " " << dim << " " << e;
+        }
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace tents

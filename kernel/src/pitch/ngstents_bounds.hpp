@@ -76,6 +76,27 @@ inline double middle(Interval a) {
   return a.lo / 2 + a.hi / 2;
 }
 
+// An enclosure of x 2^e (exact unless the result leaves the normal range).
+inline Interval scaled(Interval a, int e) {
+  return {down(std::ldexp(a.lo, e)), up(std::ldexp(a.hi, e))};
+}
+
+// An enclosure of sqrt(q), q >= 0, tight at any magnitude: q is brought near 1 by an even
+// power of two first (exactly, in rationals), so that neither q nor its root need be a
+// normal double.
+inline Interval enclose_sqrt(const Rational& q) {
+  if (q <= 0) return {0.0, 0.0};
+  const long bits = static_cast<long>(msb(numerator(q))) - static_cast<long>(msb(denominator(q)));
+  const long half = bits / 2;
+  Rational near_one = q;
+  if (half > 0) {
+    near_one /= Rational(Integer(1) << static_cast<unsigned>(2 * half));
+  } else if (half < 0) {
+    near_one *= Rational(Integer(1) << static_cast<unsigned>(-2 * half));
+  }
+  return scaled(sqrt_of(enclose(near_one)), static_cast<int>(half));
+}
+
 // The largest double t <= min(cap, min over atoms a of max(floor, r_a)), for a floor
 // below the cap. Each atom's real bound r_a is enclosed: enclosure(a) gives [lo, hi] with
 // lo <= r_a <= hi (lo = hi = +inf: the atom sets no bound); exact(a) returns a predicate

@@ -126,7 +126,7 @@ class EdgeRule final : public ProgressRule {
         if constexpr (Dim > 1) least *= length2 / ngstents::dot<Dim>(e, e);
         const int slot = rule->offset_[v] + static_cast<int>(i);
         rule->rise2_[slot] = least;
-        rule->rise_[slot] = ngstents::sqrt_of(ngstents::enclose(least));
+        rule->rise_[slot] = ngstents::enclose_sqrt(least);
         rule->reference_[v] = std::min(rule->reference_[v], ngstents::middle(rule->rise_[slot]));
       }
     }

@@ -15,6 +15,7 @@
 // left of f's vertex, both signs of a + b sqrt(ct^2) with rational a, b (ct^2 is a ratio of
 // squared lengths). A base is ready when its room exceeds half its room at a flat front.
 
+#include <algorithm>
 #include <cmath>
 #include <type_traits>
 
@@ -74,7 +75,8 @@ class VolRule final : public ProgressRule {
       element_cones.clear();
       for (int w : mesh.simplex(e)) ngstents::add_constraint(element_cones, cones[w]);
       const auto gradients = ngstents::barycentric_gradients<Dim>(mesh, e);
-      for (const Cone& cone : element_cones) add_cone(cone, gradients);
+      scale_.push_back(size_exponent(e));
+      for (const Cone& cone : element_cones) add_cone(cone, gradients, scale_.back());
       cone_offset_[e + 1] = static_cast<int>(exact_.size());
     }
     atom_offset_.assign(nv + 1, 0);
@@ -83,13 +85,16 @@ class VolRule final : public ProgressRule {
       for (int e : mesh.star(v)) {
         const int slot = static_cast<int>(ratio2_.size());
         ratio2_.push_back(local_factor_squared(v, e));
-        ratio_.push_back(ngstents::sqrt_of(ngstents::enclose(ratio2_.back())));
+        ratio_.push_back(ngstents::enclose_sqrt(ratio2_.back()));
         const int local = mesh.local_index(e, v);
         for (int c = cone_offset_[e]; c < cone_offset_[e + 1]; ++c) {
           atoms_.push_back({e, local, c, slot});
           // At a flat front g0 = 0: u = slope / sqrt(speed^2 grad^T M grad).
-          const Interval flat = ratio_[slot] * ngstents::sqrt_of(filter_[c].slope2) /
-                                ngstents::sqrt_of(filter_[c].gram[packed_index(local, local)]);
+          const Interval flat =
+              ratio_[slot] *
+              ngstents::scaled(ngstents::sqrt_of(filter_[c].slope2) /
+                                   ngstents::sqrt_of(filter_[c].gram[packed_index(local, local)]),
+                               scale_[e]);
           reference_[v] = std::min(reference_[v], ngstents::middle(flat));
         }
       }
@@ -139,7 +144,25 @@ class VolRule final : public ProgressRule {
  private:
   using Gradients = ngstents::Gradients<Dim>;
 
-  void add_cone(const Cone& cone, const Gradients& g) {
+  // k with 2^k about the size of element e: the filter works in its units (lengths and
+  // times over 2^k), in which the Gram entries are near 1 at any scale.
+  int size_exponent(int e) const {
+    const auto ids = mesh_.simplex(e);
+    double largest = 0.0;
+    for (int i = 1; i <= Dim; ++i) {
+      for (int j = 0; j < Dim; ++j) {
+        largest = std::max(largest, std::fabs(mesh_.point(ids[i])[j] - mesh_.point(ids[0])[j]));
+      }
+    }
+    if (!(largest > 0.0) || !std::isfinite(largest)) return 0;
+    return std::clamp(std::ilogb(largest), -1000, 1000);
+  }
+
+  void add_cone(const Cone& cone, const Gradients& g, int exponent) {
+    // 4^exponent, exactly.
+    const Rational unit2 =
+        exponent >= 0 ? Rational(Integer(1) << static_cast<unsigned>(2 * exponent))
+                      : Rational(1) / Rational(Integer(1) << static_cast<unsigned>(-2 * exponent));
     const auto m = ngstents::metric_block<Dim>(cone);
     const Rational speed = to_rational(cone.speed);
     const Rational slope = to_rational(cone.slope);
@@ -153,7 +176,7 @@ class VolRule final : public ProgressRule {
         }
         const int k = packed_index(i, j);
         exact.gram[k] = speed * speed * form;
-        filter.gram[k] = ngstents::enclose(exact.gram[k]);
+        filter.gram[k] = ngstents::enclose(exact.gram[k] * unit2);
       }
     }
     exact.slope2 = slope * slope;
@@ -181,7 +204,8 @@ class VolRule final : public ProgressRule {
   }
 
   // The coefficients of f(w) = a2 w^2 + a1 w + a0 for the atom on this front, and its
-  // discriminant. Number: Interval (a filter) or Rational (exact).
+  // discriminant. Number: Interval (a filter, in the element's unit: w and the rises over
+  // 2^scale, the Gram entries times 4^scale, so f is the same) or Rational (exact).
   template <class Number>
   Quadratic<Number> quadratic(const Atom& atom, const FrontView& front, double tau) const {
     const auto ids = mesh_.simplex(atom.element);
@@ -202,6 +226,9 @@ class VolRule final : public ProgressRule {
     std::array<Number, Dim + 1> rise{};
     for (int i = 0; i <= Dim; ++i) {
       rise[i] = i == atom.local ? number(0.0) : number(front.time[ids[i]]) - number(tau);
+      if constexpr (!std::is_same_v<Number, Rational>) {
+        rise[i] = ngstents::scaled(rise[i], -scale_[atom.element]);
+      }
     }
     Quadratic<Number> q{gram(atom.local, atom.local), number(0.0), number(0.0), number(0.0)};
     for (int i = 0; i <= Dim; ++i) {
@@ -230,7 +257,7 @@ class VolRule final : public ProgressRule {
     // The form without cancellation: -2 a0 / (a1 + root) when a1 > 0.
     const Interval u =
         q.a1.lo > 0.0 ? (point(-2.0) * q.a0) / (q.a1 + root) : (root - q.a1) / (point(2.0) * q.a2);
-    return point(tau) + ratio_[atom.slot] * u;
+    return point(tau) + ratio_[atom.slot] * ngstents::scaled(u, scale_[atom.element]);
   }
 
   // Whether some element of the star has a real cone root (else the vertex does not rise).
@@ -247,6 +274,7 @@ class VolRule final : public ProgressRule {
 
   const SpaceMesh& mesh_;
   std::vector<int> cone_offset_;  // per element: its first cone
+  std::vector<int> scale_;        // per element: the filter's unit, 2^scale (size_exponent)
   std::vector<ExactCone> exact_;
   std::vector<FilterCone> filter_;
   std::vector<int> atom_offset_;  // per vertex: its first atom
