@@ -44,3 +44,14 @@ add_executable(kernel_watchdog_tests extreme_scale_watchdog_test.cpp)
 target_link_libraries(kernel_watchdog_tests PRIVATE tents_kernel tents_support GTest::gtest_main)
 gtest_discover_tests(kernel_watchdog_tests TEST_PREFIX "kernel.watchdog." PROPERTIES LABELS kernel
                      TIMEOUT 60)
+
+# ngstents' rules on the bundled meshes (meshes/data): they need the readers, which a
+# kernel-only build leaves out.
+if(NOT TENTS_KERNEL_ONLY)
+  add_executable(kernel_ngstents_mesh_tests ngstents_bundled_meshes_test.cpp)
+  target_compile_definitions(kernel_ngstents_mesh_tests PRIVATE
+    TENTS_MESHES_DATA_DIR="${PROJECT_SOURCE_DIR}/meshes/data")
+  target_link_libraries(kernel_ngstents_mesh_tests PRIVATE tents_meshes tents_kernel tents_support
+                        GTest::gtest_main)
+  gtest_discover_tests(kernel_ngstents_mesh_tests TEST_PREFIX "kernel." PROPERTIES LABELS kernel)
+endif()
