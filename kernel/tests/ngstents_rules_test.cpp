@@ -245,6 +245,29 @@ TEST(NgstentsVol, NoConeRootMeansNoRise) {
   EXPECT_FALSE(rule->ready(p, -5.0, front.view(mesh)));
 }
 
+// p = (0,0), a = (1,0), b = (0,2) with M = 5 I: at tau(a) - tau(b) = 1 the cone is tangent
+// to the front's line of gradients, a double root at w = 4/5 (the discriminant is exactly 0,
+// which no double filter can tell apart from a small number of either sign). One ulp of
+// tau(a) more and there is no root (no rise); one ulp less and two roots close to 4/5.
+TEST(NgstentsVol, TangentConeIsDecidedExactly) {
+  const SpaceMesh mesh = build(testing::mesh_data(2, {0, 0, 1, 0, 0, 2}, {0, 1, 2}));
+  Cone cone;
+  cone.isotropic = false;
+  cone.metric = {5, 0, 5, 0, 0, 1};
+  Front front = flat(mesh, cone, 100.0);
+  const auto rule = make_ngstents_vol_rule(mesh, front.cone);
+  const int p = vertex_at(mesh, 0, 0);
+  const int a = vertex_at(mesh, 1, 0);
+  front.time[a] = 1.0;
+  EXPECT_EQ(rule->ceiling(p, front.view(mesh)), largest_double_at_most(Rational(4, 5)));
+  front.time[a] = up(1.0);
+  EXPECT_EQ(rule->ceiling(p, front.view(mesh)), 0.0);
+  front.time[a] = std::nextafter(1.0, 0.0);
+  const double t = rule->ceiling(p, front.view(mesh));
+  EXPECT_NEAR(t, 0.8, 1e-7);
+  EXPECT_GT(t, 0.8);
+}
+
 // The pitcher under the rule: every apex at most the rule's ceiling, every face causal.
 template <int Dim>
 void expect_pitch_under_rule(const SpaceMeshData& data, ProgressMode mode, double until) {
