@@ -476,5 +476,48 @@ TEST(NgstentsPitch, SameTentsAtAnyScale) {
   }
 }
 
+// n^3 unit cubes, each cut into the six tetrahedra around its main diagonal (Kuhn): right
+// dihedral angles, not acute; with the interior vertices moved by up to `amount`.
+SpaceMeshData kuhn_cubes(int n, double amount, std::uint64_t seed) {
+  std::vector<double> xyz;
+  auto id = [n](int i, int j, int k) { return (k * (n + 1) + j) * (n + 1) + i; };
+  for (int k = 0; k <= n; ++k)
+    for (int j = 0; j <= n; ++j)
+      for (int i = 0; i <= n; ++i) {
+        const bool boundary = i == 0 || j == 0 || k == 0 || i == n || j == n || k == n;
+        const auto v = static_cast<std::uint64_t>(3 * id(i, j, k));
+        xyz.push_back(i + (boundary ? 0.0 : amount * scatter(seed, v)));
+        xyz.push_back(j + (boundary ? 0.0 : amount * scatter(seed, v + 1)));
+        xyz.push_back(k + (boundary ? 0.0 : amount * scatter(seed, v + 2)));
+      }
+  std::vector<int> tets;
+  const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+        for (const auto& perm : perms) {
+          int c[3] = {i, j, k};
+          tets.push_back(id(c[0], c[1], c[2]));
+          for (int axis : perm) {
+            ++c[axis];
+            tets.push_back(id(c[0], c[1], c[2]));
+          }
+        }
+  return testing::mesh_data(3, xyz, tets);
+}
+// Kuhn cubes, plain and moved (the paper's rule stalls on the moved one at T = 3): both
+// rules reach T in 3D too.
+TEST(NgstentsPitch, ReachTheEndOnKuhnCubes) {
+  const auto field = constant_slope_field(1.0);
+  for (ProgressMode mode : {ProgressMode::ngstents_edge, ProgressMode::ngstents_vol}) {
+    for (const auto& data : {kuhn_cubes(2, 0.0, 1), kuhn_cubes(3, 0.2, 1)}) {
+      CollectingSink sink;
+      const SlabResult r = pitch(data, *field, mode, 3.0, sink);
+      EXPECT_TRUE(r.completed) << progress_mode_name(mode) << " " << describe_stuck_details(r);
+      expect_causal_outer_faces<3>(sink);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace tents
