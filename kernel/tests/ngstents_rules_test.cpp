@@ -268,6 +268,58 @@ TEST(NgstentsVol, TangentConeIsDecidedExactly) {
   EXPECT_GT(t, 0.8);
 }
 
+// Random triangles and fronts against an independent long-double evaluation of the two
+// formulas (heights and the cone root from the triangle's geometry directly): the exact
+// ceiling is within a few ulps of it, except where the root is ill-conditioned.
+TEST(NgstentsRules, MatchAnIndependentEvaluationOnRandomTriangles) {
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> coordinate(-1.0, 1.0);
+  std::uniform_real_distribution<double> rise(0.0, 0.2);
+  std::uniform_real_distribution<double> speed(0.5, 2.0);
+  int compared = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const std::vector<double> xy{
+        0.0, 0.0, coordinate(random), coordinate(random), coordinate(random), coordinate(random)};
+    using L = long double;
+    const L ax = xy[2], ay = xy[3], bx = xy[4], by = xy[5];
+    const L cross = ax * by - ay * bx;
+    if (std::fabs(static_cast<double>(cross)) < 0.05) continue;
+    const std::vector<int> tri = cross > 0 ? std::vector<int>{0, 1, 2} : std::vector<int>{0, 2, 1};
+    const SpaceMesh mesh = build(testing::mesh_data(2, xy, tri));
+    const double c = speed(random);
+    Front front = flat(mesh, Cone::from_wave_speed(c), 100.0);
+    const int p = vertex_at(mesh, 0, 0);
+    const int a = vertex_at(mesh, xy[2], xy[3]);
+    const int b = vertex_at(mesh, xy[4], xy[5]);
+    const double ta = rise(random), tb = rise(random);
+    front.time[a] = ta;
+    front.time[b] = tb;
+    // Heights over the opposite sides, and the gradients (grad phi_a = perp(b) / cross...).
+    auto length = [](L x, L y) { return std::sqrt(x * x + y * y); };
+    const L area2 = std::fabs(cross);
+    const L hp = area2 / length(bx - ax, by - ay), ha = area2 / length(bx, by),
+            hb = area2 / length(ax, ay);
+    const L edge = std::min(ta + std::min(hp, ha) / c, tb + std::min(hp, hb) / c);
+    const L gax = by / cross, gay = -bx / cross, gbx = -ay / cross, gby = ax / cross;
+    const L gpx = -gax - gbx, gpy = -gay - gby;
+    const L g0x = ta * gax + tb * gbx, g0y = ta * gay + tb * gby;
+    const L a2 = gpx * gpx + gpy * gpy, a1 = 2 * (g0x * gpx + g0y * gpy),
+            a0 = g0x * g0x + g0y * g0y - 1 / (L(c) * c);
+    const L disc = a1 * a1 - 4 * a2 * a0;
+    const L ct =
+        std::min<L>(1, length(bx - ax, by - ay) / std::max(length(ax, ay), length(bx, by)));
+    const auto edge_rule = make_ngstents_edge_rule(mesh, front.cone);
+    EXPECT_NEAR(edge_rule->ceiling(p, front.view(mesh)), static_cast<double>(edge), 1e-14);
+    if (disc < 1e-6 * a1 * a1) continue;
+    const L vol = ct * (-a1 + std::sqrt(disc)) / (2 * a2);
+    const auto vol_rule = make_ngstents_vol_rule(mesh, front.cone);
+    EXPECT_NEAR(vol_rule->ceiling(p, front.view(mesh)), static_cast<double>(std::max<L>(vol, 0)),
+                1e-12);
+    ++compared;
+  }
+  EXPECT_GT(compared, 100);
+}
+
 // The pitcher under the rule: every apex at most the rule's ceiling, every face causal.
 template <int Dim>
 void expect_pitch_under_rule(const SpaceMeshData& data, ProgressMode mode, double until) {
@@ -333,7 +385,7 @@ void expect_causal_outer_faces(const CollectingSink& sink) {
 
 TEST(NgstentsPitch, SlabsReachTheEndOnAcuteMeshes) {
   for (ProgressMode mode : {ProgressMode::ngstents_edge, ProgressMode::ngstents_vol}) {
-    for (const char* spec : {"", "sine:0.8,0.3,1", "aniso:1.0,0.5,0.3"}) {
+    for (const char* spec : {"", "sine:0.8,0.3,1", "aniso:1.0,0.5,0.3", "pulse:1,0.3,2"}) {
       const auto field = *spec ? named_field(spec) : wave_speed_field(2.0);
       {
         CollectingSink sink;
