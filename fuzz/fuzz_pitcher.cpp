@@ -352,9 +352,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (!(options.end_time > start) || !std::isfinite(options.end_time)) return 0;
   }
   // The progress rule (read last of all): the paper's on acute meshes only.
-  static constexpr ProgressMode kModes[] = {ProgressMode::paper, ProgressMode::box,
-                                            ProgressMode::hybrid, ProgressMode::erickson};
-  options.mode = kModes[in.byte() % 4];
+  static constexpr ProgressMode kModes[] = {
+      ProgressMode::paper,    ProgressMode::box,           ProgressMode::hybrid,
+      ProgressMode::erickson, ProgressMode::ngstents_edge, ProgressMode::ngstents_vol};
+  options.mode = kModes[in.byte() % 6];
   if (!acute && options.mode == ProgressMode::paper) return 0;
   const bool proved_progress = options.mode == ProgressMode::paper ||
                                options.mode == ProgressMode::box ||

@@ -57,7 +57,7 @@ check auto-aniso-box [ "$(field "$work/aniso.json" mode)" = '"box"' ]
 check auto-aniso-reason [ "$(field "$work/aniso.json" auto_mode_reason)" = '"anisotropic cones"' ]
 
 # Every mode certifies on the obtuse mesh, with a time-independent and a time-dependent field.
-for mode in box hybrid erickson; do
+for mode in box hybrid erickson ngstents-edge ngstents-vol; do
   "$tents" pitch "$work/flat.off" --mode "$mode" --until 0.5 --slope 2 -o "$work/$mode.msh" \
     --certify --report "$work/$mode.json" -q
   check "$mode-exit" [ $? -eq 0 ]

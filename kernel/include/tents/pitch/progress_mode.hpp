@@ -14,8 +14,9 @@
 // erickson       Erickson, Guoy, Sullivan and Üngör (2005): at each simplex T of the star,
 //                tau'(p) <= max over the other vertices of tau + (1 - eps) h_T(p), h_T(p)
 //                the cone height of p over its opposite facet.
-// ngstents_edge  ngstents' "edge" rule: tau'(v) <= min over neighbours of tau_nb + |e| / c_e.
-// ngstents_vol   ngstents' "vol" rule: the cone root of each element, scaled by a local
+// ngstents_edge  ngstents' "edge" rule with its local factor: tau'(v) <= min over neighbours
+//                u of tau(u) + ct(e) |e| / c_e (ct(e) |e| ngstents' local length of e).
+// ngstents_vol   ngstents' "vol" rule: each element's cone root scaled by its local
 //                factor; bases with too little room wait (readiness).
 // Every apex of every mode is the largest double at or below the rule's bound that the
 // exact predicates confirm causal: no mode needs a safety factor.
