@@ -20,6 +20,8 @@ add_library(tents_meshes STATIC
   src/gmsh_writer.cpp
   src/vtu_writer.cpp
   src/native_writer.cpp
+  src/space_writer.cpp
+  src/a15_generator.cpp
 )
 target_include_directories(tents_meshes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(tents_meshes PUBLIC tents_kernel PRIVATE OpenMeshCore)
