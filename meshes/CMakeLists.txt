@@ -28,10 +28,26 @@ target_link_libraries(tents_meshes PUBLIC tents_kernel PRIVATE OpenMeshCore)
 
 if(TENTS_BUILD_TESTS)
   file(GLOB MESHES_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*.cpp)
+  list(FILTER MESHES_TEST_SOURCES EXCLUDE REGEX "_cgal_test\\.cpp$")
   add_executable(meshes_tests ${MESHES_TEST_SOURCES})
   target_include_directories(meshes_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   target_compile_definitions(meshes_tests PRIVATE
     TENTS_MESHES_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
   target_link_libraries(meshes_tests PRIVATE tents_meshes GTest::gtest_main)
   gtest_discover_tests(meshes_tests TEST_PREFIX "meshes." PROPERTIES LABELS meshes)
+endif()
+
+# CGAL checks the A15 template against its Delaunay triangulation. It is a test-only
+# dependency (libcgal-dev, header-only): the kernel, this library and the tents program
+# never link it.
+if(TENTS_BUILD_TESTS)
+  find_package(CGAL QUIET)
+  if(CGAL_FOUND)
+    add_executable(meshes_cgal_tests tests/a15_cgal_test.cpp)
+    target_link_libraries(meshes_cgal_tests PRIVATE tents_meshes CGAL::CGAL GTest::gtest_main)
+    gtest_discover_tests(meshes_cgal_tests TEST_PREFIX "meshes." PROPERTIES LABELS meshes)
+  else()
+    message(STATUS "CGAL not found: meshes_cgal_tests (the A15 template against CGAL's "
+                   "Delaunay triangulation) is not built; install libcgal-dev")
+  endif()
 endif()

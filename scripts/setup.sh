@@ -8,6 +8,7 @@ packages=(
   libboost-dev libgmp-dev
   libgtest-dev libgmock-dev librapidcheck-dev libbenchmark-dev
   libopenmesh-dev libcli11-dev nlohmann-json3-dev
+  libcgal-dev  # test-only: meshes_cgal_tests checks the A15 template (never linked into tents)
   clang libclang-rt-14-dev
   coq
   time  # /usr/bin/time: CPU seconds per target in fuzz/campaign.sh
