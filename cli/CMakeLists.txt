@@ -5,6 +5,7 @@ add_executable(tents
   field_options.cpp
   pitch_command.cpp
   certify_command.cpp
+  generate_command.cpp
 )
 target_compile_definitions(tents PRIVATE TENTS_VERSION="${PROJECT_VERSION}")
 target_link_libraries(tents PRIVATE tents_kernel tents_meshes tents_certify CLI11::CLI11
@@ -26,6 +27,17 @@ if(TENTS_BUILD_TESTS)
   add_test(NAME cli.cleanup COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_cleanup_test.sh
                                     $<TARGET_FILE:tents> ${PROJECT_SOURCE_DIR}/meshes/generate_lattice.py)
   set_tests_properties(cli.cleanup PROPERTIES LABELS cli)
+  # Issue 11: an acute A15 block of at least 10^4 vertices pitched in the paper's mode and
+  # certified (about 25 s in release, mostly the certificate); a 3 x 3 x 3 block under the
+  # sanitizers.
+  if(TENTS_SANITIZE)
+    set(TENTS_A15_CLI_ARGS 3,3,3 0.25 0)
+  else()
+    set(TENTS_A15_CLI_ARGS 11,11,11 0.25 10000)
+  endif()
+  add_test(NAME cli.a15_paper_mode COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_a15_test.sh
+                                           $<TARGET_FILE:tents> ${TENTS_A15_CLI_ARGS})
+  set_tests_properties(cli.a15_paper_mode PROPERTIES LABELS cli)
 endif()
 if(TENTS_BUILD_TESTS)
   # The failures that no input provokes on purpose (out of memory, a bug) are shown here.

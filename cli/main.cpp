@@ -5,6 +5,7 @@
 
 #include "certify_command.hpp"
 #include "exit_codes.hpp"
+#include "generate_command.hpp"
 #include "pitch_command.hpp"
 #include "run_guarded.hpp"
 #include "tents/meshes/temp_files.hpp"
@@ -26,11 +27,13 @@ int run(int argc, char** argv) {
       "  tents pitch interval.sm --until 2 --field ramp:1.5,-1 -o slab.stm --report pitch.json\n"
       "  tents certify slab.stm --report certificate.json --order schedule.txt\n"
       "  tents certify ngstents-out.vtk --wave-speed 1 --k 12\n"
+      "  tents generate a15 --cells 11,11,11 -o block.sm\n"
       "\nExit codes: 0 success (CERTIFIED), 1 not completed / NOT CERTIFIED, 2 bad input or "
       "usage, 3 out of memory or internal error.");
   int exit_code = kSuccess;
   add_pitch_command(app, &exit_code);
   add_certify_command(app, &exit_code);
+  add_generate_command(app, &exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
