@@ -13,7 +13,8 @@ add_executable(property_tests
   apex_maximality.cpp
 )
 target_link_libraries(property_tests PRIVATE
-  tents_support tents_certify tents_kernel rapidcheck rapidcheck_gtest GTest::gtest_main)
+  tents_support tents_support_a15 tents_certify tents_kernel rapidcheck rapidcheck_gtest
+  GTest::gtest_main)
 
 # 200 cases per property in ctest (RapidCheck's default is 100); a long campaign overrides
 # RC_PARAMS on the command line (README.md). Counterexamples go to the build tree.
@@ -30,7 +31,7 @@ gtest_discover_tests(property_tests
 # three certificates), so it needs the CLI built; fewer cases, each runs four processes.
 add_executable(cli_property_tests one_cone_three_ways.cpp)
 target_link_libraries(cli_property_tests PRIVATE
-  tents_support tents_number rapidcheck rapidcheck_gtest GTest::gtest_main)
+  tents_support tents_support_a15 tents_number rapidcheck rapidcheck_gtest GTest::gtest_main)
 add_dependencies(cli_property_tests tents)
 target_compile_definitions(cli_property_tests PRIVATE TENTS_BIN_PATH="$<TARGET_FILE:tents>")
 set(TENTS_CLI_PROPERTY_CASES 100 CACHE STRING "RapidCheck cases per CLI property under ctest")

@@ -24,6 +24,7 @@
 
 #include "tents/number/format.hpp"
 #include "tents/number/rational.hpp"
+#include "tents/support/a15_blocks.hpp"
 #include "tents/support/acute_meshes.hpp"
 
 namespace tents::properties {
@@ -88,8 +89,13 @@ rc::Gen<Case> gen_case() {
       base = support::mesh_data(1, x, s);
     } else if (c.dimension == 2) {
       base = support::equilateral_patch(*rc::gen::inRange(1, 3), *rc::gen::inRange(1, 3));
-    } else {
+    } else if (*rc::gen::arbitrary<bool>()) {
       base = support::icosahedral_star();
+    } else {
+      // An A15 block of up to 2 x 2 x 2 cells (125 vertices), sometimes jittered.
+      base = support::a15_block(*rc::gen::inRange(1, 3), *rc::gen::inRange(1, 3),
+                                *rc::gen::inRange(1, 3), *rc::gen::element(0, 0, 32, 64),
+                                *rc::gen::arbitrary<std::uint32_t>());
     }
     for (const Rational& x : base.coordinates) {
       c.points.push_back(std::ldexp(nearest_double(x), c.scale));

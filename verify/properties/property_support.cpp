@@ -49,6 +49,7 @@ void classify(const Scenario& sc) {
   RC_CLASSIFY(m.jittered, "jittered");
   RC_CLASSIFY(m.near_right, "near-right");
   RC_CLASSIFY(m.holes > 0, "holes");
+  RC_CLASSIFY(m.family.rfind("3D A15 block", 0) == 0, "A15 block");
   RC_CLASSIFY(m.scale_exponent != 0, "scaled");
   RC_CLASSIFY(
       sc.field.kind != support::FieldKind::slope && sc.field.kind != support::FieldKind::wave_speed,

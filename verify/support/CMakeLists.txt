@@ -10,3 +10,10 @@ add_library(tents_support STATIC
 )
 target_include_directories(tents_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(tents_support PUBLIC tents_kernel)
+
+# A15 blocks for the property tests: they come from the meshes layer, which the kernel-only
+# build does not have, so they are a library of their own.
+if(NOT TENTS_KERNEL_ONLY)
+  add_library(tents_support_a15 STATIC src/a15_blocks.cpp)
+  target_link_libraries(tents_support_a15 PUBLIC tents_support tents_meshes)
+endif()

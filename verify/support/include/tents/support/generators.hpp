@@ -12,6 +12,7 @@
 #include <ostream>
 #include <vector>
 
+#include "tents/support/a15_blocks.hpp"
 #include "tents/support/scenario.hpp"
 
 namespace tents::support {
@@ -85,7 +86,9 @@ inline rc::Gen<MeshCase> mesh_2d() {
       {{4, parallelogram}, {3, hexagon}, {2, near_right}, {2, conformal}});
 }
 
-// 3D: the (partial) icosahedral star and the regular tetrahedron, jittered slightly.
+// 3D: the (partial) icosahedral star and the regular tetrahedron, jittered slightly, and
+// A15 blocks of 1..3 cells per side (up to 343 vertices), their interior vertices moved by up
+// to 64 * 2^-10 cell edges where every tetrahedron stays acute (a15_blocks.hpp).
 inline rc::Gen<MeshCase> mesh_3d() {
   auto star =
       rc::gen::apply([](int kept, int jitter, std::uint32_t s,
@@ -94,7 +97,11 @@ inline rc::Gen<MeshCase> mesh_3d() {
   auto single = rc::gen::apply(
       [](int jitter, std::uint32_t s, int scale) { return tetrahedron_case(jitter, s, scale); },
       often_zero(200), seed(), scale_exponent());
-  return rc::gen::weightedOneOf<MeshCase>({{3, star}, {1, single}});
+  auto block = rc::gen::apply([](int nx, int ny, int nz, int jitter, std::uint32_t s,
+                                 int scale) { return a15_case(nx, ny, nz, jitter, s, scale); },
+                              rc::gen::inRange(1, 4), rc::gen::inRange(1, 4),
+                              rc::gen::inRange(1, 4), often_zero(65), seed(), scale_exponent());
+  return rc::gen::weightedOneOf<MeshCase>({{3, star}, {1, single}, {3, block}});
 }
 
 // Dimensions as a bit mask: 1 = 1D, 2 = 2D, 4 = 3D.
