@@ -27,6 +27,15 @@ if(TENTS_BUILD_TESTS)
   add_test(NAME cli.cleanup COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_cleanup_test.sh
                                     $<TARGET_FILE:tents> ${PROJECT_SOURCE_DIR}/meshes/generate_lattice.py)
   set_tests_properties(cli.cleanup PROPERTIES LABELS cli)
+endif()
+if(TENTS_BUILD_TESTS)
+  # The failures that no input provokes on purpose (out of memory, a bug) are shown here.
+  add_executable(cli_tests tests/run_guarded_test.cpp run_guarded.cpp)
+  target_include_directories(cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(cli_tests PRIVATE tents_kernel GTest::gtest_main)
+  gtest_discover_tests(cli_tests TEST_PREFIX "cli." PROPERTIES LABELS cli)
+endif()
+if(TENTS_BUILD_TESTS)
   # Issue 11: an acute A15 block of at least 10^4 vertices pitched in the paper's mode and
   # certified (about 25 s in release, mostly the certificate); a 3 x 3 x 3 block under the
   # sanitizers.
@@ -38,11 +47,4 @@ if(TENTS_BUILD_TESTS)
   add_test(NAME cli.a15_paper_mode COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_a15_test.sh
                                            $<TARGET_FILE:tents> ${TENTS_A15_CLI_ARGS})
   set_tests_properties(cli.a15_paper_mode PROPERTIES LABELS cli)
-endif()
-if(TENTS_BUILD_TESTS)
-  # The failures that no input provokes on purpose (out of memory, a bug) are shown here.
-  add_executable(cli_tests tests/run_guarded_test.cpp run_guarded.cpp)
-  target_include_directories(cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(cli_tests PRIVATE tents_kernel GTest::gtest_main)
-  gtest_discover_tests(cli_tests TEST_PREFIX "cli." PROPERTIES LABELS cli)
 endif()
