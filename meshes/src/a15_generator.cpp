@@ -77,6 +77,18 @@ constexpr std::array<A15Tetrahedron, kTemplateSize> kTemplate = {{
 
 // Corners poke out of their tetrahedron's cell by at most this many cells.
 constexpr int kPad = 1;
+constexpr bool corners_within_pad() {
+  for (const auto& t : kTemplate) {
+    for (const auto& corner : t) {
+      if (corner.point < 0 || corner.point > 7) return false;
+      for (const int d : corner.cell) {
+        if (d < -kPad || d > kPad) return false;
+      }
+    }
+  }
+  return true;
+}
+static_assert(corners_within_pad());
 // Positions are kept as integers in units of 2^-kFraction cell edges: the points are
 // multiples of 1/4, the jitter steps of 2^-10.
 constexpr int kFraction = 10;
@@ -219,8 +231,9 @@ class Generator {
     for (long c = 0; c < block_.cell_count(); ++c) {
       const auto cell = block_.cell(c);
       for (const auto& t : kTemplate) {
-        for (const auto& corner : t)
+        for (const auto& corner : t) {
           ids_[block_.lattice_index(corner.point, plus(cell, corner.cell))] = 0;
+        }
       }
     }
     int next = 0;

@@ -54,9 +54,10 @@ struct A15Mesh {
 };
 
 // Limits on the block: each count 1..kA15MaxCellsPerSide and their product at most
-// kA15MaxCells. Throws tents::InputError (file "a15", line 0) for options out of range.
+// kA15MaxCells (2^17 cells: 6 million tetrahedra, about a million vertices, some hundreds of
+// megabytes). Throws tents::InputError (file "a15", line 0) for options out of range.
 inline constexpr int kA15MaxCellsPerSide = 1000;
-inline constexpr long kA15MaxCells = 1L << 20;
+inline constexpr long kA15MaxCells = 1L << 17;
 A15Mesh generate_a15(const A15Options& options);
 
 }  // namespace tents
