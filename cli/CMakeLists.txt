@@ -37,7 +37,7 @@ if(TENTS_BUILD_TESTS)
 endif()
 if(TENTS_BUILD_TESTS)
   # Issue 11: an acute A15 block of at least 10^4 vertices pitched in the paper's mode and
-  # certified (about 25 s in release, mostly the certificate); a 3 x 3 x 3 block under the
+  # certified (about 20 s in release, mostly the certificate); a 3 x 3 x 3 block under the
   # sanitizers.
   if(TENTS_SANITIZE)
     set(TENTS_A15_CLI_ARGS 3,3,3 0.25 0)

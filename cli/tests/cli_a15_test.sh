@@ -2,7 +2,8 @@
 # Issue 11, item 5: acute 3D meshes of real size. `tents generate a15` writes an A15 block
 # of CELLS (NX,NY,NZ) with (2NX+1)(2NY+1)(2NZ+1) vertices, every tetrahedron acute; `tents
 # pitch --mode paper` (which needs every tetrahedron acute) pitches it to UNTIL and the
-# result certifies (exit 0, "certified": true, "mode": "paper"). A jittered block does too.
+# result certifies (exit 0, "certified": true, "mode": "paper"). A jittered 3 x 3 x 3 block
+# pitched to t = 1 (several tents per vertex) does too.
 # Bad generate arguments give exit 2, one `error:` line and no output file.
 # Usage: cli_a15_test.sh TENTS_BINARY CELLS UNTIL MIN_VERTICES
 set -u
@@ -27,11 +28,12 @@ IFS=, read -r nx ny nz <<<"$cells"
 expected_vertices=$(((2 * nx + 1) * (2 * ny + 1) * (2 * nz + 1)))
 expected_tets=$((46 * nx * ny * nz))
 
-# pitch_certifies NAME MESH: paper mode, certified, every vertex pitched.
+# pitch_certifies NAME MESH VERTICES T MIN_TENTS: paper mode to T, certified, at least
+# MIN_TENTS tents.
 pitch_certifies() {
-  local name=$1 mesh=$2 vertices=$3
+  local name=$1 mesh=$2 vertices=$3 end=$4 min_tents=$5
   rm -f "$work/out.stm" "$work/r.json"
-  "$tents" pitch "$mesh" --mode paper --until "$until" --slope 1 -o "$work/out.stm" --certify \
+  "$tents" pitch "$mesh" --mode paper --until "$end" --slope 1 -o "$work/out.stm" --certify \
     --report "$work/r.json" -q 2>"$work/stderr"
   local code=$?
   if [ "$code" -ne 0 ]; then
@@ -44,8 +46,8 @@ pitch_certifies() {
   [ "$(json_field "$work/r.json" dimension)" = "3" ] && pass || fail "$name: not 3D"
   [ "$(json_field "$work/r.json" space_vertices)" = "$vertices" ] && pass ||
     fail "$name: space_vertices $(json_field "$work/r.json" space_vertices), expected $vertices"
-  [ "$(json_field "$work/r.json" tents)" -ge "$vertices" ] && pass ||
-    fail "$name: fewer tents than vertices"
+  [ "$(json_field "$work/r.json" tents)" -ge "$min_tents" ] && pass ||
+    fail "$name: $(json_field "$work/r.json" tents) tents, fewer than $min_tents"
   [ "$(json_field "$work/r.json" space_measure)" = "\"$((nx * ny * nz))\"" ] && pass ||
     fail "$name: space_measure $(json_field "$work/r.json" space_measure), expected $((nx * ny * nz))"
 }
@@ -69,11 +71,12 @@ grep -q "$expected_vertices vertices, $expected_tets acute tetrahedra" "$work/st
   pass || fail "the .msh node block"
 
 start=$(date +%s%N)
-pitch_certifies "block" "$work/block.sm" "$expected_vertices"
+pitch_certifies "block" "$work/block.sm" "$expected_vertices" "$until" "$expected_vertices"
 echo "pitched and certified $vertices vertices to t = $until in $((($(date +%s%N) - start) / 1000000)) ms:" \
   "$(json_field "$work/r.json" tents) tents, pitch $(json_field "$work/r.json" wall_seconds) s"
 
-# Jittered: the same sizes, the same certificate (3 x 3 x 3 keeps it quick), read from Gmsh.
+# Jittered: the same sizes, the same certificate (3 x 3 x 3 keeps it quick), read from Gmsh,
+# pitched to t = 1: each vertex more than twice on average (904 tents).
 "$tents" generate a15 --cells 3,3,3 --jitter 5 --jitter-steps 48 -o "$work/jittered.sm" 2>"$work/stderr" &&
   pass || fail "generate --jitter"
 "$tents" generate a15 --cells 3,3,3 --jitter 5 --jitter-steps 48 -o "$work/jittered.msh" -q &&
@@ -83,7 +86,7 @@ grep -q "of 125 interior vertices jittered" "$work/stderr" && pass || fail "no j
   cmp -s "$work/jittered.sm" "$work/again.sm" && pass || fail "jitter is not deterministic"
 "$tents" generate a15 --cells 3,3,3 -o "$work/plain.sm" -q
 cmp -s "$work/jittered.sm" "$work/plain.sm" && fail "jitter moved nothing" || pass
-nx=3 ny=3 nz=3 pitch_certifies "jittered" "$work/jittered.msh" 343
+nx=3 ny=3 nz=3 pitch_certifies "jittered" "$work/jittered.msh" 343 1 700
 
 # expect_error NAME EXPECTED_SUBSTRING -- ARGS...
 expect_error() {
