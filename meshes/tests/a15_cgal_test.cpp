@@ -57,10 +57,13 @@ TEST(A15Cgal, BlockIsTheDelaunayTriangulationOfTheLattice) {
       inside = inside && centroid >= 0 && centroid < n;
     }
     if (!inside) continue;
+    // A point on or inside the circumsphere (radius R) lies within 2R of the centroid, which
+    // is inside it; the rounded radius and distances are only a prefilter, with ample slack.
     const Point centre = CGAL::centroid(p[0], p[1], p[2], p[3]);
+    const double reach = 4 * CGAL::squared_radius(p[0], p[1], p[2], p[3]) + 0.01;
     for (const Point& q : points) {
       if (std::find(p.begin(), p.end(), q) != p.end()) continue;
-      if (CGAL::squared_distance(q, centre) > 4.0) continue;  // circumradii are below 1
+      if (CGAL::squared_distance(q, centre) > reach) continue;
       EXPECT_EQ(CGAL::side_of_bounded_sphere(p[0], p[1], p[2], p[3], q), CGAL::ON_UNBOUNDED_SIDE)
           << "a lattice point on or inside a circumsphere";
     }
