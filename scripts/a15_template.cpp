@@ -3,11 +3,11 @@
 //
 // Computes the Delaunay triangulation of a 5 x 5 x 5 block of A15 unit cells, keeps the
 // tetrahedra whose centroid lies in the central cell [2,3)^3 (one per translation class:
-// a centroid's floor is unique), checks that the triangulation is unique there (no lattice
-// point on or inside a kept tetrahedron's circumsphere, within two cells of it) and that
-// the kept volumes sum to one cell (six times the volumes sum to 6), and prints the table: for each tetrahedron, positively
-// oriented, its four corners as {point index 0..7, cell offset dx, dy, dz} relative to the
-// tetrahedron's cell.
+// a centroid's floor is unique), checks that the triangulation is unique there (no point of
+// the block on or inside a kept tetrahedron's circumsphere) and that the kept volumes sum
+// to one cell (six times the volumes sum to 6), and prints the table of the generator:
+// for each tetrahedron, positively oriented, its four corners as
+// {point index 0..7, {cell offset dx, dy, dz}} relative to the tetrahedron's cell.
 //
 // Build and run (Debian libcgal-dev, header-only):
 //   g++ -std=c++20 -O2 scripts/a15_template.cpp -o /tmp/a15_template -lgmp -lmpfr
@@ -29,7 +29,7 @@ using Delaunay = CGAL::Delaunay_triangulation_3<Kernel>;
 namespace {
 
 // The same table as a15_points in the generator.
-constexpr double kCell[8][3] = {{0, 0, 0},      {0.5, 0.5, 0.5}, {0.25, 0, 0.5},  {0.75, 0, 0.5},
+constexpr double kCell[8][3] = {{0, 0, 0},      {0.5, 0.5, 0.5}, {0.25, 0, 0.5}, {0.75, 0, 0.5},
                                 {0.5, 0.25, 0}, {0.5, 0.75, 0},  {0, 0.5, 0.25}, {0, 0.5, 0.75}};
 constexpr int kBlock = 5;
 constexpr int kCentre = 2;
@@ -129,8 +129,8 @@ int main() {
   for (const auto& t : table) {
     std::printf("    {{");
     for (int i = 0; i < 4; ++i) {
-      std::printf("%s{%d, %d, %d, %d}", i ? ", " : "", t[i].point, t[i].offset[0],
-                  t[i].offset[1], t[i].offset[2]);
+      std::printf("%s{%d, {%d, %d, %d}}", i ? ", " : "", t[i].point, t[i].offset[0], t[i].offset[1],
+                  t[i].offset[2]);
     }
     std::printf("}},\n");
   }
