@@ -5,6 +5,7 @@ add_executable(tents
   field_options.cpp
   pitch_command.cpp
   certify_command.cpp
+  generate_command.cpp
 )
 target_compile_definitions(tents PRIVATE TENTS_VERSION="${PROJECT_VERSION}")
 target_link_libraries(tents PRIVATE tents_kernel tents_meshes tents_certify CLI11::CLI11
@@ -37,4 +38,17 @@ if(TENTS_BUILD_TESTS)
   target_include_directories(cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(cli_tests PRIVATE tents_kernel GTest::gtest_main)
   gtest_discover_tests(cli_tests TEST_PREFIX "cli." PROPERTIES LABELS cli)
+endif()
+if(TENTS_BUILD_TESTS)
+  # Issue 11: an acute A15 block of at least 10^4 vertices pitched in the paper's mode and
+  # certified (about 20 s in release, mostly the certificate); a 3 x 3 x 3 block under the
+  # sanitizers.
+  if(TENTS_SANITIZE)
+    set(TENTS_A15_CLI_ARGS 3,3,3 0.25 0)
+  else()
+    set(TENTS_A15_CLI_ARGS 11,11,11 0.25 10000)
+  endif()
+  add_test(NAME cli.a15_paper_mode COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_a15_test.sh
+                                           $<TARGET_FILE:tents> ${TENTS_A15_CLI_ARGS})
+  set_tests_properties(cli.a15_paper_mode PROPERTIES LABELS cli)
 endif()
