@@ -30,6 +30,15 @@ if(TENTS_BUILD_TESTS)
   add_test(NAME cli.modes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_modes_test.sh
                                   $<TARGET_FILE:tents> ${PROJECT_SOURCE_DIR}/meshes/data)
   set_tests_properties(cli.modes PROPERTIES LABELS cli)
+  # Issue 11: meshes Gmsh makes at test time from meshes/geo/*.geo (Debian package gmsh).
+  find_program(GMSH gmsh)
+  if(GMSH)
+    add_test(NAME cli.gmsh_meshes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_gmsh_meshes_test.sh
+                                          $<TARGET_FILE:tents> ${GMSH} ${PROJECT_SOURCE_DIR}/meshes/geo)
+    set_tests_properties(cli.gmsh_meshes PROPERTIES LABELS "cli;gmsh")
+  else()
+    message(STATUS "gmsh not found: cli.gmsh_meshes skipped (scripts/setup.sh installs it)")
+  endif()
 endif()
 if(TENTS_BUILD_TESTS)
   # The failures that no input provokes on purpose (out of memory, a bug) are shown here.

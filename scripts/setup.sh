@@ -11,6 +11,7 @@ packages=(
   clang libclang-rt-14-dev
   coq
   time  # /usr/bin/time: CPU seconds per target in fuzz/campaign.sh
+  gmsh  # meshes/geo/*.geo meshed at test time (cli.gmsh_meshes, scripts/compare_modes.sh)
 )
 
 missing=()
