@@ -165,31 +165,35 @@ PY
     fail "$name: certify --domain exit $code: $(head -3 "$work/err")"
   fi
 
-  # Version 2.2 of the same mesh: the same space mesh (a short slab is enough to say so).
+  # Version 2.2 of the same mesh: the same space mesh for tents (a short slab is enough to
+  # say so) and for the independent reading.
   if ! mesh "$geo/$name.geo" "$dim" msh22 "$work/$name.22.msh"; then
     fail "$name: gmsh (msh22) failed: $(tail -3 "$work/$name.22.msh.log")"
     return
   fi
   code=0
-  "$tents" pitch "$work/$name.22.msh" --until "$until" --slope "$slope" -o "$work/$name.22.stm" \
+  "$tents" pitch "$work/$name.22.msh" --until 1/32 --slope "$slope" -o "$work/$name.22.stm" \
     --report "$work/$name.22.json" --quiet 2>"$work/err" || code=$?
-  if [ "$code" -eq 0 ] && /usr/bin/python3 - "$report" "$work/$name.22.json" <<'PY'; then
+  local facts22
+  facts22=$(msh_facts "$work/$name.22.msh")
+  if [ "$code" -eq 0 ] && [ "$facts22" = "$facts" ] &&
+     /usr/bin/python3 - "$report" "$work/$name.22.json" <<'PY'; then
 import json, sys
 a, b = (json.load(open(f)) for f in sys.argv[1:3])
-keys = ("space_vertices", "space_simplices", "space_measure", "mode", "tents", "k", "levels")
+keys = ("space_vertices", "space_simplices", "space_measure", "mode")
 assert all(a[k] == b[k] for k in keys), [(k, a[k], b[k]) for k in keys if a[k] != b[k]]
 PY
     pass
   else
-    fail "$name: the msh22 version differs or fails (exit $code): $(head -3 "$work/err")"
+    fail "$name: the msh22 version differs or fails (exit $code, mesh $facts22): $(head -3 "$work/err")"
   fi
 }
 
-check square_with_holes 2 1 1 7/8
-check l_shape_graded 2 1 1 3
-check cube 3 1 1 1
-check ball 3 1 1 -
-check box_with_hole 3 1 1 -
+check square_with_holes 2 0.5 1 7/8
+check l_shape_graded 2 0.5 1 3
+check cube 3 0.125 1 1
+check ball 3 0.125 1 -
+check box_with_hole 3 0.125 1 -
 
 echo "cli-gmsh-meshes: $passes passed, $failures failed"
 [ "$failures" -eq 0 ] && [ "$passes" -gt 0 ]

@@ -4,5 +4,5 @@
 // tetrahedra.
 SetFactory("OpenCASCADE");
 Sphere(1) = {0, 0, 0, 1};
-Mesh.MeshSizeMin = 0.35;
-Mesh.MeshSizeMax = 0.35;
+Mesh.MeshSizeMin = 0.3;
+Mesh.MeshSizeMax = 0.3;

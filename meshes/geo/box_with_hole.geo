@@ -6,5 +6,5 @@ SetFactory("OpenCASCADE");
 Box(1) = {0, 0, 0, 2, 1, 1};
 Cylinder(2) = {1, 0.5, -0.5, 0, 0, 2, 0.25};
 BooleanDifference(3) = { Volume{1}; Delete; }{ Volume{2}; Delete; };
-Mesh.MeshSizeMin = 0.15;
+Mesh.MeshSizeMin = 0.25;
 Mesh.MeshSizeMax = 0.25;
