@@ -60,7 +60,7 @@ bound = r.get("tent_bound")
 print("|".join(str(x) for x in (
     "ok", r["dimension"], r["space_vertices"], "%.4g" % r["tents_per_vertex_per_unit_time"],
     r["k"], r["levels"], "%.3g" % r["wall_seconds"], "yes" if r.get("certified") else "NO",
-    "-" if bound is None else bound)))
+    "-" if bound is None else "%.0f" % bound if float(bound).is_integer() else bound)))
 PY
     return
   fi
