@@ -127,7 +127,9 @@ check() {
     fail "$name: pitch --certify exit $code: $(head -3 "$work/err")"
     return
   fi
-  if /usr/bin/python3 - "$report" "$until" "$exact" $facts <<'PY'; then
+  local simplices vertices measure acute
+  read -r simplices vertices measure acute <<<"$facts"
+  if /usr/bin/python3 - "$report" "$until" "$exact" "$simplices" "$vertices" "$measure" "$acute" <<'PY'; then
 import json, sys
 from fractions import Fraction
 r = json.load(open(sys.argv[1]))
