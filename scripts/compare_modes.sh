@@ -101,6 +101,7 @@ PY
 echo "Progress modes of \`tents pitch\`, --slope $slope --until $until, one run each, sequential."
 echo
 echo "- machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2- | sed 's/^ //')"
+echo "- load average at the start (other work on the machine slows the seconds): $(cut -d' ' -f1-3 /proc/loadavg)"
 echo "- tents: $("$tents" --version 2>/dev/null | head -1), commit $(git -C "$top" rev-parse --short HEAD 2>/dev/null || echo unknown); $("$gmsh" --version 2>&1 | head -1 | sed 's/^/gmsh /')"
 echo "- command: scripts/compare_modes.sh${*:+ $*} (UNTIL=$until SLOPE=$slope)"
 echo "- tents/v/t: tents per vertex per unit time; seconds: the pitch's wall time (reading the"
