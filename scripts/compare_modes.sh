@@ -42,7 +42,12 @@ for geo in "$top"/meshes/geo/*.geo; do
   fi
   meshes+=("$name.geo" "$work/$name.msh")
 done
-for file in "$top"/meshes/data/*.off "$top"/meshes/data/*.msh "$top"/meshes/data/*.sm; do
+# An acute 3D mesh of a real domain (the paper's mode in 3D): a jittered A15 block.
+if "$tents" generate a15 --cells 4,4,4 --jitter 1 -o "$work/a15.sm" -q; then
+  meshes+=("a15 4x4x4 jittered" "$work/a15.sm")
+fi
+# The bundled meshes (strip-equilateral.msh is strip-equilateral.sm in Gmsh's format).
+for file in "$top"/meshes/data/*.off "$top"/meshes/data/*.sm; do
   [ -e "$file" ] && meshes+=("$(basename "$file")" "$file")
 done
 
