@@ -11,10 +11,13 @@ add_executable(property_tests
   exactness.cpp
   certifier_order.cpp
   apex_maximality.cpp
+  box_progress.cpp
 )
+# tents_support_non_acute: the non-acute mesh families of box_progress.cpp (issue 11), with
+# CGAL's Delaunay meshes when CGAL was found (verify/support/CMakeLists.txt).
 target_link_libraries(property_tests PRIVATE
-  tents_support tents_support_a15 tents_certify tents_kernel rapidcheck rapidcheck_gtest
-  GTest::gtest_main)
+  tents_support_non_acute tents_support tents_support_a15 tents_certify tents_kernel rapidcheck
+  rapidcheck_gtest GTest::gtest_main)
 
 # 200 cases per property in ctest (RapidCheck's default is 100); a long campaign overrides
 # RC_PARAMS on the command line (README.md). Counterexamples go to the build tree.

@@ -17,3 +17,20 @@ if(NOT TENTS_KERNEL_ONLY)
   add_library(tents_support_a15 STATIC src/a15_blocks.cpp)
   target_link_libraries(tents_support_a15 PUBLIC tents_support tents_meshes)
 endif()
+
+# Non-acute meshes for the progress-rule properties (issue 11), a library of its own so that
+# CGAL, a test-only dependency (its Delaunay families), reaches the test executables that
+# link this and nothing else: never the kernel, the `tents` program or the benchmarks.
+if(TENTS_BUILD_TESTS)
+  add_library(tents_support_non_acute STATIC src/non_acute_meshes.cpp)
+  target_link_libraries(tents_support_non_acute PUBLIC tents_support)
+  find_package(CGAL CONFIG QUIET)
+  if(CGAL_FOUND)
+    message(STATUS "CGAL ${CGAL_VERSION}: the Delaunay mesh families of the property tests are built")
+    target_link_libraries(tents_support_non_acute PRIVATE CGAL::CGAL)
+    target_compile_definitions(tents_support_non_acute PRIVATE TENTS_HAVE_CGAL=1)
+  else()
+    message(STATUS "CGAL not found (Debian: libcgal-dev): the Delaunay mesh families of the "
+                   "property tests are left out; the other non-acute families still run")
+  endif()
+endif()
