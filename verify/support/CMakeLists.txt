@@ -21,7 +21,7 @@ endif()
 # Non-acute meshes for the progress-rule properties (issue 11), a library of its own so that
 # CGAL, a test-only dependency (its Delaunay families), reaches the test executables that
 # link this and nothing else: never the kernel, the `tents` program or the benchmarks.
-if(TENTS_BUILD_TESTS)
+if(TENTS_BUILD_TESTS AND TENTS_BUILD_PROPERTIES)
   add_library(tents_support_non_acute STATIC src/non_acute_meshes.cpp)
   target_link_libraries(tents_support_non_acute PUBLIC tents_support)
   find_package(CGAL CONFIG QUIET)
