@@ -319,6 +319,23 @@ MeshCase graded_kuhn_case(int nx, int ny, int nz, int rx, int ry, int rz, int sc
   return finish(std::move(c), scale_exponent);
 }
 
+std::vector<double> box_front(const SpaceMesh& mesh, const ConeField& field, int amplitude,
+                              std::uint32_t seed) {
+  if (amplitude <= 0) return {};
+  const double bound = mesh.smallest_height() * smallest_vertex_slope(mesh, field, {}) /
+                       (2.0 * mesh.dimension() * amplitude);
+  const double unit = std::ldexp(1.0, std::ilogb(bound) - 1);
+  std::vector<double> times(mesh.vertex_count());
+  bool some_step = false;
+  for (int v = 0; v < mesh.vertex_count(); ++v) {
+    const int k = std::min(amplitude, static_cast<int>(unit_random(seed, v) * (amplitude + 1)));
+    times[v] = unit * k;
+    some_step = some_step || k > 0;
+  }
+  if (!some_step) return {};
+  return times;
+}
+
 #ifdef TENTS_HAVE_CGAL
 
 namespace {

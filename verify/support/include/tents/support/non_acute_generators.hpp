@@ -105,7 +105,8 @@ inline rc::Gen<FieldCase> progress_field_for(const MeshCase& mesh) {
       seed(), rc::gen::weightedElement<bool>({{4, false}, {1, true}}));
 }
 
-// A whole case on a non-acute mesh: field, flat or causal non-flat initial front, slab end
+// A whole case on a non-acute mesh: field, flat or non-flat initial front (box_front: one
+// that keeps the box rule's invariant, so that its guarantee applies), slab end
 // T = highest initial time + q/4 * Delta * s_min (q in [1, max_quarters)), heuristic.
 inline rc::Gen<Scenario> non_acute_scenario(rc::Gen<MeshCase> meshes, int max_quarters = 9) {
   return rc::gen::mapcat(std::move(meshes), [max_quarters](const MeshCase& m) {
@@ -118,7 +119,7 @@ inline rc::Gen<Scenario> non_acute_scenario(rc::Gen<MeshCase> meshes, int max_qu
             sc.heuristic = heuristic;
             const SpaceMesh built = SpaceMesh::build(m.data, {false});
             const auto cone_field = field.make();
-            sc.initial_times = causal_front(built, *cone_field, amplitude, s);
+            sc.initial_times = box_front(built, *cone_field, amplitude, s);
             sc.end_time = slab_end(built, *cone_field, sc.initial_times, quarters);
             return sc;
           },

@@ -11,8 +11,11 @@
 // was built with it (TENTS_HAVE_CGAL, see verify/support/CMakeLists.txt).
 
 #include <cstdint>
+#include <vector>
 
+#include "tents/field/cone_field.hpp"
 #include "tents/mesh/mesh_data.hpp"
+#include "tents/mesh/space_mesh.hpp"
 #include "tents/support/scenario.hpp"
 
 namespace tents::support {
@@ -69,5 +72,17 @@ bool have_delaunay();
 // Throws std::logic_error when built without CGAL (have_delaunay() is false).
 MeshCase delaunay_2d_case(int points, int bits, std::uint32_t seed, int scale_exponent);
 MeshCase delaunay_3d_case(int points, int bits, std::uint32_t seed, int scale_exponent);
+
+// A non-flat initial front for the box rule: unit * k_v with k_v in [0, amplitude] from the
+// seed, the unit a power of two at most delta * s_min / (2 n amplitude) (delta the smallest
+// element height, s_min the smallest vertex slope at t = 0, n the dimension), so that every
+// two vertices of an element differ by at most delta * s_min / (2n). That keeps the box
+// rule's invariant I (docs/progress-rules.md): kappa_{x,T} = theta_T r_x with r_x about the
+// cone height of x over its facet (>= delta * s_min) and theta_T >= 1/n (the load of a sum
+// of at most n gradients of load 1 is at most n^2), with room for the roundings. Causal
+// then by Lemma B1; pitch_slab checks that exactly (an InputError fails the property).
+// Empty (flat) when amplitude is 0 or every k_v is 0.
+std::vector<double> box_front(const SpaceMesh& mesh, const ConeField& field, int amplitude,
+                              std::uint32_t seed);
 
 }  // namespace tents::support
