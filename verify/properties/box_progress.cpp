@@ -65,17 +65,27 @@ void check_box(const Scenario& sc) {
     TENTS_PROP_CHECK(sc, static_cast<double>(run->result.stats.tents) <= bound,
                      std::to_string(run->result.stats.tents) + " tents > the box bound " +
                          std::to_string(bound));
+    // Lemma B3: on a front that keeps I every apex is the rule's ceiling itself.
+    TENTS_PROP_CHECK(sc, run->result.stats.below_rule_ceiling == 0,
+                     std::to_string(run->result.stats.below_rule_ceiling) +
+                         " apexes below the box rule's ceiling");
     RC_CLASSIFY(static_cast<double>(run->result.stats.tents) * 2.0 <= bound, "tents <= bound/2");
   });
 }
 
-// Hybrid mode (boxes on the non-acute elements only): reaches T and certifies with coverage;
-// no bound is claimed.
+// Hybrid mode (boxes on the non-acute elements only, Theorem H of docs/progress-rules.md):
+// reaches T and certifies with coverage; when it reports a tent bound, tents <= it.
 void check_hybrid(const Scenario& sc) {
   classify(sc);
   run_case(sc, [&] {
     const auto run = pitch_in_mode(sc, ProgressMode::hybrid);
     check_reaches_t_and_certifies(sc, *run, ProgressMode::hybrid);
+    if (run->result.tent_bound) {
+      TENTS_PROP_CHECK(sc, static_cast<double>(run->result.stats.tents) <= *run->result.tent_bound,
+                       std::to_string(run->result.stats.tents) + " tents > the hybrid bound " +
+                           std::to_string(*run->result.tent_bound));
+    }
+    RC_CLASSIFY(run->result.tent_bound.has_value(), "bound reported");
   });
 }
 

@@ -336,6 +336,14 @@ std::vector<double> box_front(const SpaceMesh& mesh, const ConeField& field, int
   return times;
 }
 
+double progress_slab_end(const SpaceMesh& mesh, const ConeField& field,
+                         const std::vector<double>& times, int quarters) {
+  double highest = 0.0;
+  for (const double t : times) highest = std::max(highest, t);
+  const double reach = std::min(mesh.largest_edge(), 16.0 * mesh.smallest_height());
+  return highest + std::max(quarters, 1) / 4.0 * reach * smallest_vertex_slope(mesh, field, times);
+}
+
 #ifdef TENTS_HAVE_CGAL
 
 namespace {

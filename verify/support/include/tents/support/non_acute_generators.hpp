@@ -36,7 +36,7 @@ inline rc::Gen<MeshCase> graded_interval() {
       scale_exponent());
 }
 
-// 2D: up to 5 x 5 squares cut into right triangles, jittered by up to 45% of the spacing.
+// 2D: up to 7 x 7 squares cut into right triangles, jittered by up to 45% of the spacing.
 inline rc::Gen<MeshCase> right_grid() {
   return rc::gen::apply([](int nx, int ny, Diagonals d, int jitter, std::uint32_t s,
                            int scale) { return right_grid_case(nx, ny, d, jitter, s, scale); },
@@ -44,7 +44,7 @@ inline rc::Gen<MeshCase> right_grid() {
                         often_zero(450), seed(), scale_exponent());
 }
 
-// 2D: up to 5 x 5 cells graded toward a corner, ratios up to 2^10 per axis.
+// 2D: up to 7 x 7 cells graded toward a corner, ratios up to 2^10 per axis.
 inline rc::Gen<MeshCase> graded_grid() {
   return rc::gen::apply([](int nx, int ny, int rx, int ry, Diagonals d, std::uint32_t s,
                            int scale) { return graded_grid_case(nx, ny, rx, ry, d, s, scale); },
@@ -52,12 +52,12 @@ inline rc::Gen<MeshCase> graded_grid() {
                         grading_exponent(), diagonals(), seed(), scale_exponent());
 }
 
-// 2D: Delaunay triangulations of 3 to 30 random lattice points (lattice 2^3 to 2^12: coarse
+// 2D: Delaunay triangulations of 3 to 40 random lattice points (lattice 2^3 to 2^12: coarse
 // lattices give cocircular and collinear points, fine ones thin triangles).
 inline rc::Gen<MeshCase> delaunay_2d() {
   return rc::gen::apply([](int points, int bits, std::uint32_t s,
                            int scale) { return delaunay_2d_case(points, bits, s, scale); },
-                        rc::gen::inRange(3, 31), rc::gen::inRange(3, 13), seed(), scale_exponent());
+                        rc::gen::inRange(3, 41), rc::gen::inRange(3, 13), seed(), scale_exponent());
 }
 
 // 3D: up to 3 x 3 x 2 Kuhn cubes, jittered by up to 30% of the spacing.
@@ -107,7 +107,7 @@ inline rc::Gen<FieldCase> progress_field_for(const MeshCase& mesh) {
 
 // A whole case on a non-acute mesh: field, flat or non-flat initial front (box_front: one
 // that keeps the box rule's invariant, so that its guarantee applies), slab end
-// T = highest initial time + q/4 * Delta * s_min (q in [1, max_quarters)), heuristic.
+// progress_slab_end with q in [1, max_quarters), heuristic.
 inline rc::Gen<Scenario> non_acute_scenario(rc::Gen<MeshCase> meshes, int max_quarters = 9) {
   return rc::gen::mapcat(std::move(meshes), [max_quarters](const MeshCase& m) {
     return rc::gen::mapcat(progress_field_for(m), [max_quarters, m](const FieldCase& field) {
@@ -120,10 +120,10 @@ inline rc::Gen<Scenario> non_acute_scenario(rc::Gen<MeshCase> meshes, int max_qu
             const SpaceMesh built = SpaceMesh::build(m.data, {false});
             const auto cone_field = field.make();
             sc.initial_times = box_front(built, *cone_field, amplitude, s);
-            sc.end_time = slab_end(built, *cone_field, sc.initial_times, quarters);
+            sc.end_time = progress_slab_end(built, *cone_field, sc.initial_times, quarters);
             return sc;
           },
-          rc::gen::weightedOneOf<int>({{2, rc::gen::just(0)}, {1, rc::gen::inRange(0, 9)}}), seed(),
+          rc::gen::weightedOneOf<int>({{1, rc::gen::just(0)}, {1, rc::gen::inRange(1, 9)}}), seed(),
           rc::gen::inRange(1, max_quarters),
           rc::gen::element(Heuristic::lowest_apex, Heuristic::optimal_face_angle,
                            Heuristic::max_volume, Heuristic::lowest_node));

@@ -85,4 +85,12 @@ MeshCase delaunay_3d_case(int points, int bits, std::uint32_t seed, int scale_ex
 std::vector<double> box_front(const SpaceMesh& mesh, const ConeField& field, int amplitude,
                               std::uint32_t seed);
 
+// The slab end for a progress-rule case: highest initial time + quarters/4 * s_min * L with
+// L = min(Delta, 16 delta) (Delta the largest edge, delta the smallest element height). On a
+// graded mesh or one with slivers, Delta alone would ask each small element for Delta /
+// delta (up to 2^10 and more) tents and the certifier for minutes; with L the small
+// elements still take many tents each while the large ones reach T in one or two.
+double progress_slab_end(const SpaceMesh& mesh, const ConeField& field,
+                         const std::vector<double>& times, int quarters);
+
 }  // namespace tents::support
