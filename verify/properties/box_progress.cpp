@@ -53,8 +53,9 @@ void check_reaches_t_and_certifies(const Scenario& sc, const Pitched& run, Progr
       std::string(progress_mode_name(mode)) + ": the output does not certify (k, volume, order)");
 }
 
-// Box mode: reaches T, tents <= the rule's a-priori bound (SlabResult::tent_bound, which box
-// mode must report), certifies with coverage.
+// Box mode, Theorem B of docs/progress-rules.md: from a flat front or one that keeps the
+// invariant I (box_front), every vertex reaches T, tents <= the a-priori bound (which box mode
+// must then report as SlabResult::tent_bound), and the output certifies with coverage.
 void check_box(const Scenario& sc) {
   classify(sc);
   run_case(sc, [&] {
@@ -69,7 +70,7 @@ void check_box(const Scenario& sc) {
     TENTS_PROP_CHECK(sc, run->result.stats.below_rule_ceiling == 0,
                      std::to_string(run->result.stats.below_rule_ceiling) +
                          " apexes below the box rule's ceiling");
-    RC_CLASSIFY(static_cast<double>(run->result.stats.tents) * 2.0 <= bound, "tents <= bound/2");
+    RC_CLASSIFY(static_cast<double>(run->result.stats.tents) > 0.9 * bound, "tents > 0.9 bound");
   });
 }
 
