@@ -7,7 +7,6 @@ packages=(
   cmake ninja-build g++ make python3
   libboost-dev libgmp-dev
   libgtest-dev libgmock-dev librapidcheck-dev libbenchmark-dev
-  libcgal-dev  # test only: the Delaunay meshes of the box-rule properties
   libopenmesh-dev libcli11-dev nlohmann-json3-dev
   libcgal-dev  # test-only: meshes_cgal_tests checks the A15 template (never linked into tents)
   clang libclang-rt-14-dev
