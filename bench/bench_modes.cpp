@@ -58,9 +58,8 @@ void run(benchmark::State& state, const SpaceMeshData& data, ProgressMode mode, 
   state.SetLabel(progress_mode_name(mode));
   state.counters["tents/s"] =
       benchmark::Counter(static_cast<double>(tents), benchmark::Counter::kIsRate);
-  state.counters["us/tent"] = benchmark::Counter(static_cast<double>(tents) * 1e-6,
-                                                 benchmark::Counter::kIsRate |
-                                                     benchmark::Counter::kInvert);
+  state.counters["us/tent"] = benchmark::Counter(
+      static_cast<double>(tents) * 1e-6, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   state.counters["tents"] = static_cast<double>(tents) / static_cast<double>(state.iterations());
 }
 

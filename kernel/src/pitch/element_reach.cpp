@@ -46,7 +46,6 @@ ExactElement<Dim> exact_element(const SpaceMesh& mesh, std::span<const Cone> con
   return e;
 }
 
-
 // The largest double x >= 0 with x^2 * a <= b (a, b > 0), from the estimate `guess`: the
 // condition holds on an interval [0, X], so the exact search from the guess finds it.
 double largest_double_with_square_below(const Rational& a, const Rational& b, double guess) {
@@ -57,7 +56,6 @@ double largest_double_with_square_below(const Rational& a, const Rational& b, do
   const double hint = std::isfinite(guess) && guess > 0.0 ? guess : 0.0;
   return largest_true_double(fits, 0.0, std::numeric_limits<double>::max(), hint).value_or(0.0);
 }
-
 
 bool acute_and_isotropic(const SpaceMesh& mesh, std::span<const Cone> cones, int s, auto dim) {
   constexpr int Dim = decltype(dim)::value;
