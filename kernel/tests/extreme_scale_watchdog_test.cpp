@@ -58,29 +58,10 @@ std::ostream& operator<<(std::ostream& out, Outcome o) {
   return out << name(o);
 }
 
+// Exact checks of a pitched slab (CollectingSink::first_invalid_simplex).
 template <int Dim>
 void expect_exactly_valid(const CollectingSink& sink) {
-  for (const auto& s : sink.simplices) {
-    ASSERT_EQ(sink.orientation<Dim>(s), 1);
-    for (int drop = 0; drop <= Dim + 1; ++drop) {
-      std::vector<long> face;
-      for (int i = 0; i <= Dim + 1; ++i) {
-        if (i != drop) face.push_back(s[i]);
-      }
-      bool vertical = false;
-      for (std::size_t a = 0; a < face.size(); ++a) {
-        for (std::size_t b = a + 1; b < face.size(); ++b) {
-          bool same = true;
-          for (int j = 0; j < Dim; ++j)
-            same &= sink.vertices[face[a]][j] == sink.vertices[face[b]][j];
-          vertical |= same;
-        }
-      }
-      if (!vertical) {
-        ASSERT_TRUE(sink.causal<Dim>(face));
-      }
-    }
-  }
+  ASSERT_EQ(sink.first_invalid_simplex<Dim>(), -1);
 }
 
 // Coordinates times `scale` (rounded; the meshes are far from non-acute).

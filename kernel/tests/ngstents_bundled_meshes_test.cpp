@@ -16,30 +16,11 @@ namespace {
 
 using testing::CollectingSink;
 
+// Exact checks of a pitched slab (CollectingSink::first_invalid_simplex).
 template <int Dim>
 void expect_causal_outer_faces(const CollectingSink& sink) {
   ASSERT_FALSE(sink.simplices.empty());
-  for (const auto& s : sink.simplices) {
-    ASSERT_EQ(sink.orientation<Dim>(s), 1);
-    for (int drop = 0; drop <= Dim + 1; ++drop) {
-      std::vector<long> face;
-      for (int i = 0; i <= Dim + 1; ++i) {
-        if (i != drop) face.push_back(s[i]);
-      }
-      bool vertical = false;
-      for (std::size_t a = 0; a < face.size(); ++a) {
-        for (std::size_t b = a + 1; b < face.size(); ++b) {
-          bool same = true;
-          for (int j = 0; j < Dim; ++j)
-            same &= sink.vertices[face[a]][j] == sink.vertices[face[b]][j];
-          vertical |= same;
-        }
-      }
-      if (!vertical) {
-        EXPECT_TRUE(sink.causal<Dim>(face));
-      }
-    }
-  }
+  EXPECT_EQ(sink.first_invalid_simplex<Dim>(), -1);
 }
 
 TEST(NgstentsBundledMeshes, EveryMeshReachesTheEnd) {

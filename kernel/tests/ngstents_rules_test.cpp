@@ -360,27 +360,10 @@ SlabResult pitch(const SpaceMeshData& data, const ConeField& field, ProgressMode
   return pitch_slab(mesh, field, {}, 0.0, options, sink);
 }
 
+// Exact checks of a pitched slab (CollectingSink::first_invalid_simplex).
 template <int Dim>
 void expect_causal_outer_faces(const CollectingSink& sink) {
-  for (const auto& s : sink.simplices) {
-    ASSERT_EQ(sink.orientation<Dim>(s), 1);
-    for (int drop = 0; drop <= Dim + 1; ++drop) {
-      std::vector<long> face;
-      for (int i = 0; i <= Dim + 1; ++i)
-        if (i != drop) face.push_back(s[i]);
-      bool vertical = false;
-      for (std::size_t a = 0; a < face.size(); ++a)
-        for (std::size_t b = a + 1; b < face.size(); ++b) {
-          bool same = true;
-          for (int j = 0; j < Dim; ++j)
-            same &= sink.vertices[face[a]][j] == sink.vertices[face[b]][j];
-          vertical |= same;
-        }
-      if (!vertical) {
-        EXPECT_TRUE(sink.causal<Dim>(face));
-      }
-    }
-  }
+  EXPECT_EQ(sink.first_invalid_simplex<Dim>(), -1);
 }
 
 TEST(NgstentsPitch, SlabsReachTheEndOnAcuteMeshes) {

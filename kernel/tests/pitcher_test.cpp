@@ -20,33 +20,11 @@ namespace {
 
 using testing::CollectingSink;
 
-// Exact checks of a pitched slab: every simplex positively oriented (non-zero volume) and
-// every face between a tent and the rest (its top and bottom faces) causal at every vertex.
+// Exact checks of a pitched slab (CollectingSink::first_invalid_simplex).
 template <int Dim>
 void expect_valid_slab(const CollectingSink& sink) {
   ASSERT_FALSE(sink.simplices.empty());
-  for (const auto& s : sink.simplices) {
-    EXPECT_EQ(sink.orientation<Dim>(s), 1);
-    // The face without the last vertex (the apex or the top of a split) and the one
-    // without the vertex below it: the tent's outer faces.
-    for (int drop = 0; drop <= Dim + 1; ++drop) {
-      std::vector<long> face;
-      for (int i = 0; i <= Dim + 1; ++i)
-        if (i != drop) face.push_back(s[i]);
-      // Vertical faces (same space point twice) are inside tents; skip them.
-      bool vertical = false;
-      for (std::size_t a = 0; a < face.size(); ++a)
-        for (std::size_t b = a + 1; b < face.size(); ++b) {
-          bool same = true;
-          for (int j = 0; j < Dim; ++j)
-            same &= sink.vertices[face[a]][j] == sink.vertices[face[b]][j];
-          vertical |= same;
-        }
-      if (!vertical) {
-        EXPECT_TRUE(sink.causal<Dim>(face));
-      }
-    }
-  }
+  EXPECT_EQ(sink.first_invalid_simplex<Dim>(), -1);
 }
 
 SlabResult pitch(const SpaceMeshData& data, const ConeField& field, double until,

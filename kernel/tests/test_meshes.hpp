@@ -59,6 +59,34 @@ struct CollectingSink : TentSink {
     return orientation_sign<Dim + 1>(p);
   }
 
+  // Exact checks of a pitched slab: the index of the first simplex that is not positively
+  // oriented or has a non-vertical face (a tent's top or bottom) that is not causal at the
+  // cones of all its vertices, or -1 when every simplex passes. Vertical faces (the same
+  // space point twice) lie inside tents.
+  template <int Dim>
+  long first_invalid_simplex() const {
+    for (std::size_t k = 0; k < simplices.size(); ++k) {
+      const auto& s = simplices[k];
+      if (orientation<Dim>(s) != 1) return static_cast<long>(k);
+      for (int drop = 0; drop <= Dim + 1; ++drop) {
+        std::vector<long> face;
+        for (int i = 0; i <= Dim + 1; ++i) {
+          if (i != drop) face.push_back(s[i]);
+        }
+        bool vertical = false;
+        for (std::size_t a = 0; a < face.size(); ++a) {
+          for (std::size_t b = a + 1; b < face.size(); ++b) {
+            bool same = true;
+            for (int j = 0; j < Dim; ++j) same &= vertices[face[a]][j] == vertices[face[b]][j];
+            vertical |= same;
+          }
+        }
+        if (!vertical && !causal<Dim>(face)) return static_cast<long>(k);
+      }
+    }
+    return -1;
+  }
+
   // Exact: is the face made of these vertex ids causal at the cones of all its vertices?
   template <int Dim>
   bool causal(const std::vector<long>& face) const {
