@@ -228,9 +228,9 @@ MeshCase graded_interval_case(int cells, int ratio_exponent, bool shuffled, std:
                               int scale_exponent) {
   cells = std::clamp(cells, 1, 64);
   ratio_exponent = std::clamp(ratio_exponent, 0, 10);
-  std::vector<std::int64_t> widths;
   const std::vector<std::int64_t> axis = graded_axis(cells, ratio_exponent);
-  for (int i = 0; i < cells; ++i) widths.push_back(axis[i + 1] - axis[i]);
+  std::vector<std::int64_t> widths(static_cast<std::size_t>(cells));
+  for (int i = 0; i < cells; ++i) widths[i] = axis[i + 1] - axis[i];
   if (shuffled) {
     for (int i = cells - 1; i > 0; --i) {  // Fisher-Yates from the seed
       const int j = static_cast<int>(unit_random(seed, i) * (i + 1));
