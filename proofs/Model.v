@@ -16,6 +16,7 @@
      the tent mesh built so far              [tents_of], [tent_mesh],
                                              [final_front]
      faces of a space-time simplex           [faces]
+     a run whose pitches keep their promises [good_run]
 
    Geometry (coordinates, cones, causality) is not fixed here: each lemma
    file adds what it needs (1D positions nat -> R, 2D positions, a cone per
@@ -154,6 +155,16 @@ Fixpoint final_front (tau0 : front) (ps : list pitch) : front :=
 (** The space-time mesh the run builds: the simplices of all its tents. *)
 Definition tent_mesh (M : space_mesh) (tau0 : front) (ps : list pitch) : list st_simplex :=
   flat_map (tent_simplices M) (tents_of tau0 ps).
+
+(** What Lemmas 1 and 2 give every pitch and Lemma 3 consumes: each apex is
+    strictly above its base, and the front after each pitch is causal. *)
+Fixpoint good_run (M : space_mesh) (causal_on : front -> simplex -> Prop)
+  (tau : front) (ps : list pitch) : Prop :=
+  match ps with
+  | [] => True
+  | (p, t) :: rest =>
+      tau p < t /\ front_causal M causal_on (raise tau p t) /      good_run M causal_on (raise tau p t) rest
+  end.
 
 (** The faces of a simplex: drop one vertex ([faces [a;b;c] = [[b;c];[a;c];[a;b]]]). *)
 Fixpoint faces {A} (l : list A) : list (list A) :=
