@@ -163,7 +163,8 @@ Fixpoint good_run (M : space_mesh) (causal_on : front -> simplex -> Prop)
   match ps with
   | [] => True
   | (p, t) :: rest =>
-      tau p < t /\ front_causal M causal_on (raise tau p t) /      good_run M causal_on (raise tau p t) rest
+      tau p < t /\ front_causal M causal_on (raise tau p t) /\
+      good_run M causal_on (raise tau p t) rest
   end.
 
 (** The faces of a simplex: drop one vertex ([faces [a;b;c] = [[b;c];[a;c];[a;b]]]). *)
