@@ -2,7 +2,10 @@
 find_program(COQC coqc)
 if(COQC)
   add_test(NAME proofs.coq COMMAND make -C ${CMAKE_CURRENT_SOURCE_DIR})
-  set_tests_properties(proofs.coq PROPERTIES LABELS proofs)
+  # Every name of every file: no axiom beyond the standard reals, no Admitted.
+  add_test(NAME proofs.assumptions COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_assumptions.sh)
+  set_tests_properties(proofs.coq proofs.assumptions PROPERTIES LABELS proofs)
+  set_tests_properties(proofs.assumptions PROPERTIES DEPENDS proofs.coq TIMEOUT 900)
 else()
   message(STATUS "coqc not found: the Coq proofs in proofs/ are not tested")
 endif()
