@@ -1,6 +1,7 @@
 #!/bin/sh
-# Prints `Print Assumptions` for every main theorem of the Coq proofs,
-# so that the output recorded in README.md can be regenerated.
+# Prints `Print Assumptions` for every main theorem of the Coq proofs (the table of
+# README.md), so that the output recorded there can be regenerated.
+# check_assumptions.sh checks every name of every file; this lists the main ones.
 # Usage: sh proofs/print_assumptions.sh [--summary]   (builds the proofs first)
 #   --summary: one line per theorem, "name: axioms" (the form in README.md)
 set -e
@@ -59,8 +60,9 @@ TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT INT TERM
 F="$TMP/PrintAssumptions.v"
 {
-  echo "Require Tents.ApexFormula Tents.Lemma1_Validity Tents.Lemma2_ConeSatisfaction."
-  echo "Require Tents.Lemma3_KBound Tents.Theorem1_Termination Tents.CertifierOrder."
+  for m in $(sed -n 's/^\([A-Za-z0-9_]*\)\.v$/\1/p' "$DIR/_CoqProject"); do
+    echo "Require Tents.$m."
+  done
   for t in $THEOREMS; do
     echo "Goal True. idtac \"== Tents.$t\". Abort."
     echo "Print Assumptions Tents.$t."
