@@ -48,7 +48,12 @@
    - [star_size_boundary]: every edge at p in one or two triangles and
      exactly two boundary edges at p -> |star(p)| + 1 = deg(p);
    - [star_le_deg_2d]: every edge at p in <= 2 triangles ->
-     |star(p)| <= deg(p).
+     |star(p)| <= deg(p);
+   - [tent_size_interior] / [tent_size_boundary]: the tent at p
+     ([tent_simplices], one simplex per element of star(p)) has deg(p)
+     simplices at an interior vertex, deg(p) - 1 at a boundary vertex;
+   - [tent_size_le_max_deg]: every edge in one or two triangles -> every
+     tent has at most max_p deg(p) simplices (k <= the largest degree).
    Verdict: holds as stated, under the manifold hypotheses made explicit
    (stronger: [star_boundary_count] also covers a boundary vertex with
    more than two boundary edges, |star| = deg - b(p)/2).
@@ -60,7 +65,9 @@
      has <= 2 simplices, every vertex <= 2 neighbours, and for n >= 2
      vertex 1 has 2 of each (k = 2 is attained);
    - [path_star_eq_deg]: in the path |star(p)| = deg(p) at every vertex
-     (the 1D case of Lemma 3's count: 2 inside, 1 at the ends).
+     (the 1D case of Lemma 3's count: 2 inside, 1 at the ends);
+     [path_tent_sizes]: a tent of the path has 2 simplices at an inner
+     vertex, 1 at an end.
    Verdict: holds as stated ("k is equal to 2").
    Lemma 4, 2D:
    - [handshake]: well_formed n M -> sum of deg(p) over 0..V-1 = 2E
@@ -81,7 +88,8 @@
    meshes of bounded maximum degree (k = 12) is not formalized.
 
    Examples: the hexagon's centre (interior, 6 triangles, degree 6) and
-   rim vertex 1 (boundary, 2 triangles, degree 3); the hexagon's counts
+   rim vertex 1 (boundary, 2 triangles, degree 3) and their tents
+   (largest degree 6); the hexagon's counts
    V = 7, E = 12, F = 6, b = 6, sum of degrees 24, Euler holds, 3F + b = 2E,
    24 + 12 <= 42; path_mesh 5; the 1D cycle 0 - 1 - 2 - 0. *)
 
@@ -89,7 +97,8 @@ Require Import Reals List Arith Lia Permutation Bool.
 Require Import Tents.Model.
 Import ListNotations.
 
-(* generic counting *)
+(* ------------------------------------------------------------------ *)
+(** * Counting over lists *)
 Definition ind {A} (P : A -> bool) (x : A) : nat := if P x then 1 else 0.
 
 Lemma length_filter_sum {A} (P : A -> bool) (l : list A) :
@@ -712,5 +721,68 @@ Proof.
   assert (H2 : at_most_two_segments cycle3).
   { intros [|[|[|p]]]; simpl; lia. }
   destruct (lemma4_1d cycle3 Hwf H2) as [A B]. split; [exact A|]. split; [exact B|].
+  reflexivity.
+Qed.
+
+(* ------------------------------------------------------------------ *)
+(** * Tent sizes (Lemma 3 with the counts above) *)
+
+(** The tent at an interior vertex of a 2D mesh has deg(p) simplices. *)
+Theorem tent_size_interior : forall M T, well_formed 2 M ->
+  (forall q, neighbour M (base T) q -> edge_count M (base T) q = 2) ->
+  length (tent_simplices M T) = deg M (base T).
+Proof. intros M T Hwf H2. rewrite tent_simplices_length. apply star_size_interior; auto. Qed.
+
+(** The tent at a boundary vertex of a 2D mesh has deg(p) - 1 simplices. *)
+Theorem tent_size_boundary : forall M T, well_formed 2 M -> edges_at_in_one_or_two M (base T) ->
+  boundary_degree M (base T) = 2 -> length (tent_simplices M T) + 1 = deg M (base T).
+Proof. intros M T Hwf Hm Hb. rewrite tent_simplices_length. apply star_size_boundary; auto. Qed.
+
+Definition max_deg (M : space_mesh) : nat := fold_right max 0 (map (deg M) (seq 0 (nverts M))).
+
+Lemma fold_max_ge : forall (l : list nat) x, In x l -> x <= fold_right max 0 l.
+Proof.
+  induction l as [|a l IH]; simpl; intros x H; [contradiction|].
+  destruct H as [E|H]; [subst; lia|]. specialize (IH x H). lia.
+Qed.
+
+(** k <= the largest degree: in a 2D mesh whose edges lie in one or two
+    triangles, every tent has at most max_p deg(p) simplices. *)
+Theorem tent_size_le_max_deg : forall M T, well_formed 2 M -> edges_in_one_or_two M ->
+  length (tent_simplices M T) <= max_deg M.
+Proof.
+  intros M T Hwf Hm. rewrite tent_simplices_length. set (p := base T).
+  destruct (Nat.lt_ge_cases p (nverts M)) as [Hp|Hp].
+  - eapply Nat.le_trans.
+    + apply star_le_deg_2d; [exact Hwf|]. intros q Hq. destruct (Hm p q Hq); lia.
+    + apply fold_max_ge. apply in_map. apply in_seq. lia.
+  - destruct (star M p) as [|s l] eqn:E; [simpl; lia|].
+    exfalso. assert (Hs : In s (star M p)) by (rewrite E; left; reflexivity).
+    apply star_In in Hs. destruct Hs as [Hs Hin]. destruct (Hwf s Hs) as [_ [_ Hv]].
+    specialize (Hv p Hin). lia.
+Qed.
+
+(** In the path: 2 simplices at an inner vertex, 1 at an end. *)
+Theorem path_tent_sizes : forall n T,
+  (0 < base T < n -> length (tent_simplices (path_mesh n) T) = 2) /\
+  (0 < n -> (base T = 0 \/ base T = n) -> length (tent_simplices (path_mesh n) T) = 1).
+Proof.
+  intros n T. rewrite tent_simplices_length, path_star. unfold path_star_formula.
+  split.
+  - intros [H0 Hn]. destruct (Nat.ltb_spec 0 (base T)); destruct (Nat.leb_spec (base T) n);
+      destruct (Nat.ltb_spec (base T) n); simpl; lia.
+  - intros Hn [E|E]; rewrite E;
+      destruct (Nat.ltb_spec 0 n); destruct (Nat.leb_spec n n); destruct (Nat.ltb_spec n n);
+      simpl; try lia.
+Qed.
+
+Example hexagon_tents :
+  length (tent_simplices hexagon (mk_tent 0 (fun _ => 0%R) 1%R)) = deg hexagon 0 /\
+  length (tent_simplices hexagon (mk_tent 1 (fun _ => 0%R) 1%R)) + 1 = deg hexagon 1 /\
+  max_deg hexagon = 6.
+Proof.
+  split; [apply tent_size_interior; [exact hexagon_well_formed | exact hexagon_centre_interior]|].
+  split; [apply tent_size_boundary; [exact hexagon_well_formed | apply hexagon_manifold
+                                    | exact hexagon_rim_boundary]|].
   reflexivity.
 Qed.
