@@ -93,7 +93,7 @@
    V = 7, E = 12, F = 6, b = 6, sum of degrees 24, Euler holds, 3F + b = 2E,
    24 + 12 <= 42; path_mesh 5; the 1D cycle 0 - 1 - 2 - 0. *)
 
-Require Import Reals List Arith Lia Permutation Bool.
+Require Import List Arith Lia Permutation Bool.
 Require Import Tents.Model.
 Import ListNotations.
 
@@ -454,10 +454,10 @@ Proof.
   destruct n as [|n]; [lia|]. simpl. auto.
 Qed.
 
-Example path_5_tent :
-  length (tent_simplices (path_mesh 5) (mk_tent 3 (fun _ => 0%R) 1%R)) = 2 /\
+Example path_5_tent : forall tau t,
+  length (tent_simplices (path_mesh 5) (mk_tent 3 tau t)) = 2 /\
   deg (path_mesh 5) 3 = 2 /\ deg (path_mesh 5) 5 = 1 /\ deg (path_mesh 5) 0 = 1.
-Proof. repeat split; reflexivity. Qed.
+Proof. intros. repeat split; reflexivity. Qed.
 
 (* ------------------------------------------------------------------ *)
 (** * Lemma 4 in 2D: the handshake, 3F + b = 2E, Euler *)
@@ -776,12 +776,12 @@ Proof.
       simpl; try lia.
 Qed.
 
-Example hexagon_tents :
-  length (tent_simplices hexagon (mk_tent 0 (fun _ => 0%R) 1%R)) = deg hexagon 0 /\
-  length (tent_simplices hexagon (mk_tent 1 (fun _ => 0%R) 1%R)) + 1 = deg hexagon 1 /\
+Example hexagon_tents : forall tau t,
+  length (tent_simplices hexagon (mk_tent 0 tau t)) = deg hexagon 0 /\
+  length (tent_simplices hexagon (mk_tent 1 tau t)) + 1 = deg hexagon 1 /\
   max_deg hexagon = 6.
 Proof.
-  split; [apply tent_size_interior; [exact hexagon_well_formed | exact hexagon_centre_interior]|].
+  intros tau t. split; [apply tent_size_interior; [exact hexagon_well_formed | exact hexagon_centre_interior]|].
   split; [apply tent_size_boundary; [exact hexagon_well_formed | apply hexagon_manifold
                                     | exact hexagon_rim_boundary]|].
   reflexivity.
