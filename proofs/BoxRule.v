@@ -377,3 +377,248 @@ Section Box.
     - apply B1_box_causal, HIf.
   Qed.
 End Box.
+
+(* ------------------------------------------------------------------ *)
+(** * Example: a right triangle (not acute), isotropic cone s = 1 *)
+
+(** Vertices 0 = (0,0), 1 = (1,0), 2 = (0,1); barycentric gradients
+    g0 = (-1,-1), g1 = (1,0), g2 = (0,1); load = |g|^2 (s = 1). *)
+Definition M_rt : space_mesh := mk_mesh 3 [[0;1;2]]%nat.
+Definition g_rt (i k : nat) : R :=
+  match i, k with
+  | O, _ => -1
+  | S O, O => 1
+  | S (S O), S O => 1
+  | _, _ => 0
+  end.
+Definition grads_rt : simplex -> nat -> nat -> R := fun _ => g_rt.
+Definition load_rt : simplex -> (nat -> R) -> R := fun _ => iso_load 2 1.
+Definition r_rt : simplex -> nat -> R := fun _ i => match i with 0%nat => 1/2 | _ => 1 end.
+Definition theta_rt : simplex -> R := fun _ => 7/10.
+Definition kappa_rt : vertex -> simplex -> R := fun x _ => match x with 0%nat => 7/20 | _ => 7/10 end.
+
+(** Not acute: the gradients at the right angle's legs are orthogonal
+    (acute needs every g_i . g_j < 0). *)
+Example rt_not_acute : g_rt 1 0 * g_rt 2 0 + g_rt 1 1 * g_rt 2 1 = 0.
+Proof. simpl. ring. Qed.
+
+Lemma iso1 : forall x, iso_load 2 1 x = x 0%nat * x 0%nat + x 1%nat * x 1%nat.
+Proof. intro x. unfold iso_load, dform. simpl. field. Qed.
+
+Lemma rt_wf : well_formed 2 M_rt.
+Proof.
+  intros s Hs. simpl in Hs. destruct Hs as [<-|[]]. split; [reflexivity|]. split.
+  - repeat constructor; simpl; intuition lia.
+  - intros v Hv. simpl in Hv. simpl. lia.
+Qed.
+
+Lemma rt_sum : forall T k, In T (simplices M_rt) -> (k < 2)%nat ->
+  sumn 3 (fun i => grads_rt T i k) = 0.
+Proof. intros T k _ Hk. destruct k as [|[|k]]; [simpl; ring|simpl; ring|lia]. Qed.
+
+Lemma rt_conv : forall T, In T (simplices M_rt) -> convex 2 (load_rt T).
+Proof. intros. apply iso_load_convex. lra. Qed.
+
+Lemma rt_hom : forall T a x, In T (simplices M_rt) ->
+  load_rt T (fun k => a * x k) = a ^ 2 * load_rt T x.
+Proof. intros. apply dform_homogeneous. Qed.
+
+(** theta^2 m_T <= 1: the corner loads are 1/2, 1, 1, 1/2, 1/2, 2 (and
+    1/2 for the whole set), so m_T = 2 and theta = 7/10 <= 1/sqrt 2. *)
+Lemma rt_corner : forall T Sb, In T (simplices M_rt) ->
+  (exists j, (j <= 2)%nat /\ Sb j = false) ->
+  theta_rt T ^ 2 * load_rt T (lin_comb 3 (grads_rt T) (corner (r_rt T) Sb)) <= 1.
+Proof.
+  intros T Sb _ _. unfold load_rt. rewrite iso1.
+  unfold lin_comb, corner, grads_rt, theta_rt, r_rt. simpl.
+  destruct (Sb 0%nat), (Sb 1%nat), (Sb 2%nat); lra.
+Qed.
+
+Example rt_m_T_is_2 :
+  load_rt [0;1;2]%nat (lin_comb 3 (grads_rt [0;1;2]%nat)
+                         (corner (r_rt [0;1;2]%nat) (fun i => negb (Nat.eqb i 0)))) = 2.
+Proof. unfold load_rt. rewrite iso1. unfold lin_comb, corner, grads_rt, r_rt. simpl. lra. Qed.
+
+Lemma rt_kappa : forall T i, In T (simplices M_rt) -> (i <= 2)%nat ->
+  kappa_rt (nth i T 0%nat) T <= theta_rt T * r_rt T i.
+Proof.
+  intros T i HT Hi. simpl in HT. destruct HT as [<-|[]].
+  destruct i as [|[|[|i]]]; unfold kappa_rt, theta_rt, r_rt; simpl; lra || lia.
+Qed.
+
+(** A front satisfying I: tau = (0, 1/2, 1/2). *)
+Definition tau_rt : front := fun v => match v with 0%nat => 0 | _ => 1/2 end.
+
+Lemma rt_inv : inv M_rt kappa_rt tau_rt.
+Proof.
+  intros T HT x y Hx Hy Hxy. simpl in HT. destruct HT as [<-|[]].
+  simpl in Hx, Hy.
+  destruct Hx as [<-|[<-|[<-|[]]]]; destruct Hy as [<-|[<-|[<-|[]]]];
+    try congruence; unfold tau_rt, kappa_rt; lra.
+Qed.
+
+(** B1 on the example: the front is causal (its load is 1/2). *)
+Example rt_B1 : front_causal M_rt (causal_box 2 grads_rt load_rt) tau_rt.
+Proof.
+  exact (B1_box_causal 2 M_rt rt_wf grads_rt load_rt rt_sum rt_conv rt_hom r_rt theta_rt
+           kappa_rt rt_corner rt_kappa tau_rt rt_inv).
+Qed.
+
+Example rt_load_value : load_rt [0;1;2]%nat (front_grad 2 grads_rt [0;1;2]%nat tau_rt) = 1/2.
+Proof. unfold load_rt. rewrite iso1. unfold front_grad, lin_comb, grads_rt, tau_rt. simpl. lra. Qed.
+
+(** One progress step at T = 1: vertex 0 is a lowest vertex, so legal; its
+    ceiling is min(1, 1/2 + 7/20) = 17/20 >= min(1, 0 + delta_0) = 7/20,
+    and the raised front (17/20, 1/2, 1/2) is causal (load 49/200). *)
+Example rt_legal : legal M_rt tau_rt 0%nat.
+Proof.
+  apply (lowest_is_legal 2 M_rt rt_wf). intros u Hu. unfold tau_rt.
+  destruct u; lra.
+Qed.
+
+Example rt_ceiling : ceiling M_rt kappa_rt 1 tau_rt 0%nat = 17/20.
+Proof.
+  unfold ceiling, bounds, min_list, tau_rt, kappa_rt. simpl.
+  unfold Rmin. repeat destruct Rle_dec; lra.
+Qed.
+
+Example rt_progress_step :
+  Rmin 1 (tau_rt 0%nat + 7/20) <= ceiling M_rt kappa_rt 1 tau_rt 0%nat /\
+  tau_rt 0%nat < ceiling M_rt kappa_rt 1 tau_rt 0%nat /\
+  front_causal M_rt (causal_box 2 grads_rt load_rt)
+    (raise tau_rt 0%nat (ceiling M_rt kappa_rt 1 tau_rt 0%nat)) /\
+  inv M_rt kappa_rt (raise tau_rt 0%nat (ceiling M_rt kappa_rt 1 tau_rt 0%nat)).
+Proof.
+  assert (Hd : forall s, In s (star M_rt 0%nat) -> 7/20 <= kappa_rt 0%nat s)
+    by (intros; unfold kappa_rt; lra).
+  split; [apply (B3_progress M_rt kappa_rt 1 tau_rt 0%nat (7/20) rt_legal Hd)|].
+  split; [rewrite rt_ceiling; unfold tau_rt; lra|].
+  split.
+  - apply (B3_apex_causal 2 M_rt rt_wf grads_rt load_rt rt_sum rt_conv rt_hom r_rt theta_rt
+             kappa_rt rt_corner rt_kappa 1 tau_rt 0%nat (7/20) rt_inv rt_legal);
+      [unfold tau_rt; lra|lra|exact Hd].
+  - apply (B2_ceiling M_rt kappa_rt 1); [exact rt_inv|]. rewrite rt_ceiling. unfold tau_rt. lra.
+Qed.
+
+Example rt_raised_load :
+  load_rt [0;1;2]%nat (front_grad 2 grads_rt [0;1;2]%nat (raise tau_rt 0%nat (17/20))) = 49/200.
+Proof.
+  unfold load_rt. rewrite iso1. unfold front_grad, lin_comb, grads_rt, raise, tau_rt. simpl. lra.
+Qed.
+
+(** Theorem B on the example: from tau_rt (times in [0, 1]), with eps = 7/20
+    (every kappa >= 7/20) and N = 3 (3 * 7/20 >= 1), a box run reaches 1
+    at the three vertices with at most 9 tents, all fronts causal. *)
+Example rt_theorem_B :
+  exists ps, ceiling_run M_rt kappa_rt 1 tau_rt ps /\
+    (forall v, (v < 3)%nat -> final_front tau_rt ps v = 1) /\ (length ps <= 9)%nat /\
+    good_run M_rt (causal_box 2 grads_rt load_rt) tau_rt ps.
+Proof.
+  assert (Hk : forall T x, In T (simplices M_rt) -> In x T -> 7/20 <= kappa_rt x T)
+    by (intros T x _ _; unfold kappa_rt; destruct x; lra).
+  assert (Hv : valid M_rt 1 0 tau_rt) by (intros i _; unfold tau_rt; destruct i; lra).
+  destruct (theorem_B_reaches_T 2 M_rt rt_wf grads_rt load_rt rt_sum rt_conv rt_hom r_rt
+              theta_rt kappa_rt rt_corner rt_kappa 1 0 (7/20) 3 ltac:(lra)
+              ltac:(simpl; lra) Hk tau_rt rt_inv Hv)
+    as [ps [Hc [_ [Hfin [Hlen [G _]]]]]].
+  exists ps. split; [exact Hc|]. split; [exact Hfin|]. split; [exact Hlen|exact G].
+Qed.
+
+(** The paper's rule stalls on the same triangle: the front (0, 0, 1) is
+    causal (load exactly 1), vertex 1 is a legal base below T = 1, and no
+    raise of it by any t > 0 is causal (its load is 1 + t^2).  The front
+    violates I (tau(2) = 1 > tau(0) + kappa_2 = 7/10), which the box rule
+    never lets happen. *)
+Definition tau_stall : front := fun v => match v with 2%nat => 1 | _ => 0 end.
+
+Example paper_rule_stalls_right_triangle :
+  causal_box 2 grads_rt load_rt tau_stall [0;1;2]%nat /\
+  legal M_rt tau_stall 1%nat /\
+  (forall t, 0 < t -> ~ causal_box 2 grads_rt load_rt (raise tau_stall 1%nat t) [0;1;2]%nat) /\
+  ~ inv M_rt kappa_rt tau_stall.
+Proof.
+  split; [|split; [|split]].
+  - unfold causal_box, load_rt. rewrite iso1. unfold front_grad, lin_comb, grads_rt, tau_stall.
+    simpl. lra.
+  - apply (lowest_is_legal 2 M_rt rt_wf). intros u Hu. unfold tau_stall.
+    destruct u as [|[|[|u]]]; simpl; lra.
+  - intros t Ht. unfold causal_box, load_rt. rewrite iso1.
+    unfold front_grad, lin_comb, grads_rt, raise, tau_stall. simpl.
+    assert (0 < t * t) by nra. lra.
+  - intro H. assert (E := H [0;1;2]%nat (or_introl eq_refl) 2%nat 0%nat).
+    unfold tau_stall, kappa_rt in E. simpl in E.
+    assert (1 <= 0 + 7/10) by (apply E; [right; right; left; reflexivity|left; reflexivity|lia]).
+    lra.
+Qed.
+
+(* ------------------------------------------------------------------ *)
+(** * Example: 1D, where the box rule is the paper's rule (m_T = 1) *)
+
+(** The segment [0, 2] (h = 2), cone slope s = 1/2 (load = g^2 / s^2 =
+    4 g^2), gradients g0 = -1/2, g1 = 1/2, r_i = h_i = s h = 1: both
+    corners {0}, {1} have load exactly 1, so m_T = 1, theta = 1,
+    kappa = s h = 1. *)
+Definition M_1d : space_mesh := path_mesh 1.
+Definition g_1d (i k : nat) : R := match i with 0%nat => -1/2 | _ => 1/2 end.
+Definition grads_1d : simplex -> nat -> nat -> R := fun _ => g_1d.
+Definition load_1d : simplex -> (nat -> R) -> R := fun _ => iso_load 1 (1/2).
+Definition r_1d : simplex -> nat -> R := fun _ _ => 1.
+Definition theta_1d : simplex -> R := fun _ => 1.
+Definition kappa_1d : vertex -> simplex -> R := fun _ _ => 1.
+
+Lemma iso_half : forall x, iso_load 1 (1/2) x = 4 * (x 0%nat * x 0%nat).
+Proof. intro x. unfold iso_load, dform. simpl. field. Qed.
+
+Example m_T_1d :
+  load_1d [0;1]%nat (lin_comb 2 (grads_1d [0;1]%nat) (corner (r_1d [0;1]%nat) (fun i => Nat.eqb i 0))) = 1 /\
+  load_1d [0;1]%nat (lin_comb 2 (grads_1d [0;1]%nat) (corner (r_1d [0;1]%nat) (fun i => Nat.eqb i 1))) = 1.
+Proof. unfold load_1d. rewrite !iso_half. unfold lin_comb, corner, grads_1d, r_1d. simpl. split; lra. Qed.
+
+Lemma wf_1d : well_formed 1 M_1d.
+Proof.
+  intros s Hs. simpl in Hs. destruct Hs as [<-|[]]. split; [reflexivity|]. split.
+  - repeat constructor; simpl; intuition lia.
+  - intros v Hv. simpl in Hv. simpl. lia.
+Qed.
+
+Lemma corner_1d : forall T Sb, In T (simplices M_1d) ->
+  (exists j, (j <= 1)%nat /\ Sb j = false) ->
+  theta_1d T ^ 2 * load_1d T (lin_comb 2 (grads_1d T) (corner (r_1d T) Sb)) <= 1.
+Proof.
+  intros T Sb _ _. unfold load_1d. rewrite iso_half.
+  unfold lin_comb, corner, grads_1d, theta_1d, r_1d. simpl.
+  destruct (Sb 0%nat), (Sb 1%nat); lra.
+Qed.
+
+(** In 1D, invariant I is causality itself (|tau(1) - tau(0)| <= s h = 1),
+    and the ceiling of vertex 0 without the cap, tau(1) + kappa = tau(1) + 1,
+    is the largest causal time of the paper's rule (Definition 5,
+    slope (t - tau_q) / |x_p - x_q| <= s). *)
+Example inv_is_causal_1d : forall tau,
+  inv_on kappa_1d tau [0;1]%nat <-> causal_box 1 grads_1d load_1d tau [0;1]%nat.
+Proof.
+  intro tau. unfold causal_box, load_1d. rewrite iso_half.
+  unfold front_grad, lin_comb, grads_1d. simpl. split.
+  - intro H. unfold inv_on, kappa_1d in H.
+    assert (A : tau 0%nat <= tau 1%nat + 1) by (apply H; simpl; auto).
+    assert (B : tau 1%nat <= tau 0%nat + 1) by (apply H; simpl; auto).
+    nra.
+  - intros H x y Hx Hy Hxy. unfold kappa_1d. simpl in Hx, Hy.
+    assert (Hsq : (tau 1%nat - tau 0%nat) * (tau 1%nat - tau 0%nat) <= 1) by nra.
+    assert (A : tau 1%nat - tau 0%nat <= 1) by nra.
+    assert (B : tau 0%nat - tau 1%nat <= 1) by nra.
+    destruct Hx as [<-|[<-|[]]]; destruct Hy as [<-|[<-|[]]]; try congruence; lra.
+Qed.
+
+Example box_is_paper_1d : forall tau T t, tau 1%nat - 1 <= t ->
+  ceiling M_1d kappa_1d T tau 0%nat = Rmin T (tau 1%nat + 1) /\
+  (causal_box 1 grads_1d load_1d (raise tau 0%nat t) [0;1]%nat <-> t <= tau 1%nat + 1).
+Proof.
+  intros tau T t Ht. split.
+  - unfold ceiling, bounds, min_list, kappa_1d. simpl.
+    unfold Rmin. repeat destruct Rle_dec; lra.
+  - unfold causal_box, load_1d. rewrite iso_half.
+    unfold front_grad, lin_comb, grads_1d, raise. simpl. split.
+    + intro H. nra.
+    + intro H. nra.
+Qed.
