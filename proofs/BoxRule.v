@@ -27,22 +27,30 @@
      ceiling(v) >= min(T, tau(v) + delta) for every delta <= kappa_{v,T} on
      the star; [B3_apex_causal]: the front raised to ceiling(v) is causal,
      so the largest causal apex at or below the ceiling is the ceiling.
-     WEAKENED as to doubles: the model is over the reals; the kernel's
-     rounding rd (the two-sum) is left out.  The run predicate [box_run]
-     allows any apex in [min(T, tau(v) + eps), ceiling(v)], so a rounded
-     apex is covered when eps is the rounded-down rise (delta - u).
+     Holds as stated over the reals; the kernel's rounding rd (the
+     two-sum) is left out.  The run predicate [box_run] allows any apex in
+     [min(T, tau(v) + delta_v), ceiling(v)], so a rounded apex is covered
+     when delta_v is the rounded-down rise (see Theorem B).
    - Theorem B "On a flat front, or any initial front that satisfies I,
      every vertex reaches T, and the number of tents is at most sum over v of
      ceil((T - tau_0(v)) / (delta_v - u))."  [theorem_B_reaches_T]: from a
-     front satisfying I with times in [t0, T], a run of pitches of legal
-     bases to their ceilings exists that reaches T at every vertex, every
-     front of it is causal ([good_run]), and it has at most
-     nverts * N tents for any N with N eps >= T - t0 ([box_run_length]:
-     EVERY box run, whatever legal base is chosen, has at most that many).
-     eps is one positive lower bound of all kappa_{x,T}: WEAKENED from the
-     per-vertex sum to nverts * the largest per-vertex count (the counting
-     of Theorem1_Termination.v is uniform).  [lowest_is_legal]: a lowest
-     vertex is a legal base.  [flat_inv]: a flat front satisfies I.
+     front tau0 satisfying I, a run of pitches of legal bases (a lowest
+     vertex each time) to their ceilings exists that reaches T at every
+     vertex, every front of it is causal ([good_run] of Model.v), and it has
+     at most sum over v of N_v tents, for any N_v with
+     N_v delta_v >= T - tau0(v) (e.g. [up_count]: N_v = Z.to_nat (up ((T -
+     tau0(v)) / delta_v)), the ceiling, or one more at an integer).
+     [box_run_length]: EVERY box run from tau0, whatever legal bases are
+     chosen, has at most that many tents (the measure is the per-vertex
+     budget of Theorem1_Termination.v); [box_run_length_uniform]: the
+     nverts * N form.  [delta_min]: delta_v = min over v's star of
+     kappa_{v,T}, [delta_min_le], [delta_min_pos].  [lowest_is_legal]: a
+     lowest vertex is a legal base.  [flat_inv]: a flat front satisfies I.
+     Holds as stated in the reals (u = 0).  As to doubles: if the kernel's
+     apex rd(...) is >= min(T, tau(v) + delta_v - u) (a floating-point fact
+     of the two-sum rounding, NOT proved here) then its runs are box runs
+     with delta := delta_v - u, and [box_run_length] is the kernel's
+     tent_bound.
    Loads: abstract convex, degree-2 homogeneous functions of the gradient
    (BoxCorner.v shows the kernel's load_T -- the maximum of the PSD forms
    speed^2 g^T M g / slope^2 of T's cones, isotropic |g|^2/s^2 included --
@@ -50,10 +58,11 @@
    kernel's tightest cone over [t0(v), T]); a gradient causal at them is
    causal at every cone carried (not modelled).
 
-   Examples: a right triangle (non-acute at the right angle... precisely:
-   right-angled, where the paper's Lemma 1 does not apply) with the
+   Examples: a right triangle (not acute: g_1 . g_2 = 0 at the right
+   angle, so the paper's Lemma 1 does not apply) with the
    isotropic cone s = 1, r = (1/2, 1, 1), theta = 7/10, kappa = theta r, a
-   front satisfying I, causality by B1 and one progress step; the paper's
+   front satisfying I, causality by B1, one progress step, Theorem B
+   (at most 5 tents to reach T = 1); the paper's
    rule stalling there on a causal front that violates I; a 1D segment
    where m_T = 1, theta = 1, kappa = s h and the box ceiling is the paper's
    apex. *)
@@ -89,6 +98,26 @@ Proof.
   intros b l z Hb. induction l as [|a l IH]; intro H; simpl; [exact Hb|].
   apply Rmin_glb; [apply H; left; reflexivity|].
   apply IH. intros x Hx. apply H. right. exact Hx.
+Qed.
+
+Lemma min_list_glb_lt : forall b l z, z < b -> (forall x, In x l -> z < x) -> z < min_list b l.
+Proof.
+  intros b l z Hb. induction l as [|a l IH]; intro H; simpl; [exact Hb|].
+  apply Rmin_glb_lt; [apply H; left; reflexivity|].
+  apply IH. intros x Hx. apply H. right. exact Hx.
+Qed.
+
+(** The count N = Z.to_nat (up (a / d)) (the ceiling of a / d, or one
+    more when a / d is an integer) has N d >= a. *)
+Lemma up_count : forall a d, 0 < d -> 0 <= a -> a <= INR (Z.to_nat (up (a / d))) * d.
+Proof.
+  intros a d Hd Ha.
+  destruct (archimed (a / d)) as [A1 _].
+  assert (Hq0 : 0 <= a / d) by (unfold Rdiv; apply Rle_mult_inv_pos; lra).
+  assert (Hz : (0 < up (a / d))%Z) by (apply lt_IZR; lra).
+  rewrite INR_IZR_INZ, Z2Nat.id by lia.
+  apply (Rmult_lt_compat_r d) in A1; [|exact Hd].
+  unfold Rdiv in A1. rewrite Rmult_assoc, Rinv_l, Rmult_1_r in A1 by lra. lra.
 Qed.
 
 (* ------------------------------------------------------------------ *)
@@ -238,24 +267,46 @@ Section Box.
     inv (fun _ => c).
   Proof. intros c H T HT x y Hx _ _. pose proof (H T x HT Hx). lra. Qed.
 
-  (** ** Theorem B *)
-  Variables (t0 eps : R) (N : nat).
-  Hypothesis Heps : 0 < eps.
-  Hypothesis HN : Tend - t0 <= INR N * eps.
-  (** eps: one positive lower bound of every kappa_{x,T} (so of every delta_v). *)
-  Hypothesis Heps_kappa : forall T x, In T (simplices M) -> In x T -> eps <= kappa x T.
+  (** delta_v = the smallest kappa_{v,T} over v's star (D when the star is
+      empty): a lower bound of them, positive when every kappa is. *)
+  Definition delta_min (D : R) (v : vertex) : R := min_list D (map (kappa v) (star M v)).
 
-  Definition valid (tau : front) : Prop := T1.valid_front (nverts M) t0 Tend tau.
+  Lemma delta_min_le : forall D T x, In T (simplices M) -> In x T -> delta_min D x <= kappa x T.
+  Proof.
+    intros D T x HT Hx. apply min_list_le_In. apply in_map. apply star_In. split; assumption.
+  Qed.
+
+  Lemma delta_min_pos : forall D v, 0 < D ->
+    (forall T x, In T (simplices M) -> In x T -> 0 < kappa x T) -> 0 < delta_min D v.
+  Proof.
+    intros D v HD Hk. apply min_list_glb_lt; [exact HD|].
+    intros x Hx. apply in_map_iff in Hx. destruct Hx as [s [<- Hs]].
+    apply star_In in Hs. destruct Hs. apply Hk; assumption.
+  Qed.
+
+  (** ** Theorem B *)
+  (** delta v: the guaranteed rise of v, any positive lower bound of the
+      kappa_{v,T} on v's star ([delta_min] below is the smallest of them);
+      Nv v: any count with Nv v * delta v >= T - tau0(v) (e.g. the ceiling
+      of (T - tau0(v)) / delta v, [up_count]). *)
+  Variables (tau0 : front) (delta : vertex -> R) (Nv : vertex -> nat).
+  Hypothesis Hdelta_pos : forall v, (v < nverts M)%nat -> 0 < delta v.
+  Hypothesis Hdelta_kappa : forall T x, In T (simplices M) -> In x T -> delta x <= kappa x T.
+  Hypothesis HNv : forall v, (v < nverts M)%nat -> Tend - tau0 v <= INR (Nv v) * delta v.
+
+  (** Times at or above the initial front, at most T. *)
+  Definition valid (tau : front) : Prop :=
+    forall v, (v < nverts M)%nat -> tau0 v <= tau v <= Tend.
 
   (** A run of the box rule: each pitch raises a legal base below T to an
-      apex between min(T, tau(v) + eps) and the ceiling (the exact ceiling,
-      or a rounding of it that keeps a rise of eps). *)
+      apex between min(T, tau(v) + delta v) and the ceiling (the exact
+      ceiling, or a rounding of it that keeps a rise of delta v). *)
   Fixpoint box_run (tau : front) (ps : list pitch) : Prop :=
     match ps with
     | [] => True
     | (v, t) :: rest =>
         (v < nverts M)%nat /\ legal M tau v /\ tau v < Tend /\
-        Rmin Tend (tau v + eps) <= t <= ceiling tau v /\ box_run (raise tau v t) rest
+        Rmin Tend (tau v + delta v) <= t <= ceiling tau v /\ box_run (raise tau v t) rest
     end.
 
   (** The run the kernel makes in the reals: every apex is the ceiling. *)
@@ -267,8 +318,8 @@ Section Box.
         ceiling_run (raise tau v t) rest
     end.
 
-  Lemma delta_on_star : forall v s, In s (star M v) -> eps <= kappa v s.
-  Proof. intros v s Hs. apply star_In in Hs. destruct Hs. apply Heps_kappa; assumption. Qed.
+  Lemma delta_on_star : forall v s, In s (star M v) -> delta v <= kappa v s.
+  Proof. intros v s Hs. apply star_In in Hs. destruct Hs. apply Hdelta_kappa; assumption. Qed.
 
   Lemma ceiling_run_is_box_run : forall ps tau, ceiling_run tau ps -> box_run tau ps.
   Proof.
@@ -280,33 +331,75 @@ Section Box.
     - apply IH, Hrest.
   Qed.
 
-  Lemma box_step : forall tau v t, (v < nverts M)%nat -> tau v < Tend ->
-    Rmin Tend (tau v + eps) <= t <= ceiling tau v ->
-    T1.step (nverts M) Tend eps tau (raise tau v t).
+  (** The measure of Theorem1_Termination.v, per vertex: budget v x = the
+      number of k in 1..Nv v with x < tau0(v) + k delta v (0 at T). *)
+  Definition budget_v (v : vertex) (x : R) : nat := T1.budget (tau0 v) Tend (delta v) (Nv v) x.
+
+  Definition measure (tau : front) : nat :=
+    list_sum (map (fun v => budget_v v (tau v)) (seq 0 (nverts M))).
+
+  Lemma measure_le_sum : forall tau, (measure tau <= list_sum (map Nv (seq 0 (nverts M))))%nat.
   Proof.
-    intros tau v t Hv Hlt [H1 H2]. pose proof (ceiling_le_T tau v).
-    exists v, t. split; [exact Hv|]. split; [exact Hlt|]. split; [lra|].
-    split; [|intro j; reflexivity].
-    destruct (Rle_dec (tau v + eps) Tend) as [Hc|Hc].
-    - left. rewrite Rmin_right in H1 by exact Hc. exact H1.
-    - right. rewrite Rmin_left in H1 by lra. lra.
+    intro tau. apply T1.sum_le_pointwise. intros v _. apply T1.budget_le_N.
   Qed.
 
-  Lemma box_run_run : forall ps tau, box_run tau ps -> T1.run (nverts M) Tend eps tau (length ps).
+  Lemma box_pitch_up : forall tau v t, tau v < Tend -> Rmin Tend (tau v + delta v) <= t ->
+    t <= Tend -> (v < nverts M)%nat -> tau v < t /\ (tau v + delta v <= t \/ t = Tend).
   Proof.
-    induction ps as [|[v t] ps IH]; intros tau H; simpl in *; [constructor|].
-    destruct H as [Hv [_ [Hlt [Ht Hrest]]]].
-    apply T1.run_cons with (raise tau v t); [apply box_step; assumption|apply IH, Hrest].
+    intros tau v t Hlt H1 HtT Hv. pose proof (Hdelta_pos v Hv).
+    destruct (Rle_dec (tau v + delta v) Tend) as [h|h].
+    - rewrite Rmin_right in H1 by exact h. split; [lra|left; exact H1].
+    - rewrite Rmin_left in H1 by lra. split; [lra|]. right. lra.
   Qed.
 
-  (** The tent bound: every box run from a front in [t0, T] has at most
-      nverts * N pitches. *)
-  Theorem box_run_length : forall tau ps, valid tau -> box_run tau ps ->
-    (length ps <= nverts M * N)%nat.
+  Lemma box_pitch_measure : forall tau v t, valid tau -> (v < nverts M)%nat -> tau v < Tend ->
+    Rmin Tend (tau v + delta v) <= t <= ceiling tau v ->
+    valid (raise tau v t) /\ (measure (raise tau v t) < measure tau)%nat.
   Proof.
-    intros tau ps Hv Hr.
-    exact (T1.run_length_bound (nverts M) t0 Tend eps N Heps HN tau (length ps) Hv
-             (box_run_run ps tau Hr)).
+    intros tau v t Hval Hv Hlt [H1 H2].
+    pose proof (ceiling_le_T tau v) as HcT.
+    destruct (box_pitch_up tau v t Hlt H1 ltac:(lra) Hv) as [Hup Hstep].
+    split.
+    - intros u Hu. unfold raise. destruct (Nat.eqb_spec u v); [subst; pose proof (Hval v Hv); lra|].
+      apply Hval, Hu.
+    - unfold measure. apply T1.sum_lt_pointwise.
+      + intros u _. unfold raise. destruct (Nat.eqb_spec u v) as [E|E]; [|lia].
+        subst u. apply Nat.lt_le_incl. unfold budget_v.
+        apply T1.budget_decreases; [apply Hdelta_pos, Hv|apply HNv, Hv| |lra|exact Hstep].
+        pose proof (Hval v Hv). lra.
+      + exists v. split; [apply in_seq; lia|]. unfold raise. rewrite Nat.eqb_refl. unfold budget_v.
+        apply T1.budget_decreases; [apply Hdelta_pos, Hv|apply HNv, Hv| |lra|exact Hstep].
+        pose proof (Hval v Hv). lra.
+  Qed.
+
+  (** The tent bound: a box run has at most measure(tau) pitches, so from
+      tau0 at most sum over v of Nv v. *)
+  Lemma box_run_le_measure : forall ps tau, valid tau -> box_run tau ps ->
+    (length ps <= measure tau)%nat.
+  Proof.
+    induction ps as [|[v t] ps IH]; intros tau Hv H; simpl in *; [lia|].
+    destruct H as [Hvn [_ [Hlt [Ht Hrest]]]].
+    destruct (box_pitch_measure tau v t Hv Hvn Hlt Ht) as [Hv' Hm].
+    pose proof (IH _ Hv' Hrest). lia.
+  Qed.
+
+  Theorem box_run_length : forall ps, valid tau0 -> box_run tau0 ps ->
+    (length ps <= list_sum (map Nv (seq 0 (nverts M))))%nat.
+  Proof.
+    intros ps Hv H. pose proof (box_run_le_measure ps tau0 Hv H). pose proof (measure_le_sum tau0).
+    lia.
+  Qed.
+
+  (** With one count N for every vertex (e.g. N eps >= T - t0 for a
+      uniform eps <= delta v, t0 <= tau0 v): nverts * N, the bound of
+      Theorem1_Termination.v. *)
+  Corollary box_run_length_uniform : forall ps N, (forall v, (v < nverts M)%nat -> (Nv v <= N)%nat) ->
+    valid tau0 -> box_run tau0 ps -> (length ps <= nverts M * N)%nat.
+  Proof.
+    intros ps N HNN Hv H. pose proof (box_run_length ps Hv H) as A.
+    assert (B : (list_sum (map Nv (seq 0 (nverts M))) <= length (seq 0 (nverts M)) * N)%nat).
+    { apply T1.sum_le_const. intros v Hin. apply in_seq in Hin. apply HNN. lia. }
+    rewrite seq_length in B. lia.
   Qed.
 
   (** Every box run keeps I and the front causal: it is a [good_run]
@@ -317,24 +410,18 @@ Section Box.
     induction ps as [|[v t] ps IH]; intros tau HI Hv H; simpl in *.
     - split; [exact I|split; assumption].
     - destruct H as [Hvn [Hleg [Hlt [[H1 H2] Hrest]]]].
-      assert (Hup : tau v < t).
-      { destruct (Rle_dec (tau v + eps) Tend) as [h|h].
-        - rewrite Rmin_right in H1 by exact h. lra.
-        - rewrite Rmin_left in H1 by lra. lra. }
+      destruct (box_pitch_up tau v t Hlt H1 ltac:(pose proof (ceiling_le_T tau v); lra) Hvn) as [Hup _].
       assert (HI' : inv (raise tau v t)) by (apply B2_ceiling; [exact HI|lra]).
-      assert (Hv' : valid (raise tau v t)).
-      { exact (proj1 (T1.step_measure (nverts M) t0 Tend eps N Heps HN tau _ Hv
-                        (box_step tau v t Hvn Hlt (conj H1 H2)))). }
+      destruct (box_pitch_measure tau v t Hv Hvn Hlt (conj H1 H2)) as [Hv' _].
       destruct (IH _ HI' Hv' Hrest) as [G [HIf Hvf]].
       split; [|split; assumption].
       split; [exact Hup|]. split; [apply B1_box_causal, HI'|exact G].
   Qed.
 
-  (** Theorem B: from a front satisfying I with times in [t0, T], pitching
-      legal bases to their ceilings reaches T at every vertex, every front
-      is causal, within nverts * N tents. *)
-  Lemma reach_T : forall m tau, (T1.measure (nverts M) t0 Tend eps N tau <= m)%nat ->
-    inv tau -> valid tau ->
+  (** Theorem B: from a front satisfying I, pitching legal bases to their
+      ceilings reaches T at every vertex, every front is causal, within
+      sum over v of Nv v tents. *)
+  Lemma reach_T : forall m tau, (measure tau <= m)%nat -> inv tau -> valid tau ->
     exists ps, ceiling_run tau ps /\
       forall v, (v < nverts M)%nat -> final_front tau ps v = Tend.
   Proof.
@@ -344,36 +431,34 @@ Section Box.
     all: destruct (exists_lowest (nverts M - 1) tau) as [j [Hj Hlow]].
     all: destruct (Rlt_le_dec (tau j) Tend) as [Hjt|Hjt].
     2,4: exists []; split; [exact I|]; intros v Hvn; simpl;
-         pose proof (Hlow v ltac:(lia)); unfold valid, T1.valid_front in Hv;
-         pose proof (Hv v Hvn); lra.
+         pose proof (Hlow v ltac:(lia)); pose proof (Hv v Hvn); lra.
     all: assert (Hleg : legal M tau j)
            by (apply lowest_is_legal; intros u Hu; apply Hlow; lia).
-    all: assert (Hprog := B3_progress tau j eps Hleg (delta_on_star j)).
+    all: assert (Hprog := B3_progress tau j (delta j) Hleg (delta_on_star j)).
     all: assert (Hjv : (j < nverts M)%nat) by lia.
-    all: assert (Hc : Rmin Tend (tau j + eps) <= ceiling tau j <= ceiling tau j) by lra.
-    all: pose proof (T1.step_measure (nverts M) t0 Tend eps N Heps HN tau _ Hv
-                       (box_step tau j (ceiling tau j) Hjv Hjt Hc)) as [Hv' Hlt].
+    all: assert (Hc : Rmin Tend (tau j + delta j) <= ceiling tau j <= ceiling tau j) by lra.
+    all: destruct (box_pitch_measure tau j (ceiling tau j) Hv Hjv Hjt Hc) as [Hv' Hlt].
     - lia.
-    - assert (HI' : inv (raise tau j (ceiling tau j))).
-      { apply B2_ceiling; [exact HI|]. split; [|lra].
-        assert (tau j <= Rmin Tend (tau j + eps)) by (apply Rmin_glb; lra). lra. }
+    - destruct (box_pitch_up tau j (ceiling tau j) Hjt Hprog (ceiling_le_T tau j) Hjv) as [Hup _].
+      assert (HI' : inv (raise tau j (ceiling tau j)))
+        by (apply B2_ceiling; [exact HI|]; split; lra).
       destruct (IH (raise tau j (ceiling tau j)) ltac:(lia) HI' Hv') as [ps [Hps Hfin]].
       exists ((j, ceiling tau j) :: ps). split; [|exact Hfin].
       simpl. repeat split; assumption.
   Qed.
 
-  Theorem theorem_B_reaches_T : forall tau0, inv tau0 -> valid tau0 ->
+  Theorem theorem_B_reaches_T : inv tau0 -> valid tau0 ->
     exists ps, ceiling_run tau0 ps /\ box_run tau0 ps /\
       (forall v, (v < nverts M)%nat -> final_front tau0 ps v = Tend) /\
-      (length ps <= nverts M * N)%nat /\
+      (length ps <= list_sum (map Nv (seq 0 (nverts M))))%nat /\
       good_run M causal_box tau0 ps /\ front_causal M causal_box (final_front tau0 ps).
   Proof.
-    intros tau0 HI Hv.
+    intros HI Hv.
     destruct (reach_T _ tau0 (le_n _) HI Hv) as [ps [Hc Hfin]].
     pose proof (ceiling_run_is_box_run ps tau0 Hc) as Hb.
     destruct (box_run_good ps tau0 HI Hv Hb) as [G [HIf _]].
     exists ps. repeat split; try assumption.
-    - apply (box_run_length tau0); assumption.
+    - apply box_run_length; assumption.
     - apply B1_box_causal, HIf.
   Qed.
 End Box.
@@ -506,22 +591,48 @@ Proof.
   unfold load_rt. rewrite iso1. unfold front_grad, lin_comb, grads_rt, raise, tau_rt. simpl. lra.
 Qed.
 
-(** Theorem B on the example: from tau_rt (times in [0, 1]), with eps = 7/20
-    (every kappa >= 7/20) and N = 3 (3 * 7/20 >= 1), a box run reaches 1
-    at the three vertices with at most 9 tents, all fronts causal. *)
-Example rt_theorem_B :
-  exists ps, ceiling_run M_rt kappa_rt 1 tau_rt ps /\
-    (forall v, (v < 3)%nat -> final_front tau_rt ps v = 1) /\ (length ps <= 9)%nat /\
-    good_run M_rt (causal_box 2 grads_rt load_rt) tau_rt ps.
+(** Theorem B on the example: from tau_rt, with delta_v = the smallest
+    kappa of v's star (7/20, 7/10, 7/10) and the counts Nv = (3, 1, 1)
+    (3 * 7/20 >= 1 - 0, 1 * 7/10 >= 1 - 1/2), a run of pitches to the
+    ceilings reaches T = 1 at the three vertices with at most 5 tents, all
+    fronts causal, and every box run from tau_rt has at most 5 tents. *)
+Definition delta_rt : vertex -> R := delta_min M_rt kappa_rt 1.
+Definition N_rt : vertex -> nat := fun v => match v with 0%nat => 3%nat | _ => 1%nat end.
+
+Lemma delta_rt_values : delta_rt 0%nat = 7/20 /\ delta_rt 1%nat = 7/10 /\ delta_rt 2%nat = 7/10.
 Proof.
-  assert (Hk : forall T x, In T (simplices M_rt) -> In x T -> 7/20 <= kappa_rt x T)
-    by (intros T x _ _; unfold kappa_rt; destruct x; lra).
-  assert (Hv : valid M_rt 1 0 tau_rt) by (intros i _; unfold tau_rt; destruct i; lra).
-  destruct (theorem_B_reaches_T 2 M_rt rt_wf grads_rt load_rt rt_sum rt_conv rt_hom r_rt
-              theta_rt kappa_rt rt_corner rt_kappa 1 0 (7/20) 3 ltac:(lra)
-              ltac:(simpl; lra) Hk tau_rt rt_inv Hv)
-    as [ps [Hc [_ [Hfin [Hlen [G _]]]]]].
-  exists ps. split; [exact Hc|]. split; [exact Hfin|]. split; [exact Hlen|exact G].
+  unfold delta_rt, delta_min, min_list, kappa_rt. simpl.
+  unfold Rmin. repeat split; repeat destruct Rle_dec; lra.
+Qed.
+
+Lemma rt_B_hyps :
+  (forall v, (v < nverts M_rt)%nat -> 0 < delta_rt v) /\
+  (forall T x, In T (simplices M_rt) -> In x T -> delta_rt x <= kappa_rt x T) /\
+  (forall v, (v < nverts M_rt)%nat -> 1 - tau_rt v <= INR (N_rt v) * delta_rt v) /\
+  valid M_rt 1 tau_rt tau_rt.
+Proof.
+  destruct delta_rt_values as [D0 [D1 D2]].
+  split; [|split; [|split]].
+  - intros v Hv. simpl in Hv. destruct v as [|[|[|v]]]; [lra|lra|lra|lia].
+  - intros T x HT Hx. apply delta_min_le; assumption.
+  - intros v Hv. simpl in Hv. destruct v as [|[|[|v]]]; unfold tau_rt, N_rt; simpl;
+      [rewrite D0|rewrite D1|rewrite D2|lia]; lra.
+  - intros v _. unfold tau_rt. destruct v; lra.
+Qed.
+
+Example rt_theorem_B :
+  (exists ps, ceiling_run M_rt kappa_rt 1 tau_rt ps /\
+     (forall v, (v < 3)%nat -> final_front tau_rt ps v = 1) /\ (length ps <= 5)%nat /\
+     good_run M_rt (causal_box 2 grads_rt load_rt) tau_rt ps) /\
+  (forall ps, box_run M_rt kappa_rt 1 delta_rt tau_rt ps -> (length ps <= 5)%nat).
+Proof.
+  destruct rt_B_hyps as [Hp [Hk [HN Hv]]].
+  split.
+  - destruct (theorem_B_reaches_T 2 M_rt rt_wf grads_rt load_rt rt_sum rt_conv rt_hom r_rt
+                theta_rt kappa_rt rt_corner rt_kappa 1 tau_rt delta_rt N_rt Hp Hk HN rt_inv Hv)
+      as [ps [Hc [_ [Hfin [Hlen [G _]]]]]].
+    exists ps. split; [exact Hc|]. split; [exact Hfin|]. split; [exact Hlen|exact G].
+  - intros ps H. exact (box_run_length M_rt kappa_rt 1 tau_rt delta_rt N_rt Hp HN ps Hv H).
 Qed.
 
 (** The paper's rule stalls on the same triangle: the front (0, 0, 1) is
