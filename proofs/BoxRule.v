@@ -733,3 +733,78 @@ Proof.
     + intro H. nra.
     + intro H. nra.
 Qed.
+
+(* ------------------------------------------------------------------ *)
+(** * Example: the right triangle with two cones, one anisotropic *)
+
+(** load_T = max(|g|^2, g^T A g) with A = [[1, 1/2], [1/2, 1]] (PSD), the
+    kernel's maximum over T's distinct cones.  Corner loads under A:
+    3/4, 1, 1, 1/4, 1/4, 3 (3/4 for the whole set), so m_T = 3; theta = 1/2
+    (theta^2 m_T = 3/4 <= 1), kappa = theta r = (1/4, 1/2, 1/2). *)
+Definition A_id (a b : nat) : R := if Nat.eqb a b then 1 else 0.
+Definition A_an (a b : nat) : R := if Nat.eqb a b then 1 else 1/2.
+Definition load_an : simplex -> (nat -> R) -> R := fun _ => max_load 2 [A_id; A_an].
+Definition theta_an : simplex -> R := fun _ => 1/2.
+Definition kappa_an : vertex -> simplex -> R := fun x _ => match x with 0%nat => 1/4 | _ => 1/2 end.
+
+Lemma load_an_eq : forall x, load_an [0;1;2]%nat x =
+  Rmax (x 0%nat * x 0%nat + x 1%nat * x 1%nat)
+       (Rmax (x 0%nat * x 0%nat + x 0%nat * x 1%nat + x 1%nat * x 1%nat) 0).
+Proof.
+  intro x. unfold load_an, max_load, qform, A_id, A_an. simpl. f_equal; [ring|]. f_equal. field.
+Qed.
+
+Lemma Rmax3_le : forall a b c, a <= c -> b <= c -> 0 <= c -> Rmax a (Rmax b 0) <= c.
+Proof. intros. apply Rmax_lub; [assumption|]. apply Rmax_lub; assumption. Qed.
+
+Lemma an_psd : forall A, In A [A_id; A_an] -> psd 2 A.
+Proof.
+  intros A HA x. simpl in HA. destruct HA as [<-|[<-|[]]]; unfold qform, A_id, A_an; simpl.
+  - nra.
+  - assert (0 <= (x 0%nat + x 1%nat) * (x 0%nat + x 1%nat)) by apply Rle_0_sqr. nra.
+Qed.
+
+Lemma an_conv : forall T, In T (simplices M_rt) -> convex 2 (load_an T).
+Proof. intros. apply max_load_convex, an_psd. Qed.
+
+Lemma an_hom : forall T a x, In T (simplices M_rt) ->
+  load_an T (fun k => a * x k) = a ^ 2 * load_an T x.
+Proof. intros. apply max_load_homogeneous. Qed.
+
+Lemma an_corner : forall T Sb, In T (simplices M_rt) ->
+  (exists j, (j <= 2)%nat /\ Sb j = false) ->
+  theta_an T ^ 2 * load_an T (lin_comb 3 (grads_rt T) (corner (r_rt T) Sb)) <= 1.
+Proof.
+  intros T Sb HT _. simpl in HT. destruct HT as [<-|[]]. rewrite load_an_eq.
+  unfold lin_comb, corner, grads_rt, theta_an, r_rt. simpl.
+  assert (H : forall X, X <= 4 -> 1/2 * (1/2 * 1) * X <= 1) by (intros; lra).
+  apply H. apply Rmax3_le; destruct (Sb 0%nat), (Sb 1%nat), (Sb 2%nat); lra.
+Qed.
+
+Lemma an_kappa : forall T i, In T (simplices M_rt) -> (i <= 2)%nat ->
+  kappa_an (nth i T 0%nat) T <= theta_an T * r_rt T i.
+Proof.
+  intros T i HT Hi. simpl in HT. destruct HT as [<-|[]].
+  destruct i as [|[|[|i]]]; unfold kappa_an, theta_an, r_rt; simpl; lra || lia.
+Qed.
+
+Lemma an_inv : inv M_rt kappa_an tau_rt.
+Proof.
+  intros T HT x y Hx Hy Hxy. simpl in HT. destruct HT as [<-|[]].
+  simpl in Hx, Hy.
+  destruct Hx as [<-|[<-|[<-|[]]]]; destruct Hy as [<-|[<-|[<-|[]]]];
+    try congruence; unfold tau_rt, kappa_an; lra.
+Qed.
+
+(** B1 with the anisotropic maximum: tau_rt is causal (loads 1/2 and 3/4). *)
+Example an_B1 : front_causal M_rt (causal_box 2 grads_rt load_an) tau_rt.
+Proof.
+  exact (B1_box_causal 2 M_rt rt_wf grads_rt load_an rt_sum an_conv an_hom r_rt theta_an
+           kappa_an an_corner an_kappa tau_rt an_inv).
+Qed.
+
+Example an_load_value : load_an [0;1;2]%nat (front_grad 2 grads_rt [0;1;2]%nat tau_rt) = 3/4.
+Proof.
+  rewrite load_an_eq. unfold front_grad, lin_comb, grads_rt, tau_rt. simpl.
+  unfold Rmax. repeat destruct Rle_dec; lra.
+Qed.
