@@ -487,6 +487,25 @@ Definition kappa_rt : vertex -> simplex -> R := fun x _ => match x with 0%nat =>
 Example rt_not_acute : g_rt 1 0 * g_rt 2 0 + g_rt 1 1 * g_rt 2 1 = 0.
 Proof. simpl. ring. Qed.
 
+(** The g_rt are the barycentric gradients of the triangle: with the
+    positions x_0 = (0,0), x_1 = (1,0), x_2 = (0,1),
+    g_i . (x_j - x_0) = [i = j] - [i = 0] for j = 1, 2, so
+    sum_i t_i g_i is the gradient of the linear interpolant of t. *)
+Definition x_rt (j k : nat) : R :=
+  match j, k with
+  | S O, O => 1
+  | S (S O), S O => 1
+  | _, _ => 0
+  end.
+
+Example rt_barycentric : forall i j, (i <= 2)%nat -> (1 <= j <= 2)%nat ->
+  sumn 2 (fun k => g_rt i k * (x_rt j k - x_rt 0 k)) =
+  (if Nat.eqb i j then 1 else 0) - (if Nat.eqb i 0 then 1 else 0).
+Proof.
+  intros i j Hi Hj.
+  destruct i as [|[|[|i]]]; destruct j as [|[|[|j]]]; try lia; simpl; ring.
+Qed.
+
 Lemma iso1 : forall x, iso_load 2 1 x = x 0%nat * x 0%nat + x 1%nat * x 1%nat.
 Proof. intro x. unfold iso_load, dform. simpl. field. Qed.
 
@@ -807,4 +826,26 @@ Example an_load_value : load_an [0;1;2]%nat (front_grad 2 grads_rt [0;1;2]%nat t
 Proof.
   rewrite load_an_eq. unfold front_grad, lin_comb, grads_rt, tau_rt. simpl.
   unfold Rmax. repeat destruct Rle_dec; lra.
+Qed.
+
+(** B1 in 1D (n = 1): the hypotheses hold for the segment. *)
+Lemma sum_1d : forall T k, In T (simplices M_1d) -> (k < 1)%nat ->
+  sumn 2 (fun i => grads_1d T i k) = 0.
+Proof. intros. unfold grads_1d, g_1d. simpl. lra. Qed.
+
+Lemma conv_1d : forall T, In T (simplices M_1d) -> convex 1 (load_1d T).
+Proof. intros. apply iso_load_convex. lra. Qed.
+
+Lemma hom_1d : forall T a x, In T (simplices M_1d) ->
+  load_1d T (fun k => a * x k) = a ^ 2 * load_1d T x.
+Proof. intros. apply dform_homogeneous. Qed.
+
+Lemma kappa_1d_ok : forall T i, In T (simplices M_1d) -> (i <= 1)%nat ->
+  kappa_1d (nth i T 0%nat) T <= theta_1d T * r_1d T i.
+Proof. intros. unfold kappa_1d, theta_1d, r_1d. lra. Qed.
+
+Example B1_1d : forall tau, inv M_1d kappa_1d tau -> front_causal M_1d (causal_box 1 grads_1d load_1d) tau.
+Proof.
+  exact (B1_box_causal 1 M_1d wf_1d grads_1d load_1d sum_1d conv_1d hom_1d r_1d theta_1d
+           kappa_1d corner_1d kappa_1d_ok).
 Qed.
