@@ -170,25 +170,55 @@ Section Abstract.
     unfold Rmin in H3. destruct Rle_dec; [right; lra|left; lra].
   Qed.
 
+  Lemma pitch_in_slab : forall tau p, front_causal M causal_on tau -> in_slab tau ->
+    (p < nverts M)%nat -> legal M tau p -> tau p < T ->
+    in_slab (raise tau p (apex tau p)).
+  Proof.
+    intros tau p Hc Hv Hp Hl HT j Hj.
+    destruct (Hapex tau p Hc Hv Hp Hl HT) as [H1 [H2 _]].
+    unfold raise. destruct (Nat.eqb j p) eqn:E; [|apply Hv, Hj].
+    destruct (Hv p Hp). lra.
+  Qed.
+
+  Lemma pitch_run_invariant : forall ps tau,
+    front_causal M causal_on tau -> in_slab tau -> pitch_run tau ps ->
+    T1.run (nverts M) T eps tau (length ps) /\ good_run M causal_on tau ps /\
+    front_causal M causal_on (final_front tau ps) /\ in_slab (final_front tau ps).
+  Proof.
+    induction ps as [|[p t] ps IH]; intros tau Hc Hv Hr; simpl.
+    - split; [constructor|]. auto.
+    - destruct Hr as [Hp [Hl [HT [-> Hr]]]].
+      destruct (pitch_step tau p Hc Hv Hp Hl HT) as [Hs Hc'].
+      pose proof (pitch_in_slab tau p Hc Hv Hp Hl HT) as Hv'.
+      destruct (IH _ Hc' Hv' Hr) as [R1 [R2 [R3 R4]]].
+      split; [apply T1.run_cons with (raise tau p (apex tau p)); assumption|].
+      split; [|auto].
+      split; [exact (proj1 (Hapex tau p Hc Hv Hp Hl HT))|]. auto.
+  Qed.
+
+  (** every run is good: each apex above its base, every front causal *)
+  Theorem every_run_good : forall tau ps,
+    front_causal M causal_on tau -> in_slab tau -> pitch_run tau ps ->
+    good_run M causal_on tau ps.
+  Proof. intros tau ps Hc Hv Hr. apply (pitch_run_invariant ps tau Hc Hv Hr). Qed.
+
+  (** a run that cannot go on has covered the slab *)
+  Theorem stuck_means_done : forall tau ps,
+    front_causal M causal_on tau -> in_slab tau -> pitch_run tau ps ->
+    ~ (exists p, (p < nverts M)%nat /\ legal M (final_front tau ps) p /\
+                 final_front tau ps p < T) ->
+    forall v, (v < nverts M)%nat -> final_front tau ps v = T.
+  Proof.
+    intros tau ps Hc Hv Hr Hstuck v Hvn.
+    destruct (pitch_run_invariant ps tau Hc Hv Hr) as [_ [_ [_ Hv']]].
+    destruct (Hv' v Hvn) as [_ Hle].
+    destruct (Rlt_dec (final_front tau ps v) T) as [Hlt|Hge]; [|lra].
+    exfalso. apply Hstuck. apply legal_base_exists. exists v. auto.
+  Qed.
+
   Section WithN.
     Variable N : nat.
     Hypothesis HN : T - t0 <= INR N * eps.
-
-    Lemma pitch_run_invariant : forall ps tau,
-      front_causal M causal_on tau -> in_slab tau -> pitch_run tau ps ->
-      T1.run (nverts M) T eps tau (length ps) /\ good_run M causal_on tau ps /\
-      front_causal M causal_on (final_front tau ps) /\ in_slab (final_front tau ps).
-    Proof.
-      induction ps as [|[p t] ps IH]; intros tau Hc Hv Hr; simpl.
-      - split; [constructor|]. auto.
-      - destruct Hr as [Hp [Hl [HT [-> Hr]]]].
-        destruct (pitch_step tau p Hc Hv Hp Hl HT) as [Hs Hc'].
-        destruct (T1.step_measure _ _ _ _ N Heps HN _ _ Hv Hs) as [Hv' _].
-        destruct (IH _ Hc' Hv' Hr) as [R1 [R2 [R3 R4]]].
-        split; [apply T1.run_cons with (raise tau p (apex tau p)); assumption|].
-        split; [|auto].
-        split; [exact (proj1 (Hapex tau p Hc Hv Hp Hl HT))|]. auto.
-    Qed.
 
     (** Theorem 1, the bound: every run has at most nverts * N tents *)
     Theorem every_run_bounded : forall tau ps,
@@ -198,25 +228,6 @@ Section Abstract.
       intros tau ps Hc Hv Hr.
       apply (T1.run_length_bound (nverts M) t0 T eps N Heps HN tau); [exact Hv|].
       apply (pitch_run_invariant ps tau Hc Hv Hr).
-    Qed.
-
-    Theorem every_run_good : forall tau ps,
-      front_causal M causal_on tau -> in_slab tau -> pitch_run tau ps ->
-      good_run M causal_on tau ps.
-    Proof. intros tau ps Hc Hv Hr. apply (pitch_run_invariant ps tau Hc Hv Hr). Qed.
-
-    (** a run that cannot go on has covered the slab *)
-    Theorem stuck_means_done : forall tau ps,
-      front_causal M causal_on tau -> in_slab tau -> pitch_run tau ps ->
-      ~ (exists p, (p < nverts M)%nat /\ legal M (final_front tau ps) p /\
-                   final_front tau ps p < T) ->
-      forall v, (v < nverts M)%nat -> final_front tau ps v = T.
-    Proof.
-      intros tau ps Hc Hv Hr Hstuck v Hvn.
-      destruct (pitch_run_invariant ps tau Hc Hv Hr) as [_ [_ [_ Hv']]].
-      destruct (Hv' v Hvn) as [_ Hle].
-      destruct (Rlt_dec (final_front tau ps v) T) as [Hlt|Hge]; [|lra].
-      exfalso. apply Hstuck. apply legal_base_exists. exists v. auto.
     Qed.
 
     (** the algorithm: a lowest vertex, while it is below T *)
@@ -347,7 +358,7 @@ Section OneD.
     - exact (theorem1_terminates M 1 Hwf _ t0 T _ He _ pitch1d_contract N HN tau0 Hc Hv).
     - intros ps Hr. split.
       + exact (every_run_bounded M _ t0 T _ He _ pitch1d_contract N HN tau0 ps Hc Hv Hr).
-      + exact (every_run_good M _ t0 T _ He _ pitch1d_contract N HN tau0 ps Hc Hv Hr).
+      + exact (every_run_good M _ t0 T _ _ pitch1d_contract tau0 ps Hc Hv Hr).
   Qed.
 
   Theorem theorem1_1d_up : t0 <= T ->
