@@ -35,23 +35,35 @@
      - [path_mesh1d], [eps1d_path]: path_mesh n with x i = i is a 1D mesh,
        and with s = 1 its eps1d is 1.
 
-   2D (per triangle, then a global minimum over a LIST of triangles; see the
-   section TwoD below).
-     - [eps_tri_pos], [facet_height_eps]: for a triangle (q1, q2, p) with
-       the hypotheses of Lemma1_Validity.apex_height_min_height, the
-       per-facet apex T_e satisfies T_e - tau p >= s0 * min(a1, a2) * delta.
-     - [eps_global_pos], [eps_global_le]: for a finite list of triangles,
-       eps_global = s0 * min over the list of min(a1, a2) * delta_T is > 0 and
-       below every triangle's own bound.
-     - [lemma1_global_2d]: for a star (list of facets) all of whose facets
-       lie in the list (as triangles with the base p), a legal base, a front
-       causal along each facet for the facet's smallest constraint, and all
-       constraints >= s0: apex2 star >= tau p + min(eps_global, T - tau p)
-       and > tau p.
+   2D (per triangle, then a global minimum over a LIST of configurations;
+   section TwoD).  A configuration [tri2] is a triangle seen from one of its
+   vertices p: the facet e = (q1, q2) opposite p, and p.
+     - [tri_val_pos]: for a non-degenerate acute configuration,
+       min(a1, a2) * delta_T > 0, where a1, a2 are the weights of the foot
+       of p on e and delta_T = min(height of p over e, height of q2 over
+       q1 p) (the heights Lemma1_Validity.apex_height_min_height needs).
+     - [facet_height_eps]: with a legal base (tau p <= t1, t2), a front
+       causal along e for s (|grad phi_e| <= s) and s >= s0 > 0, the
+       per-facet apex satisfies T_e - tau p >= eps_tri = s0 * min(a1, a2) *
+       delta_T.
+     - [eps_global_pos], [eps_global_le]: for a finite list of such
+       configurations, eps_global = s0 * min over the list of
+       min(a1, a2) * delta_T (a fold) is > 0 and <= every eps_tri.
+     - [lemma1_global_2d]: for a star (list of facet2 records of
+       Lemma2_ConeSatisfaction) every facet of which, seen from p, is a
+       configuration of the list, with all constraints >= s0 (also sp at
+       the apex), a legal base and a front causal along each facet for the
+       facet's smallest constraint: apex2 star >= tau p + min(eps_global,
+       T - tau p) and apex2 star > tau p.  [lemma12_global_2d] adds Lemma 2
+       (corrected): if the old faces (e, p) are causal, every new face is
+       causal at all its vertices at the apex.
+     - [lemma1_global_2d_example]: one acute triangle (0,0) (2,0) (1,2), flat
+       front, s = 1, T = 10.
      Missing in 2D: the map from a Model.space_mesh with 2D positions to the
-     facet2 records of Lemma2_ConeSatisfaction (which facets make up the
-     star of p, in which orientation); the statement is about explicit
-     triangle lists.
+     list of configurations and to the facet2 records of star(p) (which
+     facets make up the star of p, which front times and constraints they
+     carry); the 2D statement is about explicit lists, so Theorem 1 is
+     closed in 1D only.
 
    Verdict.  1D: holds, with one eps for the whole mesh and for all fronts
    and steps, in the form "the tent rises by >= min(eps, T - tau p)"; the
@@ -355,4 +367,180 @@ Example pitch1d_path :
 Proof.
   unfold pitch1d, reach. simpl.
   unfold Rmin, Rabs. repeat (destruct Rle_dec || destruct Rcase_abs); lra.
+Qed.
+
+(* ------------------------------------------------------------------ *)
+(** * n = 2: one eps for a finite list of (facet, base) configurations *)
+
+(** A triangle of the mesh seen from one of its vertices p: the facet
+    e = (q1, q2) opposite p, and p. *)
+Record tri2 := mkTri { qx1 : R; qy1 : R; qx2 : R; qy2 : R; px : R; py : R }.
+
+Section TwoD.
+  Definition tri_det (c : tri2) : R := det (qx1 c) (qy1 c) (qx2 c) (qy2 c) (px c) (py c).
+
+  (** non-degenerate and acute (the paper's acute triangulation) *)
+  Definition tri_ok (c : tri2) : Prop :=
+    tri_det c <> 0 /\ acute (qx1 c) (qy1 c) (qx2 c) (qy2 c) (px c) (py c).
+
+  (** delta_T: a lower bound of the heights used by Lemma 1 (the height of
+      p over e and the height of q2 over the line q1 p) *)
+  Definition tri_delta (c : tri2) : R :=
+    Rmin (w (qx1 c) (qy1 c) (qx2 c) (qy2 c) (px c) (py c))
+         (height_q2 (qx1 c) (qy1 c) (qx2 c) (qy2 c) (px c) (py c)).
+
+  (** min(a1, a2) * delta_T *)
+  Definition tri_val (c : tri2) : R :=
+    Rmin (a1 (qx1 c) (qy1 c) (qx2 c) (qy2 c) (px c) (py c))
+         (a2 (qx1 c) (qy1 c) (qx2 c) (qy2 c) (px c) (py c)) * tri_delta c.
+
+  (** the per-triangle eps and the global one (a fold over the list) *)
+  Definition eps_tri (s0 : R) (c : tri2) : R := s0 * tri_val c.
+  Definition eps_global (s0 : R) (cfgs : list tri2) : R := s0 * minl 1 (map tri_val cfgs).
+
+  Lemma tri_delta_pos : forall c, tri_det c <> 0 -> 0 < tri_delta c.
+  Proof.
+    intros [x1 y1 x2 y2 xp yp] Hd. unfold tri_det in Hd. simpl in Hd.
+    unfold tri_delta. simpl. apply Rmin_glb_lt; [apply w_pos; exact Hd|].
+    unfold height_q2.
+    assert (HV : 0 < (xp - x1) ^ 2 + (yp - y1) ^ 2).
+    { destruct (Req_dec (xp - x1) 0) as [E|E].
+      - assert (yp - y1 <> 0).
+        { intro E2. apply Hd. unfold det, vx, vy. rewrite E, E2. ring. }
+        pose proof (Rsqr_pos_lt _ H). pose proof (pow2_ge_0 (xp - x1)).
+        unfold Rsqr in *. lra.
+      - pose proof (Rsqr_pos_lt _ E). pose proof (pow2_ge_0 (yp - y1)).
+        unfold Rsqr in *. lra. }
+    apply Rdiv_lt_0_compat; [apply Rabs_pos_lt; exact Hd|apply sqrt_lt_R0; exact HV].
+  Qed.
+
+  Lemma tri_val_pos : forall c, tri_ok c -> 0 < tri_val c.
+  Proof.
+    intros c [Hd Hac]. unfold tri_val.
+    destruct (foot_strictly_inside _ _ _ _ _ _ Hd Hac) as [H1 [H2 _]].
+    pose proof (tri_delta_pos c Hd).
+    apply Rmult_lt_0_compat; [apply Rmin_glb_lt; assumption|assumption].
+  Qed.
+
+  (** per facet: T_e - tau p >= eps_tri (Lemma1_Validity.apex_height_min_height
+      with delta = delta_T, and s >= s0) *)
+  Theorem facet_height_eps :
+    forall c t1 t2 taup s s0, tri_ok c -> 0 < s0 -> s0 <= s ->
+      taup <= t1 -> taup <= t2 ->
+      gradphi2 (qx1 c) (qy1 c) (qx2 c) (qy2 c) t1 t2 <= s ^ 2 ->
+      eps_tri s0 c <= T_e (qx1 c) (qy1 c) (qx2 c) (qy2 c) (px c) (py c) t1 t2 s - taup.
+  Proof.
+    intros c t1 t2 taup s s0 [Hd Hac] Hs0 Hs Hl1 Hl2 HG.
+    pose proof (tri_delta_pos c Hd) as Hdel.
+    pose proof (apex_height_min_height _ _ _ _ _ _ t1 t2 taup s Hd ltac:(lra) Hl1 Hl2
+                  (tri_delta c) Hac Hdel (Rmin_l _ _) (Rmin_r _ _) HG) as K.
+    pose proof (tri_val_pos c (conj Hd Hac)) as Hv.
+    unfold eps_tri. unfold tri_val in Hv |- *.
+    set (m := Rmin (a1 (qx1 c) (qy1 c) (qx2 c) (qy2 c) (px c) (py c))
+                   (a2 (qx1 c) (qy1 c) (qx2 c) (qy2 c) (px c) (py c))) in *.
+    assert (s0 * (m * tri_delta c) <= m * tri_delta c * s) by nra.
+    lra.
+  Qed.
+
+  Theorem eps_global_pos : forall s0 cfgs, 0 < s0 ->
+    (forall c, In c cfgs -> tri_ok c) -> 0 < eps_global s0 cfgs.
+  Proof.
+    intros s0 cfgs Hs0 Hok. unfold eps_global. apply Rmult_lt_0_compat; [exact Hs0|].
+    apply minl_pos; [lra|]. intros y Hy. apply in_map_iff in Hy.
+    destruct Hy as [c [<- Hc]]. apply tri_val_pos, Hok, Hc.
+  Qed.
+
+  Theorem eps_global_le : forall s0 cfgs c, 0 <= s0 -> In c cfgs ->
+    eps_global s0 cfgs <= eps_tri s0 c.
+  Proof.
+    intros s0 cfgs c Hs0 Hc. unfold eps_global, eps_tri.
+    apply Rmult_le_compat_l; [exact Hs0|]. apply minl_le. apply in_map. exact Hc.
+  Qed.
+
+  (** the configuration of a facet of the star of p = (xp, yp) *)
+  Definition facet_tri (xp yp : R) (e : facet2) : tri2 :=
+    mkTri (ex1 e) (ey1 e) (ex2 e) (ey2 e) xp yp.
+
+  (** the hypotheses on one facet of the star: its configuration is one of
+      the list, the constraints are >= s0, the base is legal (not above the
+      facet's ends), and the front is causal along e for the facet's
+      smallest constraint *)
+  Definition facet_hyps (cfgs : list tri2) (s0 xp yp sp taup : R) (e : facet2) : Prop :=
+    In (facet_tri xp yp e) cfgs /\ s0 <= es1 e /\ s0 <= es2 e /\
+    taup <= et1 e /\ taup <= et2 e /\
+    gradphi2 (ex1 e) (ey1 e) (ex2 e) (ey2 e) (et1 e) (et2 e) <= smin sp e ^ 2.
+
+  (** Lemma 1, 2D, one eps for all the configurations of the list: the tent
+      apex (min over the star of the per-facet apexes, capped at T) is at
+      least tau p + min(eps_global, T - tau p), and above tau p *)
+  Theorem lemma1_global_2d :
+    forall cfgs s0 xp yp sp T taup star,
+      (forall c, In c cfgs -> tri_ok c) -> 0 < s0 -> s0 <= sp -> taup < T ->
+      (forall e, In e star -> facet_hyps cfgs s0 xp yp sp taup e) ->
+      taup + Rmin (eps_global s0 cfgs) (T - taup) <= apex2 xp yp sp T star /\
+      taup < apex2 xp yp sp T star.
+  Proof.
+    intros cfgs s0 xp yp sp T taup star Hok Hs0 Hsp HT Hstar.
+    apply (tent_apex_above_base T taup (eps_global s0 cfgs) (map (Te xp yp sp) star)).
+    - apply eps_global_pos; assumption.
+    - exact HT.
+    - intros te Hte. apply in_map_iff in Hte. destruct Hte as [e [<- He]].
+      destruct (Hstar e He) as [Hc [H1 [H2 [Hl1 [Hl2 HG]]]]].
+      assert (Hsm : s0 <= smin sp e) by (unfold smin; repeat apply Rmin_glb; lra).
+      pose proof (facet_height_eps (facet_tri xp yp e) (et1 e) (et2 e) taup (smin sp e) s0
+                    (Hok _ Hc) Hs0 Hsm Hl1 Hl2 HG) as K.
+      pose proof (eps_global_le s0 cfgs _ ltac:(lra) Hc).
+      unfold Te. simpl in K. lra.
+  Qed.
+
+  (** with Lemma 2 (corrected): if moreover the old faces (e, p) are causal,
+      every new face is causal at all its vertices at the apex *)
+  Theorem lemma12_global_2d :
+    forall cfgs s0 xp yp sp T taup star,
+      (forall c, In c cfgs -> tri_ok c) -> 0 < s0 -> s0 <= sp -> taup < T ->
+      (forall e, In e star -> facet_hyps cfgs s0 xp yp sp taup e /\
+                              face_causal_all xp yp sp e taup) ->
+      taup + Rmin (eps_global s0 cfgs) (T - taup) <= apex2 xp yp sp T star /\
+      taup < apex2 xp yp sp T star /\
+      forall e, In e star -> face_causal_all xp yp sp e (apex2 xp yp sp T star).
+  Proof.
+    intros cfgs s0 xp yp sp T taup star Hok Hs0 Hsp HT Hstar.
+    destruct (lemma1_global_2d cfgs s0 xp yp sp T taup star Hok Hs0 Hsp HT
+                (fun e He => proj1 (Hstar e He))) as [A B].
+    split; [exact A|]. split; [exact B|].
+    apply (lemma2_corrected_2d xp yp sp T taup star); [lra| |lra].
+    intros e He. destruct (Hstar e He) as [[Hc [H1 [H2 [_ [_ HG]]]]] Hcaus].
+    destruct (Hok _ Hc) as [Hd _].
+    refine (conj Hd (conj _ (conj _ (conj HG Hcaus)))); lra.
+  Qed.
+End TwoD.
+
+(** Example: one acute triangle q1 = (0,0), q2 = (2,0), p = (1,2), seen
+    from p; flat front 0; s = 1 everywhere; T = 10.  The apex of the tent
+    with this one facet is >= min(eps_global, 10) > 0. *)
+Definition ex_tri : tri2 := mkTri 0 0 2 0 1 2.
+Definition ex_facet : facet2 := mkFacet2 0 0 2 0 0 0 1 1.
+
+Lemma ex_tri_ok : tri_ok ex_tri.
+Proof.
+  unfold tri_ok, tri_det, ex_tri, acute, angle_q1_acute, angle_q2_acute, angle_p_acute,
+    det, ux, uy, vx, vy; simpl. split; [lra|]. repeat split; lra.
+Qed.
+
+Example lemma1_global_2d_example :
+  0 < eps_global 1 [ex_tri] /\
+  0 + Rmin (eps_global 1 [ex_tri]) (10 - 0) <= apex2 1 2 1 10 [ex_facet] /\
+  0 < apex2 1 2 1 10 [ex_facet].
+Proof.
+  assert (Hok : forall c, In c [ex_tri] -> tri_ok c)
+    by (intros c [<-|[]]; exact ex_tri_ok).
+  split; [apply eps_global_pos; [lra|exact Hok]|].
+  apply (lemma1_global_2d [ex_tri] 1 1 2 1 10 0 [ex_facet] Hok); try lra.
+  intros e [<-|[]]. unfold facet_hyps, facet_tri, ex_facet, ex_tri.
+  cbn [ex1 ey1 ex2 ey2 et1 et2 es1 es2].
+  split; [left; reflexivity|]. split; [lra|]. split; [lra|]. split; [lra|]. split; [lra|].
+  unfold gradphi2, smin, L2, ux, uy. cbn [es1 es2].
+  assert (Rmin 1 (Rmin 1 1) = 1) as -> by (unfold Rmin; repeat destruct Rle_dec; lra).
+  replace ((0 - 0) ^ 2 / ((2 - 0) * (2 - 0) + (0 - 0) * (0 - 0))) with 0 by field.
+  lra.
 Qed.
