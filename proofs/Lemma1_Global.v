@@ -544,3 +544,271 @@ Proof.
   replace ((0 - 0) ^ 2 / ((2 - 0) * (2 - 0) + (0 - 0) * (0 - 0))) with 0 by field.
   lra.
 Qed.
+
+(* ------------------------------------------------------------------ *)
+(** * n = 2 on the mesh: positions X, Y, cone s, the pitch pitch2d *)
+
+Definition smin3 (a b c : R) : R := Rmin a (Rmin b c).
+
+Lemma smin3_cycle : forall a b c, smin3 b c a = smin3 a b c.
+Proof. intros. unfold smin3, Rmin. repeat destruct Rle_dec; lra. Qed.
+
+Lemma smin3_swap : forall a b c, smin3 a c b = smin3 a b c.
+Proof. intros. unfold smin3, Rmin. repeat destruct Rle_dec; lra. Qed.
+
+Lemma causal2_cycle : forall xa ya xb yb xc yc ta tb tc s,
+  det xa ya xb yb xc yc <> 0 ->
+  (causal2 xb yb xc yc xa ya tb tc s ta <-> causal2 xa ya xb yb xc yc ta tb s tc).
+Proof.
+  intros xa ya xb yb xc yc ta tb tc s Hd.
+  assert (Hd' : det xb yb xc yc xa ya <> 0).
+  { replace (det xb yb xc yc xa ya) with (det xa ya xb yb xc yc)
+      by (unfold det, ux, uy, vx, vy; ring). exact Hd. }
+  assert (Ex : gx xb yb xc yc xa ya tb tc ta = gx xa ya xb yb xc yc ta tb tc).
+  { unfold gx. unfold det, ux, uy, vx, vy in *. field; repeat split; assumption. }
+  assert (Ey : gy xb yb xc yc xa ya tb tc ta = gy xa ya xb yb xc yc ta tb tc).
+  { unfold gy. unfold det, ux, uy, vx, vy in *. field; repeat split; assumption. }
+  unfold causal2. rewrite Ex, Ey. tauto.
+Qed.
+
+Lemma causal2_swap : forall xa ya xb yb xc yc ta tb tc s,
+  det xa ya xb yb xc yc <> 0 ->
+  (causal2 xa ya xc yc xb yb ta tc s tb <-> causal2 xa ya xb yb xc yc ta tb s tc).
+Proof.
+  intros xa ya xb yb xc yc ta tb tc s Hd.
+  assert (Hd' : det xa ya xc yc xb yb <> 0).
+  { replace (det xa ya xc yc xb yb) with (- det xa ya xb yb xc yc)
+      by (unfold det, ux, uy, vx, vy; ring). intro E. apply Hd. lra. }
+  assert (Ex : gx xa ya xc yc xb yb ta tc tb = gx xa ya xb yb xc yc ta tb tc).
+  { unfold gx. unfold det, ux, uy, vx, vy in *. field; repeat split; assumption. }
+  assert (Ey : gy xa ya xc yc xb yb ta tc tb = gy xa ya xb yb xc yc ta tb tc).
+  { unfold gy. unfold det, ux, uy, vx, vy in *. field; repeat split; assumption. }
+  unfold causal2. rewrite Ex, Ey. tauto.
+Qed.
+
+Lemma opp3 : forall a b c p, NoDup [a; b; c] -> In p [a; b; c] ->
+  (p = a /\ opposite p [a; b; c] = [b; c]) \/
+  (p = b /\ opposite p [a; b; c] = [a; c]) \/
+  (p = c /\ opposite p [a; b; c] = [a; b]).
+Proof.
+  intros a b c p Hnd Hp.
+  assert (Hab : a <> b) by (intro E; subst; inversion Hnd; simpl in *; tauto).
+  assert (Hac : a <> c) by (intro E; subst; inversion Hnd; simpl in *; tauto).
+  assert (Hbc : b <> c) by (intro E; subst; inversion Hnd as [|? ? _ Hnd2]; inversion Hnd2; simpl in *; tauto).
+  unfold opposite. simpl.
+  destruct Hp as [<-|[<-|[<-|[]]]].
+  - left. split; [reflexivity|]. rewrite Nat.eqb_refl.
+    apply Nat.eqb_neq in Hab. apply Nat.eqb_neq in Hac.
+    rewrite Nat.eqb_sym, Hab, Nat.eqb_sym, Hac. reflexivity.
+  - right; left. split; [reflexivity|]. rewrite Nat.eqb_refl.
+    apply Nat.eqb_neq in Hab. apply Nat.eqb_neq in Hbc.
+    rewrite Hab, Nat.eqb_sym, Hbc. reflexivity.
+  - right; right. split; [reflexivity|]. rewrite Nat.eqb_refl.
+    apply Nat.eqb_neq in Hac. apply Nat.eqb_neq in Hbc.
+    rewrite Hac, Hbc. reflexivity.
+Qed.
+
+Section Mesh2D.
+  Variable M : space_mesh.
+  Variables X Y s : vertex -> R.
+  Variables s0 T : R.
+
+  Definition causal2d (tau : front) (sg : simplex) : Prop :=
+    match sg with
+    | [a; b; c] => causal2 (X a) (Y a) (X b) (Y b) (X c) (Y c) (tau a) (tau b)
+                           (smin3 (s a) (s b) (s c)) (tau c)
+    | _ => False
+    end.
+
+  Definition tri_of (p : vertex) (sg : simplex) : tri2 :=
+    match opposite p sg with
+    | [q1; q2] => mkTri (X q1) (Y q1) (X q2) (Y q2) (X p) (Y p)
+    | _ => mkTri 0 0 0 0 0 0
+    end.
+
+  Definition facet_of (tau : front) (p : vertex) (sg : simplex) : facet2 :=
+    match opposite p sg with
+    | [q1; q2] => mkFacet2 (X q1) (Y q1) (X q2) (Y q2) (tau q1) (tau q2) (s q1) (s q2)
+    | _ => mkFacet2 0 0 0 0 0 0 0 0
+    end.
+
+  Definition mesh_cfgs : list tri2 :=
+    flat_map (fun sg => map (fun p => tri_of p sg) sg) (simplices M).
+
+  Definition eps2d : R := eps_global s0 mesh_cfgs.
+
+  Definition pitch2d (tau : front) (p : vertex) : R :=
+    apex2 (X p) (Y p) (s p) T (map (facet_of tau p) (star M p)).
+
+  Definition mesh2d : Prop :=
+    well_formed 2 M /\
+    forall sg p, In sg (simplices M) -> In p sg -> tri_ok (tri_of p sg).
+
+  Lemma causal2d_local : local causal2d.
+  Proof.
+    intros tau tau' sg H Hc. destruct sg as [|a [|b [|c [|d r]]]]; simpl in *; try contradiction.
+    rewrite <- (H a), <- (H b), <- (H c) by tauto. exact Hc.
+  Qed.
+
+  Hypothesis Hmesh : mesh2d.
+  Hypothesis Hs0 : 0 < s0.
+  Hypothesis Hs : forall v, s0 <= s v.
+
+  Lemma star_facet : forall p sg, In sg (star M p) ->
+    exists q1 q2, opposite p sg = [q1; q2] /\
+      neighbour M p q1 /\ neighbour M p q2 /\
+      tri_of p sg = mkTri (X q1) (Y q1) (X q2) (Y q2) (X p) (Y p) /\
+      (forall tau, facet_of tau p sg =
+                   mkFacet2 (X q1) (Y q1) (X q2) (Y q2) (tau q1) (tau q2) (s q1) (s q2)) /\
+      tri_ok (tri_of p sg) /\ In (tri_of p sg) mesh_cfgs /\
+      (forall tau, causal2d tau sg <->
+         causal2 (X q1) (Y q1) (X q2) (Y q2) (X p) (Y p) (tau q1) (tau q2)
+                 (smin3 (s q1) (s q2) (s p)) (tau p)).
+  Proof.
+    intros p sg Hin. apply star_In in Hin. destruct Hin as [Hin Hp].
+    destruct Hmesh as [Hwf Hok].
+    destruct (Hwf sg Hin) as [Hlen [Hnd _]].
+    assert (Hcfg : In (tri_of p sg) mesh_cfgs).
+    { unfold mesh_cfgs. apply in_flat_map. exists sg. split; [exact Hin|].
+      apply (in_map (fun q => tri_of q sg)). exact Hp. }
+    pose proof (Hok sg p Hin Hp) as Htri.
+    destruct sg as [|a [|b [|c [|d r]]]]; simpl in Hlen; try discriminate.
+    assert (Hnb : forall q, In q [a; b; c] -> q <> p -> neighbour M p q).
+    { intros q Hq Hqp. split; [auto|]. exists [a; b; c]. auto. }
+    destruct (opp3 a b c p Hnd Hp) as [[-> E]|[[-> E]|[-> E]]].
+    - exists b, c. unfold tri_of, facet_of in *. rewrite E in *.
+      assert (Hd : det (X b) (Y b) (X c) (Y c) (X a) (Y a) <> 0)
+        by (destruct Htri as [Hd _]; exact Hd).
+      assert (Hd0 : det (X a) (Y a) (X b) (Y b) (X c) (Y c) <> 0).
+      { replace (det (X a) (Y a) (X b) (Y b) (X c) (Y c))
+          with (det (X b) (Y b) (X c) (Y c) (X a) (Y a))
+          by (unfold det, ux, uy, vx, vy; ring). exact Hd. }
+      assert (Hna : NoDup [a; b; c]) by exact Hnd.
+      inversion Hnd as [|? ? Ha1 Hnd2]. inversion Hnd2 as [|? ? Hb1 _].
+      simpl in Ha1, Hb1.
+      split; [reflexivity|]. split; [apply Hnb; [simpl; tauto|intro; subst; simpl in *; tauto]|].
+      split; [apply Hnb; [simpl; tauto|intro; subst; simpl in *; tauto]|]. split; [reflexivity|].
+      split; [reflexivity|]. split; [exact Htri|]. split; [exact Hcfg|].
+      intro tau. simpl. rewrite <- (smin3_cycle (s a)).
+      symmetry. apply causal2_cycle. exact Hd0.
+    - exists a, c. unfold tri_of, facet_of in *. rewrite E in *.
+      assert (Hd : det (X a) (Y a) (X c) (Y c) (X b) (Y b) <> 0)
+        by (destruct Htri as [Hd _]; exact Hd).
+      assert (Hd0 : det (X a) (Y a) (X b) (Y b) (X c) (Y c) <> 0).
+      { replace (det (X a) (Y a) (X b) (Y b) (X c) (Y c))
+          with (- det (X a) (Y a) (X c) (Y c) (X b) (Y b))
+          by (unfold det, ux, uy, vx, vy; ring). intro E0. apply Hd. lra. }
+      inversion Hnd as [|? ? Ha1 Hnd2]. inversion Hnd2 as [|? ? Hb1 _].
+      simpl in Ha1, Hb1.
+      split; [reflexivity|]. split; [apply Hnb; [simpl; tauto|intro; subst; simpl in *; tauto]|].
+      split; [apply Hnb; [simpl; tauto|intro; subst; simpl in *; tauto]|]. split; [reflexivity|].
+      split; [reflexivity|]. split; [exact Htri|]. split; [exact Hcfg|].
+      intro tau. simpl. rewrite <- (smin3_swap (s a)).
+      symmetry. apply causal2_swap. exact Hd0.
+    - exists a, b. unfold tri_of, facet_of in *. rewrite E in *.
+      inversion Hnd as [|? ? Ha1 Hnd2]. inversion Hnd2 as [|? ? Hb1 _].
+      simpl in Ha1, Hb1.
+      split; [reflexivity|]. split; [apply Hnb; [simpl; tauto|intro; subst; simpl in *; tauto]|].
+      split; [apply Hnb; [simpl; tauto|intro; subst; simpl in *; tauto]|]. split; [reflexivity|].
+      split; [reflexivity|]. split; [exact Htri|]. split; [exact Hcfg|].
+      intro tau. simpl. tauto.
+  Qed.
+
+  Lemma mesh_cfgs_ok : forall c, In c mesh_cfgs -> tri_ok c.
+  Proof.
+    intros c Hc. unfold mesh_cfgs in Hc. apply in_flat_map in Hc.
+    destruct Hc as [sg [Hsg Hc]]. apply in_map_iff in Hc. destruct Hc as [q [<- Hq]].
+    apply (proj2 Hmesh); assumption.
+  Qed.
+
+  Theorem eps2d_pos : 0 < eps2d.
+  Proof. apply eps_global_pos; [exact Hs0|exact mesh_cfgs_ok]. Qed.
+
+  Lemma edge_causal : forall x1 y1 x2 y2 xp yp t1 t2 sv t,
+    det x1 y1 x2 y2 xp yp <> 0 -> 0 <= sv ->
+    causal2 x1 y1 x2 y2 xp yp t1 t2 sv t -> gradphi2 x1 y1 x2 y2 t1 t2 <= sv ^ 2.
+  Proof.
+    intros x1 y1 x2 y2 xp yp t1 t2 sv t Hd Hsv H.
+    apply (causal_window_2d _ _ _ _ _ _ _ _ Hd sv t Hsv) in H. tauto.
+  Qed.
+
+  Lemma smin3_pos : forall a b c, 0 <= smin3 (s a) (s b) (s c).
+  Proof.
+    intros a b c. pose proof (Hs a). pose proof (Hs b). pose proof (Hs c).
+    unfold smin3. repeat apply Rmin_glb; lra.
+  Qed.
+
+  Lemma face_causal_iff : forall q1 q2 p tau t,
+    face_causal_all (X p) (Y p) (s p)
+      (mkFacet2 (X q1) (Y q1) (X q2) (Y q2) (tau q1) (tau q2) (s q1) (s q2)) t <->
+    causal2 (X q1) (Y q1) (X q2) (Y q2) (X p) (Y p) (tau q1) (tau q2)
+            (smin3 (s q1) (s q2) (s p)) t.
+  Proof.
+    intros q1 q2 p tau t. unfold face_causal_all. cbn [ex1 ey1 ex2 ey2 et1 et2 es1 es2].
+    pose proof (Hs q1). pose proof (Hs q2). pose proof (Hs p).
+    apply causal_all_vertices; lra.
+  Qed.
+
+  (** Lemmas 1 and 2 on the 2D mesh: one eps for the mesh *)
+  Theorem lemma12_mesh_2d : forall tau p,
+    front_causal M causal2d tau -> legal M tau p -> tau p < T ->
+    tau p < pitch2d tau p /\ pitch2d tau p <= T /\
+    Rmin T (tau p + eps2d) <= pitch2d tau p /\
+    front_causal M causal2d (raise tau p (pitch2d tau p)).
+  Proof.
+    intros tau p Hc Hleg HT.
+    set (st := map (facet_of tau p) (star M p)).
+    assert (Hhyp : forall e, In e st ->
+              facet_hyps mesh_cfgs s0 (X p) (Y p) (s p) (tau p) e /\
+              face_causal_all (X p) (Y p) (s p) e (tau p)).
+    { intros e He. unfold st in He. apply in_map_iff in He. destruct He as [sg [<- Hsg]].
+      destruct (star_facet p sg Hsg)
+        as [q1 [q2 [Eo [Hn1 [Hn2 [Etri [Efac [Hok [Hcfg Hiff]]]]]]]]].
+      rewrite Efac.
+      assert (Hcs := proj1 (Hiff tau) (Hc sg (proj1 (proj1 (star_In M p sg) Hsg)))).
+      destruct Hok as [Hd _]. rewrite Etri in Hd. unfold tri_det in Hd. simpl in Hd.
+      split.
+      - unfold facet_hyps, facet_tri. cbn [ex1 ey1 ex2 ey2 et1 et2 es1 es2].
+        rewrite <- Etri. split; [exact Hcfg|]. split; [apply Hs|]. split; [apply Hs|].
+        split; [apply Hleg; exact Hn1|]. split; [apply Hleg; exact Hn2|].
+        unfold smin. cbn [es1 es2].
+        exact (edge_causal _ _ _ _ _ _ _ _ _ _ Hd (smin3_pos q1 q2 p) Hcs).
+      - apply face_causal_iff. exact Hcs. }
+    destruct (lemma12_global_2d mesh_cfgs s0 (X p) (Y p) (s p) T (tau p) st
+                mesh_cfgs_ok Hs0 (Hs p) HT Hhyp) as [A [B C]].
+    assert (Ep : pitch2d tau p = apex2 (X p) (Y p) (s p) T st) by reflexivity.
+    rewrite Ep. split; [exact B|]. split; [apply fold_Rmin_T_le|]. split.
+    - unfold eps2d. unfold Rmin in A |- *. destruct Rle_dec; destruct Rle_dec; lra.
+    - intros sg Hin. destruct (In_dec Nat.eq_dec p sg) as [Hp|Hp].
+      + assert (Hsg : In sg (star M p)) by (apply star_In; auto).
+        destruct (star_facet p sg Hsg)
+          as [q1 [q2 [Eo [Hn1 [Hn2 [Etri [Efac [Hok [Hcfg Hiff]]]]]]]]].
+        apply Hiff. rewrite raise_at.
+        rewrite (raise_other tau p _ q1) by (destruct Hn1; auto).
+        rewrite (raise_other tau p _ q2) by (destruct Hn2; auto).
+        apply (face_causal_iff q1 q2 p tau). rewrite <- Efac.
+        apply C. unfold st. apply in_map. exact Hsg.
+      + apply (causal2d_local tau); [|apply Hc, Hin].
+        intros v Hv. rewrite raise_other; [reflexivity|]. intro E. subst. contradiction.
+  Qed.
+End Mesh2D.
+
+(** Example: the one-triangle mesh (0,0) (2,0) (1,2) (acute) *)
+Definition tri1 : space_mesh := mk_mesh 3 [[0; 1; 2]%nat].
+Definition tri1_X (v : vertex) : R := match v with 0%nat => 0 | 1%nat => 2 | _ => 1 end.
+Definition tri1_Y (v : vertex) : R := match v with 2%nat => 2 | _ => 0 end.
+
+Lemma tri1_mesh2d : mesh2d tri1 tri1_X tri1_Y.
+Proof.
+  split.
+  - intros sg [<-|[]]. split; [reflexivity|]. split.
+    + repeat constructor; simpl; intuition lia.
+    + intros v Hv. simpl in Hv |- *. intuition lia.
+  - intros sg p [<-|[]] Hp. simpl in Hp.
+    destruct Hp as [<-|[<-|[<-|[]]]];
+      unfold tri_of, tri_ok, tri_det, acute, angle_q1_acute, angle_q2_acute, angle_p_acute,
+        det, ux, uy, vx, vy; simpl; split; try lra; repeat split; lra.
+Qed.
+
+Example eps2d_tri1_pos : 0 < eps2d tri1 tri1_X tri1_Y 1.
+Proof. apply (eps2d_pos tri1 tri1_X tri1_Y 1 tri1_mesh2d Rlt_0_1). Qed.
