@@ -56,7 +56,7 @@
 
 Require Import Reals Lra Lia List Arith.
 Require Import Tents.Model Tents.Lemma1_Global.
-Require Tents.Theorem1_Termination.
+Require Tents.Theorem1_Termination Tents.ApexFormula.
 Module T1 := Tents.Theorem1_Termination.
 Import ListNotations.
 Open Scope R_scope.
@@ -425,4 +425,80 @@ Proof.
   apply (NoDup_incl_length (l := [0; 1; 2]%nat)).
   - repeat constructor; simpl; intuition lia.
   - intros v Hv. apply Hin. simpl in Hv. intuition lia.
+Qed.
+
+(* ------------------------------------------------------------------ *)
+(** * Part 3: Theorem 1 in 2D, closed (acute triangle mesh, isotropic cone) *)
+
+Section TwoD.
+  Variable M : space_mesh.
+  Variables X Y s : vertex -> R.
+  Variables s0 t0 T : R.
+  Hypothesis Hmesh : mesh2d M X Y.
+  Hypothesis Hs0 : 0 < s0.
+  Hypothesis Hs : forall v, s0 <= s v.
+
+  Theorem pitch2d_contract :
+    pitch_contract M (causal2d X Y s) t0 T (eps2d M X Y s0) (pitch2d M X Y s T).
+  Proof.
+    intros tau p Hc _ _ Hl HT.
+    exact (lemma12_mesh_2d M X Y s s0 T Hmesh Hs0 Hs tau p Hc Hl HT).
+  Qed.
+
+  (** Theorem 1 in 2D: the lowest-vertex loop covers the slab within
+      nverts * N tents, every tent above its base and every front causal;
+      every run of legal pitches has at most nverts * N tents *)
+  Theorem theorem1_2d : forall N, T - t0 <= INR N * eps2d M X Y s0 ->
+    forall tau0, front_causal M (causal2d X Y s) tau0 -> in_slab M t0 T tau0 ->
+      (exists ps, pitch_run M T (pitch2d M X Y s T) tau0 ps /\
+         (length ps <= nverts M * N)%nat /\
+         (forall v, (v < nverts M)%nat -> final_front tau0 ps v = T) /\
+         good_run M (causal2d X Y s) tau0 ps) /\
+      (forall ps, pitch_run M T (pitch2d M X Y s T) tau0 ps ->
+         (length ps <= nverts M * N)%nat /\ good_run M (causal2d X Y s) tau0 ps).
+  Proof.
+    intros N HN tau0 Hc Hv.
+    pose proof (eps2d_pos M X Y s0 Hmesh Hs0) as He.
+    pose proof (proj1 Hmesh) as Hwf.
+    split.
+    - exact (theorem1_terminates M 2 Hwf _ t0 T _ He _ pitch2d_contract N HN tau0 Hc Hv).
+    - intros ps Hr. split.
+      + exact (every_run_bounded M _ t0 T _ He _ pitch2d_contract N HN tau0 ps Hc Hv Hr).
+      + exact (every_run_good M _ t0 T _ _ pitch2d_contract tau0 ps Hc Hv Hr).
+  Qed.
+
+  Theorem theorem1_2d_up : t0 <= T ->
+    forall tau0, front_causal M (causal2d X Y s) tau0 -> in_slab M t0 T tau0 ->
+      exists ps, pitch_run M T (pitch2d M X Y s T) tau0 ps /\
+        (length ps <= nverts M * Z.to_nat (up ((T - t0) / eps2d M X Y s0)))%nat /\
+        (forall v, (v < nverts M)%nat -> final_front tau0 ps v = T) /\
+        good_run M (causal2d X Y s) tau0 ps.
+  Proof.
+    intros Ht tau0 Hc Hv.
+    pose proof (eps2d_pos M X Y s0 Hmesh Hs0) as He.
+    apply (theorem1_2d _ (up_bound t0 T _ He Ht) tau0 Hc Hv).
+  Qed.
+End TwoD.
+
+(** the one-triangle mesh (0,0) (2,0) (1,2) of Lemma1_Global, s = 1,
+    slab [0, 1], flat front 0: a run of at most
+    3 * ceil(1 / eps2d) tents covers the slab *)
+Lemma tri1_flat_causal :
+  front_causal tri1 (causal2d tri1_X tri1_Y (fun _ => 1)) (fun _ => 0).
+Proof.
+  intros sg [<-|[]]. simpl. unfold ApexFormula.causal2, ApexFormula.gx, ApexFormula.gy.
+  unfold Rdiv. rewrite !Rminus_0_r, !Rmult_0_l, !Rminus_0_r.
+  replace ((0 - 0) * 0) with 0 by ring. rewrite !Rmult_0_l.
+  unfold smin3, Rmin. repeat destruct Rle_dec; lra.
+Qed.
+
+Example example_tri1 :
+  exists ps, pitch_run tri1 1 (pitch2d tri1 tri1_X tri1_Y (fun _ => 1) 1) (fun _ => 0) ps /\
+    (length ps <= 3 * Z.to_nat (up ((1 - 0) / eps2d tri1 tri1_X tri1_Y 1)))%nat /\
+    (forall v, (v < 3)%nat -> final_front (fun _ => 0) ps v = 1) /\
+    good_run tri1 (causal2d tri1_X tri1_Y (fun _ => 1)) (fun _ => 0) ps.
+Proof.
+  apply (theorem1_2d_up tri1 tri1_X tri1_Y (fun _ => 1) 1 0 1 tri1_mesh2d Rlt_0_1
+           (fun _ => Rle_refl 1) ltac:(lra) (fun _ => 0) tri1_flat_causal).
+  intros i _. lra.
 Qed.
