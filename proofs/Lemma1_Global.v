@@ -1,5 +1,6 @@
 (* Lemma1_Global.v -- Lemma 1 (Validity) of Ungor & Sheffer with ONE epsilon
-   for the whole mesh, and (in 1D) Lemma 2 for the same pitch.
+   for the whole mesh (n = 1 and n = 2), together with Lemma 2 for the same
+   pitch (the raised front is causal), on the shared model Model.v.
 
    Paper, Lemma 1: "Each mesh element has a positive volume.  There exists an
    eps > 0 such that the volume of each element in the mesh is larger than
@@ -7,11 +8,11 @@
    and says "the values a_i are determined by the initial space mesh, hence a
    global minimum over all a_i exists".
 
-   1D (complete, on the shared model Model.v).
+   1D (section OneD).
      Positions x : vertex -> R; a 1D mesh ([mesh1d]): well_formed 1 (every
      simplex a segment [a; b] of two distinct vertices < nverts) with
      x a <> x b; an isotropic, time-independent cone s : vertex -> R with
-     s v >= s0 > 0 ([Hs]); the front is causal on [a; b] when
+     s v >= s0 > 0; the front is causal on [a; b] when
      |tau a - tau b| <= min(s a, s b) |x a - x b| ([causal1d]: the
      constraint at both ends, the one the kernel checks).
      The pitch ([pitch1d], the paper's apex with the constraint of the apex
@@ -19,60 +20,80 @@
         pitch1d tau p = min(T, min over the segments of star(p), with other
                         end q, of tau q + min(s p, s q) |x p - x q|).
      eps1d = s0 * (length of the shortest segment of the mesh), a fold over
-     the mesh; it depends on the mesh and s0 only.
+     the mesh; it depends on the mesh and s0 only (not on the front, the
+     step or p).
      - [eps1d_pos]: eps1d > 0.
-     - [lemma1_global_1d]: for every front tau and every legal p with
+     - [lemma1_global_1d]: for EVERY front tau and every legal p with
        tau p < T:  tau p < pitch1d tau p <= T  and
        pitch1d tau p >= min(T, tau p + eps1d).
        (No causality of the front is needed in 1D: a facet is one point.)
-     - [tent_area_1d]: every simplex of that tent (the space-time triangle
+     - [tent_area_1d]: each simplex of that tent (the space-time triangle
        (p, tau p) (p, p') (q, tau q)) has 2 * area
-       = (p' - tau p) |x p - x q| >= min(T - tau p, eps1d) * min_seg > 0:
-       the paper's "volume larger than eps", with the cap T (see verdict).
+       = (p' - tau p) |x p - x q| >= min(T - tau p, eps1d) * min_seg > 0.
      - [lemma2_1d]: Lemma 2 in 1D: if the front is causal, the raised front
        raise tau p (pitch1d tau p) is causal (on every segment, at both
        ends, the apex's own constraint included).
-     - [path_mesh1d], [eps1d_path]: path_mesh n with x i = i is a 1D mesh,
-       and with s = 1 its eps1d is 1.
+     - [path_mesh1d], [min_seg_path], [eps1d_path], [pitch1d_path]:
+       path_mesh n with x i = i is a 1D mesh with shortest segment 1; with
+       s = 1, eps1d = 1 and on path_mesh 2 the middle vertex of the flat
+       front 0 rises to min(T, 0 + eps) = 1 for T = 1.
 
-   2D (per triangle, then a global minimum over a LIST of configurations;
-   section TwoD).  A configuration [tri2] is a triangle seen from one of its
-   vertices p: the facet e = (q1, q2) opposite p, and p.
-     - [tri_val_pos]: for a non-degenerate acute configuration,
-       min(a1, a2) * delta_T > 0, where a1, a2 are the weights of the foot
-       of p on e and delta_T = min(height of p over e, height of q2 over
-       q1 p) (the heights Lemma1_Validity.apex_height_min_height needs).
-     - [facet_height_eps]: with a legal base (tau p <= t1, t2), a front
-       causal along e for s (|grad phi_e| <= s) and s >= s0 > 0, the
-       per-facet apex satisfies T_e - tau p >= eps_tri = s0 * min(a1, a2) *
-       delta_T.
+   2D, per configuration and for a list (section TwoD).  A configuration
+   [tri2] is a triangle seen from one of its vertices p: the facet
+   e = (q1, q2) opposite p, and p.
+     - [tri_val_pos]: for a non-degenerate acute configuration
+       ([tri_ok]), min(a1, a2) * delta_T > 0, where a1, a2 are the weights
+       of the foot of p on e and delta_T = min(height of p over e, height of
+       q2 over q1 p) (the heights Lemma1_Validity.apex_height_min_height
+       needs).
+     - [facet_height_eps]: legal base (tau p <= t1, t2), front causal along
+       e for s (|grad phi_e| <= s), s >= s0 > 0 ==> T_e - tau p >= eps_tri
+       = s0 * min(a1, a2) * delta_T.
      - [eps_global_pos], [eps_global_le]: for a finite list of such
        configurations, eps_global = s0 * min over the list of
        min(a1, a2) * delta_T (a fold) is > 0 and <= every eps_tri.
-     - [lemma1_global_2d]: for a star (list of facet2 records of
-       Lemma2_ConeSatisfaction) every facet of which, seen from p, is a
-       configuration of the list, with all constraints >= s0 (also sp at
-       the apex), a legal base and a front causal along each facet for the
-       facet's smallest constraint: apex2 star >= tau p + min(eps_global,
-       T - tau p) and apex2 star > tau p.  [lemma12_global_2d] adds Lemma 2
-       (corrected): if the old faces (e, p) are causal, every new face is
-       causal at all its vertices at the apex.
-     - [lemma1_global_2d_example]: one acute triangle (0,0) (2,0) (1,2), flat
-       front, s = 1, T = 10.
-     Missing in 2D: the map from a Model.space_mesh with 2D positions to the
-     list of configurations and to the facet2 records of star(p) (which
-     facets make up the star of p, which front times and constraints they
-     carry); the 2D statement is about explicit lists, so Theorem 1 is
-     closed in 1D only.
+     - [lemma1_global_2d], [lemma12_global_2d]: for a star (facet2 records
+       of Lemma2_ConeSatisfaction) whose facets, seen from p, are
+       configurations of the list: apex2 star >= tau p + min(eps_global,
+       T - tau p) > tau p; and, with the old faces causal, every new face is
+       causal at all its vertices (Lemma 2 corrected).
+     - [lemma1_global_2d_example]: one acute triangle (0,0) (2,0) (1,2).
 
-   Verdict.  1D: holds, with one eps for the whole mesh and for all fronts
-   and steps, in the form "the tent rises by >= min(eps, T - tau p)"; the
-   cap at the slab end T (which the paper does not have; it builds an
-   unbounded mesh) makes the last tent of a vertex possibly thinner than eps,
-   so "every element has volume > eps" holds only for tents that do not
-   reach T.  Stronger than the paper in 1D: no causality of the front is
-   needed for the height bound.  2D: the global eps over a finite list of
-   acute triangles is proved; the link to the combinatorial mesh is not. *)
+   2D on the mesh (section Mesh2D).  Positions X, Y : vertex -> R, a 2D
+   mesh ([mesh2d]): well_formed 2 and every triangle, seen from each of its
+   vertices, non-degenerate and acute; cone s v >= s0 > 0 (isotropic,
+   time-independent); the front is causal on a triangle [a; b; c] when the
+   gradient of its affine interpolant has |grad|^2 <= min(s a, s b, s c)^2
+   ([causal2d]; the same for any order of the vertices, [causal2_cycle],
+   [causal2_swap]).  The pitch [pitch2d] = apex2 of Lemma2_ConeSatisfaction
+   over the facets opposite p of the triangles of star(p) (min over the star
+   of the per-facet T_e with the constraint of q1, q2 and the apex, capped
+   at T).  eps2d = eps_global over [mesh_cfgs] (all triangles of the mesh,
+   each seen from each of its vertices), delta2d = min of their delta_T.
+     - [eps2d_pos]: eps2d > 0.
+     - [lemma12_mesh_2d]: for every causal front tau and legal p with
+       tau p < T: tau p < pitch2d tau p <= T,
+       pitch2d tau p >= min(T, tau p + eps2d), and the raised front is
+       causal (Lemma 2 on the mesh).
+     - [tent_volume_2d]: each simplex of that tent has
+       6 * volume >= min(T - tau p, eps2d) * delta2d^2 > 0.
+     - [tri1_mesh2d], [eps2d_tri1_pos]: the one-triangle mesh
+       (0,0) (2,0) (1,2) is a 2D mesh.
+
+   Verdict.  Holds, n = 1 and n = 2, with one eps for the whole mesh and for
+   all fronts and steps, in the form "the tent rises by
+   >= min(eps, T - tau p)" and "each tent simplex has
+   n! * volume >= min(eps, T - tau p) * delta^n" (delta the mesh's shortest
+   segment, resp. smallest height bound).  Weakened in one point:
+   the cap at the slab end T (the paper builds an unbounded mesh) makes the
+   last tent of a vertex possibly thinner than eps, so "every element has
+   volume > eps" holds for the tents that do not reach T.  The paper's
+   sin(alpha_0) is replaced by s0 = tan(alpha_0) (larger, and still a valid
+   bound; Lemma1_Validity.sin_le_tan gives the paper's form).  Modelling
+   assumptions: the cone is isotropic and time-independent (s per vertex),
+   and in 2D the front must be causal (the paper uses it implicitly: the
+   front is the top of the previous tents).  Stronger than the paper in 1D:
+   no causality is needed for the height bound.  Not covered: n = 3. *)
 
 Require Import Reals Lra Psatz List Arith Lia.
 Require Import Tents.Model Tents.ApexFormula Tents.Lemma1_Validity
@@ -790,6 +811,46 @@ Section Mesh2D.
         apply C. unfold st. apply in_map. exact Hsg.
       + apply (causal2d_local tau); [|apply Hc, Hin].
         intros v Hv. rewrite raise_other; [reflexivity|]. intro E. subst. contradiction.
+  Qed.
+
+  (** delta of the mesh: the smallest tri_delta over its configurations *)
+  Definition delta2d : R := minl 1 (map tri_delta mesh_cfgs).
+
+  Lemma delta2d_pos : 0 < delta2d.
+  Proof.
+    unfold delta2d. apply minl_pos; [lra|]. intros y Hy. apply in_map_iff in Hy.
+    destruct Hy as [c [<- Hc]]. apply tri_delta_pos. apply (mesh_cfgs_ok c Hc).
+  Qed.
+
+  (** the paper's "volume larger than eps": every simplex of the tent,
+      (q1, tau q1) (q2, tau q2) (p, tau p) (p, p'), has
+      6 * volume >= min(T - tau p, eps2d) * delta2d^2 > 0 *)
+  Theorem tent_volume_2d : forall tau p sg,
+    front_causal M causal2d tau -> legal M tau p -> tau p < T -> In sg (star M p) ->
+    exists q1 q2, opposite p sg = [q1; q2] /\
+      0 < Rmin (T - tau p) eps2d * (delta2d * delta2d) /\
+      Rmin (T - tau p) eps2d * (delta2d * delta2d) <=
+      Rabs (tent_det (X q1) (Y q1) (X q2) (Y q2) (X p) (Y p) (tau q1) (tau q2) (tau p)
+                     (pitch2d tau p)).
+  Proof.
+    intros tau p sg Hc Hl HT Hsg.
+    destruct (lemma12_mesh_2d tau p Hc Hl HT) as [_ [_ [H3 _]]].
+    destruct (star_facet p sg Hsg)
+      as [q1 [q2 [Eo [_ [_ [Etri [_ [Hok [Hcfg _]]]]]]]]].
+    exists q1, q2. split; [exact Eo|].
+    pose proof delta2d_pos as Hd0. pose proof eps2d_pos as He.
+    assert (Hm : 0 < Rmin (T - tau p) eps2d) by (apply Rmin_glb_lt; lra).
+    split; [apply Rmult_lt_0_compat; [exact Hm|nra]|].
+    destruct Hok as [Hd _]. rewrite Etri in Hd. unfold tri_det in Hd. simpl in Hd.
+    assert (Hdel : delta2d <= tri_delta (tri_of p sg))
+      by (unfold delta2d; apply minl_le; apply in_map; exact Hcfg).
+    rewrite Etri in Hdel. unfold tri_delta in Hdel. simpl in Hdel.
+    pose proof (Rmin_l (w (X q1) (Y q1) (X q2) (Y q2) (X p) (Y p))
+                       (height_q2 (X q1) (Y q1) (X q2) (Y q2) (X p) (Y p))).
+    pose proof (Rmin_r (w (X q1) (Y q1) (X q2) (Y q2) (X p) (Y p))
+                       (height_q2 (X q1) (Y q1) (X q2) (Y q2) (X p) (Y p))).
+    apply (tent_volume_lower_bound _ _ _ _ _ _ _ _ _ Hd); try lra.
+    unfold Rmin in H3 |- *. destruct Rle_dec; destruct Rle_dec; lra.
   Qed.
 End Mesh2D.
 

@@ -47,12 +47,25 @@
    [example_path3_tight]: every run reaching T has >= 3 tents, so the
    bound 3 is attained.
 
-   Verdict: termination holds as stated (in 1D closed; for any dimension
-   given the contract of Lemmas 1 and 2).  The "k-satisfies" half is not
-   in this file: it is the good_run output, which is what the Lemma 3
-   helper's theorem takes.  The mesh is modelled as the list of pitches of
-   the run (Model.tents_of / tent_mesh); the paper's unbounded time axis is
-   replaced by the slab [t0, T] (the kernel's pitch_slab). *)
+   Part 3, 2D, closed (Section TwoD): with pitch2d and eps2d of
+   Lemma1_Global.v (acute triangle mesh, isotropic time-independent cone
+   s >= s0 > 0, front causal when the gradient on each triangle is within
+   the smallest constraint of its vertices), [pitch2d_contract] is proved
+   from lemma12_mesh_2d, and [theorem1_2d], [theorem1_2d_up] are the same
+   statements as in 1D.  [example_tri1]: the one-triangle mesh
+   (0,0) (2,0) (1,2), s = 1, slab [0, 1], flat front 0: a run of at most
+   3 * Z.to_nat (up (1 / eps2d)) tents covers the slab.
+
+   Verdict: termination holds as stated, n = 1 and n = 2 closed (no
+   abstract contract left), and for any dimension given the contract of
+   Lemmas 1 and 2.  Stronger than "terminates": the run covers the whole
+   slab (every vertex reaches T), within nverts * ceil((T - t0)/eps) tents,
+   and every run of legal pitches in any order obeys the same bound.  The
+   "k-satisfies" half is not in this file: it is the good_run output, which
+   is what the Lemma 3 helper's theorem takes.  The mesh is modelled as the
+   list of pitches of the run (Model.tents_of / tent_mesh); the paper's
+   unbounded time axis is replaced by the slab [t0, T] (the kernel's
+   pitch_slab).  Not covered: n = 3, anisotropic or time-dependent cones. *)
 
 Require Import Reals Lra Lia List Arith.
 Require Import Tents.Model Tents.Lemma1_Global.
