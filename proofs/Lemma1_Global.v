@@ -873,3 +873,85 @@ Qed.
 
 Example eps2d_tri1_pos : 0 < eps2d tri1 tri1_X tri1_Y 1.
 Proof. apply (eps2d_pos tri1 tri1_X tri1_Y 1 tri1_mesh2d Rlt_0_1). Qed.
+
+(** with s = 1 the eps of tri1 is >= 1/2 (it is 8 / (5 sqrt 5) ~ 0.72): the
+    three configurations have min(a1, a2) = 2/5, 2/5, 1/2 and
+    delta_T = 4 / sqrt 5 *)
+Lemma sqrt4 : sqrt 4 = 2.
+Proof. replace 4 with (2 * 2) by ring. apply sqrt_square. lra. Qed.
+
+Lemma sqrt5_bounds : 2 < sqrt 5 < 16 / 5.
+Proof.
+  split.
+  - rewrite <- sqrt4. apply sqrt_lt_1_alt. lra.
+  - replace (16 / 5) with (sqrt ((16 / 5) * (16 / 5))) by (apply sqrt_square; lra).
+    apply sqrt_lt_1_alt. lra.
+Qed.
+
+Lemma tri_val_ge : forall c, 2 / 5 <= Rmin (a1 (qx1 c) (qy1 c) (qx2 c) (qy2 c) (px c) (py c))
+                                           (a2 (qx1 c) (qy1 c) (qx2 c) (qy2 c) (px c) (py c)) ->
+  5 / 4 <= tri_delta c -> 1 / 2 <= tri_val c.
+Proof. intros c H1 H2. unfold tri_val. nra. Qed.
+
+Lemma cfgs_tri1 : mesh_cfgs tri1 tri1_X tri1_Y =
+  [mkTri 2 0 1 2 0 0; mkTri 0 0 1 2 2 0; mkTri 0 0 2 0 1 2].
+Proof. reflexivity. Qed.
+
+Lemma val_c1 : 1 / 2 <= tri_val (mkTri 2 0 1 2 0 0).
+Proof.
+  pose proof sqrt5_bounds as [S1 S2].
+  apply tri_val_ge; simpl.
+  - assert (E2 : a2 2 0 1 2 0 0 = 2 / 5) by (unfold a2, L2, vx, vy, ux, uy; field).
+    unfold a1. rewrite E2. unfold Rmin. destruct Rle_dec; lra.
+  - unfold tri_delta, w, height_q2, det, L2, vx, vy, ux, uy; cbn [qx1 qy1 qx2 qy2 px py].
+    replace ((1 - 2) * (0 - 0) - (2 - 0) * (0 - 2)) with 4 by ring.
+    replace ((1 - 2) * (1 - 2) + (2 - 0) * (2 - 0)) with 5 by ring.
+    replace ((0 - 2) ^ 2 + (0 - 0) ^ 2) with 4 by ring.
+    rewrite sqrt4, Rabs_pos_eq by lra.
+    assert (5 / 4 <= 4 / sqrt 5).
+    { apply Rle_trans with (4 / (16 / 5)); [replace (4 / (16 / 5)) with (5 / 4) by field; lra|].
+      unfold Rdiv. apply Rmult_le_compat_l; [lra|]. apply Rinv_le_contravar; lra. }
+    unfold Rmin. destruct Rle_dec; lra.
+Qed.
+
+Lemma val_c2 : 1 / 2 <= tri_val (mkTri 0 0 1 2 2 0).
+Proof.
+  pose proof sqrt5_bounds as [S1 S2].
+  apply tri_val_ge; simpl.
+  - assert (E2 : a2 0 0 1 2 2 0 = 2 / 5) by (unfold a2, L2, vx, vy, ux, uy; field).
+    unfold a1. rewrite E2. unfold Rmin. destruct Rle_dec; lra.
+  - unfold tri_delta, w, height_q2, det, L2, vx, vy, ux, uy; cbn [qx1 qy1 qx2 qy2 px py].
+    replace ((1 - 0) * (0 - 0) - (2 - 0) * (2 - 0)) with (- (4)) by ring.
+    replace ((1 - 0) * (1 - 0) + (2 - 0) * (2 - 0)) with 5 by ring.
+    replace ((2 - 0) ^ 2 + (0 - 0) ^ 2) with 4 by ring.
+    rewrite sqrt4, Rabs_Ropp, Rabs_pos_eq by lra.
+    assert (5 / 4 <= 4 / sqrt 5).
+    { apply Rle_trans with (4 / (16 / 5)); [replace (4 / (16 / 5)) with (5 / 4) by field; lra|].
+      unfold Rdiv. apply Rmult_le_compat_l; [lra|]. apply Rinv_le_contravar; lra. }
+    unfold Rmin. destruct Rle_dec; lra.
+Qed.
+
+Lemma val_c3 : 1 / 2 <= tri_val (mkTri 0 0 2 0 1 2).
+Proof.
+  pose proof sqrt5_bounds as [S1 S2].
+  apply tri_val_ge; simpl.
+  - assert (E2 : a2 0 0 2 0 1 2 = 1 / 2) by (unfold a2, L2, vx, vy, ux, uy; field).
+    unfold a1. rewrite E2. unfold Rmin. destruct Rle_dec; lra.
+  - unfold tri_delta, w, height_q2, det, L2, vx, vy, ux, uy; cbn [qx1 qy1 qx2 qy2 px py].
+    replace ((2 - 0) * (2 - 0) - (0 - 0) * (1 - 0)) with 4 by ring.
+    replace ((2 - 0) * (2 - 0) + (0 - 0) * (0 - 0)) with 4 by ring.
+    replace ((1 - 0) ^ 2 + (2 - 0) ^ 2) with 5 by ring.
+    rewrite sqrt4, Rabs_pos_eq by lra.
+    assert (5 / 4 <= 4 / sqrt 5).
+    { apply Rle_trans with (4 / (16 / 5)); [replace (4 / (16 / 5)) with (5 / 4) by field; lra|].
+      unfold Rdiv. apply Rmult_le_compat_l; [lra|]. apply Rinv_le_contravar; lra. }
+    replace (4 / 2) with 2 by field.
+    unfold Rmin. destruct Rle_dec; lra.
+Qed.
+
+Lemma eps2d_tri1_ge : 1 / 2 <= eps2d tri1 tri1_X tri1_Y 1.
+Proof.
+  unfold eps2d, eps_global. rewrite cfgs_tri1. simpl.
+  pose proof val_c1. pose proof val_c2. pose proof val_c3.
+  rewrite Rmult_1_l. apply Rmin_glb; [lra|]. apply Rmin_glb; lra.
+Qed.

@@ -425,20 +425,27 @@ Proof.
   exists ps. simpl in H2. auto.
 Qed.
 
+(** a run that brings the vertices 0..n-1 from below T to T has at least
+    n tents (each of them is pitched) *)
+Lemma covering_needs_n : forall n T (tau0 : front) ps,
+  (forall v, (v < n)%nat -> tau0 v < T) ->
+  (forall v, (v < n)%nat -> final_front tau0 ps v = T) -> (n <= length ps)%nat.
+Proof.
+  intros n T tau0 ps Hlow H.
+  assert (Hin : forall v, (v < n)%nat -> In v (map fst ps)).
+  { intros v Hv. apply (changed_is_pitched ps tau0). rewrite (H v Hv).
+    pose proof (Hlow v Hv). lra. }
+  replace (length ps) with (length (map fst ps)) by apply map_length.
+  rewrite <- (seq_length n 0).
+  apply (NoDup_incl_length (l := seq 0 n)); [apply seq_NoDup|].
+  intros v Hv. apply in_seq in Hv. apply Hin. lia.
+Qed.
+
 (** the bound 3 = nverts * N is attained: a run that brings all three
     vertices from 0 to 1 pitches each of them *)
 Example example_path3_tight : forall ps : list pitch,
   (forall v, (v < 3)%nat -> final_front (fun _ => 0) ps v = 1) -> (3 <= length ps)%nat.
-Proof.
-  intros ps H.
-  assert (Hin : forall v, (v < 3)%nat -> In v (map fst ps)).
-  { intros v Hv. apply (changed_is_pitched ps (fun _ => 0)). rewrite (H v Hv). lra. }
-  replace (length ps) with (length (map fst ps)) by apply map_length.
-  change 3%nat with (length [0; 1; 2]%nat).
-  apply (NoDup_incl_length (l := [0; 1; 2]%nat)).
-  - repeat constructor; simpl; intuition lia.
-  - intros v Hv. apply Hin. simpl in Hv. intuition lia.
-Qed.
+Proof. intros ps H. apply (covering_needs_n 3 1 (fun _ => 0) ps); [intros; lra|exact H]. Qed.
 
 (* ------------------------------------------------------------------ *)
 (** * Part 3: Theorem 1 in 2D, closed (acute triangle mesh, isotropic cone) *)
@@ -514,4 +521,25 @@ Proof.
   apply (theorem1_2d_up tri1 tri1_X tri1_Y (fun _ => 1) 1 0 1 tri1_mesh2d Rlt_0_1
            (fun _ => Rle_refl 1) ltac:(lra) (fun _ => 0) tri1_flat_causal).
   intros i _. lra.
+Qed.
+
+(** with the bound eps2d >= 1/2 (Lemma1_Global.eps2d_tri1_ge), N = 2: a run
+    of at most 3 * 2 = 6 tents covers the slab [0, 1]; and every covering
+    run has at least 3 *)
+Example example_tri1_N2 :
+  (exists ps, pitch_run tri1 1 (pitch2d tri1 tri1_X tri1_Y (fun _ => 1) 1) (fun _ => 0) ps /\
+    (length ps <= 6)%nat /\
+    (forall v, (v < 3)%nat -> final_front (fun _ => 0) ps v = 1) /\
+    good_run tri1 (causal2d tri1_X tri1_Y (fun _ => 1)) (fun _ => 0) ps) /\
+  (forall ps, (forall v, (v < 3)%nat -> final_front (fun _ => 0) ps v = 1) ->
+     (3 <= length ps)%nat).
+Proof.
+  split.
+  - assert (HN : 1 - 0 <= INR 2 * eps2d tri1 tri1_X tri1_Y 1)
+      by (pose proof eps2d_tri1_ge; simpl; lra).
+    destruct (theorem1_2d tri1 tri1_X tri1_Y (fun _ => 1) 1 0 1 tri1_mesh2d Rlt_0_1
+                (fun _ => Rle_refl 1) 2%nat HN (fun _ => 0) tri1_flat_causal
+                ltac:(intros i _; lra)) as [[ps [H1 [H2 [H3 H4]]]] _].
+    exists ps. simpl in H2. auto.
+  - intros ps H. apply (covering_needs_n 3 1 (fun _ => 0) ps); [intros; lra|exact H].
 Qed.
