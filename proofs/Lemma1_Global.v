@@ -77,8 +77,9 @@
        causal (Lemma 2 on the mesh).
      - [tent_volume_2d]: each simplex of that tent has
        6 * volume >= min(T - tau p, eps2d) * delta2d^2 > 0.
-     - [tri1_mesh2d], [eps2d_tri1_pos]: the one-triangle mesh
-       (0,0) (2,0) (1,2) is a 2D mesh.
+     - [tri1_mesh2d], [eps2d_tri1_pos], [eps2d_tri1_ge]: the one-triangle
+       mesh (0,0) (2,0) (1,2) is a 2D mesh; with s = 1 its eps2d is
+       >= 1/2 (its value is 8 / (5 sqrt 5) ~ 0.72).
 
    Verdict.  Holds, n = 1 and n = 2, with one eps for the whole mesh and for
    all fronts and steps, in the form "the tent rises by

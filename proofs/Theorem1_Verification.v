@@ -45,7 +45,8 @@
    [example_path3]: path_mesh 2 (3 vertices at 0, 1, 2), s = 1, T = 1,
    tau0 = 0: eps1d = 1, N = 1, a run of <= 3 tents reaches T; and
    [example_path3_tight]: every run reaching T has >= 3 tents, so the
-   bound 3 is attained.
+   bound 3 is attained ([covering_needs_n]: a covering run pitches every
+   vertex that starts below T).
 
    Part 3, 2D, closed (Section TwoD): with pitch2d and eps2d of
    Lemma1_Global.v (acute triangle mesh, isotropic time-independent cone
@@ -54,7 +55,9 @@
    from lemma12_mesh_2d, and [theorem1_2d], [theorem1_2d_up] are the same
    statements as in 1D.  [example_tri1]: the one-triangle mesh
    (0,0) (2,0) (1,2), s = 1, slab [0, 1], flat front 0: a run of at most
-   3 * Z.to_nat (up (1 / eps2d)) tents covers the slab.
+   3 * Z.to_nat (up (1 / eps2d)) tents covers the slab; [example_tri1_N2]:
+   with eps2d >= 1/2, N = 2, a covering run of <= 6 tents exists and every
+   covering run has >= 3.
 
    Verdict: termination holds as stated, n = 1 and n = 2 closed (no
    abstract contract left), and for any dimension given the contract of
