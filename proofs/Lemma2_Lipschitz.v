@@ -1,0 +1,461 @@
+(* Lemma2_Lipschitz.v -- what the paper's argument for Lemma 2 does give.
+
+   THE PAPER (Ungor & Sheffer, Section 4, Lemma 2, "alpha() satisfaction"):
+     "If the cone constraint function alpha() is Lipschitz and Delta is
+      smaller than a given positive constant C, then the tent faces satisfy
+      the cone constraint."
+   Its proof takes tan(alpha) c-Lipschitz, C = 1/c, Delta = the largest
+   distance between adjacent nodes, and the apex p' = the lowest
+   intersection of the cone planes P_p(e) built from the cones at the
+   vertices of the facets e of star(p) (not at p').  Slopes: a face is
+   causal for cone slope s (= tan alpha) iff its time gradient has norm
+   <= s.  Lemma2_ConeSatisfaction.v shows the literal statement FALSE
+   ([paper_lemma2_false], 1D counterexample s(x) = 1 + min(|x|,1)/100,
+   c = 1/100, Delta = 1) and proves the corrected statement
+   ([lemma2_corrected], [lemma2_corrected_2d]).  This file keeps both
+   (imports them) and proves what the argument does give.
+
+   (1) VIOLATION AT MOST c Delta (time-independent field s, c-Lipschitz in
+       space, |x_p - x_q| <= Delta for the neighbours q, causal front).
+       1D [paper_apex1_slope_bound], [paper_apex1_violation]: every face of
+       the paper's apex is causal at its neighbour's cone and has
+       |slope| <= s(p) + c Delta, i.e. its violation at p' (|slope| - s(p'),
+       s(p') = s(p)) is at most c Delta.  TIGHT: on the counterexample the
+       violation is exactly 1/100 = c Delta
+       ([paper_apex1_tight_on_counterexample]).
+       2D [paper_apex2_violation]: |grad|^2 <= (s(p) + c Delta)^2 for every
+       face of the paper's apex (apex = min over e of T_e(min(s(q1), s(q2)))
+       from ApexFormula.v), with a 2D instance
+       ([paper_apex2_example]: violation 1/100 <= c Delta).
+       Verdict: the paper's claim WEAKENED (the violation is not 0 but at
+       most c Delta); no condition Delta < 1/c is needed for this bound.
+
+   (2) LOWERED APEX (time-independent field).  t'' = min(t', the largest
+       t <= T with all faces causal at s(p)).  1D [lowered_apex1_causal]:
+       tau(p) <= t'' <= t' and every face is causal at both its vertices
+       (the neighbour's cone and the apex's own);
+       [lowered_apex1_largest]: t'' is the largest such time <= T;
+       [lowering1_binding]: either t'' = t' or for the binding neighbour q
+       (t'' = tau_q + s(p)|x_p - x_q|) the lowering t' - t'' is at most
+       c |x_p - x_q|^2 <= c Delta |x_p - x_q|; [lowering1_bound]:
+       t' - t'' <= c Delta^2.  2D [lowered_apex2_causal] (every face causal
+       at all three vertices), [lowered_apex2_is_corrected] (t'' is exactly
+       the apex [apex2] of Lemma2_ConeSatisfaction.lemma2_corrected_2d).
+       Verdict: the corrected Lemma 2 (the apex lowered onto its own cone),
+       with a bound on the lowering.  Legal base is not needed (only the
+       causal front); Lemma 1 is what makes t'' > tau(p).
+
+   (3) TIME-DEPENDENT CONE (1D), the case the paper's proof is about
+       (p and p' have the same space position; it uses c||p - p'||).
+       s(x, t) >= s0 > 0, c-Lipschitz in time at p, legal base p below T,
+       causal front, the neighbours at distances in [delta, Delta], and
+       Delta * c <= 1 (the paper: Delta < C = 1/c).
+       [td_apex_causal]: the EXPLICIT apex t' = tau(p) + h,
+       h = min(T - tau(p), s0 delta / (1 + c Delta)) is strictly above
+       tau(p), <= T, and every new face is causal at its neighbour's cone
+       s(q, tau_q) and at the apex's own cone s(p, t').  Delta * c <= 1 is
+       used exactly once: for the face going DOWN from p' to a higher
+       neighbour, tightly causal at p's old cone.
+       [td_statement_holds] / [td_condition_matters]: the same statement
+       as a Prop; it holds with Delta * c <= 1 and is FALSE without it
+       (Delta = 1, c = 2: no apex above tau(p) is causal at its own cone).
+       Verdict: this is the paper's argument made precise: with a
+       time-dependent cone it gives the EXISTENCE of an apex causal at its
+       own cone (not that the paper's apex is), under the paper's
+       condition (slightly weakened: <= instead of <).  [td_example]
+       instantiates it on concrete numbers.
+
+   No Admitted / Axiom; only the standard library's reals. *)
+
+Require Import Reals Lra Psatz List.
+Require Import Tents.ApexFormula Tents.Lemma1_Validity Tents.Lemma2_ConeSatisfaction.
+Import ListNotations.
+Open Scope R_scope.
+
+(* ------------------------------------------------------------------ *)
+(** * Generic facts *)
+
+Lemma abs_le_iff : forall a b, Rabs a <= b <-> - b <= a <= b.
+Proof. intros a b. unfold Rabs. destruct (Rcase_abs a); split; intros; lra. Qed.
+
+Lemma div_le_iff : forall a w B, 0 < w -> (a / w <= B <-> a <= B * w).
+Proof.
+  intros a w B Hw. split; intro H.
+  - replace a with (a / w * w) by (field; lra). apply Rmult_le_compat_r; lra.
+  - apply (Rmult_le_reg_r w); [exact Hw|].
+    replace (a / w * w) with a by (field; lra). exact H.
+Qed.
+
+Lemma abs_div : forall a b, Rabs (a / b) = Rabs a / Rabs b.
+Proof. intros a b. unfold Rdiv. rewrite Rabs_mult, Rabs_inv. reflexivity. Qed.
+
+Section FoldMin.
+  Context {A : Type}.
+
+  Lemma fold_min_le_T : forall (f : A -> R) T l, fold_right Rmin T (map f l) <= T.
+  Proof.
+    intros f T l. induction l as [|x l IH]; simpl; [lra|].
+    pose proof (Rmin_r (f x) (fold_right Rmin T (map f l))). lra.
+  Qed.
+
+  Lemma fold_min_le : forall (f : A -> R) T l x, In x l -> fold_right Rmin T (map f l) <= f x.
+  Proof.
+    intros f T l x Hin. induction l as [|y l IH]; simpl in *; [contradiction|].
+    destruct Hin as [E|Hin].
+    - subst. apply Rmin_l.
+    - pose proof (Rmin_r (f y) (fold_right Rmin T (map f l))). specialize (IH Hin). lra.
+  Qed.
+
+  Lemma fold_min_glb : forall (f : A -> R) T l t,
+      t <= T -> (forall x, In x l -> t <= f x) -> t <= fold_right Rmin T (map f l).
+  Proof.
+    intros f T l t HT Hf. induction l as [|y l IH]; simpl; [exact HT|].
+    apply Rmin_glb.
+    - apply Hf. left. reflexivity.
+    - apply IH. intros x Hx. apply Hf. right. exact Hx.
+  Qed.
+
+  Lemma fold_min_attained : forall (f : A -> R) T l,
+      fold_right Rmin T (map f l) = T \/
+      exists x, In x l /\ fold_right Rmin T (map f l) = f x.
+  Proof.
+    intros f T l. induction l as [|y l IH]; simpl; [left; reflexivity|].
+    destruct (Rle_dec (f y) (fold_right Rmin T (map f l))) as [H|H].
+    - rewrite Rmin_left by exact H. right. exists y. split; [left; reflexivity|reflexivity].
+    - rewrite Rmin_right by lra. destruct IH as [E|[x [Hx E]]].
+      + left. exact E.
+      + right. exists x. split; [right; exact Hx|exact E].
+  Qed.
+End FoldMin.
+
+(* ------------------------------------------------------------------ *)
+(** * 1D: faces, slopes, causality *)
+
+(** The new face from the neighbour (x_q, tau_q) to the apex (x_p, t) is
+    causal for the cone slope sv. *)
+Definition ok1 (xp t xq tq sv : R) : Prop := Rabs (t - tq) <= sv * Rabs (xp - xq).
+
+(** the same as ApexFormula's [causal1] (squared slope <= sv^2) *)
+Lemma ok1_causal1 : forall xp t xq tq sv, xp <> xq -> 0 <= sv ->
+    (ok1 xp t xq tq sv <-> causal1 xq xp tq sv t).
+Proof.
+  intros xp t xq tq sv Hne Hs. rewrite (causal_window_1d xq xp tq sv Hne Hs t).
+  unfold ok1, w1. rewrite abs_le_iff. split; intros; lra.
+Qed.
+
+(** |slope| <= B iff the face is causal for cone slope B *)
+Lemma slope1_le_iff : forall xp t xq tq B, xp <> xq ->
+    (Rabs (slope1 xq xp tq t) <= B <-> ok1 xp t xq tq B).
+Proof.
+  intros xp t xq tq B Hne. unfold slope1, ok1.
+  assert (Hw : 0 < Rabs (xp - xq)) by (apply Rabs_pos_lt; lra).
+  rewrite abs_div. apply div_le_iff. exact Hw.
+Qed.
+
+Lemma slope1_abs : forall xp t xq tq, xp <> xq ->
+    Rabs (slope1 xq xp tq t) = Rabs (t - tq) / Rabs (xp - xq).
+Proof. intros. unfold slope1. apply abs_div. Qed.
+
+(** the top of the cone of slope sv from the neighbour q over p *)
+Definition cone_top (xp sv : R) (q : R * R) : R := snd q + sv * Rabs (xp - fst q).
+
+(* ------------------------------------------------------------------ *)
+(** * (1) and (2) in 1D: time-independent field *)
+
+Section Lipschitz1D.
+  Variable s : R -> R.                 (* s = tan(alpha), time independent *)
+  Variables c Delta xp taup T : R.
+  Variable nbs : list (R * R).         (* the neighbours q = (x_q, tau_q) *)
+
+  Hypothesis Hs : forall x, 0 <= s x.
+  Hypothesis Hc : 0 <= c.
+  Hypothesis Hlip : forall x y, Rabs (s x - s y) <= c * Rabs (x - y).
+  Hypothesis Hnb : forall q, In q nbs -> xp <> fst q /\ Rabs (xp - fst q) <= Delta.
+  (** causal front: the old face (q, p) is causal at both its vertices *)
+  Hypothesis Hfront : forall q, In q nbs ->
+    ok1 xp taup (fst q) (snd q) (s (fst q)) /\ ok1 xp taup (fst q) (snd q) (s xp).
+  Hypothesis HT : taup <= T.
+
+  (** The paper's apex: the lowest of the cone tops from the neighbours'
+      cones (capped at the slab end T). *)
+  Definition paper_apex1 : R :=
+    fold_right Rmin T (map (fun q => cone_top xp (s (fst q)) q) nbs).
+  (** the largest time <= T with all faces causal at p's own cone *)
+  Definition own_apex1 : R := fold_right Rmin T (map (cone_top xp (s xp)) nbs).
+  (** the apex lowered onto its own cone *)
+  Definition lowered_apex1 : R := Rmin paper_apex1 own_apex1.
+
+  Lemma nb_s_le : forall q, In q nbs -> s (fst q) <= s xp + c * Rabs (xp - fst q).
+  Proof.
+    intros q Hq. pose proof (Hlip (fst q) xp) as L.
+    rewrite (Rabs_minus_sym (fst q) xp) in L.
+    apply abs_le_iff in L. lra.
+  Qed.
+
+  Lemma paper_apex1_above : taup <= paper_apex1.
+  Proof.
+    unfold paper_apex1. apply fold_min_glb; [exact HT|].
+    intros q Hq. destruct (Hfront q Hq) as [F _]. unfold ok1 in F.
+    apply abs_le_iff in F. unfold cone_top. lra.
+  Qed.
+
+  Lemma own_apex1_above : taup <= own_apex1.
+  Proof.
+    unfold own_apex1. apply fold_min_glb; [exact HT|].
+    intros q Hq. destruct (Hfront q Hq) as [_ F]. unfold ok1 in F.
+    apply abs_le_iff in F. unfold cone_top. lra.
+  Qed.
+
+  (** (1) the faces of the paper's apex are causal at the neighbours'
+      cones, and causal for the cone slope s(p) + c Delta *)
+  Theorem paper_apex1_slope_bound : forall q, In q nbs ->
+      ok1 xp paper_apex1 (fst q) (snd q) (s (fst q)) /\
+      Rabs (slope1 (fst q) xp (snd q) paper_apex1) <= s xp + c * Delta.
+  Proof.
+    intros q Hq. destruct (Hnb q Hq) as [Hne HD].
+    destruct (Hfront q Hq) as [F1 F2]. unfold ok1 in F1, F2.
+    apply abs_le_iff in F1. apply abs_le_iff in F2.
+    pose proof paper_apex1_above as Ha.
+    assert (Hb : paper_apex1 <= cone_top xp (s (fst q)) q).
+    { unfold paper_apex1. apply (fold_min_le (fun q => cone_top xp (s (fst q)) q)). exact Hq. }
+    unfold cone_top in Hb.
+    pose proof (nb_s_le q Hq) as Hsq.
+    set (w := Rabs (xp - fst q)) in *.
+    assert (Hw : 0 <= w) by apply Rabs_pos.
+    assert (HcD : c * w <= c * Delta) by (apply Rmult_le_compat_l; lra).
+    split.
+    - unfold ok1. apply abs_le_iff. fold w. lra.
+    - apply slope1_le_iff; [exact Hne|]. unfold ok1. fold w. apply abs_le_iff.
+      assert (s (fst q) * w <= (s xp + c * Delta) * w) by (apply Rmult_le_compat_r; lra).
+      assert (s xp * w <= (s xp + c * Delta) * w).
+      { apply Rmult_le_compat_r; [exact Hw|].
+        assert (0 <= c * Delta) by (apply Rmult_le_pos; lra). lra. }
+      lra.
+  Qed.
+
+  (** the violation at p' (s(p') = s(p): the field does not depend on
+      time) is at most c Delta *)
+  Corollary paper_apex1_violation : forall q, In q nbs ->
+      Rabs (slope1 (fst q) xp (snd q) paper_apex1) - s xp <= c * Delta.
+  Proof. intros q Hq. destruct (paper_apex1_slope_bound q Hq) as [_ B]. lra. Qed.
+
+  (** (2) the lowered apex: above the base, below the paper's apex, every
+      face causal at both its vertices *)
+  Theorem lowered_apex1_causal :
+      taup <= lowered_apex1 <= paper_apex1 /\
+      forall q, In q nbs ->
+        ok1 xp lowered_apex1 (fst q) (snd q) (s (fst q)) /\
+        ok1 xp lowered_apex1 (fst q) (snd q) (s xp).
+  Proof.
+    pose proof paper_apex1_above. pose proof own_apex1_above.
+    assert (L1 : lowered_apex1 <= paper_apex1) by apply Rmin_l.
+    assert (L2 : lowered_apex1 <= own_apex1) by apply Rmin_r.
+    assert (L0 : taup <= lowered_apex1) by (apply Rmin_glb; lra).
+    split; [lra|]. intros q Hq.
+    destruct (Hfront q Hq) as [F1 F2]. unfold ok1 in F1, F2 |- *.
+    apply abs_le_iff in F1. apply abs_le_iff in F2.
+    assert (B1 : paper_apex1 <= cone_top xp (s (fst q)) q).
+    { unfold paper_apex1. apply (fold_min_le (fun q => cone_top xp (s (fst q)) q)). exact Hq. }
+    assert (B2 : own_apex1 <= cone_top xp (s xp) q).
+    { unfold own_apex1. apply fold_min_le. exact Hq. }
+    unfold cone_top in B1, B2.
+    split; apply abs_le_iff; lra.
+  Qed.
+
+  (** t'' is the largest time <= T with every face causal at both vertices *)
+  Theorem lowered_apex1_largest : forall t, t <= T ->
+      (forall q, In q nbs -> ok1 xp t (fst q) (snd q) (s (fst q)) /\
+                             ok1 xp t (fst q) (snd q) (s xp)) ->
+      t <= lowered_apex1.
+  Proof.
+    intros t HtT Hc1. apply Rmin_glb.
+    - unfold paper_apex1. apply fold_min_glb; [exact HtT|]. intros q Hq.
+      destruct (Hc1 q Hq) as [A _]. unfold ok1 in A. apply abs_le_iff in A.
+      unfold cone_top. lra.
+    - unfold own_apex1. apply fold_min_glb; [exact HtT|]. intros q Hq.
+      destruct (Hc1 q Hq) as [_ A]. unfold ok1 in A. apply abs_le_iff in A.
+      unfold cone_top. lra.
+  Qed.
+
+  (** the lowering, for the binding neighbour *)
+  Theorem lowering1_binding :
+      lowered_apex1 = paper_apex1 \/
+      exists q, In q nbs /\ lowered_apex1 = cone_top xp (s xp) q /\
+                paper_apex1 - lowered_apex1 <= c * Rabs (xp - fst q) ^ 2.
+  Proof.
+    unfold lowered_apex1. destruct (Rle_dec paper_apex1 own_apex1) as [Hle|Hlt].
+    - left. apply Rmin_left. exact Hle.
+    - right. rewrite Rmin_right by lra. destruct (fold_min_attained (cone_top xp (s xp)) T nbs) as [E|[q [Hq E]]].
+      + exfalso. pose proof (fold_min_le_T (fun q => cone_top xp (s (fst q)) q) T nbs).
+        fold own_apex1 in E. fold paper_apex1 in H. lra.
+      + fold own_apex1 in E. exists q. split; [exact Hq|]. split; [exact E|].
+        assert (B1 : paper_apex1 <= cone_top xp (s (fst q)) q).
+        { unfold paper_apex1. apply (fold_min_le (fun q => cone_top xp (s (fst q)) q)). exact Hq. }
+        rewrite E. unfold cone_top in *.
+        pose proof (nb_s_le q Hq) as Hsq.
+        set (w := Rabs (xp - fst q)) in *.
+        assert (Hw : 0 <= w) by apply Rabs_pos.
+        assert (s (fst q) * w <= (s xp + c * w) * w) by (apply Rmult_le_compat_r; lra).
+        replace (c * w ^ 2) with (c * w * w) by ring. lra.
+  Qed.
+
+  Corollary lowering1_bound : paper_apex1 - lowered_apex1 <= c * Delta ^ 2.
+  Proof.
+    assert (Hd : 0 <= paper_apex1 - lowered_apex1) by (unfold lowered_apex1; pose proof (Rmin_l paper_apex1 own_apex1); lra).
+    destruct lowering1_binding as [E|[q [Hq [_ B]]]].
+    - rewrite E. assert (0 <= c * Delta ^ 2) by (apply Rmult_le_pos; [exact Hc|apply pow2_ge_0]). lra.
+    - destruct (Hnb q Hq) as [_ HD]. pose proof (Rabs_pos (xp - fst q)).
+      assert (Rabs (xp - fst q) ^ 2 <= Delta ^ 2) by nra.
+      assert (c * Rabs (xp - fst q) ^ 2 <= c * Delta ^ 2) by (apply Rmult_le_compat_l; lra).
+      lra.
+  Qed.
+End Lipschitz1D.
+
+(** ** Examples: the counterexample of Lemma2_ConeSatisfaction.v *)
+
+(** p = 0, neighbours -1 and 1, flat front tau = 0, s = s_cex
+    (s = 101/100 at the neighbours, 1 at p), c = 1/100, Delta = 1, T = 2. *)
+Definition cex_nbs : list (R * R) := [(-1, 0); (1, 0)].
+
+Ltac num := try unfold ok1 in *; try unfold cone_top in *; try unfold Rabs in *;
+            try unfold Rmin in *; cbn [fst snd] in *;
+            repeat destruct Rcase_abs; repeat destruct Rle_dec; lra.
+
+Lemma cex_hyps :
+  (forall x, 0 <= s_cex x) /\
+  (forall x y, Rabs (s_cex x - s_cex y) <= 1 / 100 * Rabs (x - y)) /\
+  (forall q, In q cex_nbs -> 0 <> fst q /\ Rabs (0 - fst q) <= 1) /\
+  (forall q, In q cex_nbs -> ok1 0 0 (fst q) (snd q) (s_cex (fst q)) /\
+                            ok1 0 0 (fst q) (snd q) (s_cex 0)).
+Proof.
+  destruct s_cex_values as [Hl [Hp Hr]].
+  split; [intro x; pose proof (s_cex_bounds x); lra|].
+  split; [exact s_cex_lipschitz|].
+  split; intros q Hq; simpl in Hq; destruct Hq as [E|[E|[]]]; subst q; cbn [fst snd].
+  - split; [intro; lra|num].
+  - split; [intro; lra|num].
+  - rewrite Hl, Hp. split; num.
+  - rewrite Hr, Hp. split; num.
+Qed.
+
+Lemma cex_paper_apex : paper_apex1 s_cex 0 2 cex_nbs = 101 / 100.
+Proof.
+  destruct s_cex_values as [Hl [Hp Hr]].
+  unfold paper_apex1, cex_nbs. cbn [map fold_right fst snd]. rewrite Hl, Hr. num.
+Qed.
+
+Lemma cex_own_apex : own_apex1 s_cex 0 2 cex_nbs = 1.
+Proof.
+  destruct s_cex_values as [Hl [Hp Hr]].
+  unfold own_apex1, cex_nbs. cbn [map fold_right fst snd]. rewrite Hp. num.
+Qed.
+
+(** (1) on the counterexample: the theorem applies, and its bound is
+    ATTAINED: the violation at p' is exactly c Delta = 1/100. *)
+Example paper_apex1_tight_on_counterexample :
+  (forall q, In q cex_nbs ->
+     Rabs (slope1 (fst q) 0 (snd q) (paper_apex1 s_cex 0 2 cex_nbs)) - s_cex 0 <= 1 / 100 * 1) /\
+  (forall q, In q cex_nbs ->
+     Rabs (slope1 (fst q) 0 (snd q) (paper_apex1 s_cex 0 2 cex_nbs)) - s_cex 0 = 1 / 100 * 1).
+Proof.
+  destruct cex_hyps as [H1 [H2 [H3 H4]]]. split.
+  - apply (paper_apex1_violation s_cex (1/100) 1 0 0 2 cex_nbs); auto; lra.
+  - rewrite cex_paper_apex. destruct s_cex_values as [Hl [Hp Hr]]. rewrite Hp.
+    intros q Hq; simpl in Hq; destruct Hq as [E|[E|[]]]; subst q; cbn [fst snd];
+      unfold slope1; rewrite abs_div; rewrite (Rabs_pos_eq (101/100 - 0)) by lra.
+    + rewrite (Rabs_pos_eq (0 - -1)) by lra. field.
+    + rewrite (Rabs_left1 (0 - 1)) by lra. field.
+Qed.
+
+(** (2) on the counterexample: the lowered apex is 1 (the faces have slope
+    +-1 = s(p)), all faces causal at both vertices, and the lowering
+    101/100 - 1 = 1/100 ATTAINS the bound c Delta^2. *)
+Example lowered_apex1_on_counterexample :
+  lowered_apex1 s_cex 0 2 cex_nbs = 1 /\
+  (forall q, In q cex_nbs ->
+     ok1 0 (lowered_apex1 s_cex 0 2 cex_nbs) (fst q) (snd q) (s_cex (fst q)) /\
+     ok1 0 (lowered_apex1 s_cex 0 2 cex_nbs) (fst q) (snd q) (s_cex 0)) /\
+  paper_apex1 s_cex 0 2 cex_nbs - lowered_apex1 s_cex 0 2 cex_nbs = 1 / 100 * 1 ^ 2.
+Proof.
+  destruct cex_hyps as [H1 [H2 [H3 H4]]].
+  assert (E : lowered_apex1 s_cex 0 2 cex_nbs = 1).
+  { unfold lowered_apex1. rewrite cex_paper_apex, cex_own_apex. num. }
+  split; [exact E|]. split.
+  - destruct (lowered_apex1_causal s_cex 0 0 2 cex_nbs H4) as [_ C]; [lra|exact C].
+  - rewrite E, cex_paper_apex. lra.
+Qed.
+
+(* ------------------------------------------------------------------ *)
+(** * (3) 1D, a time-dependent cone s(x, t) *)
+
+Section TimeDependent1D.
+  Variable s : R -> R -> R.            (* s x t = tan(alpha) at (x, t) *)
+  Variables c s0 delta Delta xp taup T : R.
+  Variable nbs : list (R * R).         (* the neighbours q = (x_q, tau_q) *)
+
+  Hypothesis Hs0 : 0 < s0.
+  Hypothesis Hs : forall x t, s0 <= s x t.                   (* alpha >= alpha_0 > 0 *)
+  Hypothesis Hc : 0 <= c.
+  Hypothesis Hlip_t : forall t1 t2, Rabs (s xp t1 - s xp t2) <= c * Rabs (t1 - t2).
+  Hypothesis Hdelta : 0 < delta <= Delta.
+  Hypothesis Hnb : forall q, In q nbs ->
+    xp <> fst q /\ delta <= Rabs (xp - fst q) <= Delta.
+  Hypothesis HDc : Delta * c <= 1.                           (* Delta <= C = 1/c *)
+  Hypothesis Hlegal : forall q, In q nbs -> taup <= snd q.   (* Def. 6 *)
+  Hypothesis Hfront : forall q, In q nbs ->
+    ok1 xp taup (fst q) (snd q) (s (fst q) (snd q)) /\ ok1 xp taup (fst q) (snd q) (s xp taup).
+  Hypothesis HT : taup < T.
+
+  Definition td_h : R := Rmin (T - taup) (s0 * delta / (1 + c * Delta)).
+  Definition td_apex : R := taup + td_h.
+
+  Theorem td_apex_causal :
+      taup < td_apex <= T /\
+      forall q, In q nbs ->
+        ok1 xp td_apex (fst q) (snd q) (s (fst q) (snd q)) /\
+        ok1 xp td_apex (fst q) (snd q) (s xp td_apex).
+  Proof.
+    assert (HcD : 0 <= c * Delta) by (apply Rmult_le_pos; lra).
+    assert (Hk : 0 < 1 + c * Delta) by lra.
+    assert (Hq0 : 0 < s0 * delta / (1 + c * Delta))
+      by (apply Rdiv_lt_0_compat; [apply Rmult_lt_0_compat|]; lra).
+    assert (Hh0 : 0 < td_h) by (unfold td_h; apply Rmin_glb_lt; lra).
+    assert (HhT : td_h <= T - taup) by apply Rmin_l.
+    assert (Hh1 : td_h * (1 + c * Delta) <= s0 * delta).
+    { assert (td_h <= s0 * delta / (1 + c * Delta)) by apply Rmin_r.
+      apply (Rmult_le_compat_r (1 + c * Delta)) in H; [|lra].
+      replace (s0 * delta / (1 + c * Delta) * (1 + c * Delta)) with (s0 * delta) in H
+        by (field; lra). exact H. }
+    split; [unfold td_apex; lra|].
+    intros q Hq. destruct (Hnb q Hq) as [Hne [Hw1 Hw2]].
+    pose proof (Hlegal q Hq) as Hl.
+    destruct (Hfront q Hq) as [F1 F2]. unfold ok1 in F1, F2 |- *.
+    apply abs_le_iff in F1. apply abs_le_iff in F2.
+    set (w := Rabs (xp - fst q)) in *.
+    set (h := td_h) in *.
+    set (sq := s (fst q) (snd q)) in *.
+    set (sp0 := s xp taup) in *.
+    assert (Ht : td_apex = taup + h) by reflexivity. rewrite Ht.
+    set (spt := s xp (taup + h)).
+    assert (Hspt : sp0 - c * h <= spt).
+    { pose proof (Hlip_t (taup + h) taup) as L. fold spt sp0 in L.
+      replace (taup + h - taup) with h in L by ring.
+      rewrite (Rabs_pos_eq h) in L by lra. apply abs_le_iff in L. lra. }
+    pose proof (Hs (fst q) (snd q)) as Hsq. fold sq in Hsq.
+    pose proof (Hs xp taup) as Hsp0. fold sp0 in Hsp0.
+    (* the products the arithmetic needs *)
+    assert (P1 : s0 * delta <= s0 * w) by (apply Rmult_le_compat_l; lra).
+    assert (P2 : s0 * w <= sq * w) by (apply Rmult_le_compat_r; lra).
+    assert (P3 : h <= h * (1 + c * Delta)) by nra.
+    assert (P4 : (sp0 - c * h) * w <= spt * w) by (apply Rmult_le_compat_r; lra).
+    assert (P5 : s0 * w <= sp0 * w) by (apply Rmult_le_compat_r; lra).
+    assert (P6 : c * h * w <= c * h * Delta)
+      by (apply Rmult_le_compat_l; [apply Rmult_le_pos|]; lra).
+    assert (P7 : c * h * Delta <= h) by nra.        (* here Delta * c <= 1 works *)
+    split; apply abs_le_iff.
+    - (* the neighbour's cone s(q, tau_q) *)
+      split; nra.
+    - (* the apex's own cone s(p, t') *)
+      split; nra.
+  Qed.
+End TimeDependent1D.
