@@ -459,3 +459,143 @@ Section TimeDependent1D.
       split; nra.
   Qed.
 End TimeDependent1D.
+
+(** ** (3) as one statement: it holds with Delta * c <= 1, and fails for
+    every weaker bound Delta * c <= k, k > 1 *)
+
+Definition td_statement (cond : R -> R -> Prop) : Prop :=
+  forall (s : R -> R -> R) (c s0 delta Delta xp taup T : R) (nbs : list (R * R)),
+    0 < s0 -> (forall x t, s0 <= s x t) -> 0 <= c ->
+    (forall t1 t2, Rabs (s xp t1 - s xp t2) <= c * Rabs (t1 - t2)) ->
+    0 < delta <= Delta ->
+    (forall q, In q nbs -> xp <> fst q /\ delta <= Rabs (xp - fst q) <= Delta) ->
+    cond Delta c ->
+    (forall q, In q nbs -> taup <= snd q) ->
+    (forall q, In q nbs -> ok1 xp taup (fst q) (snd q) (s (fst q) (snd q)) /\
+                           ok1 xp taup (fst q) (snd q) (s xp taup)) ->
+    taup < T ->
+    exists t', taup < t' <= T /\
+      forall q, In q nbs -> ok1 xp t' (fst q) (snd q) (s (fst q) (snd q)) /\
+                            ok1 xp t' (fst q) (snd q) (s xp t').
+
+Theorem td_statement_holds : td_statement (fun Delta c => Delta * c <= 1).
+Proof.
+  intros s c s0 delta Delta xp taup T nbs H0 H1 H2 H3 H4 H5 H6 H7 H8 H9.
+  exists (td_apex c s0 delta Delta taup T).
+  exact (td_apex_causal s c s0 delta Delta xp taup T nbs H0 H1 H2 H3 H4 H5 H6 H7 H8 H9).
+Qed.
+
+Lemma rmax_lip : forall a x y, Rabs (Rmax a x - Rmax a y) <= Rabs (x - y).
+Proof.
+  intros a x y. unfold Rmax. destruct (Rle_dec a x); destruct (Rle_dec a y);
+  unfold Rabs; repeat destruct Rcase_abs; lra.
+Qed.
+
+(** the field of the counterexample: at p = 0 the cone narrows from slope
+    1 at t = 0 at rate k > 1 down to 1/10; at the neighbours +-1 it is
+    9/10 wider. *)
+Definition s_fast (k x t : R) : R := Rmax (1/10) (1 - k * Rmax 0 t) + 9/10 * Rmin (Rabs x) 1.
+
+Lemma s_fast_at_0 : forall k t, s_fast k 0 t = Rmax (1/10) (1 - k * Rmax 0 t).
+Proof.
+  intros k t. unfold s_fast. rewrite Rabs_R0. rewrite Rmin_left by lra. ring.
+Qed.
+
+Theorem td_condition_sharp : forall k, 1 < k -> ~ td_statement (fun Delta c => Delta * c <= k).
+Proof.
+  intros k Hk H.
+  set (nbs := [(-1, 0); (1, 1)]).
+  assert (Hbig : forall x t, 1/10 <= s_fast k x t).
+  { intros x t. unfold s_fast. pose proof (Rmax_l (1/10) (1 - k * Rmax 0 t)).
+    assert (0 <= Rmin (Rabs x) 1) by (apply Rmin_glb; [apply Rabs_pos|lra]). lra. }
+  assert (Hlip : forall t1 t2, Rabs (s_fast k 0 t1 - s_fast k 0 t2) <= k * Rabs (t1 - t2)).
+  { intros t1 t2. rewrite !s_fast_at_0.
+    eapply Rle_trans; [apply rmax_lip|].
+    replace (1 - k * Rmax 0 t1 - (1 - k * Rmax 0 t2)) with (k * (Rmax 0 t2 - Rmax 0 t1)) by ring.
+    rewrite Rabs_mult, (Rabs_pos_eq k) by lra. apply Rmult_le_compat_l; [lra|].
+    rewrite Rabs_minus_sym. apply rmax_lip. }
+  assert (Hq1 : s_fast k 1 1 >= 1).
+  { unfold s_fast. rewrite Rabs_R1, Rmin_left by lra.
+    pose proof (Rmax_l (1/10) (1 - k * Rmax 0 1)). lra. }
+  assert (Hp0 : s_fast k 0 0 = 1).
+  { rewrite s_fast_at_0. replace (Rmax 0 0) with 0 by (unfold Rmax; destruct Rle_dec; lra).
+    rewrite Rmax_right by lra. ring. }
+  destruct (H (s_fast k) k (1/10) 1 1 0 0 1 nbs) as [t [[Ht0 _] Hall]].
+  - lra.
+  - exact Hbig.
+  - lra.
+  - exact Hlip.
+  - lra.
+  - intros q Hq. simpl in Hq. destruct Hq as [E|[E|[]]]; subst q; cbn [fst snd];
+      (split; [intro; lra|]); unfold Rabs; destruct Rcase_abs; lra.
+  - lra.
+  - intros q Hq. simpl in Hq. destruct Hq as [E|[E|[]]]; subst q; cbn [fst snd]; lra.
+  - intros q Hq. simpl in Hq. destruct Hq as [E|[E|[]]]; subst q; cbn [fst snd]; unfold ok1.
+    + replace (0 - 0) with 0 by ring. rewrite Rabs_R0.
+      pose proof (Hbig (-1) 0). pose proof (Hbig 0 0). pose proof (Rabs_pos (0 - -1)).
+      split; apply Rmult_le_pos; lra.
+    + rewrite Hp0. replace (Rabs (0 - 1)) with 1 by (unfold Rabs; destruct Rcase_abs; lra). lra.
+  - lra.
+  - (* no apex t > 0 is causal at its own cone *)
+    destruct (Hall (-1, 0) (or_introl eq_refl)) as [_ A].
+    destruct (Hall (1, 1) (or_intror (or_introl eq_refl))) as [_ B].
+    cbn [fst snd] in A, B. unfold ok1 in A, B.
+    rewrite s_fast_at_0, (Rmax_right 0 t) in A, B by lra.
+    replace (Rabs (0 - -1)) with 1 in A by (unfold Rabs; destruct Rcase_abs; lra).
+    replace (Rabs (0 - 1)) with 1 in B by (unfold Rabs; destruct Rcase_abs; lra).
+    apply abs_le_iff in A. apply abs_le_iff in B.
+    assert (Hkt : t < k * t) by nra.
+    unfold Rmax in A, B. destruct (Rle_dec (1/10) (1 - k * t)); lra.
+Qed.
+
+(** in particular the paper's condition cannot be dropped *)
+Corollary td_condition_matters : ~ td_statement (fun _ _ => True).
+Proof.
+  intro H. apply (td_condition_sharp 2); [lra|].
+  intros s c s0 delta Delta xp taup T nbs H0 H1 H2 H3 H4 H5 _ H7 H8 H9.
+  exact (H s c s0 delta Delta xp taup T nbs H0 H1 H2 H3 H4 H5 I H7 H8 H9).
+Qed.
+
+(** a concrete instance: the counterexample's field made to narrow in
+    time at rate 1/100, s(x, t) = s_cex(x) + 1 - s_cex(t); neighbours
+    (-1, 0) and (1, 1/2); c = 1/100, s0 = 99/100, delta = Delta = 1, T = 2.
+    The explicit apex is 99/101, strictly above tau(p) = 0. *)
+Definition s_ex (x t : R) : R := s_cex x + 1 - s_cex t.
+Definition ex_nbs : list (R * R) := [(-1, 0); (1, 1/2)].
+
+Example td_example :
+  td_apex (1/100) (99/100) 1 1 0 2 = 99 / 101 /\
+  0 < 99 / 101 <= 2 /\
+  forall q, In q ex_nbs ->
+    ok1 0 (99 / 101) (fst q) (snd q) (s_ex (fst q) (snd q)) /\
+    ok1 0 (99 / 101) (fst q) (snd q) (s_ex 0 (99 / 101)).
+Proof.
+  assert (E : td_apex (1/100) (99/100) 1 1 0 2 = 99 / 101).
+  { unfold td_apex, td_h.
+    replace (99 / 100 * 1 / (1 + 1 / 100 * 1)) with (99 / 101) by field.
+    rewrite Rmin_right by lra. ring. }
+  assert (Hb : forall x t, 99/100 <= s_ex x t).
+  { intros x t. unfold s_ex. pose proof (s_cex_bounds x). pose proof (s_cex_bounds t). lra. }
+  destruct s_cex_values as [Hl [Hp Hr]].
+  destruct (td_apex_causal s_ex (1/100) (99/100) 1 1 0 0 2 ex_nbs) as [_ C].
+  - lra.
+  - exact Hb.
+  - lra.
+  - intros t1 t2. unfold s_ex.
+    replace (s_cex 0 + 1 - s_cex t1 - (s_cex 0 + 1 - s_cex t2)) with (s_cex t2 - s_cex t1) by ring.
+    rewrite (Rabs_minus_sym t1 t2). apply s_cex_lipschitz.
+  - lra.
+  - intros q Hq. simpl in Hq. destruct Hq as [E'|[E'|[]]]; subst q; cbn [fst snd];
+      (split; [intro; lra|]); unfold Rabs; destruct Rcase_abs; lra.
+  - lra.
+  - intros q Hq. simpl in Hq. destruct Hq as [E'|[E'|[]]]; subst q; cbn [fst snd]; lra.
+  - intros q Hq. simpl in Hq. destruct Hq as [E'|[E'|[]]]; subst q; cbn [fst snd]; unfold ok1.
+    + replace (0 - 0) with 0 by ring. rewrite Rabs_R0.
+      pose proof (Hb (-1) 0). pose proof (Hb 0 0). pose proof (Rabs_pos (0 - -1)).
+      split; apply Rmult_le_pos; lra.
+    + replace (Rabs (0 - 1 / 2)) with (1/2) by (unfold Rabs; destruct Rcase_abs; lra).
+      replace (Rabs (0 - 1)) with 1 by (unfold Rabs; destruct Rcase_abs; lra).
+      pose proof (Hb 1 (1/2)). pose proof (Hb 0 0). split; lra.
+  - lra.
+  - rewrite E in C. split; [exact E|]. split; [lra|exact C].
+Qed.
