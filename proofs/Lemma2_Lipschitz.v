@@ -599,3 +599,198 @@ Proof.
   - lra.
   - rewrite E in C. split; [exact E|]. split; [lra|exact C].
 Qed.
+
+(* ------------------------------------------------------------------ *)
+(** * (1) and (2) in 2D (time-independent field), with ApexFormula's faces *)
+
+(** shorthands for a facet e = (q1, q2) of the star of p = (xp, yp) *)
+Definition dete (xp yp : R) (e : facet2) : R := det (ex1 e) (ey1 e) (ex2 e) (ey2 e) xp yp.
+Definition c2 (xp yp : R) (e : facet2) (sv t : R) : Prop :=
+  causal2 (ex1 e) (ey1 e) (ex2 e) (ey2 e) xp yp (et1 e) (et2 e) sv t.
+Definition TE (xp yp : R) (e : facet2) (sv : R) : R :=
+  T_e (ex1 e) (ey1 e) (ex2 e) (ey2 e) xp yp (et1 e) (et2 e) sv.
+Definition G2 (e : facet2) : R := gradphi2 (ex1 e) (ey1 e) (ex2 e) (ey2 e) (et1 e) (et2 e).
+Definition dist2 (x1 y1 x2 y2 : R) : R := sqrt ((x1 - x2) ^ 2 + (y1 - y2) ^ 2).
+
+Lemma c2_mono : forall xp yp e a b t, 0 <= a <= b -> c2 xp yp e a t -> c2 xp yp e b t.
+Proof. intros xp yp e a b t Hab H. unfold c2, causal2 in *. nra. Qed.
+
+(** a face causal for the bound a at some time t0 has its top T_e(a), causal,
+    above t0, and |grad phi_e|^2 <= a^2 *)
+Lemma c2_top : forall xp yp e a t0, dete xp yp e <> 0 -> 0 <= a -> c2 xp yp e a t0 ->
+    G2 e <= a ^ 2 /\ c2 xp yp e a (TE xp yp e a) /\ t0 <= TE xp yp e a.
+Proof.
+  intros xp yp e a t0 Hd Ha H.
+  assert (HG : G2 e <= a ^ 2).
+  { unfold c2 in H. apply (causal_window_2d _ _ _ _ _ _ _ _ Hd a t0 Ha) in H. apply H. }
+  destruct (apex_is_largest_causal _ _ _ _ _ _ _ _ Hd a Ha HG) as [A B].
+  split; [exact HG|]. split; [exact A|]. apply B. exact H.
+Qed.
+
+Lemma TE_mono : forall xp yp e a b, dete xp yp e <> 0 -> 0 <= a <= b -> G2 e <= a ^ 2 ->
+    TE xp yp e a <= TE xp yp e b.
+Proof.
+  intros xp yp e a b Hd Hab HG. unfold TE, T_e.
+  pose proof (w_pos _ _ _ _ _ _ Hd).
+  assert (sqrt (a ^ 2 - G2 e) <= sqrt (b ^ 2 - G2 e)) by (apply sqrt_le_1_alt; nra).
+  unfold G2 in H0.
+  apply Rplus_le_compat_l. apply Rmult_le_compat_l; lra.
+Qed.
+
+Section Lipschitz2D.
+  Variable s : R -> R -> R.            (* s = tan(alpha) at (x, y) *)
+  Variables c Delta xp yp taup T : R.
+  Variable star : list facet2.         (* the facets e of E(p) *)
+
+  Hypothesis Hs : forall x y, 0 <= s x y.
+  Hypothesis Hc : 0 <= c.
+  Hypothesis Hlip : forall x1 y1 x2 y2, Rabs (s x1 y1 - s x2 y2) <= c * dist2 x1 y1 x2 y2.
+  Hypothesis Hstar : forall e, In e star ->
+    dete xp yp e <> 0 /\ es1 e = s (ex1 e) (ey1 e) /\ es2 e = s (ex2 e) (ey2 e) /\
+    dist2 (ex1 e) (ey1 e) xp yp <= Delta /\ dist2 (ex2 e) (ey2 e) xp yp <= Delta.
+  (** causal front: the old face (e, p) is causal at its three vertices *)
+  Hypothesis Hfront : forall e, In e star -> face_causal_all xp yp (s xp yp) e taup.
+  Hypothesis HT : taup <= T.
+
+  (** the cone at e's vertices only *)
+  Definition se (e : facet2) : R := Rmin (es1 e) (es2 e).
+  Definition paper_apex2 : R := fold_right Rmin T (map (fun e => TE xp yp e (se e)) star).
+  Definition own_apex2 : R := fold_right Rmin T (map (fun e => TE xp yp e (s xp yp)) star).
+  Definition lowered_apex2 : R := Rmin paper_apex2 own_apex2.
+
+  Lemma se_facts : forall e, In e star ->
+      0 <= se e /\ se e <= es1 e /\ se e <= es2 e /\ c2 xp yp e (se e) taup /\
+      c2 xp yp e (s xp yp) taup.
+  Proof.
+    intros e He. destruct (Hstar e He) as [_ [E1 [E2 _]]].
+    destruct (Hfront e He) as [F1 [F2 F3]].
+    pose proof (Hs (ex1 e) (ey1 e)). pose proof (Hs (ex2 e) (ey2 e)).
+    unfold se. split; [apply Rmin_glb; lra|]. split; [apply Rmin_l|]. split; [apply Rmin_r|].
+    split; [|exact F3]. unfold Rmin. destruct Rle_dec; [exact F1|exact F2].
+  Qed.
+
+  Lemma se_le : forall e, In e star -> se e <= s xp yp + c * Delta.
+  Proof.
+    intros e He. destruct (Hstar e He) as [_ [E1 [_ [D1 _]]]].
+    destruct (se_facts e He) as [_ [L _]].
+    pose proof (Hlip (ex1 e) (ey1 e) xp yp) as L1. apply abs_le_iff in L1.
+    assert (c * dist2 (ex1 e) (ey1 e) xp yp <= c * Delta) by (apply Rmult_le_compat_l; lra).
+    lra.
+  Qed.
+
+  Lemma paper_apex2_above : taup <= paper_apex2.
+  Proof.
+    unfold paper_apex2. apply fold_min_glb; [exact HT|]. intros e He.
+    destruct (se_facts e He) as [H0 [_ [_ [F _]]]].
+    destruct (Hstar e He) as [Hd _].
+    apply (c2_top xp yp e (se e) taup Hd H0 F).
+  Qed.
+
+  Lemma own_apex2_above : taup <= own_apex2.
+  Proof.
+    unfold own_apex2. apply fold_min_glb; [exact HT|]. intros e He.
+    destruct (se_facts e He) as [_ [_ [_ [_ F]]]].
+    destruct (Hstar e He) as [Hd _].
+    apply (c2_top xp yp e (s xp yp) taup Hd (Hs xp yp) F).
+  Qed.
+
+  (** (1) in 2D: every face of the paper's apex is causal at e's vertices
+      and for the cone slope s(p) + c Delta: |grad|^2 <= (s(p) + c Delta)^2 *)
+  Theorem paper_apex2_violation : forall e, In e star ->
+      c2 xp yp e (es1 e) paper_apex2 /\ c2 xp yp e (es2 e) paper_apex2 /\
+      c2 xp yp e (s xp yp + c * Delta) paper_apex2.
+  Proof.
+    intros e He. destruct (Hstar e He) as [Hd [_ [_ [D1 _]]]].
+    destruct (se_facts e He) as [H0 [L1 [L2 [F Fp]]]].
+    destruct (c2_top xp yp e (se e) taup Hd H0 F) as [_ [Ctop Hup]].
+    pose proof paper_apex2_above as Ha.
+    assert (Hb : paper_apex2 <= TE xp yp e (se e)).
+    { unfold paper_apex2. apply (fold_min_le (fun e => TE xp yp e (se e))). exact He. }
+    assert (Cse : c2 xp yp e (se e) paper_apex2).
+    { apply (causal2_convex _ _ _ _ _ _ _ _ Hd (se e) taup (TE xp yp e (se e))); auto. }
+    pose proof (se_le e He) as Hle.
+    assert (HD : 0 <= Delta) by (pose proof (sqrt_pos ((ex1 e - xp) ^ 2 + (ey1 e - yp) ^ 2)); unfold dist2 in D1; lra).
+    assert (HcD : 0 <= c * Delta) by (apply Rmult_le_pos; lra).
+    pose proof (Hs xp yp).
+    split; [apply (c2_mono xp yp e (se e)); [lra|exact Cse]|].
+    split; [apply (c2_mono xp yp e (se e)); [lra|exact Cse]|].
+    apply (causal2_convex _ _ _ _ _ _ _ _ Hd _ taup (TE xp yp e (se e))).
+    - apply (c2_mono xp yp e (s xp yp)); [lra|exact Fp].
+    - apply (c2_mono xp yp e (se e)); [lra|exact Ctop].
+    - lra.
+  Qed.
+
+  (** (2) in 2D: the lowered apex, every face causal at its three vertices *)
+  Theorem lowered_apex2_causal :
+      taup <= lowered_apex2 <= paper_apex2 /\
+      forall e, In e star -> face_causal_all xp yp (s xp yp) e lowered_apex2.
+  Proof.
+    pose proof paper_apex2_above as A1. pose proof own_apex2_above as A2.
+    assert (L1 : lowered_apex2 <= paper_apex2) by apply Rmin_l.
+    assert (L2 : lowered_apex2 <= own_apex2) by apply Rmin_r.
+    assert (L0 : taup <= lowered_apex2) by (apply Rmin_glb; lra).
+    split; [lra|]. intros e He.
+    destruct (Hstar e He) as [Hd _].
+    destruct (se_facts e He) as [H0 [B1 [B2 [F Fp]]]].
+    destruct (c2_top xp yp e (se e) taup Hd H0 F) as [_ [Ct1 _]].
+    destruct (c2_top xp yp e (s xp yp) taup Hd (Hs xp yp) Fp) as [_ [Ct2 _]].
+    assert (Hb1 : paper_apex2 <= TE xp yp e (se e)).
+    { unfold paper_apex2. apply (fold_min_le (fun e => TE xp yp e (se e))). exact He. }
+    assert (Hb2 : own_apex2 <= TE xp yp e (s xp yp)).
+    { unfold own_apex2. apply (fold_min_le (fun e => TE xp yp e (s xp yp))). exact He. }
+    assert (C1 : c2 xp yp e (se e) lowered_apex2).
+    { apply (causal2_convex _ _ _ _ _ _ _ _ Hd (se e) taup (TE xp yp e (se e))); auto; lra. }
+    assert (C2 : c2 xp yp e (s xp yp) lowered_apex2).
+    { apply (causal2_convex _ _ _ _ _ _ _ _ Hd (s xp yp) taup (TE xp yp e (s xp yp))); auto; lra. }
+    unfold face_causal_all. split; [|split].
+    - apply (c2_mono xp yp e (se e)); [lra|exact C1].
+    - apply (c2_mono xp yp e (se e)); [lra|exact C1].
+    - exact C2.
+  Qed.
+
+  (** the lowered apex IS the apex of the corrected Lemma 2
+      (Lemma2_ConeSatisfaction.lemma2_corrected_2d, with s' = s(p)) *)
+  Theorem lowered_apex2_is_corrected : lowered_apex2 = apex2 xp yp (s xp yp) T star.
+  Proof.
+    destruct lowered_apex2_causal as [[L0 L1] C].
+    assert (Hsm : forall e, In e star -> 0 <= smin (s xp yp) e /\
+                  G2 e <= smin (s xp yp) e ^ 2 /\
+                  smin (s xp yp) e <= se e /\ smin (s xp yp) e <= s xp yp).
+    { intros e He. destruct (Hstar e He) as [Hd _].
+      destruct (se_facts e He) as [H0 [B1 [B2 [F Fp]]]].
+      pose proof (Hs xp yp) as Hp.
+      assert (S0 : 0 <= smin (s xp yp) e).
+      { unfold smin. apply Rmin_glb; [lra|apply Rmin_glb; lra]. }
+      assert (S1 : smin (s xp yp) e <= se e).
+      { unfold smin, se. pose proof (Rmin_r (es2 e) (s xp yp)).
+        pose proof (Rmin_l (es2 e) (s xp yp)). pose proof (Rmin_l (es1 e) (Rmin (es2 e) (s xp yp))).
+        pose proof (Rmin_r (es1 e) (Rmin (es2 e) (s xp yp))).
+        apply Rmin_glb; lra. }
+      assert (S2 : smin (s xp yp) e <= s xp yp).
+      { unfold smin. pose proof (Rmin_r (es2 e) (s xp yp)).
+        pose proof (Rmin_r (es1 e) (Rmin (es2 e) (s xp yp))). lra. }
+      assert (Cm : c2 xp yp e (smin (s xp yp) e) taup).
+      { unfold c2, smin. apply causal_all_vertices; [lra|lra|lra|]. apply (Hfront e He). }
+      destruct (c2_top xp yp e _ taup Hd S0 Cm) as [HG _].
+      repeat split; assumption. }
+    apply Rle_antisym.
+    - apply apex2_is_largest.
+      + apply Hs.
+      + intros e He. destruct (Hstar e He) as [Hd _].
+        destruct (se_facts e He) as [H0 [B1 [B2 _]]]. destruct (Hsm e He) as [S0 [HG _]].
+        split; [exact Hd|]. split; [lra|]. split; [lra|]. exact HG.
+      + pose proof (fold_min_le_T (fun e => TE xp yp e (se e)) T star). fold paper_apex2 in H. lra.
+      + exact C.
+    - apply Rmin_glb.
+      + unfold paper_apex2. apply fold_min_glb.
+        * unfold apex2. apply fold_min_le_T.
+        * intros e He. eapply Rle_trans; [apply apex2_le_Te; exact He|].
+          destruct (Hstar e He) as [Hd _]. destruct (Hsm e He) as [S0 [HG [S1 _]]].
+          apply (TE_mono xp yp e); [exact Hd|lra|exact HG].
+      + unfold own_apex2. apply fold_min_glb.
+        * unfold apex2. apply fold_min_le_T.
+        * intros e He. eapply Rle_trans; [apply apex2_le_Te; exact He|].
+          destruct (Hstar e He) as [Hd _]. destruct (Hsm e He) as [S0 [HG [_ S2]]].
+          apply (TE_mono xp yp e); [exact Hd|lra|exact HG].
+  Qed.
+End Lipschitz2D.
