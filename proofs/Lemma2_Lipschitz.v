@@ -646,7 +646,8 @@ Section Lipschitz2D.
   Hypothesis Hc : 0 <= c.
   Hypothesis Hlip : forall x1 y1 x2 y2, Rabs (s x1 y1 - s x2 y2) <= c * dist2 x1 y1 x2 y2.
   Hypothesis Hstar : forall e, In e star ->
-    dete xp yp e <> 0 /\ es1 e = s (ex1 e) (ey1 e) /\ es2 e = s (ex2 e) (ey2 e) /\
+    dete xp yp e <> 0 /\ es1 e = s (ex1 e) (ey1 e) /\ es2 e = s (ex2 e) (ey2 e).
+  Hypothesis Hdist : forall e, In e star ->
     dist2 (ex1 e) (ey1 e) xp yp <= Delta /\ dist2 (ex2 e) (ey2 e) xp yp <= Delta.
   (** causal front: the old face (e, p) is causal at its three vertices *)
   Hypothesis Hfront : forall e, In e star -> face_causal_all xp yp (s xp yp) e taup.
@@ -662,7 +663,7 @@ Section Lipschitz2D.
       0 <= se e /\ se e <= es1 e /\ se e <= es2 e /\ c2 xp yp e (se e) taup /\
       c2 xp yp e (s xp yp) taup.
   Proof.
-    intros e He. destruct (Hstar e He) as [_ [E1 [E2 _]]].
+    intros e He. destruct (Hstar e He) as [_ [E1 E2]].
     destruct (Hfront e He) as [F1 [F2 F3]].
     pose proof (Hs (ex1 e) (ey1 e)). pose proof (Hs (ex2 e) (ey2 e)).
     unfold se. split; [apply Rmin_glb; lra|]. split; [apply Rmin_l|]. split; [apply Rmin_r|].
@@ -671,7 +672,7 @@ Section Lipschitz2D.
 
   Lemma se_le : forall e, In e star -> se e <= s xp yp + c * Delta.
   Proof.
-    intros e He. destruct (Hstar e He) as [_ [E1 [_ [D1 _]]]].
+    intros e He. destruct (Hstar e He) as [_ [E1 _]]. destruct (Hdist e He) as [D1 _].
     destruct (se_facts e He) as [_ [L _]].
     pose proof (Hlip (ex1 e) (ey1 e) xp yp) as L1. apply abs_le_iff in L1.
     assert (c * dist2 (ex1 e) (ey1 e) xp yp <= c * Delta) by (apply Rmult_le_compat_l; lra).
@@ -700,7 +701,7 @@ Section Lipschitz2D.
       c2 xp yp e (es1 e) paper_apex2 /\ c2 xp yp e (es2 e) paper_apex2 /\
       c2 xp yp e (s xp yp + c * Delta) paper_apex2.
   Proof.
-    intros e He. destruct (Hstar e He) as [Hd [_ [_ [D1 _]]]].
+    intros e He. destruct (Hstar e He) as [Hd _]. destruct (Hdist e He) as [D1 _].
     destruct (se_facts e He) as [H0 [L1 [L2 [F Fp]]]].
     destruct (c2_top xp yp e (se e) taup Hd H0 F) as [_ [Ctop Hup]].
     pose proof paper_apex2_above as Ha.
@@ -794,3 +795,113 @@ Section Lipschitz2D.
           apply (TE_mono xp yp e); [exact Hd|lra|exact HG].
   Qed.
 End Lipschitz2D.
+
+(** ** 2D examples: the counterexample lifted to 2D.
+    p = (0, 0), one facet e = (q1, q2), q1 = (1, -1), q2 = (1, 1), flat
+    front tau = 0, field s(x, y) = s_cex(x) (101/100 at q1, q2; 1 at p),
+    c = 1/100, Delta = sqrt 2 (= |p - q1| = |p - q2|), T = 2.
+    (Any star is a list of facets; one facet shows the face computation.) *)
+Definition e_ex : facet2 := mkFacet2 1 (-1) 1 1 0 0 (101/100) (101/100).
+Definition s2_ex (x y : R) : R := s_cex x.
+
+Lemma e_ex_det : dete 0 0 e_ex = 2.
+Proof. unfold dete, e_ex, det, ux, uy, vx, vy. cbn [ex1 ey1 ex2 ey2]. ring. Qed.
+
+(** the face gradient of (e, p') with p' = (0, 0, t) is (-t, 0) *)
+Lemma e_ex_grad : forall t, gx 1 (-1) 1 1 0 0 0 0 t = - t /\ gy 1 (-1) 1 1 0 0 0 0 t = 0.
+Proof. intro t. unfold gx, gy, det, ux, uy, vx, vy. split; field. Qed.
+
+Lemma e_ex_c2 : forall sv t, c2 0 0 e_ex sv t <-> t ^ 2 <= sv ^ 2.
+Proof.
+  intros sv t. unfold c2, causal2, e_ex. cbn [ex1 ey1 ex2 ey2 et1 et2].
+  destruct (e_ex_grad t) as [E1 E2]. rewrite E1, E2.
+  replace ((- t) ^ 2 + 0 ^ 2) with (t ^ 2) by ring. tauto.
+Qed.
+
+Lemma e_ex_TE : forall sv, 0 <= sv -> TE 0 0 e_ex sv = sv.
+Proof.
+  intros sv Hsv. unfold TE, T_e, e_ex. cbn [ex1 ey1 ex2 ey2 et1 et2].
+  assert (Ew : w 1 (-1) 1 1 0 0 = 1).
+  { unfold w. replace (L2 1 (-1) 1 1) with (2 * 2) by (unfold L2, ux, uy; ring).
+    rewrite sqrt_square by lra.
+    replace (det 1 (-1) 1 1 0 0) with 2 by (unfold det, ux, uy, vx, vy; ring).
+    rewrite Rabs_pos_eq by lra. field. }
+  assert (EG : gradphi2 1 (-1) 1 1 0 0 = 0).
+  { unfold gradphi2. replace (0 - 0) with 0 by ring. unfold Rdiv. ring. }
+  assert (EF : phiF 1 (-1) 1 1 0 0 0 0 = 0) by (unfold phiF; ring).
+  rewrite Ew, EG, EF. replace (sv ^ 2 - 0) with (sv * sv) by ring.
+  rewrite sqrt_square by exact Hsv. ring.
+Qed.
+
+Lemma e_ex_hyps :
+  (forall x y, 0 <= s2_ex x y) /\
+  (forall x1 y1 x2 y2, Rabs (s2_ex x1 y1 - s2_ex x2 y2) <= 1 / 100 * dist2 x1 y1 x2 y2) /\
+  (forall e, In e [e_ex] ->
+     dete 0 0 e <> 0 /\ es1 e = s2_ex (ex1 e) (ey1 e) /\ es2 e = s2_ex (ex2 e) (ey2 e)) /\
+  (forall e, In e [e_ex] ->
+     dist2 (ex1 e) (ey1 e) 0 0 <= sqrt 2 /\ dist2 (ex2 e) (ey2 e) 0 0 <= sqrt 2) /\
+  (forall e, In e [e_ex] -> face_causal_all 0 0 (s2_ex 0 0) e 0).
+Proof.
+  destruct s_cex_values as [Hl [Hp Hr]].
+  split; [intros x y; unfold s2_ex; pose proof (s_cex_bounds x); lra|].
+  split.
+  { intros x1 y1 x2 y2. unfold s2_ex. eapply Rle_trans; [apply s_cex_lipschitz|].
+    apply Rmult_le_compat_l; [lra|]. unfold dist2.
+    rewrite <- (sqrt_pow2 (Rabs (x1 - x2))) by apply Rabs_pos.
+    rewrite pow2_abs. apply sqrt_le_1_alt.
+    pose proof (pow2_ge_0 (y1 - y2)). lra. }
+  split; [|split]; intros e He; simpl in He; destruct He as [E|[]]; subst e.
+  - split; [rewrite e_ex_det; lra|]. unfold s2_ex, e_ex. cbn [es1 es2 ex1 ex2].
+    rewrite Hr. split; reflexivity.
+  - unfold e_ex, dist2. cbn [ex1 ey1 ex2 ey2].
+    split; apply Req_le; f_equal; ring.
+  - unfold face_causal_all. fold (c2 0 0 e_ex (es1 e_ex) 0).
+    fold (c2 0 0 e_ex (es2 e_ex) 0). fold (c2 0 0 e_ex (s2_ex 0 0) 0).
+    rewrite !e_ex_c2. replace (0 ^ 2) with 0 by ring.
+    repeat split; apply pow2_ge_0.
+Qed.
+
+(** (1) in 2D: the paper's apex is 101/100, the face has |grad| = 101/100,
+    violating the apex's cone s(p') = 1 (so the paper's Lemma 2 fails in
+    2D too) by 1/100, within the bound c Delta = sqrt 2 / 100. *)
+Example paper_apex2_example :
+  paper_apex2 0 0 2 [e_ex] = 101 / 100 /\
+  gx 1 (-1) 1 1 0 0 0 0 (101/100) ^ 2 + gy 1 (-1) 1 1 0 0 0 0 (101/100) ^ 2 = (101 / 100) ^ 2 /\
+  s2_ex 0 0 ^ 2 < (101 / 100) ^ 2 /\
+  c2 0 0 e_ex (s2_ex 0 0 + 1 / 100 * sqrt 2) (paper_apex2 0 0 2 [e_ex]).
+Proof.
+  destruct e_ex_hyps as [H1 [H2 [H3 [H4 H5]]]].
+  destruct s_cex_values as [Hl [Hp Hr]].
+  assert (E : paper_apex2 0 0 2 [e_ex] = 101 / 100).
+  { unfold paper_apex2. cbn [map fold_right].
+    assert (Hse : se e_ex = 101 / 100) by (unfold se, e_ex; cbn [es1 es2]; apply Rmin_left; lra).
+    rewrite Hse, e_ex_TE by lra. apply Rmin_left. lra. }
+  split; [exact E|]. split.
+  { destruct (e_ex_grad (101/100)) as [G1 G2]. rewrite G1, G2. ring. }
+  split; [unfold s2_ex; rewrite Hp; lra|].
+  destruct (paper_apex2_violation s2_ex (1/100) (sqrt 2) 0 0 0 2 [e_ex] H1 ltac:(lra) H2 H3 H4 H5
+              ltac:(lra) e_ex (or_introl eq_refl)) as [_ [_ C]].
+  exact C.
+Qed.
+
+(** (2) in 2D: the lowered apex is 1, the face is causal at its three
+    vertices, and it is the corrected apex [apex2] of Lemma2_ConeSatisfaction. *)
+Example lowered_apex2_example :
+  lowered_apex2 s2_ex 0 0 2 [e_ex] = 1 /\
+  face_causal_all 0 0 (s2_ex 0 0) e_ex (lowered_apex2 s2_ex 0 0 2 [e_ex]) /\
+  lowered_apex2 s2_ex 0 0 2 [e_ex] = apex2 0 0 (s2_ex 0 0) 2 [e_ex].
+Proof.
+  destruct e_ex_hyps as [H1 [H2 [H3 [H4 H5]]]].
+  destruct s_cex_values as [Hl [Hp Hr]].
+  assert (E : lowered_apex2 s2_ex 0 0 2 [e_ex] = 1).
+  { unfold lowered_apex2, paper_apex2, own_apex2. cbn [map fold_right].
+    assert (Hse : se e_ex = 101 / 100) by (unfold se, e_ex; cbn [es1 es2]; apply Rmin_left; lra).
+    assert (Hsp : s2_ex 0 0 = 1) by (unfold s2_ex; exact Hp).
+    rewrite Hse, Hsp, !e_ex_TE by lra.
+    rewrite (Rmin_left (101/100) 2) by lra. rewrite (Rmin_left 1 2) by lra.
+    apply Rmin_right. lra. }
+  split; [exact E|]. split.
+  - destruct (lowered_apex2_causal s2_ex 0 0 0 2 [e_ex] H1 H3 H5 ltac:(lra)) as [_ C].
+    apply C. left. reflexivity.
+  - apply (lowered_apex2_is_corrected s2_ex 0 0 0 2 [e_ex] H1 H3 H5). lra.
+Qed.
