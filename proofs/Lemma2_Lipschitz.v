@@ -905,3 +905,122 @@ Proof.
     apply C. left. reflexivity.
   - apply (lowered_apex2_is_corrected s2_ex 0 0 0 2 [e_ex] H1 H3 H5). lra.
 Qed.
+
+(* ------------------------------------------------------------------ *)
+(** * (3) in 2D: Delta * c < 1 is NOT enough
+
+    p = (0, 0) at tau_p = 0, one facet e = (q1, q2), q1 = (12, -5) at time 0,
+    q2 = (12, 5) at time 120/13 (legal base: both >= 0), so
+    |p - q1| = |p - q2| = 13 = Delta, the height of p over e is w = 12, the
+    front along e has |grad phi_e| = 12/13, and phi_e(F) = 60/13.
+    Field s(x, y, t) = max(1/2, 1 - t/25 + |x|/25): >= 1/2 > 0, Lipschitz in
+    space-time with constant sqrt(2)/25, so Delta * c = 13 sqrt(2)/25 < 1
+    (and in time at p with 1/25: Delta * (1/25) = 13/25 < 1).  The old face
+    (e, p) has |grad| = 1 = s(p, 0): causal at all three vertices.  But NO
+    apex t > 0 is causal at its own cone s(p, t): the face gradient at
+    apex time t is (5/13 - t/12, 12/13), and
+    |grad(t)|^2 - s(p, t)^2 > 0 for every t > 0.
+    The 1D mechanism (Delta * c <= 1) fails because the front is steep
+    along e: with a tight front the face gets less steep at rate
+    sqrt(s^2 - |grad phi_e|^2)/w per unit of time, and the cone at p
+    narrows at rate c; 1D is the case |grad phi_e| = 0. *)
+
+Definition s3 (x y t : R) : R := Rmax (1/2) (1 - t / 25 + Rabs x / 25).
+
+Lemma e3_grad : forall t,
+    gx 12 (-5) 12 5 0 0 0 (120/13) t = 5/13 - t/12 /\
+    gy 12 (-5) 12 5 0 0 0 (120/13) t = 12/13.
+Proof. intro t. unfold gx, gy, det, ux, uy, vx, vy. split; field. Qed.
+
+Lemma e3_causal : forall sv t,
+    causal2 12 (-5) 12 5 0 0 0 (120/13) sv t <-> (5/13 - t/12) ^ 2 + (12/13) ^ 2 <= sv ^ 2.
+Proof.
+  intros sv t. unfold causal2. destruct (e3_grad t) as [E1 E2]. rewrite E1, E2. tauto.
+Qed.
+
+Lemma abs_sum_le_sqrt2 : forall a b d, Rabs a + Rabs b <= sqrt 2 * sqrt (a ^ 2 + b ^ 2 + d ^ 2).
+Proof.
+  intros a b d.
+  rewrite <- sqrt_mult by (try lra; pose proof (pow2_ge_0 a); pose proof (pow2_ge_0 b);
+                           pose proof (pow2_ge_0 d); lra).
+  pose proof (Rabs_pos a). pose proof (Rabs_pos b).
+  rewrite <- (sqrt_pow2 (Rabs a + Rabs b)) by lra.
+  apply sqrt_le_1_alt.
+  assert (Ea : Rabs a ^ 2 = a ^ 2) by apply pow2_abs.
+  assert (Eb : Rabs b ^ 2 = b ^ 2) by apply pow2_abs.
+  pose proof (pow2_ge_0 d). pose proof (pow2_ge_0 (Rabs a - Rabs b)).
+  nra.
+Qed.
+
+Lemma s3_lipschitz : forall x1 y1 t1 x2 y2 t2,
+    Rabs (s3 x1 y1 t1 - s3 x2 y2 t2) <=
+    sqrt 2 / 25 * sqrt ((t1 - t2) ^ 2 + (x1 - x2) ^ 2 + (y1 - y2) ^ 2).
+Proof.
+  intros. unfold s3. eapply Rle_trans; [apply rmax_lip|].
+  pose proof (abs_sum_le_sqrt2 (t1 - t2) (x1 - x2) (y1 - y2)) as H.
+  pose proof (Rabs_triang_inv x1 x2). pose proof (Rabs_triang_inv x2 x1).
+  rewrite (Rabs_minus_sym x2 x1) in H1.
+  assert (Rabs (1 - t1 / 25 + Rabs x1 / 25 - (1 - t2 / 25 + Rabs x2 / 25))
+          <= (Rabs (t1 - t2) + Rabs (x1 - x2)) / 25).
+  { apply abs_le_iff. pose proof (Rle_abs (t1 - t2)).
+    pose proof (Rle_abs (- (t1 - t2))) as Hn. rewrite Rabs_Ropp in Hn.
+    split; lra. }
+  lra.
+Qed.
+
+Lemma sqrt2_lt : 13 * (sqrt 2 / 25) < 1.
+Proof.
+  assert (sqrt 2 < 25 / 13).
+  { rewrite <- (sqrt_pow2 (25/13)) by lra. apply sqrt_lt_1_alt. lra. }
+  lra.
+Qed.
+
+Theorem td2_condition_not_sufficient :
+  (* the hypotheses *)
+  (forall x y t, 1/2 <= s3 x y t) /\
+  (forall x1 y1 t1 x2 y2 t2, Rabs (s3 x1 y1 t1 - s3 x2 y2 t2) <=
+     sqrt 2 / 25 * sqrt ((t1 - t2) ^ 2 + (x1 - x2) ^ 2 + (y1 - y2) ^ 2)) /\
+  dist2 12 (-5) 0 0 = 13 /\ dist2 12 5 0 0 = 13 /\
+  13 * (sqrt 2 / 25) < 1 /\
+  (forall t1 t2, Rabs (s3 0 0 t1 - s3 0 0 t2) <= 1/25 * Rabs (t1 - t2)) /\ 13 * (1/25) < 1 /\
+  det 12 (-5) 12 5 0 0 <> 0 /\ 0 <= 0 /\ 0 <= 120/13 /\
+  causal2 12 (-5) 12 5 0 0 0 (120/13) (s3 12 (-5) 0) 0 /\
+  causal2 12 (-5) 12 5 0 0 0 (120/13) (s3 12 5 (120/13)) 0 /\
+  causal2 12 (-5) 12 5 0 0 0 (120/13) (s3 0 0 0) 0 /\
+  (* and no apex above tau_p = 0 is causal at its own cone *)
+  forall t, 0 < t -> ~ causal2 12 (-5) 12 5 0 0 0 (120/13) (s3 0 0 t) t.
+Proof.
+  assert (S0 : forall t, s3 0 0 t = Rmax (1/2) (1 - t / 25)).
+  { intro t. unfold s3. rewrite Rabs_R0. f_equal. field. }
+  split; [intros; apply Rmax_l|].
+  split; [exact s3_lipschitz|].
+  split; [unfold dist2; rewrite <- (sqrt_pow2 13) by lra; f_equal; ring|].
+  split; [unfold dist2; rewrite <- (sqrt_pow2 13) by lra; f_equal; ring|].
+  split; [exact sqrt2_lt|].
+  split.
+  { intros t1 t2. rewrite !S0. eapply Rle_trans; [apply rmax_lip|].
+    replace (1 - t1 / 25 - (1 - t2 / 25)) with (- (1/25) * (t1 - t2)) by field.
+    rewrite Rabs_mult, Rabs_Ropp, (Rabs_pos_eq (1/25)) by lra. lra. }
+  split; [lra|].
+  split; [unfold det, ux, uy, vx, vy; lra|].
+  split; [lra|]. split; [lra|].
+  split.
+  { apply e3_causal. unfold s3. rewrite Rmax_right.
+    - rewrite Rabs_pos_eq by lra. nra.
+    - rewrite Rabs_pos_eq by lra. lra. }
+  split.
+  { apply e3_causal. unfold s3. rewrite Rmax_right.
+    - rewrite Rabs_pos_eq by lra. nra.
+    - rewrite Rabs_pos_eq by lra. lra. }
+  split.
+  { apply e3_causal. rewrite S0. rewrite Rmax_right by lra. nra. }
+  intros t Ht C. apply e3_causal in C. rewrite S0 in C.
+  unfold Rmax in C. destruct (Rle_dec (1/2) (1 - t / 25)) as [H|H].
+  - (* |grad(t)|^2 - (1 - t/25)^2 = t (t (1/144 - 1/625) + (2/25 - 5/78)) > 0 *)
+    assert (K : (5/13 - t/12) ^ 2 + (12/13) ^ 2 - (1 - t / 25) ^ 2
+                = t * (t * (1/144 - 1/625) + (2/25 - 5/78))) by field.
+    assert (0 < t * (t * (1/144 - 1/625) + (2/25 - 5/78)))
+      by (apply Rmult_lt_0_compat; lra).
+    lra.
+  - assert (0 <= (5/13 - t/12) ^ 2) by apply pow2_ge_0. nra.
+Qed.
