@@ -1024,3 +1024,181 @@ Proof.
     lra.
   - assert (0 <= (5/13 - t/12) ^ 2) by apply pow2_ge_0. nra.
 Qed.
+
+(** ** (3) in 2D: what does suffice -- a margin of the front over p
+
+    With a time-dependent cone, an apex tau_p + h (h > 0 explicit) is causal
+    at every vertex, the apex's own cone s(p, tau_p + h) included, when
+    every facet e of the star is high enough above p:
+        c * s(p, tau_p) * w_e^2 < phi_e(F) - tau_p            (margin)
+    (w_e the height of p over e).  In 1D (|grad phi_e| = 0) with a tight
+    front (phi_e(F) - tau_p = s(p) w_e) this is exactly c w_e < 1, the
+    paper's condition; in 2D with a tight front it reads
+    c w_e s(p) < sqrt(s(p)^2 - |grad phi_e|^2), which the example above
+    violates (c w s = 12/25 > 5/13) although Delta * c < 1. *)
+
+Definition PF (xp yp : R) (e : facet2) : R :=
+  phiF (ex1 e) (ey1 e) (ex2 e) (ey2 e) xp yp (et1 e) (et2 e).
+Definition WE (xp yp : R) (e : facet2) : R := w (ex1 e) (ey1 e) (ex2 e) (ey2 e) xp yp.
+
+Lemma c2_formula : forall xp yp e sv t, dete xp yp e <> 0 ->
+    (c2 xp yp e sv t <-> G2 e + ((t - PF xp yp e) / WE xp yp e) ^ 2 <= sv ^ 2).
+Proof.
+  intros xp yp e sv t Hd. unfold c2, causal2, G2, PF, WE.
+  rewrite (apex_formula_2d _ _ _ _ _ _ _ _ Hd t). tauto.
+Qed.
+
+Section TimeDependent2D.
+  Variable s : R -> R -> R -> R.       (* s x y t *)
+  Variables c s0 xp yp taup T : R.
+  Variable star : list facet2.
+
+  Hypothesis Hs0 : 0 < s0.
+  Hypothesis Hs : forall x y t, s0 <= s x y t.
+  Hypothesis Hc : 0 <= c.
+  Hypothesis Hlip_t : forall t1 t2, Rabs (s xp yp t1 - s xp yp t2) <= c * Rabs (t1 - t2).
+  Hypothesis Hstar : forall e, In e star ->
+    dete xp yp e <> 0 /\ es1 e = s (ex1 e) (ey1 e) (et1 e) /\ es2 e = s (ex2 e) (ey2 e) (et2 e).
+  Hypothesis Hfront : forall e, In e star -> face_causal_all xp yp (s xp yp taup) e taup.
+  Hypothesis Hmargin : forall e, In e star ->
+    c * s xp yp taup * WE xp yp e ^ 2 < PF xp yp e - taup.
+  Hypothesis HT : taup < T.
+
+  Definition td2_h : R :=
+    Rmin (s0 / (1 + c))
+      (fold_right Rmin (T - taup)
+         (map (fun e => 2 * (PF xp yp e - taup - c * s xp yp taup * WE xp yp e ^ 2)) star)).
+  Definition td2_apex : R := taup + td2_h.
+
+  Theorem td2_apex_causal :
+      taup < td2_apex <= T /\
+      forall e, In e star -> face_causal_all xp yp (s xp yp td2_apex) e td2_apex.
+  Proof.
+    set (m := fun e => 2 * (PF xp yp e - taup - c * s xp yp taup * WE xp yp e ^ 2)).
+    assert (Hq : 0 < s0 / (1 + c)) by (apply Rdiv_lt_0_compat; lra).
+    assert (Hf : 0 < fold_right Rmin (T - taup) (map m star)).
+    { clear -Hmargin HT. induction star as [|e l IH]; simpl; [lra|].
+      apply Rmin_glb_lt.
+      - specialize (Hmargin e (or_introl eq_refl)). unfold m. lra.
+      - apply IH. intros e' He'. apply Hmargin. right. exact He'. }
+    assert (Hh0 : 0 < td2_h) by (unfold td2_h; apply Rmin_glb_lt; fold m; lra).
+    assert (Hh1 : td2_h <= s0 / (1 + c)) by apply Rmin_l.
+    assert (Hh2 : td2_h <= fold_right Rmin (T - taup) (map m star)) by (unfold td2_h; fold m; apply Rmin_r).
+    assert (HhT : td2_h <= T - taup).
+    { pose proof (fold_min_le_T m (T - taup) star). lra. }
+    split; [unfold td2_apex; lra|].
+    intros e He. destruct (Hstar e He) as [Hd _].
+    assert (Hme : td2_h <= m e).
+    { pose proof (fold_min_le m (T - taup) star e He). lra. }
+    pose proof (Hmargin e He) as Hmg.
+    destruct (Hfront e He) as [F1 [F2 F3]].
+    change (c2 xp yp e (es1 e) taup) in F1. change (c2 xp yp e (es2 e) taup) in F2.
+    change (c2 xp yp e (s xp yp taup) taup) in F3.
+    rewrite (c2_formula xp yp e _ _ Hd) in F1. rewrite (c2_formula xp yp e _ _ Hd) in F2.
+    rewrite (c2_formula xp yp e _ _ Hd) in F3.
+    unfold face_causal_all.
+    change (c2 xp yp e (es1 e) td2_apex /\ c2 xp yp e (es2 e) td2_apex /\
+            c2 xp yp e (s xp yp td2_apex) td2_apex).
+    rewrite !(c2_formula xp yp e _ _ Hd).
+    set (h := td2_h) in *. set (d := PF xp yp e - taup) in *.
+    set (W := WE xp yp e) in *. set (sp0 := s xp yp taup) in *.
+    assert (HW : 0 < W) by (apply w_pos; exact Hd).
+    assert (Et : td2_apex - PF xp yp e = h - d) by (unfold td2_apex, d, h; ring).
+    assert (E0 : taup - PF xp yp e = - d) by (unfold d; ring).
+    rewrite Et. rewrite E0 in F1, F2, F3.
+    pose proof (Hs xp yp taup) as Hsp0. fold sp0 in Hsp0.
+    assert (Hcw : 0 <= c * sp0 * W ^ 2)
+      by (apply Rmult_le_pos; [apply Rmult_le_pos; lra|apply pow2_ge_0]).
+    assert (Hhd : h <= 2 * d) by (unfold m in Hme; fold d sp0 W in Hme; lra).
+    (* the face gets less steep: ((h - d)/W)^2 = (d/W)^2 - h (2 d - h) / W^2 *)
+    assert (Ex : ((h - d) / W) ^ 2 = ((- d) / W) ^ 2 - h * (2 * d - h) / W ^ 2)
+      by (field; lra).
+    assert (Hdec : 0 <= h * (2 * d - h) / W ^ 2).
+    { apply Rdiv_le_0_compat; [apply Rmult_le_pos; lra|]. apply pow_lt. exact HW. }
+    split; [lra|]. split; [lra|].
+    (* the apex's own cone: s(p, tau_p + h) >= sp0 - c h >= 0 *)
+    set (spt := s xp yp td2_apex).
+    assert (Hspt : sp0 - c * h <= spt).
+    { pose proof (Hlip_t td2_apex taup) as L. fold spt sp0 in L.
+      replace (td2_apex - taup) with h in L by (unfold td2_apex, h; ring).
+      rewrite (Rabs_pos_eq h) in L by lra. apply abs_le_iff in L. lra. }
+    assert (Hch : c * h <= s0).
+    { assert (h * (1 + c) <= s0).
+      { apply (Rmult_le_compat_r (1 + c)) in Hh1; [|lra].
+        replace (s0 / (1 + c) * (1 + c)) with s0 in Hh1 by (field; lra). exact Hh1. }
+      nra. }
+    assert (Hsq : (sp0 - c * h) ^ 2 <= spt ^ 2).
+    { pose proof (Hs xp yp td2_apex). fold spt in H. nra. }
+    (* h (2 d - h) / W^2 >= 2 sp0 c h, from h <= 2 (d - c sp0 W^2) *)
+    assert (Hk : 2 * sp0 * c * h <= h * (2 * d - h) / W ^ 2).
+    { assert (HW2 : 0 < W ^ 2) by (apply pow_lt; exact HW).
+      apply (Rmult_le_reg_r (W ^ 2)); [exact HW2|].
+      replace (h * (2 * d - h) / W ^ 2 * W ^ 2) with (h * (2 * d - h)) by (field; lra).
+      assert (h <= 2 * (d - c * sp0 * W ^ 2)) by (unfold m in Hme; fold d sp0 W in Hme; lra).
+      assert (2 * c * sp0 * W ^ 2 <= 2 * d - h) by lra.
+      assert (h * (2 * c * sp0 * W ^ 2) <= h * (2 * d - h)) by (apply Rmult_le_compat_l; lra).
+      lra. }
+    assert (0 <= (c * h) ^ 2) by apply pow2_ge_0.
+    assert (Eq : (sp0 - c * h) ^ 2 = sp0 ^ 2 - 2 * sp0 * c * h + (c * h) ^ 2) by ring.
+    lra.
+  Qed.
+End TimeDependent2D.
+
+(** the same facet as in [td2_condition_not_sufficient], with a cone that
+    narrows at rate c = 1/50 < (60/13)/144 (the margin holds):
+    s(x, y, t) = max(1/2, 1 - t/50 + |x|/50), T = 10.  The explicit apex is
+    tau_p + 25/51, and the face is causal at its three vertices, the apex's
+    own cone s(p, 25/51) included. *)
+Definition s4 (x y t : R) : R := Rmax (1/2) (1 - t / 50 + Rabs x / 50).
+Definition e4 : facet2 := mkFacet2 12 (-5) 12 5 0 (120/13) (s4 12 (-5) 0) (s4 12 5 (120/13)).
+
+Lemma e4_PF : PF 0 0 e4 = 60 / 13.
+Proof.
+  unfold PF, e4, phiF, a1, a2, L2, ux, uy, vx, vy. cbn [ex1 ey1 ex2 ey2 et1 et2]. field.
+Qed.
+
+Lemma e4_WE : WE 0 0 e4 = 12.
+Proof.
+  unfold WE, e4, w. cbn [ex1 ey1 ex2 ey2].
+  replace (L2 12 (-5) 12 5) with (10 * 10) by (unfold L2, ux, uy; ring).
+  rewrite sqrt_square by lra.
+  replace (det 12 (-5) 12 5 0 0) with 120 by (unfold det, ux, uy, vx, vy; ring).
+  rewrite Rabs_pos_eq by lra. field.
+Qed.
+
+Example td2_example :
+  td2_apex s4 (1/50) (1/2) 0 0 0 10 [e4] = 25 / 51 /\
+  face_causal_all 0 0 (s4 0 0 (25 / 51)) e4 (25 / 51).
+Proof.
+  assert (S0 : forall t, s4 0 0 t = Rmax (1/2) (1 - t / 50)).
+  { intro t. unfold s4. rewrite Rabs_R0. f_equal. field. }
+  assert (Sp : s4 0 0 0 = 1).
+  { rewrite S0. rewrite Rmax_right by lra. field. }
+  assert (E : td2_apex s4 (1/50) (1/2) 0 0 0 10 [e4] = 25 / 51).
+  { unfold td2_apex, td2_h. cbn [map fold_right]. rewrite e4_PF, e4_WE, Sp.
+    replace (1 / 2 / (1 + 1 / 50)) with (25 / 51) by field.
+    replace (12 ^ 2) with 144 by ring.
+    unfold Rmin. repeat destruct Rle_dec; lra. }
+  split; [exact E|]. rewrite <- E.
+  apply (td2_apex_causal s4 (1/50) (1/2) 0 0 0 10 [e4]).
+  - lra.
+  - intros; apply Rmax_l.
+  - lra.
+  - intros t1 t2. rewrite !S0. eapply Rle_trans; [apply rmax_lip|].
+    replace (1 - t1 / 50 - (1 - t2 / 50)) with (- (1/50) * (t1 - t2)) by field.
+    rewrite Rabs_mult, Rabs_Ropp, (Rabs_pos_eq (1/50)) by lra. lra.
+  - intros e He. simpl in He. destruct He as [Ee|[]]. subst e.
+    split; [unfold dete, e4, det, ux, uy, vx, vy; cbn [ex1 ey1 ex2 ey2]; lra|].
+    split; reflexivity.
+  - intros e He. simpl in He. destruct He as [Ee|[]]. subst e.
+    unfold face_causal_all, e4. cbn [ex1 ey1 ex2 ey2 et1 et2 es1 es2].
+    rewrite !e3_causal. rewrite Sp. unfold s4.
+    rewrite (Rabs_pos_eq 12) by lra.
+    rewrite (Rmax_right (1/2) (1 - 0 / 50 + 12 / 50)) by lra.
+    rewrite (Rmax_right (1/2) (1 - 120 / 13 / 50 + 12 / 50)) by lra.
+    split; [|split]; nra.
+  - intros e He. simpl in He. destruct He as [Ee|[]]. subst e.
+    rewrite e4_PF, e4_WE, Sp. replace (12 ^ 2) with 144 by ring. lra.
+  - lra.
+  - left. reflexivity.
+Qed.
