@@ -611,6 +611,16 @@ Definition TE (xp yp : R) (e : facet2) (sv : R) : R :=
   T_e (ex1 e) (ey1 e) (ex2 e) (ey2 e) xp yp (et1 e) (et2 e) sv.
 Definition G2 (e : facet2) : R := gradphi2 (ex1 e) (ey1 e) (ex2 e) (ey2 e) (et1 e) (et2 e).
 Definition dist2 (x1 y1 x2 y2 : R) : R := sqrt ((x1 - x2) ^ 2 + (y1 - y2) ^ 2).
+Definition PF (xp yp : R) (e : facet2) : R :=
+  phiF (ex1 e) (ey1 e) (ex2 e) (ey2 e) xp yp (et1 e) (et2 e).
+Definition WE (xp yp : R) (e : facet2) : R := w (ex1 e) (ey1 e) (ex2 e) (ey2 e) xp yp.
+
+Lemma c2_formula : forall xp yp e sv t, dete xp yp e <> 0 ->
+    (c2 xp yp e sv t <-> G2 e + ((t - PF xp yp e) / WE xp yp e) ^ 2 <= sv ^ 2).
+Proof.
+  intros xp yp e sv t Hd. unfold c2, causal2, G2, PF, WE.
+  rewrite (apex_formula_2d _ _ _ _ _ _ _ _ Hd t). tauto.
+Qed.
 
 Lemma c2_mono : forall xp yp e a b t, 0 <= a <= b -> c2 xp yp e a t -> c2 xp yp e b t.
 Proof. intros xp yp e a b t Hab H. unfold c2, causal2 in *. nra. Qed.
@@ -793,6 +803,69 @@ Section Lipschitz2D.
         * intros e He. eapply Rle_trans; [apply apex2_le_Te; exact He|].
           destruct (Hstar e He) as [Hd _]. destruct (Hsm e He) as [S0 [HG [_ S2]]].
           apply (TE_mono xp yp e); [exact Hd|lra|exact HG].
+  Qed.
+  Lemma TE_eq : forall e sv, TE xp yp e sv = PF xp yp e + WE xp yp e * sqrt (sv ^ 2 - G2 e).
+  Proof. reflexivity. Qed.
+
+  (** the lowering in 2D, for the binding facet e (t'' = T_e(s(p))) *)
+  Theorem lowering2_binding :
+      lowered_apex2 = paper_apex2 \/
+      exists e, In e star /\ lowered_apex2 = TE xp yp e (s xp yp) /\
+        paper_apex2 - lowered_apex2 <= WE xp yp e * sqrt (se e ^ 2 - s xp yp ^ 2) /\
+        paper_apex2 - lowered_apex2 <=
+          WE xp yp e * sqrt (c * Delta * (2 * s xp yp + c * Delta)).
+  Proof.
+    unfold lowered_apex2. destruct (Rle_dec paper_apex2 own_apex2) as [Hle|Hlt].
+    - left. apply Rmin_left. exact Hle.
+    - right. rewrite Rmin_right by lra.
+      destruct (fold_min_attained (fun e => TE xp yp e (s xp yp)) T star) as [E|[e [He E]]].
+      + exfalso. pose proof (fold_min_le_T (fun e => TE xp yp e (se e)) T star).
+        fold own_apex2 in E. fold paper_apex2 in H. lra.
+      + fold own_apex2 in E. exists e. split; [exact He|]. split; [exact E|].
+        destruct (Hstar e He) as [Hd _]. destruct (Hdist e He) as [D1 _].
+        destruct (se_facts e He) as [H0 [B1 [B2 [F Fp]]]].
+        pose proof (Hs xp yp) as Hp.
+        destruct (c2_top xp yp e (s xp yp) taup Hd Hp Fp) as [HGp _].
+        destruct (c2_top xp yp e (se e) taup Hd H0 F) as [HGe _].
+        assert (Hb : paper_apex2 <= TE xp yp e (se e)).
+        { unfold paper_apex2. apply (fold_min_le (fun e => TE xp yp e (se e))). exact He. }
+        assert (Hlt' : s xp yp < se e).
+        { destruct (Rlt_dec (s xp yp) (se e)) as [L|L]; [exact L|].
+          exfalso. assert (TE xp yp e (se e) <= TE xp yp e (s xp yp))
+            by (apply TE_mono; [exact Hd|lra|exact HGe]). lra. }
+        assert (HW : 0 < WE xp yp e) by (apply w_pos; exact Hd).
+        assert (Hdiff : paper_apex2 - own_apex2 <=
+                        WE xp yp e * (sqrt (se e ^ 2 - G2 e) - sqrt (s xp yp ^ 2 - G2 e))).
+        { rewrite E. rewrite !TE_eq in *. lra. }
+        assert (Hsq : sqrt (se e ^ 2 - G2 e) - sqrt (s xp yp ^ 2 - G2 e)
+                      <= sqrt (se e ^ 2 - s xp yp ^ 2)).
+        { set (A := se e ^ 2 - G2 e). set (B := s xp yp ^ 2 - G2 e).
+          replace (se e ^ 2 - s xp yp ^ 2) with (A - B) by (unfold A, B; ring).
+          assert (HB : 0 <= B) by (unfold B; lra).
+          assert (HAB : B <= A) by (unfold A, B; nra).
+          pose proof (sqrt_pos B). pose proof (sqrt_pos (A - B)).
+          assert (sqrt A <= sqrt B + sqrt (A - B)).
+          { rewrite <- (sqrt_pow2 (sqrt B + sqrt (A - B))) by lra. apply sqrt_le_1_alt.
+            pose proof (sqrt_sqrt B HB). pose proof (sqrt_sqrt (A - B) ltac:(lra)).
+            assert (0 <= sqrt B * sqrt (A - B)) by (apply Rmult_le_pos; lra).
+            nra. }
+          lra. }
+        assert (D1' : se e ^ 2 - s xp yp ^ 2 <= c * Delta * (2 * s xp yp + c * Delta)).
+        { pose proof (se_le e He).
+          assert (0 <= se e - s xp yp) by lra.
+          replace (se e ^ 2 - s xp yp ^ 2) with ((se e - s xp yp) * (se e + s xp yp)) by ring.
+          replace (c * Delta * (2 * s xp yp + c * Delta))
+            with ((c * Delta) * (s xp yp + c * Delta + s xp yp)) by ring.
+          apply Rmult_le_compat; lra. }
+        assert (Hs2 : sqrt (se e ^ 2 - s xp yp ^ 2) <= sqrt (c * Delta * (2 * s xp yp + c * Delta)))
+          by (apply sqrt_le_1_alt; exact D1').
+        assert (WE xp yp e * (sqrt (se e ^ 2 - G2 e) - sqrt (s xp yp ^ 2 - G2 e))
+                <= WE xp yp e * sqrt (se e ^ 2 - s xp yp ^ 2))
+          by (apply Rmult_le_compat_l; lra).
+        assert (WE xp yp e * sqrt (se e ^ 2 - s xp yp ^ 2)
+                <= WE xp yp e * sqrt (c * Delta * (2 * s xp yp + c * Delta)))
+          by (apply Rmult_le_compat_l; lra).
+        split; lra.
   Qed.
 End Lipschitz2D.
 
@@ -1037,16 +1110,6 @@ Qed.
     c w_e s(p) < sqrt(s(p)^2 - |grad phi_e|^2), which the example above
     violates (c w s = 12/25 > 5/13) although Delta * c < 1. *)
 
-Definition PF (xp yp : R) (e : facet2) : R :=
-  phiF (ex1 e) (ey1 e) (ex2 e) (ey2 e) xp yp (et1 e) (et2 e).
-Definition WE (xp yp : R) (e : facet2) : R := w (ex1 e) (ey1 e) (ex2 e) (ey2 e) xp yp.
-
-Lemma c2_formula : forall xp yp e sv t, dete xp yp e <> 0 ->
-    (c2 xp yp e sv t <-> G2 e + ((t - PF xp yp e) / WE xp yp e) ^ 2 <= sv ^ 2).
-Proof.
-  intros xp yp e sv t Hd. unfold c2, causal2, G2, PF, WE.
-  rewrite (apex_formula_2d _ _ _ _ _ _ _ _ Hd t). tauto.
-Qed.
 
 Section TimeDependent2D.
   Variable s : R -> R -> R -> R.       (* s x y t *)
