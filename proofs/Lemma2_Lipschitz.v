@@ -12,59 +12,82 @@
    <= s.  Lemma2_ConeSatisfaction.v shows the literal statement FALSE
    ([paper_lemma2_false], 1D counterexample s(x) = 1 + min(|x|,1)/100,
    c = 1/100, Delta = 1) and proves the corrected statement
-   ([lemma2_corrected], [lemma2_corrected_2d]).  This file keeps both
-   (imports them) and proves what the argument does give.
+   ([lemma2_corrected], [lemma2_corrected_2d]); this file imports both
+   (its examples reuse [s_cex]; [lowered_apex2_is_corrected] meets
+   [apex2]) and proves what the paper's argument does give.
 
-   (1) VIOLATION AT MOST c Delta (time-independent field s, c-Lipschitz in
-       space, |x_p - x_q| <= Delta for the neighbours q, causal front).
-       1D [paper_apex1_slope_bound], [paper_apex1_violation]: every face of
-       the paper's apex is causal at its neighbour's cone and has
-       |slope| <= s(p) + c Delta, i.e. its violation at p' (|slope| - s(p'),
-       s(p') = s(p)) is at most c Delta.  TIGHT: on the counterexample the
-       violation is exactly 1/100 = c Delta
-       ([paper_apex1_tight_on_counterexample]).
-       2D [paper_apex2_violation]: |grad|^2 <= (s(p) + c Delta)^2 for every
-       face of the paper's apex (apex = min over e of T_e(min(s(q1), s(q2)))
-       from ApexFormula.v), with a 2D instance
-       ([paper_apex2_example]: violation 1/100 <= c Delta).
-       Verdict: the paper's claim WEAKENED (the violation is not 0 but at
-       most c Delta); no condition Delta < 1/c is needed for this bound.
+   (1) VIOLATION AT MOST c Delta.  Time-independent field s >= 0,
+       c-Lipschitz in space; |x_p - x_q| <= Delta for the vertices q of the
+       star; causal front (each old face causal at its vertices' cones).
+       1D [paper_apex1_slope_bound]: each face of the paper's apex
+       t' = min(T, min_q tau_q + s(q)|x_p - x_q|) is causal at its
+       neighbour's cone and has |slope| <= s(p) + c Delta;
+       [paper_apex1_violation]: |slope| - s(p') <= c Delta (s(p') = s(p)).
+       TIGHT: [paper_apex1_tight_on_counterexample], the violation is
+       exactly 1/100 = c Delta there.
+       2D [paper_apex2_violation]: with t' = min(T, min_e T_e(min(s(q1),
+       s(q2)))) (ApexFormula's T_e), every face is causal at s(q1), s(q2)
+       and |grad|^2 <= (s(p) + c Delta)^2.  [paper_apex2_example]: the
+       counterexample lifted to 2D (|grad| = 101/100 > 1 = s(p')).
+       Verdict: the paper's claim WEAKENED -- the faces may violate the
+       cone at p', by at most c Delta; no condition on Delta is needed.
 
-   (2) LOWERED APEX (time-independent field).  t'' = min(t', the largest
-       t <= T with all faces causal at s(p)).  1D [lowered_apex1_causal]:
-       tau(p) <= t'' <= t' and every face is causal at both its vertices
-       (the neighbour's cone and the apex's own);
+   (2) LOWERED APEX (time-independent field): t'' = min(t', the largest
+       t <= T with every face causal at s(p)).
+       1D [lowered_apex1_causal]: tau(p) <= t'' <= t', every face causal at
+       both its vertices (neighbour's cone and the apex's own);
        [lowered_apex1_largest]: t'' is the largest such time <= T;
-       [lowering1_binding]: either t'' = t' or for the binding neighbour q
+       [lowering1_binding]: t'' = t', or for the binding neighbour q
        (t'' = tau_q + s(p)|x_p - x_q|) the lowering t' - t'' is at most
-       c |x_p - x_q|^2 <= c Delta |x_p - x_q|; [lowering1_bound]:
-       t' - t'' <= c Delta^2.  2D [lowered_apex2_causal] (every face causal
-       at all three vertices), [lowered_apex2_is_corrected] (t'' is exactly
-       the apex [apex2] of Lemma2_ConeSatisfaction.lemma2_corrected_2d).
-       Verdict: the corrected Lemma 2 (the apex lowered onto its own cone),
-       with a bound on the lowering.  Legal base is not needed (only the
-       causal front); Lemma 1 is what makes t'' > tau(p).
+       c |x_p - x_q|^2 (<= c Delta |x_p - x_q|); [lowering1_bound]:
+       t' - t'' <= c Delta^2, attained on the counterexample
+       ([lowered_apex1_on_counterexample]).
+       2D [lowered_apex2_causal]: every face causal at its three vertices;
+       [lowered_apex2_is_corrected]: t'' = [apex2] of
+       Lemma2_ConeSatisfaction (the corrected Lemma 2 with s' = s(p));
+       [lowering2_binding]: t'' = t', or for the binding facet e the
+       lowering is at most w_e sqrt(s_e^2 - s(p)^2)
+       <= w_e sqrt(c Delta (2 s(p) + c Delta)) (w_e the height of p over e);
+       [lowered_apex2_example].
+       Verdict: the corrected Lemma 2, with the lowering bounded by the
+       Lipschitz constant.  Causality of t'' needs only the causal front
+       (not Lipschitz, not the legal base); Lemma 1 gives t'' > tau(p).
 
-   (3) TIME-DEPENDENT CONE (1D), the case the paper's proof is about
-       (p and p' have the same space position; it uses c||p - p'||).
-       s(x, t) >= s0 > 0, c-Lipschitz in time at p, legal base p below T,
-       causal front, the neighbours at distances in [delta, Delta], and
-       Delta * c <= 1 (the paper: Delta < C = 1/c).
-       [td_apex_causal]: the EXPLICIT apex t' = tau(p) + h,
-       h = min(T - tau(p), s0 delta / (1 + c Delta)) is strictly above
-       tau(p), <= T, and every new face is causal at its neighbour's cone
+   (3) TIME-DEPENDENT CONE, the case the paper's proof is about (p and p'
+       have the same space position; it uses c ||p - p'||).
+       1D [td_apex_causal]: s(x, t) >= s0 > 0, c-Lipschitz in time at p,
+       neighbours at distances in [delta, Delta], Delta * c <= 1 (paper:
+       Delta < 1/c), legal base below T, causal front.  The EXPLICIT apex
+       t' = tau(p) + min(T - tau(p), s0 delta / (1 + c Delta)) is > tau(p),
+       <= T, and every new face is causal at the neighbour's cone
        s(q, tau_q) and at the apex's own cone s(p, t').  Delta * c <= 1 is
-       used exactly once: for the face going DOWN from p' to a higher
-       neighbour, tightly causal at p's old cone.
-       [td_statement_holds] / [td_condition_matters]: the same statement
-       as a Prop; it holds with Delta * c <= 1 and is FALSE without it
-       (Delta = 1, c = 2: no apex above tau(p) is causal at its own cone).
-       Verdict: this is the paper's argument made precise: with a
-       time-dependent cone it gives the EXISTENCE of an apex causal at its
-       own cone (not that the paper's apex is), under the paper's
-       condition (slightly weakened: <= instead of <).  [td_example]
-       instantiates it on concrete numbers.
+       used once: for the face going down from p' to a higher neighbour,
+       tight at p's old cone.  [td_statement_holds]: the statement as a
+       Prop; [td_condition_sharp]: it is FALSE with Delta * c <= k for any
+       k > 1 (no apex above tau(p) is causal at its own cone);
+       [td_condition_matters]: the condition cannot be dropped;
+       [td_example]: s(x, t) = s_cex(x) + 1 - s_cex(t), apex 99/101.
+       Verdict: the paper's argument made precise in 1D: it gives the
+       EXISTENCE of an apex causal at its own cone (not that the paper's
+       apex is), under the paper's condition (even with <= for <), and
+       the condition is sharp.
+       2D [td2_condition_not_sufficient]: Delta * c < 1 is NOT enough in
+       2D: one facet, a front steep along e (|grad phi_e| = 12/13), a
+       field sqrt(2)/25-Lipschitz in space-time with Delta = 13
+       (Delta * c = 13 sqrt 2 / 25 < 1), legal base, causal front -- and no
+       apex above tau(p) is causal at its own cone.
+       [td2_apex_causal]: what does suffice in 2D: a margin of the front
+       over p, c s(p, tau_p) w_e^2 < phi_e(F) - tau_p for every facet e
+       (in 1D with a tight front this is c w_e < 1); then the explicit
+       apex tau(p) + min(s0/(1+c), T - tau(p),
+       min_e 2(phi_e(F) - tau_p - c s(p, tau_p) w_e^2)) is causal at its
+       three vertices for every facet.  [td2_example].
+       Verdict: in 2D the paper's condition on Delta alone is insufficient;
+       a condition on the front is needed.
 
+   Premises are Section hypotheses: the paper's (Lipschitz, alpha >= alpha0
+   > 0, Delta, legal base Def. 6) and the modelling ones named there
+   (causal front, the slab end T, time-independence in (1), (2)).
    No Admitted / Axiom; only the standard library's reals. *)
 
 Require Import Reals Lra Psatz List.
