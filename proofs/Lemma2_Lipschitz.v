@@ -63,7 +63,8 @@
        s(q, tau_q) and at the apex's own cone s(p, t').  Delta * c <= 1 is
        used once: for the face going down from p' to a higher neighbour,
        tight at p's old cone.  [td_statement_holds]: the statement as a
-       Prop; [td_condition_sharp]: it is FALSE with Delta * c <= k for any
+       Prop (with also s <= s1, the paper's alpha <= alpha1 < pi/2);
+       [td_condition_sharp]: it is FALSE with Delta * c <= k for any
        k > 1 (no apex above tau(p) is causal at its own cone);
        [td_condition_matters]: the condition cannot be dropped;
        [td_example]: s(x, t) = s_cex(x) + 1 - s_cex(t), apex 99/101.
@@ -72,8 +73,9 @@
        apex is), under the paper's condition (even with <= for <), and
        the condition is sharp.
        2D [td2_condition_not_sufficient]: Delta * c < 1 is NOT enough in
-       2D: one facet, a front steep along e (|grad phi_e| = 12/13), a
-       field sqrt(2)/25-Lipschitz in space-time with Delta = 13
+       2D: one facet of an acute triangle, a front steep along e
+       (|grad phi_e| = 12/13), a field with values in [1/2, 2],
+       sqrt(2)/25-Lipschitz in space-time, Delta = 13
        (Delta * c = 13 sqrt 2 / 25 < 1), legal base, causal front -- and no
        apex above tau(p) is causal at its own cone.
        [td2_apex_causal]: what does suffice in 2D: a margin of the front
@@ -487,8 +489,8 @@ End TimeDependent1D.
     every weaker bound Delta * c <= k, k > 1 *)
 
 Definition td_statement (cond : R -> R -> Prop) : Prop :=
-  forall (s : R -> R -> R) (c s0 delta Delta xp taup T : R) (nbs : list (R * R)),
-    0 < s0 -> (forall x t, s0 <= s x t) -> 0 <= c ->
+  forall (s : R -> R -> R) (c s0 s1 delta Delta xp taup T : R) (nbs : list (R * R)),
+    0 < s0 -> (forall x t, s0 <= s x t <= s1) -> 0 <= c ->
     (forall t1 t2, Rabs (s xp t1 - s xp t2) <= c * Rabs (t1 - t2)) ->
     0 < delta <= Delta ->
     (forall q, In q nbs -> xp <> fst q /\ delta <= Rabs (xp - fst q) <= Delta) ->
@@ -503,9 +505,10 @@ Definition td_statement (cond : R -> R -> Prop) : Prop :=
 
 Theorem td_statement_holds : td_statement (fun Delta c => Delta * c <= 1).
 Proof.
-  intros s c s0 delta Delta xp taup T nbs H0 H1 H2 H3 H4 H5 H6 H7 H8 H9.
+  intros s c s0 s1 delta Delta xp taup T nbs H0 H1 H2 H3 H4 H5 H6 H7 H8 H9.
   exists (td_apex c s0 delta Delta taup T).
-  exact (td_apex_causal s c s0 delta Delta xp taup T nbs H0 H1 H2 H3 H4 H5 H6 H7 H8 H9).
+  refine (td_apex_causal s c s0 delta Delta xp taup T nbs H0 _ H2 H3 H4 H5 H6 H7 H8 H9).
+  intros x t. apply H1.
 Qed.
 
 Lemma rmax_lip : forall a x y, Rabs (Rmax a x - Rmax a y) <= Rabs (x - y).
@@ -531,6 +534,12 @@ Proof.
   assert (Hbig : forall x t, 1/10 <= s_fast k x t).
   { intros x t. unfold s_fast. pose proof (Rmax_l (1/10) (1 - k * Rmax 0 t)).
     assert (0 <= Rmin (Rabs x) 1) by (apply Rmin_glb; [apply Rabs_pos|lra]). lra. }
+  assert (Hsmall : forall x t, s_fast k x t <= 19/10).
+  { intros x t. unfold s_fast.
+    assert (0 <= k * Rmax 0 t) by (apply Rmult_le_pos; [lra|apply Rmax_l]).
+    pose proof (Rmin_r (Rabs x) 1).
+    assert (Rmax (1/10) (1 - k * Rmax 0 t) <= 1) by (apply Rmax_lub; lra).
+    lra. }
   assert (Hlip : forall t1 t2, Rabs (s_fast k 0 t1 - s_fast k 0 t2) <= k * Rabs (t1 - t2)).
   { intros t1 t2. rewrite !s_fast_at_0.
     eapply Rle_trans; [apply rmax_lip|].
@@ -543,9 +552,9 @@ Proof.
   assert (Hp0 : s_fast k 0 0 = 1).
   { rewrite s_fast_at_0. replace (Rmax 0 0) with 0 by (unfold Rmax; destruct Rle_dec; lra).
     rewrite Rmax_right by lra. ring. }
-  destruct (H (s_fast k) k (1/10) 1 1 0 0 1 nbs) as [t [[Ht0 _] Hall]].
+  destruct (H (s_fast k) k (1/10) (19/10) 1 1 0 0 1 nbs) as [t [[Ht0 _] Hall]].
   - lra.
-  - exact Hbig.
+  - intros x t. split; [apply Hbig|apply Hsmall].
   - lra.
   - exact Hlip.
   - lra.
@@ -575,8 +584,8 @@ Qed.
 Corollary td_condition_matters : ~ td_statement (fun _ _ => True).
 Proof.
   intro H. apply (td_condition_sharp 2); [lra|].
-  intros s c s0 delta Delta xp taup T nbs H0 H1 H2 H3 H4 H5 _ H7 H8 H9.
-  exact (H s c s0 delta Delta xp taup T nbs H0 H1 H2 H3 H4 H5 I H7 H8 H9).
+  intros s c s0 s1 delta Delta xp taup T nbs H0 H1 H2 H3 H4 H5 _ H7 H8 H9.
+  exact (H s c s0 s1 delta Delta xp taup T nbs H0 H1 H2 H3 H4 H5 I H7 H8 H9).
 Qed.
 
 (** a concrete instance: the counterexample's field made to narrow in
@@ -1009,7 +1018,9 @@ Qed.
     q2 = (12, 5) at time 120/13 (legal base: both >= 0), so
     |p - q1| = |p - q2| = 13 = Delta, the height of p over e is w = 12, the
     front along e has |grad phi_e| = 12/13, and phi_e(F) = 60/13.
-    Field s(x, y, t) = max(1/2, 1 - t/25 + |x|/25): >= 1/2 > 0, Lipschitz in
+    The triangle (p, q1, q2) is acute.
+    Field s(x, y, t) = max(1/2, min(2, 1 - t/25 + |x|/25)): in [1/2, 2]
+    (alpha0 = atan(1/2) > 0, alpha1 = atan 2 < pi/2), Lipschitz in
     space-time with constant sqrt(2)/25, so Delta * c = 13 sqrt(2)/25 < 1
     (and in time at p with 1/25: Delta * (1/25) = 13/25 < 1).  The old face
     (e, p) has |grad| = 1 = s(p, 0): causal at all three vertices.  But NO
@@ -1021,7 +1032,13 @@ Qed.
     sqrt(s^2 - |grad phi_e|^2)/w per unit of time, and the cone at p
     narrows at rate c; 1D is the case |grad phi_e| = 0. *)
 
-Definition s3 (x y t : R) : R := Rmax (1/2) (1 - t / 25 + Rabs x / 25).
+Definition s3 (x y t : R) : R := Rmax (1/2) (Rmin 2 (1 - t / 25 + Rabs x / 25)).
+
+Lemma rmin_lip : forall a x y, Rabs (Rmin a x - Rmin a y) <= Rabs (x - y).
+Proof.
+  intros a x y. unfold Rmin. destruct (Rle_dec a x); destruct (Rle_dec a y);
+  unfold Rabs; repeat destruct Rcase_abs; lra.
+Qed.
 
 Lemma e3_grad : forall t,
     gx 12 (-5) 12 5 0 0 0 (120/13) t = 5/13 - t/12 /\
@@ -1053,6 +1070,7 @@ Lemma s3_lipschitz : forall x1 y1 t1 x2 y2 t2,
     sqrt 2 / 25 * sqrt ((t1 - t2) ^ 2 + (x1 - x2) ^ 2 + (y1 - y2) ^ 2).
 Proof.
   intros. unfold s3. eapply Rle_trans; [apply rmax_lip|].
+  eapply Rle_trans; [apply rmin_lip|].
   pose proof (abs_sum_le_sqrt2 (t1 - t2) (x1 - x2) (y1 - y2)) as H.
   pose proof (Rabs_triang_inv x1 x2). pose proof (Rabs_triang_inv x2 x1).
   rewrite (Rabs_minus_sym x2 x1) in H1.
@@ -1073,44 +1091,47 @@ Qed.
 
 Theorem td2_condition_not_sufficient :
   (* the hypotheses *)
-  (forall x y t, 1/2 <= s3 x y t) /\
+  (forall x y t, 1/2 <= s3 x y t <= 2) /\
   (forall x1 y1 t1 x2 y2 t2, Rabs (s3 x1 y1 t1 - s3 x2 y2 t2) <=
      sqrt 2 / 25 * sqrt ((t1 - t2) ^ 2 + (x1 - x2) ^ 2 + (y1 - y2) ^ 2)) /\
   dist2 12 (-5) 0 0 = 13 /\ dist2 12 5 0 0 = 13 /\
   13 * (sqrt 2 / 25) < 1 /\
   (forall t1 t2, Rabs (s3 0 0 t1 - s3 0 0 t2) <= 1/25 * Rabs (t1 - t2)) /\ 13 * (1/25) < 1 /\
-  det 12 (-5) 12 5 0 0 <> 0 /\ 0 <= 0 /\ 0 <= 120/13 /\
+  det 12 (-5) 12 5 0 0 <> 0 /\ acute 12 (-5) 12 5 0 0 /\ 0 <= 0 /\ 0 <= 120/13 /\
   causal2 12 (-5) 12 5 0 0 0 (120/13) (s3 12 (-5) 0) 0 /\
   causal2 12 (-5) 12 5 0 0 0 (120/13) (s3 12 5 (120/13)) 0 /\
   causal2 12 (-5) 12 5 0 0 0 (120/13) (s3 0 0 0) 0 /\
   (* and no apex above tau_p = 0 is causal at its own cone *)
   forall t, 0 < t -> ~ causal2 12 (-5) 12 5 0 0 0 (120/13) (s3 0 0 t) t.
 Proof.
-  assert (S0 : forall t, s3 0 0 t = Rmax (1/2) (1 - t / 25)).
-  { intro t. unfold s3. rewrite Rabs_R0. f_equal. field. }
-  split; [intros; apply Rmax_l|].
+  assert (S0 : forall t, s3 0 0 t = Rmax (1/2) (Rmin 2 (1 - t / 25))).
+  { intro t. unfold s3. rewrite Rabs_R0. f_equal. f_equal. field. }
+  split.
+  { intros x y t. split; [apply Rmax_l|]. unfold s3, Rmax.
+    pose proof (Rmin_l 2 (1 - t / 25 + Rabs x / 25)). destruct Rle_dec; lra. }
   split; [exact s3_lipschitz|].
   split; [unfold dist2; rewrite <- (sqrt_pow2 13) by lra; f_equal; ring|].
   split; [unfold dist2; rewrite <- (sqrt_pow2 13) by lra; f_equal; ring|].
   split; [exact sqrt2_lt|].
   split.
   { intros t1 t2. rewrite !S0. eapply Rle_trans; [apply rmax_lip|].
+    eapply Rle_trans; [apply rmin_lip|].
     replace (1 - t1 / 25 - (1 - t2 / 25)) with (- (1/25) * (t1 - t2)) by field.
     rewrite Rabs_mult, Rabs_Ropp, (Rabs_pos_eq (1/25)) by lra. lra. }
   split; [lra|].
   split; [unfold det, ux, uy, vx, vy; lra|].
+  split; [unfold acute, angle_q1_acute, angle_q2_acute, angle_p_acute; lra|].
   split; [lra|]. split; [lra|].
   split.
-  { apply e3_causal. unfold s3. rewrite Rmax_right.
-    - rewrite Rabs_pos_eq by lra. nra.
-    - rewrite Rabs_pos_eq by lra. lra. }
+  { apply e3_causal. unfold s3. rewrite Rabs_pos_eq by lra.
+    rewrite Rmin_right by lra. rewrite Rmax_right by lra. nra. }
   split.
-  { apply e3_causal. unfold s3. rewrite Rmax_right.
-    - rewrite Rabs_pos_eq by lra. nra.
-    - rewrite Rabs_pos_eq by lra. lra. }
+  { apply e3_causal. unfold s3. rewrite Rabs_pos_eq by lra.
+    rewrite Rmin_right by lra. rewrite Rmax_right by lra. nra. }
   split.
-  { apply e3_causal. rewrite S0. rewrite Rmax_right by lra. nra. }
+  { apply e3_causal. rewrite S0. rewrite Rmin_right by lra. rewrite Rmax_right by lra. nra. }
   intros t Ht C. apply e3_causal in C. rewrite S0 in C.
+  rewrite (Rmin_right 2 (1 - t / 25)) in C by lra.
   unfold Rmax in C. destruct (Rle_dec (1/2) (1 - t / 25)) as [H|H].
   - (* |grad(t)|^2 - (1 - t/25)^2 = t (t (1/144 - 1/625) + (2/25 - 5/78)) > 0 *)
     assert (K : (5/13 - t/12) ^ 2 + (12/13) ^ 2 - (1 - t / 25) ^ 2
