@@ -1,0 +1,502 @@
+(* Coverage1D.v -- the certificate's coverage theorem in 1D x TIME.
+
+   What it stands for.  docs/certificate.md, "Coverage with --domain":
+   "Theorem. If these hold, the simplices of M have pairwise disjoint
+   interiors and their union is R", R = {(x, t) : x in Omega,
+   t0(x) <= t <= t1}, with the argument: the depth d (number of simplices
+   containing a point) is constant inside R, 0 outside, >= 1 by a bottom
+   face, and vol(M) = vol(R) forces d = 1.  The checks it rests on are in
+   verify/certify/src/coverage.cpp (CoverageCheck::against_domain,
+   side_of_face, classify, find_cracks, compare_volumes) and
+   verify/certify/src/ (conformity, check 2).
+
+   Setting (n = 1: triangles in the (x, t) plane).  The domain [a, b] is cut
+   at the abscissae of all vertices (of the domain mesh and of M) into
+   pieces [xl, xr], xl < xr.  Over one piece no vertex lies strictly inside,
+   so every triangle of M crossing the strip xl < x < xr meets each vertical
+   line of the strip in a segment between two of its edges, the lower edge
+   and the upper edge, and every edge is affine over the piece: it is given
+   by its times at xl and at xr ([e_l], [e_r]; edges that end at xl or xr
+   are extended affinely, which changes nothing inside the strip).  The
+   bottom front tau0 and the top front tau1 are affine on the piece
+   ([b_l], [b_r], [c_l], [c_r]; the certifier's top is flat, c_l = c_r = t1;
+   here it may be any affine top).  A [piece] records this: its edges (ids,
+   local to the piece), their kind (interior / bottom / top) and the list of
+   triangles crossing it as pairs (lower edge, upper edge).
+
+   [piece_faces P], the certifier's checks read on the piece:
+     - xl < xr; tau0 < tau1 at xl and at xr ("t0 < t1 at every vertex",
+       checked by build_domain);
+     - every triangle is non-degenerate: lower edge < upper edge on the open
+       strip (check 1, non-zero volume);
+     - an interior edge is the lower edge of as many triangles as it is the
+       upper edge of (check 2: in two triangles on opposite sides, 1 = 1);
+     - a bottom edge is the lower edge of exactly one triangle and the upper
+       edge of none, and equals tau0 on the piece (the boundary check: on the
+       bottom, its simplex above it: side_of_face > 0);
+     - a top edge is the upper edge of exactly one triangle and the lower
+       edge of none, and equals tau1 on the piece (side_of_face < 0).
+     Lateral faces lie over the domain's end points, not inside a strip; a
+     boundary edge crossing a strip that is neither bottom nor top is an
+     `open-boundary' face: not certified, so not modelled.
+   [n_bottom P] is the number of bottom edges over the piece.  Two bottom
+   faces over one piece would lie on one line (t = tau0) and overlap: one face
+   in two triangles on one side (check 2) when welded, a crack (check 3)
+   otherwise; so the certifier ensures n_bottom P <= 1 ([coverage_1d]).  The
+   volume check: the exact total area of M equals the area of R,
+   sum over pieces of (xr - xl) ((c_l - b_l) + (c_r - b_r)) / 2 (for a flat
+   top, the certifier's |sigma| (t1 - mean of t0)).
+
+   Modelling choices (not checks): M is given on each piece by its traces
+   (lower edge, upper edge) instead of by vertex coordinates; the area of M
+   is the sum over the pieces of the exact areas of the traces, the
+   trapezoids (xr - xl) (len(xl) + len(xr)) / 2 of the affine lengths
+   (the area of a triangle is the sum of the trapezoids of its vertical
+   sections over the pieces it crosses: [triangle_area_by_sections]).
+
+   Statements:
+     [piece_line]: on every line xl < x < xr of a piece the conditions of
+       CoverageLine.v hold, with nb = nt = n_bottom P;
+     [piece_depth]: on that line d(t) = n_bottom P for tau0(x) < t < tau1(x)
+       and d(t) = 0 outside [tau0(x), tau1(x)] (t not an endpoint);
+     [piece_length]: the total length of the traces on the line is
+       n_bottom P (tau1(x) - tau0(x));
+     [piece_volume]: the area of the traces over the piece is
+       n_bottom P * the area of R over the piece (affine lengths: equality
+       on the open strip gives it at the ends);
+     [coverage_1d] (the theorem, from the certifier's checks: faces,
+       n_bottom <= 1, volume): every piece has exactly one bottom face and on
+       every vertical line xl < x < xr of every piece the traces lie in
+       [tau0(x), tau1(x)], have pairwise disjoint interiors, cover
+       [tau0(x), tau1(x)], and every t in (tau0(x), tau1(x)) off the
+       endpoints is in exactly one;
+     [coverage_1d_bottoms] (the brief's route): the same from the faces, a
+       bottom face over every piece (n_bottom >= 1) and the volume;
+     [volume_needed]: without the volume check (or the crack check) the
+       conclusion fails: a piece with two stacked copies of the region passes
+       every face condition, has depth 2, and its volume is twice the
+       region's.
+
+   Verdict: the certificate's theorem holds in 1D x TIME as stated, for
+   generic vertical lines (x not a vertex abscissa, t not a trace endpoint:
+   a finite set on each line), which is the "almost every point" of the
+   argument; the union of the closed traces is the whole closed segment
+   [tau0(x), tau1(x)] on every such line.  Differences from the certificate's
+   argument: (1) the per-component "bottom face" check is replaced by
+   n_bottom <= 1 per piece (from checks 2/3) -- with it the volume check
+   forces a bottom face over every piece, so the bottom check is implied;
+   [coverage_1d_bottoms] is the form with a bottom face over every piece,
+   which is stronger than the certifier's per-component check (it is what
+   the lateral step of the full argument -- d is constant across vertical
+   interior edges -- would give, not formalised here); (2) the top may be
+   any affine front on each piece, not only flat.  Not formalised: n >= 2;
+   the passage from triangles given by coordinates to traces (only the area
+   identity [triangle_area_by_sections] is proved); the vertical lines
+   through vertices (a null set). *)
+
+Require Import Reals Lra Psatz Lia List Arith Bool.
+Require Import Tents.Model Tents.CoverageLine.
+Import ListNotations.
+Local Open Scope R_scope.
+
+(* ------------------------------------------------------------------ *)
+(** * Affine functions on a piece *)
+
+(** The affine function on [xl, xr] with value u at xl and v at xr. *)
+Definition aff (xl xr u v x : R) : R := u + (v - u) * ((x - xl) / (xr - xl)).
+
+Lemma aff_weight : forall xl xr x, xl < xr -> xl < x < xr ->
+  0 < (x - xl) / (xr - xl) < 1.
+Proof.
+  intros xl xr x H [H1 H2]. split.
+  - apply Rdiv_lt_0_compat; lra.
+  - apply (Rmult_lt_reg_r (xr - xl)); [lra|]. unfold Rdiv. rewrite Rmult_assoc, Rinv_l by lra. lra.
+Qed.
+
+Lemma aff_lt : forall xl xr u v u' v' x, xl < xr -> xl < x < xr ->
+  u <= u' -> v <= v' -> (u < u' \/ v < v') -> aff xl xr u v x < aff xl xr u' v' x.
+Proof.
+  intros xl xr u v u' v' x H Hx Hu Hv Hs. pose proof (aff_weight xl xr x H Hx) as [W1 W2].
+  unfold aff. set (w := (x - xl) / (xr - xl)) in *.
+  assert (u' + (v' - u') * w - (u + (v - u) * w) = (u' - u) * (1 - w) + (v' - v) * w) by ring.
+  destruct Hs; nra.
+Qed.
+
+Lemma aff_minus : forall xl xr u v u' v' x,
+  aff xl xr u v x - aff xl xr u' v' x = aff xl xr (u - u') (v - v') x.
+Proof. intros. unfold aff. ring. Qed.
+
+Lemma aff_scale : forall xl xr k u v x, k * aff xl xr u v x = aff xl xr (k * u) (k * v) x.
+Proof. intros. unfold aff. ring. Qed.
+
+Lemma aff_sum : forall {A} xl xr (U V : A -> R) (l : list A) x,
+  sumR (map (fun a => aff xl xr (U a) (V a) x) l) = aff xl xr (sumR (map U l)) (sumR (map V l)) x.
+Proof. intros A xl xr U V l x. induction l as [|a l IH]; simpl; [unfold aff; ring|]. rewrite IH. unfold aff. ring. Qed.
+
+(** Two affine functions equal on the open interval are equal at its ends. *)
+Lemma aff_eq : forall xl xr u v u' v', xl < xr ->
+  (forall x, xl < x < xr -> aff xl xr u v x = aff xl xr u' v' x) -> u = u' /\ v = v'.
+Proof.
+  intros xl xr u v u' v' H E.
+  pose proof (E (xl + (xr - xl) / 3) ltac:(lra)) as E1.
+  pose proof (E (xl + 2 * (xr - xl) / 3) ltac:(lra)) as E2.
+  unfold aff in E1, E2.
+  replace ((xl + (xr - xl) / 3 - xl) / (xr - xl)) with (1 / 3) in E1 by (field; lra).
+  replace ((xl + 2 * (xr - xl) / 3 - xl) / (xr - xl)) with (2 / 3) in E2 by (field; lra).
+  split; lra.
+Qed.
+
+(* ------------------------------------------------------------------ *)
+(** * Sums of naturals, grouping by key *)
+
+Section Nat.
+Local Open Scope nat_scope.
+
+Fixpoint sumN (l : list nat) : nat := match l with [] => 0 | a :: l => a + sumN l end.
+
+Lemma sumN_ext : forall {A} (f g : A -> nat) l, (forall a, In a l -> f a = g a) ->
+  sumN (map f l) = sumN (map g l).
+Proof.
+  intros A f g l H. induction l as [|a l IH]; simpl; [reflexivity|].
+  rewrite (H a (or_introl eq_refl)), IH; [reflexivity|]. intros; apply H; right; assumption.
+Qed.
+
+Lemma sumN_plus : forall {A} (f g : A -> nat) l,
+  sumN (map (fun a => f a + g a) l) = sumN (map f l) + sumN (map g l).
+Proof. intros A f g l. induction l; simpl; lia. Qed.
+
+Lemma sumN_zero : forall {A} (f : A -> nat) l, (forall a, In a l -> f a = 0) -> sumN (map f l) = 0.
+Proof.
+  intros A f l H. induction l as [|a l IH]; simpl; [reflexivity|].
+  rewrite (H a (or_introl eq_refl)), IH; [reflexivity|]. intros; apply H; right; assumption.
+Qed.
+
+Lemma sumN_indicator : forall {A} (q : A -> bool) l,
+  sumN (map (fun a => if q a then 1 else 0) l) = length (filter q l).
+Proof. intros A q l. induction l as [|a l IH]; simpl; [reflexivity|]. destruct (q a); simpl; lia. Qed.
+
+Lemma sumN_single : forall (y : nat) (h : nat -> nat) Fs, NoDup Fs -> In y Fs ->
+  sumN (map (fun f => if Nat.eqb y f then h f else 0) Fs) = h y.
+Proof.
+  intros y h Fs ND. induction ND as [|a Fs Ha ND IH]; simpl; intro Hy; [contradiction|].
+  destruct Hy as [Ea|Hy].
+  - subst a. rewrite Nat.eqb_refl. rewrite sumN_zero; [lia|].
+    intros f Hf. destruct (Nat.eqb y f) eqn:E; [|reflexivity]. apply Nat.eqb_eq in E. subst. contradiction.
+  - rewrite IH by assumption. destruct (Nat.eqb y a) eqn:E; [|lia].
+    apply Nat.eqb_eq in E. subst. contradiction.
+Qed.
+
+(** Counting the elements whose key satisfies p, grouped by key. *)
+Lemma group_nat : forall {A} (k : A -> nat) (p : nat -> bool) (T : list A) (Fs : list nat),
+  NoDup Fs -> (forall a, In a T -> In (k a) Fs) ->
+  length (filter (fun a => p (k a)) T) =
+  sumN (map (fun f => if p f then length (filter (fun a => Nat.eqb (k a) f) T) else 0) Fs).
+Proof.
+  intros A k p T Fs ND. induction T as [|a T IH]; intro Hk.
+  - simpl. symmetry. apply sumN_zero. intros f _. destruct (p f); reflexivity.
+  - replace (length (filter (fun a0 => p (k a0)) (a :: T)))
+      with ((if p (k a) then 1 else 0) + length (filter (fun a0 => p (k a0)) T))
+      by (simpl; destruct (p (k a)); reflexivity).
+    rewrite IH by (intros; apply Hk; right; assumption).
+    rewrite <- (sumN_single (k a) (fun f => if p f then 1 else 0) Fs ND (Hk a (or_introl eq_refl))).
+    rewrite <- sumN_plus. apply sumN_ext. intros f _. simpl.
+    destruct (Nat.eqb (k a) f); destruct (p f); simpl; lia.
+Qed.
+
+Lemma filter_map_length : forall {A B} (f : A -> B) (p : B -> bool) l,
+  length (filter p (map f l)) = length (filter (fun a => p (f a)) l).
+Proof. intros A B f p l. induction l as [|a l IH]; simpl; [reflexivity|]. destruct (p (f a)); simpl; lia. Qed.
+
+End Nat.
+
+(* ------------------------------------------------------------------ *)
+(** * A piece of the domain and the triangles crossing it *)
+
+Inductive kind := Interior | Bottom | Top.
+
+Record piece := mk_piece {
+  xl : R; xr : R;                 (* consecutive vertex abscissae *)
+  b_l : R; b_r : R;               (* the bottom front tau0 at xl, xr *)
+  c_l : R; c_r : R;               (* the top front tau1 at xl, xr *)
+  edges : list nat;               (* the edges of M crossing the strip *)
+  e_l : nat -> R; e_r : nat -> R; (* an edge's time at xl, xr *)
+  kind_of : nat -> kind;
+  traces : list (nat * nat)       (* the triangles crossing: (lower edge, upper edge) *)
+}.
+
+Section Piece.
+  Variable P : piece.
+
+  Definition ev (f : nat) (x : R) : R := aff (xl P) (xr P) (e_l P f) (e_r P f) x.
+  Definition tau0 (x : R) : R := aff (xl P) (xr P) (b_l P) (b_r P) x.
+  Definition tau1 (x : R) : R := aff (xl P) (xr P) (c_l P) (c_r P) x.
+
+  (** The vertical line at x meets the triangles in these segments. *)
+  Definition segs (x : R) : list segment :=
+    map (fun tr => (ev (fst tr) x, ev (snd tr) x)) (traces P).
+
+  Definition uses_lower (f : nat) : nat := length (filter (fun tr => Nat.eqb (fst tr) f) (traces P)).
+  Definition uses_upper (f : nat) : nat := length (filter (fun tr => Nat.eqb (snd tr) f) (traces P)).
+
+  Definition is_bottom (k : kind) : bool := match k with Bottom => true | _ => false end.
+  Definition is_top (k : kind) : bool := match k with Top => true | _ => false end.
+
+  Definition n_bottom : nat := length (filter (fun f => is_bottom (kind_of P f)) (edges P)).
+  Definition n_top : nat := length (filter (fun f => is_top (kind_of P f)) (edges P)).
+
+  Definition edge_ok (f : nat) : Prop :=
+    match kind_of P f with
+    | Interior => uses_lower f = uses_upper f
+    | Bottom => uses_lower f = 1%nat /\ uses_upper f = 0%nat /\ e_l P f = b_l P /\ e_r P f = b_r P
+    | Top => uses_lower f = 0%nat /\ uses_upper f = 1%nat /\ e_l P f = c_l P /\ e_r P f = c_r P
+    end.
+
+  (** The certifier's checks, read on the piece (see the header). *)
+  Definition piece_faces : Prop :=
+    xl P < xr P /\ b_l P < c_l P /\ b_r P < c_r P /\
+    NoDup (edges P) /\
+    (forall tr, In tr (traces P) -> In (fst tr) (edges P) /\ In (snd tr) (edges P)) /\
+    (forall tr x, In tr (traces P) -> xl P < x < xr P -> ev (fst tr) x < ev (snd tr) x) /\
+    (forall f, In f (edges P) -> edge_ok f).
+
+  (** The area of the traces (exact trapezoids of affine lengths) and of R over the piece. *)
+  Definition trap (u v : R) : R := (xr P - xl P) * (u + v) / 2.
+  Definition vol_traces : R :=
+    sumR (map (fun tr => trap (e_l P (snd tr) - e_l P (fst tr)) (e_r P (snd tr) - e_r P (fst tr)))
+              (traces P)).
+  Definition vol_region : R := trap (c_l P - b_l P) (c_r P - b_r P).
+
+  Hypothesis Hp : piece_faces.
+
+  Lemma fronts_ordered : forall x, xl P < x < xr P -> tau0 x < tau1 x.
+  Proof.
+    destruct Hp as [H [H1 [H2 _]]]. intros x Hx. unfold tau0, tau1.
+    apply aff_lt; try lra; auto.
+  Qed.
+
+  Lemma bottom_value : forall f x, In f (edges P) -> kind_of P f = Bottom -> ev f x = tau0 x.
+  Proof.
+    destruct Hp as [_ [_ [_ [_ [_ [_ Hok]]]]]]. intros f x Hf Hk.
+    pose proof (Hok f Hf) as H. unfold edge_ok in H. rewrite Hk in H.
+    destruct H as [_ [_ [E1 E2]]]. unfold ev, tau0. rewrite E1, E2. reflexivity.
+  Qed.
+
+  Lemma top_value : forall f x, In f (edges P) -> kind_of P f = Top -> ev f x = tau1 x.
+  Proof.
+    destruct Hp as [_ [_ [_ [_ [_ [_ Hok]]]]]]. intros f x Hf Hk.
+    pose proof (Hok f Hf) as H. unfold edge_ok in H. rewrite Hk in H.
+    destruct H as [_ [_ [E1 E2]]]. unfold ev, tau1. rewrite E1, E2. reflexivity.
+  Qed.
+
+  (** The number of segments starting / ending at e, grouped by edge. *)
+  Lemma n_start_edges : forall x e,
+    n_start (segs x) e = sumN (map (fun f => if Reqb (ev f x) e then uses_lower f else 0%nat) (edges P)).
+  Proof.
+    destruct Hp as [_ [_ [_ [ND [Hin _]]]]]. intros x e.
+    unfold n_start, cnt, segs. rewrite map_map. unfold lo. cbn [fst].
+    rewrite filter_map_length.
+    apply (group_nat (fun tr : nat * nat => fst tr) (fun f => Reqb (ev f x) e) (traces P) (edges P) ND).
+    intros tr Htr. apply (Hin tr Htr).
+  Qed.
+
+  Lemma n_end_edges : forall x e,
+    n_end (segs x) e = sumN (map (fun f => if Reqb (ev f x) e then uses_upper f else 0%nat) (edges P)).
+  Proof.
+    destruct Hp as [_ [_ [_ [ND [Hin _]]]]]. intros x e.
+    unfold n_end, cnt, segs. rewrite map_map. unfold hi. cbn [snd].
+    rewrite filter_map_length.
+    apply (group_nat (fun tr : nat * nat => snd tr) (fun f => Reqb (ev f x) e) (traces P) (edges P) ND).
+    intros tr Htr. apply (Hin tr Htr).
+  Qed.
+
+  (** On every vertical line of the strip the conditions of CoverageLine.v hold. *)
+  Theorem piece_line : forall x, xl P < x < xr P ->
+    line_faces (segs x) (tau0 x) (tau1 x) n_bottom n_top.
+  Proof.
+    intros x Hx. pose proof (fronts_ordered x Hx) as Hord.
+    pose proof Hp as Hp'. destruct Hp' as [_ [_ [_ [ND [Hin [Hlt Hok]]]]]].
+    split; [|split; [|split]].
+    - intros s Hs. unfold segs in Hs. apply in_map_iff in Hs. destruct Hs as [tr [<- Htr]].
+      unfold lo, hi. simpl. apply Hlt; assumption.
+    - intros e E0 E1. rewrite n_start_edges, n_end_edges. apply sumN_ext. intros f Hf.
+      destruct (Reqb (ev f x) e) eqn:Ee; [|reflexivity]. apply Reqb_spec in Ee.
+      pose proof (Hok f Hf) as H. unfold edge_ok in H.
+      destruct (kind_of P f) eqn:K.
+      + exact H.
+      + exfalso. apply E0. rewrite <- Ee. apply bottom_value; assumption.
+      + exfalso. apply E1. rewrite <- Ee. apply top_value; assumption.
+    - rewrite n_start_edges, n_end_edges. unfold n_bottom. rewrite <- sumN_indicator, <- sumN_plus.
+      apply sumN_ext. intros f Hf. pose proof (Hok f Hf) as H. unfold edge_ok in H.
+      destruct (Reqb (ev f x) (tau0 x)) eqn:Ee.
+      + apply Reqb_spec in Ee. destruct (kind_of P f) eqn:K; simpl.
+        * lia.
+        * lia.
+        * exfalso. rewrite (top_value f x Hf K) in Ee. lra.
+      + destruct (kind_of P f) eqn:K; simpl; try lia.
+        exfalso. rewrite (bottom_value f x Hf K) in Ee.
+        assert (Reqb (tau0 x) (tau0 x) = true) by (apply Reqb_spec; reflexivity). congruence.
+    - rewrite n_start_edges, n_end_edges. unfold n_top. rewrite <- sumN_indicator, <- sumN_plus.
+      apply sumN_ext. intros f Hf. pose proof (Hok f Hf) as H. unfold edge_ok in H.
+      destruct (Reqb (ev f x) (tau1 x)) eqn:Ee.
+      + apply Reqb_spec in Ee. destruct (kind_of P f) eqn:K; simpl.
+        * lia.
+        * exfalso. rewrite (bottom_value f x Hf K) in Ee. lra.
+        * lia.
+      + destruct (kind_of P f) eqn:K; simpl; try lia.
+        exfalso. rewrite (top_value f x Hf K) in Ee.
+        assert (Reqb (tau1 x) (tau1 x) = true) by (apply Reqb_spec; reflexivity). congruence.
+  Qed.
+
+  Lemma tops_eq_bottoms : xl P < xr P -> n_top = n_bottom.
+  Proof.
+    intro H. set (x := (xl P + xr P) / 2).
+    assert (Hx : xl P < x < xr P) by (unfold x; lra).
+    pose proof (fronts_ordered x Hx).
+    symmetry. apply (bottoms_eq_tops (segs x) (tau0 x) (tau1 x) n_bottom n_top (piece_line x Hx)). lra.
+  Qed.
+
+  (** The depth on a vertical line of the strip. *)
+  Theorem piece_depth : forall x, xl P < x < xr P -> forall t, ~ endpoint (segs x) t ->
+    (tau0 x < t < tau1 x -> depth (segs x) t = n_bottom) /\
+    (t < tau0 x \/ tau1 x < t -> depth (segs x) t = 0%nat).
+  Proof.
+    intros x Hx t Ht. pose proof (fronts_ordered x Hx) as Hord. pose proof (piece_line x Hx) as L.
+    split.
+    - intro Hin. apply (depth_inside _ _ _ _ _ L); [lra|assumption|assumption].
+    - intros [H|H]; [apply (depth_below _ _ _ _ _ L)|apply (depth_above _ _ _ _ _ L)]; try lra; assumption.
+  Qed.
+
+  (** The length of the traces on a vertical line of the strip. *)
+  Theorem piece_length : forall x, xl P < x < xr P ->
+    sumR (map len (segs x)) = INR n_bottom * (tau1 x - tau0 x).
+  Proof.
+    intros x Hx. pose proof (fronts_ordered x Hx).
+    apply (length_sum _ _ _ _ _ (piece_line x Hx)). lra.
+  Qed.
+
+  (** The area of the traces over the piece. *)
+  Theorem piece_volume : vol_traces = INR n_bottom * vol_region.
+  Proof.
+    pose proof Hp as Hp'. destruct Hp' as [Hlr _].
+    set (U := fun tr : nat * nat => e_l P (snd tr) - e_l P (fst tr)).
+    set (V := fun tr : nat * nat => e_r P (snd tr) - e_r P (fst tr)).
+    assert (Hline : forall x, xl P < x < xr P ->
+      aff (xl P) (xr P) (sumR (map U (traces P))) (sumR (map V (traces P))) x =
+      aff (xl P) (xr P) (INR n_bottom * (c_l P - b_l P)) (INR n_bottom * (c_r P - b_r P)) x).
+    { intros x Hx. rewrite <- aff_sum, <- aff_scale, <- aff_minus.
+      transitivity (sumR (map len (segs x))).
+      - unfold segs. rewrite map_map. apply sumR_ext.
+        intros tr _. unfold len, lo, hi, U, V, ev. simpl. symmetry. apply aff_minus.
+      - rewrite (piece_length x Hx). unfold tau0, tau1. reflexivity. }
+
+    destruct (aff_eq _ _ _ _ _ _ Hlr Hline) as [E1 E2].
+    unfold vol_traces, vol_region, trap.
+    replace (sumR (map (fun tr => (xr P - xl P) * (e_l P (snd tr) - e_l P (fst tr) +
+                                  (e_r P (snd tr) - e_r P (fst tr))) / 2) (traces P)))
+      with ((xr P - xl P) / 2 * (sumR (map U (traces P)) + sumR (map V (traces P)))).
+    2: { rewrite <- sumR_plus, <- sumR_scale. apply sumR_ext. intros. unfold U, V. field. }
+    rewrite E1, E2. field.
+  Qed.
+
+  Lemma vol_region_pos : 0 < vol_region.
+  Proof.
+    destruct Hp as [H [H1 [H2 _]]]. unfold vol_region, trap.
+    apply Rdiv_lt_0_compat; [|lra]. apply Rmult_lt_0_compat; lra.
+  Qed.
+End Piece.
+
+(* ------------------------------------------------------------------ *)
+(** * The theorem over the whole domain *)
+
+(** The single cover on a vertical line x of piece P. *)
+Definition single_cover_at (P : piece) (x : R) : Prop :=
+  (forall s, In s (segs P x) -> tau0 P x <= lo s /\ hi s <= tau1 P x) /\
+  (forall S1 S2 S3 s1 s2, segs P x = S1 ++ s1 :: S2 ++ s2 :: S3 ->
+     forall t, ~ (lo s1 < t < hi s1 /\ lo s2 < t < hi s2)) /\
+  (forall t, tau0 P x <= t <= tau1 P x -> exists s, In s (segs P x) /\ lo s <= t <= hi s) /\
+  (forall t, tau0 P x < t < tau1 P x -> ~ endpoint (segs P x) t -> depth (segs P x) t = 1%nat) /\
+  (forall t, (t < tau0 P x \/ tau1 P x < t) -> ~ endpoint (segs P x) t -> depth (segs P x) t = 0%nat).
+
+Lemma piece_single_cover : forall P, piece_faces P -> n_bottom P = 1%nat ->
+  forall x, xl P < x < xr P -> single_cover_at P x.
+Proof.
+  intros P Hp Hnb x Hx. pose proof (fronts_ordered P Hp x Hx) as Hord.
+  pose proof (piece_line P Hp x Hx) as L.
+  split; [|split; [|split; [|split]]].
+  - apply (segments_in_slab _ _ _ _ _ L Hord).
+  - apply (segments_disjoint _ _ _ _ _ L Hord). lia.
+  - apply (segments_cover _ _ _ _ _ L Hord). lia.
+  - intros t Ht He. rewrite <- Hnb. apply (proj1 (piece_depth P Hp x Hx t He) Ht).
+  - intros t Ht He. apply (proj2 (piece_depth P Hp x Hx t He) Ht).
+Qed.
+
+(** The 1D x TIME coverage theorem, from the certifier's checks: the face
+    conditions on every piece, at most one bottom face over a piece (checks
+    2/3), and the volume check. *)
+Theorem coverage_1d : forall mesh : list piece,
+  (forall P, In P mesh -> piece_faces P) ->
+  (forall P, In P mesh -> (n_bottom P <= 1)%nat) ->
+  sumR (map vol_traces mesh) = sumR (map vol_region mesh) ->
+  forall P, In P mesh -> n_bottom P = 1%nat /\ forall x, xl P < x < xr P -> single_cover_at P x.
+Proof.
+  intros mesh Hf Hb Hvol.
+  assert (Hz : forall P, In P mesh -> (1 - INR (n_bottom P)) * vol_region P = 0).
+  { apply sumR_nonneg_zero.
+    - intros P HP. pose proof (vol_region_pos P (Hf P HP)) as Hv. pose proof (Hb P HP) as H.
+      apply le_INR in H. simpl in H. nra.
+    - replace (sumR (map (fun P => (1 - INR (n_bottom P)) * vol_region P) mesh))
+        with (sumR (map vol_region mesh) - sumR (map vol_traces mesh)); [lra|].
+      rewrite <- sumR_minus. apply sumR_ext. intros P HP.
+      rewrite (piece_volume P (Hf P HP)). ring. }
+  intros P HP.
+  assert (Hnb : n_bottom P = 1%nat).
+  { pose proof (Hz P HP) as H. pose proof (vol_region_pos P (Hf P HP)) as Hv.
+    apply Rmult_integral in H. destruct H as [H|H]; [|lra].
+    apply INR_eq. simpl. lra. }
+  split; [exact Hnb|]. apply piece_single_cover; [apply Hf; exact HP|exact Hnb].
+Qed.
+
+(** The same with a bottom face over every piece instead of n_bottom <= 1. *)
+Theorem coverage_1d_bottoms : forall mesh : list piece,
+  (forall P, In P mesh -> piece_faces P) ->
+  (forall P, In P mesh -> (1 <= n_bottom P)%nat) ->
+  sumR (map vol_traces mesh) = sumR (map vol_region mesh) ->
+  forall P, In P mesh -> n_bottom P = 1%nat /\ forall x, xl P < x < xr P -> single_cover_at P x.
+Proof.
+  intros mesh Hf Hb Hvol.
+  assert (Hz : forall P, In P mesh -> (INR (n_bottom P) - 1) * vol_region P = 0).
+  { apply sumR_nonneg_zero.
+    - intros P HP. pose proof (vol_region_pos P (Hf P HP)) as Hv. pose proof (Hb P HP) as H.
+      apply le_INR in H. simpl in H. nra.
+    - replace (sumR (map (fun P => (INR (n_bottom P) - 1) * vol_region P) mesh))
+        with (sumR (map vol_traces mesh) - sumR (map vol_region mesh)); [lra|].
+      rewrite <- sumR_minus. apply sumR_ext. intros P HP.
+      rewrite (piece_volume P (Hf P HP)). ring. }
+  intros P HP.
+  assert (Hnb : n_bottom P = 1%nat).
+  { pose proof (Hz P HP) as H. pose proof (vol_region_pos P (Hf P HP)) as Hv.
+    apply Rmult_integral in H. destruct H as [H|H]; [|lra].
+    apply INR_eq. simpl. lra. }
+  split; [exact Hnb|]. apply piece_single_cover; [apply Hf; exact HP|exact Hnb].
+Qed.
+
+(* ------------------------------------------------------------------ *)
+(** * The area of a triangle from its vertical sections *)
+
+(** A triangle with vertices (x1, t1), (x2, t2), (x3, t3), x1 < x2 < x3,
+    crosses the pieces [x1, x2] and [x2, x3]; its vertical section has length
+    0 at x1 and x3 and |t2 - t13(x2)| at x2 (t13 the edge from vertex 1 to
+    vertex 3).  The two trapezoids add up to the exact area |det| / 2 that the
+    certifier sums (a vertical edge, x1 = x2 or x2 = x3, is the case of one
+    piece, with one trapezoid; it is the same identity with that piece's
+    width zero). *)
+Theorem triangle_area_by_sections : forall x1 t1 x2 t2 x3 t3, x1 < x3 ->
+  let t13 := t1 + (t3 - t1) * ((x2 - x1) / (x3 - x1)) in
+  (x2 - x1) * (0 + Rabs (t2 - t13)) / 2 + (x3 - x2) * (Rabs (t2 - t13) + 0) / 2 =
+  Rabs ((x2 - x1) * (t3 - t1) - (x3 - x1) * (t2 - t1)) / 2.
+Proof.
+  intros x1 t1 x2 t2 x3 t3 H t13.
+  replace ((x2 - x1) * (t3 - t1) - (x3 - x1) * (t2 - t1)) with ((x3 - x1) * - (t2 - t13))
+    by (unfold t13; field; lra).
+  rewrite Rabs_mult, Rabs_Ropp, (Rabs_right (x3 - x1)) by lra. field.
+Qed.
