@@ -500,3 +500,174 @@ Proof.
     by (unfold t13; field; lra).
   rewrite Rabs_mult, Rabs_Ropp, (Rabs_right (x3 - x1)) by lra. field.
 Qed.
+
+(* ------------------------------------------------------------------ *)
+(** * Examples *)
+
+(** The tent mesh: domain [0, 2] with vertices 0, 1, 2 (Model.path_mesh 2),
+    flat bottom front 0, top 1, three tents: at vertex 1 (apex 1), then at
+    vertex 0 and at vertex 2 (apex 1).  Model.tent_mesh lists its four
+    triangles (vertex, time): *)
+Example three_tents :
+  tent_mesh (path_mesh 2) (fun _ => 0) [(1%nat, 1); (0%nat, 1); (2%nat, 1)] =
+  [ [(1%nat, 1); (0%nat, 0); (1%nat, 0)];     (* A: tent 1, over [0, 1] *)
+    [(1%nat, 1); (1%nat, 0); (2%nat, 0)];     (* B: tent 1, over [1, 2] *)
+    [(0%nat, 1); (0%nat, 0); (1%nat, 1)];     (* C: tent 0 *)
+    [(2%nat, 1); (1%nat, 1); (2%nat, 0)] ].   (* D: tent 2 *)
+Proof. reflexivity. Qed.
+
+(** Vertex v of path_mesh sits at x = v.  Piece [0, 1]: edge 0 = (0,0)-(1,0)
+    (bottom), edge 1 = (0,0)-(1,1) (interior: the top of A, the bottom of C),
+    edge 2 = (0,1)-(1,1) (top); traces A = (0, 1), C = (1, 2).  Piece [1, 2]:
+    edge 0 = (1,0)-(2,0) (bottom), edge 1 = (1,1)-(2,0) (interior: the top of
+    B, the bottom of D), edge 2 = (1,1)-(2,1) (top); traces B = (0, 1),
+    D = (1, 2).  (The vertical edges (0,0)-(0,1) and (2,0)-(2,1) are lateral,
+    (1,0)-(1,1) is interior between A and B; none crosses a strip.) *)
+Definition P1 : piece := mk_piece 0 1 0 0 1 1 [0; 1; 2]%nat
+  (fun f => match f with O => 0 | S O => 0 | _ => 1 end)
+  (fun f => match f with O => 0 | _ => 1 end)
+  (fun f => match f with O => Bottom | S O => Interior | _ => Top end)
+  [(0, 1); (1, 2)]%nat.
+
+Definition P2 : piece := mk_piece 1 2 0 0 1 1 [0; 1; 2]%nat
+  (fun f => match f with O => 0 | _ => 1 end)
+  (fun f => match f with O => 0 | S O => 0 | _ => 1 end)
+  (fun f => match f with O => Bottom | S O => Interior | _ => Top end)
+  [(0, 1); (1, 2)]%nat.
+
+Ltac nodup_nat := repeat (constructor; [simpl; intuition lia|]); constructor.
+
+Ltac piece_faces_tac :=
+  unfold piece_faces; simpl;
+  split; [lra|]; split; [lra|]; split; [lra|];
+  split; [nodup_nat|];
+  split; [intros tr Htr; simpl in Htr; repeat destruct Htr as [<-|Htr]; try contradiction; simpl; tauto|];
+  split;
+  [ intros tr x Htr Hx; simpl in Htr; repeat destruct Htr as [<-|Htr]; try contradiction;
+    unfold ev, aff; simpl; simpl in Hx;
+    match goal with |- context [(x - ?a) / (?b - ?a)] =>
+      pose proof (aff_weight a b x ltac:(lra) Hx); set (w := (x - a) / (b - a)) in * end;
+    lra
+  | intros f Hf; simpl in Hf; repeat destruct Hf as [<-|Hf]; try contradiction;
+    unfold edge_ok, uses_lower, uses_upper; simpl; repeat split; reflexivity ].
+
+Lemma P1_faces : piece_faces P1. Proof. piece_faces_tac. Qed.
+Lemma P2_faces : piece_faces P2. Proof. piece_faces_tac. Qed.
+
+Definition tents_mesh : list piece := [P1; P2].
+
+Lemma tents_volume : sumR (map vol_traces tents_mesh) = sumR (map vol_region tents_mesh).
+Proof. unfold vol_traces, vol_region, trap. simpl. lra. Qed.
+
+Lemma tents_hyps :
+  (forall P, In P tents_mesh -> piece_faces P) /\
+  (forall P, In P tents_mesh -> (n_bottom P <= 1)%nat).
+Proof.
+  split; intros P HP; simpl in HP; repeat destruct HP as [<-|HP]; try contradiction;
+    try apply P1_faces; try apply P2_faces; unfold n_bottom; simpl; lia.
+Qed.
+
+Ltac not_endpoint :=
+  unfold endpoint, segs, ev, aff, lo, hi; simpl;
+  intros [H|H]; repeat destruct H as [H|H]; try contradiction; lra.
+
+(** The conclusion of [coverage_1d] on the line x = 1/2: one bottom face,
+    t = 1/4 (inside the trace [0, 1/2] of A) is in exactly one trace, every
+    t in [0, 1] is in a closed trace, and the two traces do not overlap. *)
+Example tents_single_cover :
+  n_bottom P1 = 1%nat /\ depth (segs P1 (1/2)) (1/4) = 1%nat /\
+  (forall t, 0 <= t <= 1 -> exists s, In s (segs P1 (1/2)) /\ lo s <= t <= hi s) /\
+  depth (segs P1 (1/2)) (3/4) = 1%nat.
+Proof.
+  destruct tents_hyps as [Hf Hb].
+  destruct (coverage_1d tents_mesh Hf Hb tents_volume P1 (or_introl eq_refl)) as [Hnb Hx].
+  destruct (Hx (1/2) ltac:(simpl; lra)) as [_ [_ [Hcov [Hin _]]]].
+  assert (E0 : tau0 P1 (1/2) = 0) by (unfold tau0, aff; simpl; field).
+  assert (E1 : tau1 P1 (1/2) = 1) by (unfold tau1, aff; simpl; field).
+  rewrite E0, E1 in *.
+  split; [exact Hnb|]. split; [apply Hin; [lra|not_endpoint]|].
+  split; [exact Hcov|]. apply Hin; [lra|not_endpoint].
+Qed.
+
+(** The depth is really computed from the traces: on x = 1/2 they are
+    [0, 1/2] (A) and [1/2, 1] (C). *)
+Example tents_traces_at_half : segs P1 (1/2) = [(0, 1/2); (1/2, 1)].
+Proof.
+  unfold segs, ev, aff. simpl.
+  replace ((1/2 - 0) / (1 - 0)) with (1/2) by field.
+  f_equal; [|f_equal]; (f_equal; [ring|ring]).
+Qed.
+
+(* ---- Rejected meshes ---- *)
+
+(** Two stacked copies of the tiling of [0, 1] (unwelded: edges 0-2 and 3-5
+    are distinct faces at the same places).  Every face condition of a piece
+    holds (each copy is conforming on its own), but two bottom faces cross
+    every line: the depth is 2 and the area is twice the region's, so the
+    volume check rejects it (and so does the crack check: edges 0 and 3 are
+    boundary faces in one line that overlap). *)
+Definition P_double : piece := mk_piece 0 1 0 0 1 1 [0; 1; 2; 3; 4; 5]%nat
+  (fun f => match f with O => 0 | S O => 0 | S (S O) => 1 | S (S (S O)) => 0
+                       | S (S (S (S O))) => 0 | _ => 1 end)
+  (fun f => match f with O => 0 | S (S (S O)) => 0 | _ => 1 end)
+  (fun f => match f with O => Bottom | S (S (S O)) => Bottom | S O => Interior
+                       | S (S (S (S O))) => Interior | _ => Top end)
+  [(0, 1); (1, 2); (3, 4); (4, 5)]%nat.
+
+Lemma P_double_faces : piece_faces P_double. Proof. piece_faces_tac. Qed.
+
+Example double_rejected :
+  n_bottom P_double = 2%nat /\ depth (segs P_double (1/2)) (1/4) = 2%nat /\
+  vol_traces P_double = 2 * vol_region P_double /\ vol_region P_double <> 0.
+Proof.
+  assert (Hnb : n_bottom P_double = 2%nat) by reflexivity.
+  split; [exact Hnb|]. split.
+  - destruct (piece_depth P_double P_double_faces (1/2) ltac:(simpl; lra) (1/4)) as [H _].
+    + not_endpoint.
+    + rewrite <- Hnb. apply H. unfold tau0, tau1, aff; simpl. split; field_simplify; lra.
+  - rewrite (piece_volume P_double P_double_faces), Hnb. split; [simpl; ring|].
+    pose proof (vol_region_pos P_double P_double_faces). lra.
+Qed.
+
+(** The empty piece over [1, 2]: no edges and no triangles.  Its face
+    conditions hold vacuously. *)
+Definition P_empty : piece := mk_piece 1 2 0 0 1 1 [] (fun _ => 0) (fun _ => 0) (fun _ => Interior) [].
+
+Lemma P_empty_faces : piece_faces P_empty.
+Proof.
+  unfold piece_faces; simpl. repeat split; try lra; try constructor; intros; contradiction.
+Qed.
+
+(** The volume check is needed: [P1; P_empty] passes every face condition and
+    n_bottom <= 1, its area (1) is not the region's (2), and nothing covers
+    the line x = 3/2. *)
+Example volume_needed :
+  (forall P, In P [P1; P_empty] -> piece_faces P /\ (n_bottom P <= 1)%nat) /\
+  sumR (map vol_traces [P1; P_empty]) <> sumR (map vol_region [P1; P_empty]) /\
+  depth (segs P_empty (3/2)) (1/2) = 0%nat.
+Proof.
+  split; [|split].
+  - intros P HP; simpl in HP; repeat destruct HP as [<-|HP]; try contradiction;
+      (split; [apply P1_faces || apply P_empty_faces | unfold n_bottom; simpl; lia]).
+  - unfold vol_traces, vol_region, trap. simpl. lra.
+  - reflexivity.
+Qed.
+
+(** The bound n_bottom <= 1 (the crack / conformity check) is needed too:
+    [P_double; P_empty] passes every face condition and the volume check
+    (2 * 1 + 0 = 1 + 1), yet the line x = 1/2 is covered twice and the line
+    x = 3/2 not at all.  (In a real mesh the certifier also sees the vertical
+    boundary edges at x = 1 of the double layer: open-boundary faces; the
+    piece model does not carry them, the crack check stands in for them.) *)
+Example bottom_bound_needed :
+  (forall P, In P [P_double; P_empty] -> piece_faces P) /\
+  sumR (map vol_traces [P_double; P_empty]) = sumR (map vol_region [P_double; P_empty]) /\
+  depth (segs P_double (1/2)) (1/4) = 2%nat /\ depth (segs P_empty (3/2)) (1/2) = 0%nat.
+Proof.
+  split; [|split; [|split]].
+  - intros P HP; simpl in HP; repeat destruct HP as [<-|HP]; try contradiction;
+      [apply P_double_faces | apply P_empty_faces].
+  - unfold vol_traces, vol_region, trap. simpl. lra.
+  - apply double_rejected.
+  - reflexivity.
+Qed.
