@@ -39,11 +39,18 @@
      Lateral faces lie over the domain's end points, not inside a strip; a
      boundary edge crossing a strip that is neither bottom nor top is an
      `open-boundary' face: not certified, so not modelled.
-   [n_bottom P] is the number of bottom edges over the piece.  Two bottom
-   faces over one piece would lie on one line (t = tau0) and overlap: one face
-   in two triangles on one side (check 2) when welded, a crack (check 3)
-   otherwise; so the certifier ensures n_bottom P <= 1 ([coverage_1d]).  The
-   volume check: the exact total area of M equals the area of R,
+   [n_bottom P] is the number of bottom edges over the piece (the number of
+   sheets of M over it, as it turns out).
+   [adjacent P Q], [chain mesh], the checks at the interior vertex
+   abscissae: consecutive pieces meet (xr P = xl Q), the fronts are
+   continuous there, and the vertical edges of M at that abscissa are the
+   same multiset seen from the left (the right-end sections of positive
+   length of P's traces) and from the right (Q's left-end sections): a
+   vertical edge over an interior domain vertex is not lateral, so if it were
+   in one triangle only it would be an `open-boundary' face; conformity puts
+   it in two, on opposite sides (check 2).
+   The bottom check: some piece of the component has a bottom face.
+   The volume check: the exact total area of M equals the area of R,
    sum over pieces of (xr - xl) ((c_l - b_l) + (c_r - b_r)) / 2 (for a flat
    top, the certifier's |sigma| (t1 - mean of t0)).
 
@@ -52,7 +59,9 @@
    is the sum over the pieces of the exact areas of the traces, the
    trapezoids (xr - xl) (len(xl) + len(xr)) / 2 of the affine lengths
    (the area of a triangle is the sum of the trapezoids of its vertical
-   sections over the pieces it crosses: [triangle_area_by_sections]).
+   sections over the pieces it crosses: [triangle_area_by_sections]); the
+   domain component is one chain of pieces (in 1D a facet-connected
+   component of the domain mesh is an interval).
 
    Statements:
      [piece_line]: on every line xl < x < xr of a piece the conditions of
@@ -61,40 +70,52 @@
        and d(t) = 0 outside [tau0(x), tau1(x)] (t not an endpoint);
      [piece_length]: the total length of the traces on the line is
        n_bottom P (tau1(x) - tau0(x));
-     [piece_volume]: the area of the traces over the piece is
-       n_bottom P * the area of R over the piece (affine lengths: equality
-       on the open strip gives it at the ends);
-     [coverage_1d] (the theorem, from the certifier's checks: faces,
-       n_bottom <= 1, volume): every piece has exactly one bottom face and on
-       every vertical line xl < x < xr of every piece the traces lie in
-       [tau0(x), tau1(x)], have pairwise disjoint interiors, cover
-       [tau0(x), tau1(x)], and every t in (tau0(x), tau1(x)) off the
-       endpoints is in exactly one;
+     [piece_end_lengths], [piece_volume]: the same at the ends xl, xr (affine
+       lengths), and the area of the traces over the piece is
+       n_bottom P * the area of R over the piece;
+     [adjacent_same_depth] (the lateral step): across an interior vertex
+       abscissa n_bottom does not change; [chain_same_depth];
+     [coverage_1d_domain] (THE THEOREM, the certificate's argument, from the
+       certifier's checks: faces on every piece, conformity at the vertical
+       edges, a bottom face over the component, volume): every piece has
+       exactly one bottom face and on every vertical line xl < x < xr of
+       every piece the traces lie in [tau0(x), tau1(x)], have pairwise
+       disjoint interiors, cover [tau0(x), tau1(x)], and every t in
+       (tau0(x), tau1(x)) off the endpoints is in exactly one
+       ([single_cover_at]);
+     [coverage_1d] (the crack route): the same from the faces, at most one
+       bottom face over every piece (two bottom faces over one piece lie on
+       one line and overlap: one face in two triangles on one side, check 2,
+       when welded; a crack, check 3, otherwise) and the volume -- no lateral
+       condition and no bottom check needed (the volume check gives the
+       bottom faces);
      [coverage_1d_bottoms] (the brief's route): the same from the faces, a
-       bottom face over every piece (n_bottom >= 1) and the volume;
-     [volume_needed]: without the volume check (or the crack check) the
-       conclusion fails: a piece with two stacked copies of the region passes
-       every face condition, has depth 2, and its volume is twice the
-       region's.
+       bottom face over every piece (n_bottom >= 1) and the volume.
+   Examples: [three_tents] (Model.tent_mesh of three tents over
+   Model.path_mesh 2), [P1_faces], [P2_faces], [tents_chain],
+   [tents_single_cover], [tents_single_cover_cracks] (the hypotheses hold and
+   the conclusion on the lines x = 1/2 and x = 3/2); [double_rejected] (two
+   stacked copies: all face conditions hold, depth 2, area twice the
+   region's: the volume check is what rejects it), [volume_needed] (a missing
+   half: faces and n_bottom <= 1 hold, the volume fails),
+   [bottom_bound_needed] (a double layer next to an empty piece passes the
+   faces AND the volume: n_bottom <= 1 or the chain is needed),
+   [double_empty_not_chain] (the lateral condition rejects it).
 
-   Verdict: the certificate's theorem holds in 1D x TIME as stated, for
-   generic vertical lines (x not a vertex abscissa, t not a trace endpoint:
-   a finite set on each line), which is the "almost every point" of the
-   argument; the union of the closed traces is the whole closed segment
-   [tau0(x), tau1(x)] on every such line.  Differences from the certificate's
-   argument: (1) the per-component "bottom face" check is replaced by
-   n_bottom <= 1 per piece (from checks 2/3) -- with it the volume check
-   forces a bottom face over every piece, so the bottom check is implied;
-   [coverage_1d_bottoms] is the form with a bottom face over every piece,
-   which is stronger than the certifier's per-component check (it is what
-   the lateral step of the full argument -- d is constant across vertical
-   interior edges -- would give, not formalised here); (2) the top may be
-   any affine front on each piece, not only flat.  Not formalised: n >= 2;
-   the passage from triangles given by coordinates to traces (only the area
-   identity [triangle_area_by_sections] is proved); the vertical lines
-   through vertices (a null set). *)
+   Verdict: the certificate's theorem holds in 1D x TIME as stated, with the
+   certificate's argument ([coverage_1d_domain]), for generic vertical
+   lines (x not a vertex abscissa, t not a trace endpoint: a finite set on
+   each line), which is the "almost every point" of the argument; the union
+   of the closed traces is the whole closed segment [tau0(x), tau1(x)] on
+   every such line.  Stronger than stated in two points: the top may be any
+   affine front on each piece (not only flat), and [coverage_1d] shows that
+   the crack/conformity checks make the lateral step and the bottom check
+   unnecessary in 1D.  Not formalised: n >= 2; the passage from triangles
+   given by coordinates to traces (only the area identity
+   [triangle_area_by_sections] is proved); the vertical lines through
+   vertices (a null set). *)
 
-Require Import Reals Lra Psatz Lia List Arith Bool.
+Require Import Reals Lra Psatz Lia List Arith Bool Permutation.
 Require Import Tents.Model Tents.CoverageLine.
 Import ListNotations.
 Local Open Scope R_scope.
@@ -374,22 +395,27 @@ Section Piece.
     apply (length_sum _ _ _ _ _ (piece_line x Hx)). lra.
   Qed.
 
+  (** The total length of the traces at the two ends of the piece (affine
+      lengths: the identity on the open strip extends to its ends). *)
+  Theorem piece_end_lengths :
+    sumR (map (fun tr => e_l P (snd tr) - e_l P (fst tr)) (traces P)) = INR n_bottom * (c_l P - b_l P) /\
+    sumR (map (fun tr => e_r P (snd tr) - e_r P (fst tr)) (traces P)) = INR n_bottom * (c_r P - b_r P).
+  Proof.
+    pose proof Hp as Hp'. destruct Hp' as [Hlr _].
+    apply (aff_eq (xl P) (xr P)); [exact Hlr|].
+    intros x Hx. rewrite <- aff_sum, <- aff_scale, <- aff_minus.
+    transitivity (sumR (map len (segs x))).
+    - unfold segs. rewrite map_map. apply sumR_ext.
+      intros tr _. unfold len, lo, hi, ev. simpl. symmetry. apply aff_minus.
+    - rewrite (piece_length x Hx). unfold tau0, tau1. reflexivity.
+  Qed.
+
   (** The area of the traces over the piece. *)
   Theorem piece_volume : vol_traces = INR n_bottom * vol_region.
   Proof.
-    pose proof Hp as Hp'. destruct Hp' as [Hlr _].
-    set (U := fun tr : nat * nat => e_l P (snd tr) - e_l P (fst tr)).
-    set (V := fun tr : nat * nat => e_r P (snd tr) - e_r P (fst tr)).
-    assert (Hline : forall x, xl P < x < xr P ->
-      aff (xl P) (xr P) (sumR (map U (traces P))) (sumR (map V (traces P))) x =
-      aff (xl P) (xr P) (INR n_bottom * (c_l P - b_l P)) (INR n_bottom * (c_r P - b_r P)) x).
-    { intros x Hx. rewrite <- aff_sum, <- aff_scale, <- aff_minus.
-      transitivity (sumR (map len (segs x))).
-      - unfold segs. rewrite map_map. apply sumR_ext.
-        intros tr _. unfold len, lo, hi, U, V, ev. simpl. symmetry. apply aff_minus.
-      - rewrite (piece_length x Hx). unfold tau0, tau1. reflexivity. }
-
-    destruct (aff_eq _ _ _ _ _ _ Hlr Hline) as [E1 E2].
+    destruct piece_end_lengths as [E1 E2].
+    set (U := fun tr : nat * nat => e_l P (snd tr) - e_l P (fst tr)) in E1.
+    set (V := fun tr : nat * nat => e_r P (snd tr) - e_r P (fst tr)) in E2.
     unfold vol_traces, vol_region, trap.
     replace (sumR (map (fun tr => (xr P - xl P) * (e_l P (snd tr) - e_l P (fst tr) +
                                   (e_r P (snd tr) - e_r P (fst tr))) / 2) (traces P)))
@@ -404,6 +430,121 @@ Section Piece.
     apply Rdiv_lt_0_compat; [|lra]. apply Rmult_lt_0_compat; lra.
   Qed.
 End Piece.
+
+(* ------------------------------------------------------------------ *)
+(** * The lateral step: across an interior vertex abscissa *)
+
+(** The ends of a trace are ordered: lower <= upper at xl and at xr. *)
+Lemma aff_lt_ends : forall xl xr u v u' v', xl < xr ->
+  (forall x, xl < x < xr -> aff xl xr u v x < aff xl xr u' v' x) -> u <= u' /\ v <= v'.
+Proof.
+  intros xl xr u v u' v' Hlr H.
+  assert (G : forall w, 0 < w < 1 -> u + (v - u) * w < u' + (v' - u') * w).
+  { intros w Hw. assert (Hx : xl < xl + w * (xr - xl) < xr) by nra.
+    pose proof (H _ Hx) as Hw'. unfold aff in Hw'.
+    replace ((xl + w * (xr - xl) - xl) / (xr - xl)) with w in Hw' by (field; lra). exact Hw'. }
+  pose proof (G (1/2) ltac:(lra)) as Gh.
+  split.
+  - destruct (Rle_dec u u') as [Hu|Hu]; [exact Hu|exfalso].
+    assert (HB : v - v' < 0) by lra.
+    set (w := (u - u') / ((u - u') - (v - v'))).
+    assert (Hw : 0 < w < 1).
+    { unfold w. split; [apply Rdiv_lt_0_compat; lra|].
+      apply (Rmult_lt_reg_r ((u - u') - (v - v'))); [lra|].
+      unfold Rdiv. rewrite Rmult_assoc, Rinv_l by lra. lra. }
+    pose proof (G w Hw).
+    assert (u + (v - u) * w = u' + (v' - u') * w) by (unfold w; field; lra). lra.
+  - destruct (Rle_dec v v') as [Hv|Hv]; [exact Hv|exfalso].
+    assert (HA : u - u' < 0) by lra.
+    set (w := (u - u') / ((u - u') - (v - v'))).
+    assert (Hw : 0 < w < 1).
+    { unfold w. split.
+      - replace ((u - u') / (u - u' - (v - v'))) with ((u' - u) / ((v - v') - (u - u'))) by (field; lra).
+        apply Rdiv_lt_0_compat; lra.
+      - apply (Rmult_lt_reg_r ((v - v') - (u - u'))); [lra|].
+        replace ((u - u') / (u - u' - (v - v')) * (v - v' - (u - u'))) with (u' - u) by (field; lra). lra. }
+    pose proof (G w Hw).
+    assert (u + (v - u) * w = u' + (v' - u') * w) by (unfold w; field; lra). lra.
+Qed.
+
+(** The vertical sections of the traces at the right / left end of a piece
+    that have positive length: the vertical edges of M at that abscissa. *)
+Definition right_sections (P : piece) : list segment :=
+  map (fun tr => (e_r P (fst tr), e_r P (snd tr)))
+      (filter (fun tr => Rltb (e_r P (fst tr)) (e_r P (snd tr))) (traces P)).
+Definition left_sections (P : piece) : list segment :=
+  map (fun tr => (e_l P (fst tr), e_l P (snd tr)))
+      (filter (fun tr => Rltb (e_l P (fst tr)) (e_l P (snd tr))) (traces P)).
+
+Lemma sections_length : forall (g : nat -> R) (T : list (nat * nat)),
+  (forall tr, In tr T -> g (fst tr) <= g (snd tr)) ->
+  sumR (map len (map (fun tr => (g (fst tr), g (snd tr)))
+                     (filter (fun tr => Rltb (g (fst tr)) (g (snd tr))) T))) =
+  sumR (map (fun tr => g (snd tr) - g (fst tr)) T).
+Proof.
+  intros g T. induction T as [|tr T IH]; intro H; [reflexivity|].
+  assert (H' : forall tr, In tr T -> g (fst tr) <= g (snd tr)) by (intros; apply H; right; assumption).
+  pose proof (H tr (or_introl eq_refl)) as Htr. cbn [filter].
+  destruct (Rltb (g (fst tr)) (g (snd tr))) eqn:E; cbn [map sumR]; rewrite IH by exact H'.
+  - unfold len, lo, hi. simpl. reflexivity.
+  - assert (~ g (fst tr) < g (snd tr)) by (intro C; apply Rltb_spec in C; congruence). lra.
+Qed.
+
+Lemma sumR_perm : forall (l l' : list R), Permutation l l' -> sumR l = sumR l'.
+Proof. intros l l' H. induction H; simpl; lra. Qed.
+
+Lemma trace_ends_ordered : forall P, piece_faces P -> forall tr, In tr (traces P) ->
+  e_l P (fst tr) <= e_l P (snd tr) /\ e_r P (fst tr) <= e_r P (snd tr).
+Proof.
+  intros P Hp tr Htr. pose proof Hp as [Hlr [_ [_ [_ [_ [Hlt _]]]]]].
+  apply (aff_lt_ends (xl P) (xr P)); [exact Hlr|]. intros x Hx. apply (Hlt tr x Htr Hx).
+Qed.
+
+(** Two consecutive pieces: they meet at one abscissa, the fronts are
+    continuous there, and every vertical edge of M at that abscissa is a
+    right section of a triangle on the left and a left section of one on the
+    right, and conversely (check 2: a vertical edge over an interior vertex of
+    the domain is interior -- it would be an `open-boundary' face otherwise --
+    so it lies in two triangles, one on each side; as a multiset equality
+    this also excludes two triangles on one side of it). *)
+Definition adjacent (P Q : piece) : Prop :=
+  xr P = xl Q /\ b_r P = b_l Q /\ c_r P = c_l Q /\
+  Permutation (right_sections P) (left_sections Q).
+
+(** Across an interior abscissa the number of sheets does not change. *)
+Theorem adjacent_same_depth : forall P Q, piece_faces P -> piece_faces Q -> adjacent P Q ->
+  n_bottom P = n_bottom Q.
+Proof.
+  intros P Q HP HQ [Ex [Eb [Ec Hperm]]].
+  pose proof (piece_end_lengths P HP) as [_ ER].
+  pose proof (piece_end_lengths Q HQ) as [EL _].
+  rewrite <- sections_length in ER by (intros; apply (trace_ends_ordered P HP); assumption).
+  rewrite <- sections_length in EL by (intros; apply (trace_ends_ordered Q HQ); assumption).
+  fold (right_sections P) in ER. fold (left_sections Q) in EL.
+  rewrite (sumR_perm _ _ (Permutation_map len Hperm)), EL in ER.
+  pose proof HP as [_ [_ [Hpr _]]].
+  apply INR_eq. apply (Rmult_eq_reg_r (c_l Q - b_l Q)); [|lra]. rewrite <- Eb, <- Ec in ER |- *. lra.
+Qed.
+
+(** The pieces of one domain component, from left to right. *)
+Fixpoint chain (ms : list piece) : Prop :=
+  match ms with
+  | P :: ((Q :: _) as rest) => adjacent P Q /\ chain rest
+  | _ => True
+  end.
+
+Lemma chain_same_depth : forall ms P0, chain (P0 :: ms) ->
+  (forall P, In P (P0 :: ms) -> piece_faces P) ->
+  forall P, In P (P0 :: ms) -> n_bottom P = n_bottom P0.
+Proof.
+  induction ms as [|Q ms IH]; intros P0 Hc Hf P HP.
+  - destruct HP as [<-|[]]. reflexivity.
+  - destruct Hc as [Hadj Hc].
+    assert (E : n_bottom P0 = n_bottom Q)
+      by (apply adjacent_same_depth; [apply Hf; left; reflexivity|apply Hf; right; left; reflexivity|exact Hadj]).
+    destruct HP as [<-|HP]; [reflexivity|]. rewrite E.
+    apply IH; [exact Hc| |exact HP]. intros; apply Hf; right; assumption.
+Qed.
 
 (* ------------------------------------------------------------------ *)
 (** * The theorem over the whole domain *)
@@ -478,6 +619,26 @@ Proof.
     apply Rmult_integral in H. destruct H as [H|H]; [|lra].
     apply INR_eq. simpl. lra. }
   split; [exact Hnb|]. apply piece_single_cover; [apply Hf; exact HP|exact Hnb].
+Qed.
+
+(** The certificate's argument for one domain component [a, b]: the face
+    conditions on every piece, conformity at the vertical edges over the
+    interior vertices ([chain]), a bottom face somewhere over the component
+    (the certifier's per-component bottom check) and the volume check.  The
+    lateral step makes the number of sheets the same over every piece; the
+    bottom face makes it >= 1; the volume makes it 1. *)
+Theorem coverage_1d_domain : forall mesh : list piece,
+  (forall P, In P mesh -> piece_faces P) ->
+  chain mesh ->
+  (exists P, In P mesh /\ (1 <= n_bottom P)%nat) ->
+  sumR (map vol_traces mesh) = sumR (map vol_region mesh) ->
+  forall P, In P mesh -> n_bottom P = 1%nat /\ forall x, xl P < x < xr P -> single_cover_at P x.
+Proof.
+  intros mesh Hf Hc [P1 [HP1 Hb1]] Hvol.
+  apply coverage_1d_bottoms; [exact Hf| |exact Hvol].
+  destruct mesh as [|P0 ms]; [contradiction|].
+  intros P HP. rewrite (chain_same_depth ms P0 Hc Hf P HP).
+  rewrite <- (chain_same_depth ms P0 Hc Hf P1 HP1). exact Hb1.
 Qed.
 
 (* ------------------------------------------------------------------ *)
@@ -571,22 +732,54 @@ Ltac not_endpoint :=
   unfold endpoint, segs, ev, aff, lo, hi; simpl;
   intros [H|H]; repeat destruct H as [H|H]; try contradiction; lra.
 
-(** The conclusion of [coverage_1d] on the line x = 1/2: one bottom face,
-    t = 1/4 (inside the trace [0, 1/2] of A) is in exactly one trace, every
-    t in [0, 1] is in a closed trace, and the two traces do not overlap. *)
+Ltac decide_Rltb :=
+  repeat match goal with |- context [Rltb ?a ?b] =>
+    let E := fresh "E" in destruct (Rltb a b) eqn:E;
+    [apply Rltb_spec in E; try lra | assert (~ a < b) by (rewrite <- Rltb_spec; congruence); try lra]
+  end.
+
+(** Conformity at the vertical edges over the interior vertex x = 1: the only
+    vertical edge there, (1,0)-(1,1), is the right section of A and the left
+    section of B. *)
+Lemma tents_chain : chain tents_mesh.
+Proof.
+  simpl. split; [|exact I]. unfold adjacent, right_sections, left_sections. simpl.
+  split; [reflexivity|]. split; [reflexivity|]. split; [reflexivity|].
+  decide_Rltb. simpl. apply Permutation_refl.
+Qed.
+
+(** The conclusion of [coverage_1d_domain] on the line x = 1/2: one bottom
+    face, t = 1/4 (inside the trace [0, 1/2] of A) and t = 3/4 (inside the
+    trace [1/2, 1] of C) are in exactly one trace each, and every t in [0, 1]
+    is in a closed trace. *)
 Example tents_single_cover :
   n_bottom P1 = 1%nat /\ depth (segs P1 (1/2)) (1/4) = 1%nat /\
   (forall t, 0 <= t <= 1 -> exists s, In s (segs P1 (1/2)) /\ lo s <= t <= hi s) /\
   depth (segs P1 (1/2)) (3/4) = 1%nat.
 Proof.
   destruct tents_hyps as [Hf Hb].
-  destruct (coverage_1d tents_mesh Hf Hb tents_volume P1 (or_introl eq_refl)) as [Hnb Hx].
+  assert (Hbot : exists P, In P tents_mesh /\ (1 <= n_bottom P)%nat)
+    by (exists P1; split; [left; reflexivity|unfold n_bottom; simpl; lia]).
+  destruct (coverage_1d_domain tents_mesh Hf tents_chain Hbot tents_volume P1 (or_introl eq_refl))
+    as [Hnb Hx].
   destruct (Hx (1/2) ltac:(simpl; lra)) as [_ [_ [Hcov [Hin _]]]].
   assert (E0 : tau0 P1 (1/2) = 0) by (unfold tau0, aff; simpl; field).
   assert (E1 : tau1 P1 (1/2) = 1) by (unfold tau1, aff; simpl; field).
   rewrite E0, E1 in *.
   split; [exact Hnb|]. split; [apply Hin; [lra|not_endpoint]|].
   split; [exact Hcov|]. apply Hin; [lra|not_endpoint].
+Qed.
+
+(** The crack route gives the same on the line x = 3/2 of the second piece. *)
+Example tents_single_cover_cracks : depth (segs P2 (3/2)) (1/4) = 1%nat.
+Proof.
+  destruct tents_hyps as [Hf Hb].
+  destruct (coverage_1d tents_mesh Hf Hb tents_volume P2 (or_intror (or_introl eq_refl)))
+    as [_ Hx].
+  destruct (Hx (3/2) ltac:(simpl; lra)) as [_ [_ [_ [Hin _]]]].
+  apply Hin.
+  - unfold tau0, tau1, aff; simpl. split; field_simplify; lra.
+  - not_endpoint.
 Qed.
 
 (** The depth is really computed from the traces: on x = 1/2 they are
@@ -671,3 +864,14 @@ Proof.
   - apply double_rejected.
   - reflexivity.
 Qed.
+
+(** ... and the lateral condition rejects it: the double layer has two
+    vertical edges at x = 1 on its right, the empty piece none on its left. *)
+Example double_empty_not_chain : ~ chain [P_double; P_empty].
+Proof.
+  simpl. intros [[_ [_ [_ Hperm]]] _].
+  unfold right_sections, left_sections in Hperm. simpl in Hperm.
+  revert Hperm. decide_Rltb. simpl. intro Hperm.
+  apply Permutation_sym, Permutation_nil in Hperm. discriminate.
+Qed.
+
