@@ -59,8 +59,9 @@
    is the sum over the pieces of the exact areas of the traces, the
    trapezoids (xr - xl) (len(xl) + len(xr)) / 2 of the affine lengths
    (the area of a triangle is the sum of the trapezoids of its vertical
-   sections over the pieces it crosses: [triangle_area_by_sections]); the
-   domain component is one chain of pieces (in 1D a facet-connected
+   sections over the pieces it crosses: [triangle_area_by_sections]; a
+   trace is the vertical section of its triangle: [triangle_section_left],
+   [triangle_section_right]); the domain component is one chain of pieces (in 1D a facet-connected
    component of the domain mesh is an interval).
 
    Statements:
@@ -92,7 +93,9 @@
      [coverage_1d_bottoms] (the brief's route): the same from the faces, a
        bottom face over every piece (n_bottom >= 1) and the volume.
    Examples: [three_tents] (Model.tent_mesh of three tents over
-   Model.path_mesh 2), [P1_faces], [P2_faces], [tents_chain],
+   Model.path_mesh 2), [tents_traces_are_sections] (the traces of the
+   pieces P1, P2 are the sections of its triangles), [P1_faces], [P2_faces],
+   [tents_chain],
    [tents_single_cover], [tents_single_cover_cracks] (the hypotheses hold and
    the conclusion on the lines x = 1/2 and x = 3/2); [double_rejected] (two
    stacked copies: all face conditions hold, depth 2, area twice the
@@ -110,10 +113,11 @@
    every such line.  Stronger than stated in two points: the top may be any
    affine front on each piece (not only flat), and [coverage_1d] shows that
    the crack/conformity checks make the lateral step and the bottom check
-   unnecessary in 1D.  Not formalised: n >= 2; the passage from triangles
-   given by coordinates to traces (only the area identity
-   [triangle_area_by_sections] is proved); the vertical lines through
-   vertices (a null set). *)
+   unnecessary in 1D.  Not formalised: n >= 2; the construction of the
+   piece data (edge ids, kinds, traces) from a mesh given by coordinates
+   (the data are given; that a trace is its triangle's section and that the
+   areas add up is proved); the vertical lines through vertices (a null
+   set). *)
 
 Require Import Reals Lra Psatz Lia List Arith Bool Permutation.
 Require Import Tents.Model Tents.CoverageLine.
@@ -663,6 +667,56 @@ Proof.
 Qed.
 
 (* ------------------------------------------------------------------ *)
+(** * Traces are the vertical sections of the triangles *)
+
+(** (x, t) lies in the closed triangle p1 p2 p3 (convex combination). *)
+Definition in_triangle (p1 p2 p3 : R * R) (x t : R) : Prop :=
+  exists l1 l2 l3, 0 <= l1 /\ 0 <= l2 /\ 0 <= l3 /\ l1 + l2 + l3 = 1 /\
+    x = l1 * fst p1 + l2 * fst p2 + l3 * fst p3 /\ t = l1 * snd p1 + l2 * snd p2 + l3 * snd p3.
+
+(** A triangle over a piece has two vertices at one end and one at the
+    other.  Two at the left end, (xl, s1) below (xl, s2), one at (xr, s3): its
+    section at xl < x < xr is [edge 1-3, edge 2-3]. *)
+Theorem triangle_section_left : forall xl xr s1 s2 s3 x t, xl < xr -> s1 < s2 -> xl < x < xr ->
+  (in_triangle (xl, s1) (xl, s2) (xr, s3) x t <->
+   aff xl xr s1 s3 x <= t <= aff xl xr s2 s3 x).
+Proof.
+  intros xl xr s1 s2 s3 x t Hlr Hs Hx. unfold in_triangle, aff. simpl. split.
+  - intros [l1 [l2 [l3 [H1 [H2 [H3 [Hsum [Ex Et]]]]]]]].
+    assert (El1 : l1 = 1 - l2 - l3) by lra. subst l1.
+    replace ((x - xl) / (xr - xl)) with l3 by (rewrite Ex; field; lra).
+    rewrite Et. split; nra.
+  - intros [Hlo Hhi]. set (w := (x - xl) / (xr - xl)) in *.
+    pose proof (aff_weight xl xr x Hlr Hx) as Hw. fold w in Hw.
+    set (l2 := (t - (s1 + (s3 - s1) * w)) / (s2 - s1)).
+    assert (Hl2 : l2 * (s2 - s1) = t - (s1 + (s3 - s1) * w)) by (unfold l2; field; lra).
+    assert (0 <= l2) by (unfold l2; apply Rmult_le_pos; [lra|left; apply Rinv_0_lt_compat; lra]).
+    exists (1 - w - l2), l2, w. split; [nra|]. split; [lra|]. split; [lra|]. split; [lra|].
+    split; [unfold w; field; lra|]. nra.
+Qed.
+
+(** One vertex at the left end, (xl, s3), two at the right end, (xr, s1)
+    below (xr, s2): its section at xl < x < xr is [edge 3-1, edge 3-2]. *)
+Theorem triangle_section_right : forall xl xr s1 s2 s3 x t, xl < xr -> s1 < s2 -> xl < x < xr ->
+  (in_triangle (xl, s3) (xr, s1) (xr, s2) x t <->
+   aff xl xr s3 s1 x <= t <= aff xl xr s3 s2 x).
+Proof.
+  intros xl xr s1 s2 s3 x t Hlr Hs Hx. unfold in_triangle, aff. simpl. split.
+  - intros [l3 [l1 [l2 [H3 [H1 [H2 [Hsum [Ex Et]]]]]]]].
+    assert (El3 : l3 = 1 - l1 - l2) by lra. subst l3.
+    replace ((x - xl) / (xr - xl)) with (l1 + l2) by (rewrite Ex; field; lra).
+    rewrite Et. split; nra.
+  - intros [Hlo Hhi]. set (w := (x - xl) / (xr - xl)) in *.
+    pose proof (aff_weight xl xr x Hlr Hx) as Hw. fold w in Hw.
+    assert (Hw0 : 0 < w) by lra.
+    set (l2 := (t - (s3 + (s1 - s3) * w)) / (s2 - s1)).
+    assert (Hl2 : l2 * (s2 - s1) = t - (s3 + (s1 - s3) * w)) by (unfold l2; field; lra).
+    assert (0 <= l2) by (unfold l2; apply Rmult_le_pos; [lra|left; apply Rinv_0_lt_compat; lra]).
+    exists (1 - w), (w - l2), l2. split; [lra|]. split; [nra|]. split; [lra|]. split; [lra|].
+    split; [unfold w; field; lra|]. nra.
+Qed.
+
+(* ------------------------------------------------------------------ *)
 (** * Examples *)
 
 (** The tent mesh: domain [0, 2] with vertices 0, 1, 2 (Model.path_mesh 2),
@@ -695,6 +749,26 @@ Definition P2 : piece := mk_piece 1 2 0 0 1 1 [0; 1; 2]%nat
   (fun f => match f with O => 0 | S O => 0 | _ => 1 end)
   (fun f => match f with O => Bottom | S O => Interior | _ => Top end)
   [(0, 1); (1, 2)]%nat.
+
+(** The traces of P1 and P2 are the vertical sections of the four triangles
+    of [three_tents] (vertex v at x = v), listed in the order the section
+    lemmas take them. *)
+Example tents_traces_are_sections :
+  (forall x t, 0 < x < 1 ->   (* A = (0,0) (1,0) (1,1): trace (0, 1) of P1 *)
+     (in_triangle (0, 0) (1, 0) (1, 1) x t <-> ev P1 0 x <= t <= ev P1 1 x)) /\
+  (forall x t, 0 < x < 1 ->   (* C = (0,0) (0,1) (1,1): trace (1, 2) of P1 *)
+     (in_triangle (0, 0) (0, 1) (1, 1) x t <-> ev P1 1 x <= t <= ev P1 2 x)) /\
+  (forall x t, 1 < x < 2 ->   (* B = (1,0) (1,1) (2,0): trace (0, 1) of P2 *)
+     (in_triangle (1, 0) (1, 1) (2, 0) x t <-> ev P2 0 x <= t <= ev P2 1 x)) /\
+  (forall x t, 1 < x < 2 ->   (* D = (1,1) (2,0) (2,1): trace (1, 2) of P2 *)
+     (in_triangle (1, 1) (2, 0) (2, 1) x t <-> ev P2 1 x <= t <= ev P2 2 x)).
+Proof.
+  unfold ev; simpl. split; [|split; [|split]]; intros x t Hx.
+  - apply triangle_section_right; lra.
+  - apply triangle_section_left; lra.
+  - apply triangle_section_left; lra.
+  - apply triangle_section_right; lra.
+Qed.
 
 Ltac nodup_nat := repeat (constructor; [simpl; intuition lia|]); constructor.
 
