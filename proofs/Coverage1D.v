@@ -91,7 +91,10 @@
        condition and no bottom check needed (the volume check gives the
        bottom faces);
      [coverage_1d_bottoms] (the brief's route): the same from the faces, a
-       bottom face over every piece (n_bottom >= 1) and the volume.
+       bottom face over every piece (n_bottom >= 1) and the volume;
+     [coverage_1d_no_volume]: the same from the faces, the chain, the bottom
+       check and n_bottom <= 1, without the volume check (so, given checks
+       2/3, the volume check is a redundant guard in 1D).
    Examples: [three_tents] (Model.tent_mesh of three tents over
    Model.path_mesh 2), [tents_traces_are_sections] (the traces of the
    pieces P1, P2 are the sections of its triangles), [P1_faces], [P2_faces],
@@ -645,6 +648,26 @@ Proof.
   rewrite <- (chain_same_depth ms P0 Hc Hf P1 HP1). exact Hb1.
 Qed.
 
+(** With the lateral step, the bottom check and at most one bottom face over
+    a piece (checks 2/3), the volume check is not needed: the number of
+    sheets is the same over every piece, >= 1 and <= 1.  (The volume check is
+    then an independent guard; the same holds of the general argument, where
+    the crack check makes m(p) <= 1.) *)
+Theorem coverage_1d_no_volume : forall mesh : list piece,
+  (forall P, In P mesh -> piece_faces P) ->
+  chain mesh ->
+  (exists P, In P mesh /\ (1 <= n_bottom P)%nat) ->
+  (forall P, In P mesh -> (n_bottom P <= 1)%nat) ->
+  forall P, In P mesh -> n_bottom P = 1%nat /\ forall x, xl P < x < xr P -> single_cover_at P x.
+Proof.
+  intros mesh Hf Hc [P1 [HP1 Hb1]] Hle P HP.
+  destruct mesh as [|P0 ms]; [contradiction|].
+  assert (Hnb : n_bottom P = 1%nat).
+  { pose proof (Hle P HP). rewrite (chain_same_depth ms P0 Hc Hf P HP) in *.
+    rewrite <- (chain_same_depth ms P0 Hc Hf P1 HP1) in *. lia. }
+  split; [exact Hnb|]. apply piece_single_cover; [apply Hf; exact HP|exact Hnb].
+Qed.
+
 (* ------------------------------------------------------------------ *)
 (** * The area of a triangle from its vertical sections *)
 
@@ -863,6 +886,25 @@ Proof.
   unfold segs, ev, aff. simpl.
   replace ((1/2 - 0) / (1 - 0)) with (1/2) by field.
   f_equal; [|f_equal]; (f_equal; [ring|ring]).
+Qed.
+
+(** [coverage_1d_bottoms] and [coverage_1d_no_volume] on the same mesh: both
+    give one sheet over P2. *)
+Example tents_other_routes : n_bottom P2 = 1%nat /\ depth (segs P2 (3/2)) (3/4) = 1%nat.
+Proof.
+  destruct tents_hyps as [Hf Hb].
+  assert (Hge : forall P, In P tents_mesh -> (1 <= n_bottom P)%nat)
+    by (intros P HP; simpl in HP; repeat destruct HP as [<-|HP]; try contradiction;
+        unfold n_bottom; simpl; lia).
+  split.
+  - exact (proj1 (coverage_1d_bottoms tents_mesh Hf Hge tents_volume P2 (or_intror (or_introl eq_refl)))).
+  - destruct (coverage_1d_no_volume tents_mesh Hf tents_chain
+                (ex_intro _ P1 (conj (or_introl eq_refl) (Hge P1 (or_introl eq_refl)))) Hb
+                P2 (or_intror (or_introl eq_refl))) as [_ Hx].
+    destruct (Hx (3/2) ltac:(simpl; lra)) as [_ [_ [_ [Hin _]]]].
+    apply Hin.
+    + unfold tau0, tau1, aff; simpl. split; field_simplify; lra.
+    + not_endpoint.
 Qed.
 
 (* ---- Rejected meshes ---- *)
