@@ -4,7 +4,9 @@ if(COQC)
   add_test(NAME proofs.coq COMMAND make -C ${CMAKE_CURRENT_SOURCE_DIR})
   # Every name of every file: no axiom beyond the standard reals, no Admitted.
   add_test(NAME proofs.assumptions COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_assumptions.sh)
-  set_tests_properties(proofs.coq proofs.assumptions PROPERTIES LABELS proofs)
+  # The check itself: it must reject an Admitted proof and an Axiom.
+  add_test(NAME proofs.check_rejects COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/check_rejects.sh)
+  set_tests_properties(proofs.coq proofs.assumptions proofs.check_rejects PROPERTIES LABELS proofs)
   set_tests_properties(proofs.assumptions PROPERTIES DEPENDS proofs.coq TIMEOUT 900)
   set_tests_properties(proofs.coq proofs.assumptions PROPERTIES RESOURCE_LOCK coq_build)
 else()
