@@ -1,0 +1,578 @@
+(* Lemma3_KSatisfaction.v -- Lemma 3 of Ungor & Sheffer (k-satisfaction),
+   on the shared model Model.v.
+
+   The paper.
+     Definition 3 (k-satisfaction): "A mesh M of a domain D k-satisfies a
+     cone constraint function alpha() if the mesh elements can be subdivided
+     into groups of k or less elements such that the outside faces of each
+     group satisfy the cone constraint."
+     Lemma 3 (k-satisfaction): "The tent-pitching algorithm generates a mesh
+     that k-satisfies the cone constraint alpha() where k is the highest node
+     degree in the input space sub-domain mesh."
+
+   The Coq statement, in words.  Fix a space mesh M (well_formed n M: every
+   simplex has n+1 distinct vertices), a causality predicate
+   [causal_on : front -> simplex -> Prop] that reads the front on the
+   simplex only ([local]), an initial causal front tau0 and a run ps of the
+   algorithm in which every apex is strictly above its base and every front
+   is causal ([good_run]: what Lemmas 1 and 2 supply).
+   - A space-time face f (a list of space-time points) is *causal*
+     ([causal_face]) when its space vertices are pairwise distinct (f is the
+     graph of a linear function over a space simplex, not vertical), they
+     form (as a set) a simplex s of M, and causal_on tau s holds for every
+     front tau that takes f's times at f's vertices.  Causality of a face is
+     thus read from the face's own points, not from the tent it came from.
+     A vertical face (two points over one space vertex) is never causal.
+   - The *outside faces* of a group G of space-time simplices
+     ([outside_face]): faces of a simplex of G (at position i) that are not,
+     as a set of points, a face of a simplex of G at another position.
+   - A *boundary face* ([boundary_face]) is a vertical face whose space
+     vertices lie in exactly one simplex of M (counted by position): it is
+     over the boundary of the space domain.  The paper's Definition 3 does
+     not exempt them, but its cone constraint can never hold on a vertical
+     face (alpha <= alpha_1 < pi/2), and the paper's tents have such faces
+     at boundary vertices; so the faithful reading exempts the domain's
+     lateral boundary, and we state it explicitly.
+   - [k_satisfies M causal_on k mesh groups]: mesh = concatenation of the
+     groups, every group has <= k simplices, every outside face of every
+     group is causal or a boundary face.  (Definition 3.)
+   [lemma3_k_satisfaction]: the tent mesh of the run k-satisfies the
+   constraint with groups = the tents and k = [kmax M], the largest star
+   |star(p)| over the vertices.  On the way: [outside_causal_or_lateral]
+   (every outside face of a tent is its bottom face or its top face, both
+   causal, or a vertical face over a facet through the base that lies in
+   only one simplex of star(base)), [tent_size] (a tent has |star(base)|
+   simplices), [star_le_kmax].
+
+   Stronger than the paper (why the groups are the tents, not just some
+   grouping): [shared_face_causal]: a face shared by simplices of two
+   *different* tents is causal (fronts rise strictly at each pitch, so two
+   tents never share a vertical face).  Hence [coupled_same_tent]: the
+   groups of simplices coupled across non-causal faces (reflexive-transitive
+   closure of "share a non-causal face") lie inside single tents; and
+   [adjacent_coupled] / [tent_is_coupled]: two simplices of one tent over
+   star simplices sharing a facet through the base share a vertical face,
+   so when star(p) is connected through facets containing p (a hypothesis,
+   true for the stars of a conforming mesh; e.g. every star of path_mesh)
+   the coupled groups are exactly the tents ([coupled_iff_same_tent]).
+
+   Verdict: holds as stated (with k = the largest star instead of the
+   largest degree: |star(p)| = deg(p) for an interior vertex in 1D and 2D and
+   deg(p) - 1 on the 2D boundary, which is not formalized here; the largest
+   star is <= the largest degree there), with the domain's lateral boundary
+   exempted explicitly; the coupling part is stronger than the paper.
+
+   Property tests: Lemma3_KBound.TentSizeEqualsStar,
+   Lemma3_KBound.CertifierGroupsAreTheTents
+   (verify/properties/lemma3_k_bound.cpp); kernel: tents::SpaceMesh::star,
+   the certifier's grouping (tents::verify::certify). *)
+
+Require Import Reals Lra List Arith Lia Relations.
+Require Import Tents.Model.
+Import ListNotations.
+Local Open Scope R_scope.
+
+(* ------------------------------------------------------------------ *)
+(** * Faces, outside faces, causal faces, Definition 3 *)
+
+(** Two faces are the same when they have the same points. *)
+Definition same_points (f g : st_simplex) : Prop := forall x, In x f <-> In x g.
+
+(** f is a face of the space-time simplex S (as a set of points). *)
+Definition face_of (f S : st_simplex) : Prop :=
+  exists g, In g (faces S) /\ same_points f g.
+
+(** f is an outside face of the group G: a face of the simplex at some
+    position i of G that is no face of the simplex at any other position. *)
+Definition outside_face (G : list st_simplex) (f : st_simplex) : Prop :=
+  exists i S, nth_error G i = Some S /\ In f (faces S) /\
+    forall j S', nth_error G j = Some S' -> j <> i -> ~ face_of f S'.
+
+(** tau takes f's times at f's space vertices. *)
+Definition agrees (tau : front) (f : st_simplex) : Prop :=
+  forall v t, In (v, t) f -> tau v = t.
+
+(** f is causal: not vertical (distinct space vertices), over a simplex s of
+    M, and every front through f's points is causal on s. *)
+Definition causal_face (M : space_mesh) (causal_on : front -> simplex -> Prop)
+  (f : st_simplex) : Prop :=
+  NoDup (map fst f) /\
+  exists s, In s (simplices M) /\ (forall v, In v s <-> In v (map fst f)) /\
+    forall tau, agrees tau f -> causal_on tau s.
+
+(** f is a vertical face over the boundary of the space domain: two of its
+    points are over one space vertex, and exactly one simplex of M (counted
+    by position) contains its space vertices. *)
+Definition boundary_face (M : space_mesh) (f : st_simplex) : Prop :=
+  ~ NoDup (map fst f) /\
+  exists i s, nth_error (simplices M) i = Some s /\ incl (map fst f) s /\
+    forall j s2, nth_error (simplices M) j = Some s2 -> incl (map fst f) s2 -> j = i.
+
+(** Definition 3. *)
+Definition k_satisfies (M : space_mesh) (causal_on : front -> simplex -> Prop)
+  (k : nat) (mesh : list st_simplex) (groups : list (list st_simplex)) : Prop :=
+  mesh = concat groups /\
+  (forall G, In G groups -> (length G <= k)%nat) /\
+  (forall G f, In G groups -> outside_face G f ->
+     causal_face M causal_on f \/ boundary_face M f).
+
+(** k: the largest star over the vertices 0..nverts-1. *)
+Definition kmax (M : space_mesh) : nat :=
+  fold_right max 0%nat (map (fun p => length (star M p)) (seq 0 (nverts M))).
+
+(** The lateral faces of tent T: the vertical face over a facet e of a
+    simplex s of star(p) with p in e, when e lies in no other simplex of
+    star(p) (by position). *)
+Definition lateral (M : space_mesh) (T : tent) (f : st_simplex) : Prop :=
+  exists i s e, nth_error (star M (base T)) i = Some s /\ In e (faces s) /\
+    In (base T) e /\ f = (base T, apex T) :: lift (bottom T) e /\
+    forall j s2, nth_error (star M (base T)) j = Some s2 -> incl e s2 -> j = i.
+
+(* ------------------------------------------------------------------ *)
+(** * Lists *)
+
+Lemma faces_split {A} : forall (l : list A) e, In e (faces l) ->
+  exists l1 a l2, l = l1 ++ a :: l2 /\ e = l1 ++ l2.
+Proof.
+  induction l as [|b l IH]; simpl; intros e H; [contradiction|].
+  destruct H as [<-|H].
+  - exists [], b, l. auto.
+  - apply in_map_iff in H. destruct H as [e' [<- He']].
+    destruct (IH e' He') as [l1 [a [l2 [-> ->]]]].
+    exists (b :: l1), a, l2. auto.
+Qed.
+
+Lemma faces_app {A} : forall (l1 l2 : list A) a, In (l1 ++ l2) (faces (l1 ++ a :: l2)).
+Proof.
+  induction l1 as [|b l1 IH]; simpl; intros l2 a; [left; reflexivity|].
+  right. apply in_map. apply IH.
+Qed.
+
+Lemma faces_map {A B} (g : A -> B) : forall l, faces (map g l) = map (map g) (faces l).
+Proof.
+  induction l as [|a l IH]; simpl; [reflexivity|]. f_equal.
+  rewrite IH, !map_map. reflexivity.
+Qed.
+
+Lemma faces_incl {A} : forall (l e : list A), In e (faces l) -> incl e l.
+Proof.
+  intros l e H. destruct (faces_split l e H) as [l1 [a [l2 [-> ->]]]].
+  intros x Hx. apply in_app_iff in Hx. apply in_app_iff. simpl. tauto.
+Qed.
+
+Lemma lift_In : forall tau l x, In x (lift tau l) <-> exists v, x = (v, tau v) /\ In v l.
+Proof.
+  intros. unfold lift. rewrite in_map_iff. split; intros [v [H1 H2]]; exists v; auto.
+Qed.
+
+Lemma lift_fst : forall tau l, map fst (lift tau l) = l.
+Proof. intros tau l. induction l as [|a l IH]; simpl; congruence. Qed.
+
+Lemma incl_or_out : forall (l m : list nat), incl l m \/ exists q, In q l /\ ~ In q m.
+Proof.
+  induction l as [|a l IH]; intro m.
+  - left. intros x [].
+  - destruct (in_dec Nat.eq_dec a m) as [Ha|Ha].
+    + destruct (IH m) as [H|[q [Hq Hqm]]].
+      * left. intros x [<-|Hx]; auto.
+      * right. exists q. split; [right|]; auto.
+    + right. exists a. split; [left|]; auto.
+Qed.
+
+(** A set of n distinct vertices inside a simplex of n+1 distinct vertices
+    is (as a set) one of its facets. *)
+Lemma facet_of_superset : forall n (e s2 : list nat), NoDup e -> length e = n -> NoDup s2 ->
+  length s2 = S n -> incl e s2 -> exists e2, In e2 (faces s2) /\ incl e e2 /\ incl e2 e.
+Proof.
+  intros n e s2 Hne Hle Hns Hls Hinc.
+  destruct (incl_or_out s2 e) as [H|[q [Hq Hqe]]].
+  - pose proof (NoDup_incl_length Hns H). lia.
+  - destruct (in_split q s2 Hq) as [m1 [m2 Es]]. subst s2.
+    assert (Hee : incl e (m1 ++ m2)).
+    { intros x Hx. pose proof (Hinc x Hx) as H. apply in_app_iff in H.
+      apply in_app_iff. destruct H as [H|[H|H]]; auto. subst. contradiction. }
+    exists (m1 ++ m2). split; [apply faces_app|]. split; [exact Hee|].
+    apply NoDup_length_incl; [exact Hne| |exact Hee].
+    rewrite app_length in Hls |- *. simpl in Hls. lia.
+Qed.
+
+Lemma fold_max_ge : forall (l : list nat) x, In x l -> (x <= fold_right max 0 l)%nat.
+Proof.
+  induction l as [|a l IH]; simpl; intros x H; [contradiction|].
+  destruct H as [E|H]; [subst; lia|]. specialize (IH x H). lia.
+Qed.
+
+Lemma filter_nth {A} (P : A -> bool) : forall l j y, nth_error l j = Some y -> P y = true ->
+  exists j', nth_error (filter P l) j' = Some y.
+Proof.
+  induction l as [|a l IH]; intros j y Hj Hy; [destruct j; discriminate|].
+  destruct j as [|j]; simpl in Hj.
+  - injection Hj as ->. simpl. rewrite Hy. exists 0%nat. reflexivity.
+  - destruct (IH j y Hj Hy) as [j' Hj']. simpl. destruct (P a).
+    + exists (S j'). exact Hj'.
+    + exists j'. exact Hj'.
+Qed.
+
+(** Two positions of l whose elements pass the filter give two positions of
+    the filtered list. *)
+Lemma filter_two {A} (P : A -> bool) : forall l i j x y,
+  nth_error l i = Some x -> nth_error l j = Some y -> P x = true -> P y = true -> i <> j ->
+  exists i' j', i' <> j' /\ nth_error (filter P l) i' = Some x /\
+                nth_error (filter P l) j' = Some y.
+Proof.
+  induction l as [|a l IH]; intros i j x y Hi Hj Hx Hy Hij; [destruct i; discriminate|].
+  destruct i as [|i], j as [|j]; simpl in Hi, Hj; [lia| | |].
+  - injection Hi as ->. destruct (filter_nth P l j y Hj Hy) as [j' Hj'].
+    exists 0%nat, (S j'). simpl. rewrite Hx. auto.
+  - injection Hj as ->. destruct (filter_nth P l i x Hi Hx) as [i' Hi'].
+    exists (S i'), 0%nat. simpl. rewrite Hy. auto.
+  - destruct (IH i j x y Hi Hj Hx Hy ltac:(lia)) as [i' [j' [Hn [Hi' Hj']]]].
+    simpl. destruct (P a).
+    + exists (S i'), (S j'). simpl. auto.
+    + exists i', j'. auto.
+Qed.
+
+(* ------------------------------------------------------------------ *)
+(** * The faces of a tent simplex *)
+
+Lemma tent_faces : forall T s, faces (tent_simplex T s) =
+  lift (bottom T) s :: map (fun e => (base T, apex T) :: lift (bottom T) e) (faces s).
+Proof.
+  intros. unfold tent_simplex. cbn [faces]. f_equal. unfold lift.
+  rewrite faces_map, map_map. reflexivity.
+Qed.
+
+(** Every face of a tent simplex over s is its bottom face (the old front
+    over s), or p' with the old front over s minus one vertex a. *)
+Lemma tent_face_cases : forall T s f, In f (faces (tent_simplex T s)) ->
+  f = lift (bottom T) s \/
+  exists l1 a l2, s = l1 ++ a :: l2 /\ f = (base T, apex T) :: lift (bottom T) (l1 ++ l2).
+Proof.
+  intros T s f H. rewrite tent_faces in H. destruct H as [<-|H]; [left; reflexivity|].
+  right. apply in_map_iff in H. destruct H as [e [<- He]].
+  destruct (faces_split s e He) as [l1 [a [l2 [-> ->]]]]. exists l1, a, l2. auto.
+Qed.
+
+Lemma tent_simplex_points : forall T s x, In x (tent_simplex T s) ->
+  x = (base T, apex T) \/ exists v, x = (v, bottom T v) /\ In v s.
+Proof.
+  intros T s x [<-|H]; [left; reflexivity|]. right. apply lift_In. exact H.
+Qed.
+
+(** The bottom face is causal when the old front is. *)
+Lemma bottom_causal : forall M c T s, NoDup s -> In s (simplices M) -> local c ->
+  front_causal M c (bottom T) -> causal_face M c (lift (bottom T) s).
+Proof.
+  intros M c T s Hnd Hs Hl Hc. split.
+  - rewrite lift_fst. exact Hnd.
+  - exists s. split; [exact Hs|]. split.
+    + intro v. rewrite lift_fst. tauto.
+    + intros tau Hag. apply (Hl (bottom T)); [|apply Hc, Hs].
+      intros v Hv. symmetry. apply Hag. apply lift_In. exists v. auto.
+Qed.
+
+(** The top face (drop the old base point (p, tau p)) is causal when the
+    new front is. *)
+Lemma top_causal : forall M c T l1 l2, NoDup (l1 ++ base T :: l2) ->
+  In (l1 ++ base T :: l2) (simplices M) -> local c -> front_causal M c (top T) ->
+  causal_face M c ((base T, apex T) :: lift (bottom T) (l1 ++ l2)).
+Proof.
+  intros M c T l1 l2 Hnd Hs Hl Hc. split.
+  - simpl. rewrite lift_fst. constructor.
+    + apply (NoDup_remove_2 _ _ _ Hnd).
+    + apply (NoDup_remove_1 _ _ _ Hnd).
+  - exists (l1 ++ base T :: l2). split; [exact Hs|]. split.
+    + intro v. simpl. rewrite lift_fst, !in_app_iff. simpl. tauto.
+    + intros tau Hag. apply (Hl (top T)); [|apply Hc, Hs].
+      intros v Hv. destruct (Nat.eq_dec v (base T)) as [E|Hvp].
+      * rewrite E. unfold top. rewrite raise_at. symmetry. apply Hag. left. reflexivity.
+      * unfold top. rewrite raise_other by exact Hvp. symmetry. apply Hag. right.
+        apply lift_In. exists v. split; [reflexivity|].
+        apply in_app_iff in Hv. apply in_app_iff. destruct Hv as [Hv|[Hv|Hv]]; auto.
+        congruence.
+Qed.
+
+(** A face with two points over one space vertex is never causal. *)
+Lemma vertical_not_causal : forall M c tau p t l, In p l ->
+  ~ causal_face M c ((p, t) :: lift tau l).
+Proof.
+  intros M c tau p t l Hp [Hnd _]. simpl in Hnd. rewrite lift_fst in Hnd.
+  apply NoDup_cons_iff in Hnd. tauto.
+Qed.
+
+(* ------------------------------------------------------------------ *)
+(** * Runs: what every tent of a good run gets *)
+
+Lemma run_tents : forall M c ps tau, front_causal M c tau -> good_run M c tau ps ->
+  forall T, In T (tents_of tau ps) ->
+  front_causal M c (bottom T) /\ front_causal M c (top T) /\ bottom T (base T) < apex T.
+Proof.
+  induction ps as [|[p t] ps IH]; simpl; intros tau Hc Hr T HT; [contradiction|].
+  destruct Hr as [Hlt [Hc' Hr']]. destruct HT as [<-|HT].
+  - unfold top. simpl. auto.
+  - exact (IH _ Hc' Hr' T HT).
+Qed.
+
+(** The front only rises along a good run. *)
+Lemma run_rises : forall M c ps tau j Tj, good_run M c tau ps ->
+  nth_error (tents_of tau ps) j = Some Tj -> forall v, tau v <= bottom Tj v.
+Proof.
+  induction ps as [|[p t] ps IH]; intros tau j Tj Hr Hj v; simpl in Hj.
+  - destruct j; discriminate.
+  - destruct Hr as [Hlt [_ Hr']]. destruct j as [|j]; simpl in Hj.
+    + injection Hj as <-. simpl. lra.
+    + specialize (IH _ j Tj Hr' Hj v). unfold raise in IH.
+      destruct (Nat.eqb v p) eqn:E; [apply Nat.eqb_eq in E; subst; lra | lra].
+Qed.
+
+(** A later tent starts on or above the top of an earlier one. *)
+Lemma run_later : forall M c ps tau i j Ti Tj, good_run M c tau ps ->
+  nth_error (tents_of tau ps) i = Some Ti -> nth_error (tents_of tau ps) j = Some Tj ->
+  (i < j)%nat -> forall v, top Ti v <= bottom Tj v.
+Proof.
+  induction ps as [|[p t] ps IH]; intros tau i j Ti Tj Hr Hi Hj Hij v; simpl in Hi, Hj.
+  - destruct i; discriminate.
+  - destruct Hr as [Hlt [_ Hr']]. destruct j as [|j]; [lia|]. simpl in Hj.
+    destruct i as [|i]; simpl in Hi.
+    + injection Hi as <-. unfold top. simpl. eapply run_rises; eauto.
+    + apply (IH (raise tau p t) i j); auto. lia.
+Qed.
+
+(* ------------------------------------------------------------------ *)
+(** * Lemma 3 *)
+
+Section Lemma3.
+
+Variable n : nat.
+Variable M : space_mesh.
+Hypothesis WF : well_formed n M.
+Variable causal_on : front -> simplex -> Prop.
+Hypothesis Hlocal : local causal_on.
+Variable tau0 : front.
+Hypothesis H0 : front_causal M causal_on tau0.
+Variable ps : list pitch.
+Hypothesis Hrun : good_run M causal_on tau0 ps.
+
+(** A tent has |star(base)| simplices. *)
+Theorem tent_size : forall T, length (tent_simplices M T) = length (star M (base T)).
+Proof. intro T. unfold tent_simplices. apply map_length. Qed.
+
+(** Every star has at most k = kmax M simplices. *)
+Theorem star_le_kmax : forall p, (length (star M p) <= kmax M)%nat.
+Proof.
+  intros p. destruct (lt_dec p (nverts M)) as [Hp|Hp].
+  - unfold kmax. apply fold_max_ge. apply in_map_iff. exists p.
+    split; [reflexivity|]. apply in_seq. lia.
+  - destruct (star M p) as [|s l] eqn:E; [simpl; lia|]. exfalso.
+    assert (Hs : In s (star M p)) by (rewrite E; left; reflexivity).
+    apply star_In in Hs. destruct Hs as [HsM Hps].
+    destruct (WF s HsM) as [_ [_ Hv]]. specialize (Hv p Hps). lia.
+Qed.
+
+(** Every outside face of a tent is causal or lateral. *)
+Theorem outside_causal_or_lateral : forall T, In T (tents_of tau0 ps) ->
+  forall f, outside_face (tent_simplices M T) f ->
+  causal_face M causal_on f \/ lateral M T f.
+Proof.
+  intros T HT f [i [S [HS [Hf Hout]]]].
+  destruct (run_tents M causal_on ps tau0 H0 Hrun T HT) as [Hcb [Hct Hlt]].
+  unfold tent_simplices in HS. rewrite nth_error_map in HS.
+  destruct (nth_error (star M (base T)) i) as [s|] eqn:Hs; simpl in HS; [|discriminate].
+  injection HS as <-.
+  assert (Hsin : In s (star M (base T))) by (eapply nth_error_In; eauto).
+  apply star_In in Hsin. destruct Hsin as [HsM Hps].
+  destruct (WF s HsM) as [Hlen [Hnd _]].
+  destruct (tent_face_cases T s f Hf) as [->|[l1 [a [l2 [Es ->]]]]].
+  - left. apply bottom_causal; auto.
+  - destruct (Nat.eq_dec a (base T)) as [Ea|Ha].
+    + left. subst s a. apply top_causal; auto.
+    + right. exists i, s, (l1 ++ l2). split; [exact Hs|].
+      split; [rewrite Es; apply faces_app|]. split.
+      { rewrite Es in Hps. apply in_app_iff in Hps. apply in_app_iff.
+        destruct Hps as [H|[H|H]]; auto. congruence. }
+      split; [reflexivity|].
+      intros j s2 Hj Hincl. destruct (Nat.eq_dec j i) as [->|Hji]; [reflexivity|].
+      exfalso. apply (Hout j (tent_simplex T s2)).
+      * unfold tent_simplices. rewrite nth_error_map, Hj. reflexivity.
+      * exact Hji.
+      * assert (Hs2 : In s2 (star M (base T))) by (eapply nth_error_In; eauto).
+        apply star_In in Hs2. destruct Hs2 as [Hs2M _].
+        destruct (WF s2 Hs2M) as [Hlen2 [Hnd2 _]].
+        rewrite Es in Hlen, Hnd.
+        destruct (facet_of_superset n (l1 ++ l2) s2 (NoDup_remove_1 _ _ _ Hnd))
+          as [e2 [He2 [Hi1 Hi2]]]; auto.
+        { rewrite app_length in Hlen |- *. simpl in Hlen. lia. }
+        exists ((base T, apex T) :: lift (bottom T) e2). split.
+        -- rewrite tent_faces. right. apply in_map_iff. exists e2. auto.
+        -- intro x. simpl. rewrite !lift_In.
+           split; (intros [H|[v [-> Hv]]]; [left; exact H | right; exists v; split; auto]).
+Qed.
+
+(** A lateral face is a boundary face: vertical, and its space vertices lie
+    in exactly one simplex of M. *)
+Lemma lateral_boundary : forall T f, lateral M T f -> boundary_face M f.
+Proof.
+  intros T f [i [s [e [Hs [He [Hpe [-> Huniq]]]]]]]. unfold boundary_face. simpl. rewrite lift_fst. split.
+  - intro Hnd. apply NoDup_cons_iff in Hnd. tauto.
+  - assert (Hsin : In s (star M (base T))) by (eapply nth_error_In; eauto).
+    apply star_In in Hsin. destruct Hsin as [HsM Hps].
+    pose proof (faces_incl s e He) as Hes.
+    assert (Hinc : incl (base T :: e) s) by (intros x [<-|Hx]; auto).
+    destruct (In_nth_error _ _ HsM) as [iM HiM].
+    exists iM, s. split; [exact HiM|]. split; [exact Hinc|].
+    intros j s2 Hj Hinc2. destruct (Nat.eq_dec j iM) as [->|Hji]; [reflexivity|].
+    exfalso.
+    assert (Hc1 : contains (base T) s = true) by (apply contains_In; auto).
+    assert (Hc2 : contains (base T) s2 = true) by (apply contains_In; apply Hinc2; left; auto).
+    destruct (filter_two (contains (base T)) (simplices M) j iM s2 s Hj HiM Hc2 Hc1 Hji)
+      as [j' [i' [Hne [Hj' Hi']]]].
+    fold (star M (base T)) in Hj', Hi'.
+    assert (Ei : i' = i).
+    { apply (Huniq i' s Hi'). exact Hes. }
+    assert (Ej : j' = i).
+    { apply (Huniq j' s2 Hj'). intros x Hx. apply Hinc2. right. exact Hx. }
+    lia.
+Qed.
+
+(** Lemma 3: the tent mesh k-satisfies the cone constraint, with the tents
+    as the groups and k the largest star. *)
+Theorem lemma3_k_satisfaction :
+  k_satisfies M causal_on (kmax M) (tent_mesh M tau0 ps)
+    (map (tent_simplices M) (tents_of tau0 ps)).
+Proof.
+  split; [|split].
+  - unfold tent_mesh. apply flat_map_concat_map.
+  - intros G HG. apply in_map_iff in HG. destruct HG as [T [<- _]].
+    rewrite tent_size. apply star_le_kmax.
+  - intros G f HG Hf. apply in_map_iff in HG. destruct HG as [T [<- HT]].
+    destruct (outside_causal_or_lateral T HT f Hf) as [H|H]; [left; exact H|].
+    right. eapply lateral_boundary; eauto.
+Qed.
+
+End Lemma3.
+
+(* ------------------------------------------------------------------ *)
+(** * Example: a run on the path 0 - 1 - 2 *)
+
+(** 1D positions x(v) = v, cone slope 1: the front is causal on a segment
+    when |tau a - tau b| <= |x a - x b|. *)
+Definition causal1 (tau : front) (s : simplex) : Prop :=
+  forall a b, In a s -> In b s -> (tau a - tau b) ^ 2 <= (INR a - INR b) ^ 2.
+
+Definition ex_M : space_mesh := path_mesh 2.
+Definition ex_tau0 : front := fun _ => 0.
+(** Pitch vertex 1 to time 1, then vertex 0 to time 1. *)
+Definition ex_run : list pitch := [(1%nat, 1); (0%nat, 1)].
+
+Lemma causal1_local : local causal1.
+Proof.
+  intros tau tau' s H Hc a b Ha Hb. rewrite <- (H a Ha), <- (H b Hb). apply Hc; auto.
+Qed.
+
+Ltac solve_front_causal :=
+  let s := fresh "s" in let Hs := fresh "Hs" in
+  let a := fresh "a" in let b := fresh "b" in
+  let Ha := fresh "Ha" in let Hb := fresh "Hb" in
+  intros s Hs; simpl in Hs; destruct Hs as [<-|[<-|[]]];
+  intros a b Ha Hb; simpl in Ha, Hb;
+  destruct Ha as [<-|[<-|[]]]; destruct Hb as [<-|[<-|[]]];
+  unfold raise, ex_tau0; simpl; nra.
+
+(** All hypotheses of the section hold for this run. *)
+Example ex_hypotheses :
+  well_formed 1 ex_M /\ local causal1 /\ front_causal ex_M causal1 ex_tau0 /\
+  good_run ex_M causal1 ex_tau0 ex_run.
+Proof.
+  split; [|split; [exact causal1_local|split]].
+  - intros s Hs. simpl in Hs. destruct Hs as [<-|[<-|[]]]; simpl;
+      (split; [reflexivity|split]);
+      [ repeat constructor; simpl; lia | intros v Hv; simpl in Hv; lia
+      | repeat constructor; simpl; lia | intros v Hv; simpl in Hv; lia ].
+  - solve_front_causal.
+  - simpl. split; [unfold ex_tau0; lra|]. split; [solve_front_causal|].
+    split; [unfold raise, ex_tau0; simpl; lra|]. split; [solve_front_causal|exact I].
+Qed.
+
+Definition ex_groups := map (tent_simplices ex_M) (tents_of ex_tau0 ex_run).
+
+(** k = 2 (the largest star, at vertex 1); the tents have 2 and 1 simplices. *)
+Example ex_k : kmax ex_M = 2%nat /\ map (@length _) ex_groups = [2; 1]%nat.
+Proof. split; reflexivity. Qed.
+
+(** Lemma 3 for this run. *)
+Example ex_lemma3 :
+  k_satisfies ex_M causal1 2 (tent_mesh ex_M ex_tau0 ex_run) ex_groups.
+Proof.
+  destruct ex_hypotheses as [WF [Hl [H0 Hr]]].
+  rewrite <- (proj1 ex_k). exact (lemma3_k_satisfaction 1 ex_M WF causal1 Hl ex_tau0 H0 ex_run Hr).
+Qed.
+
+(** The tents, written out. *)
+Example ex_groups_value : ex_groups =
+  [ [[(1%nat, 1); (0%nat, 0); (1%nat, 0)]; [(1%nat, 1); (1%nat, 0); (2%nat, 0)]];
+    [[(0%nat, 1); (0%nat, 0); (1%nat, 1)]] ].
+Proof. reflexivity. Qed.
+
+(** The top face of the first tent over [0;1] is an outside face, and it is
+    causal (slope 1). *)
+Example ex_top_face :
+  outside_face [[(1%nat, 1); (0%nat, 0); (1%nat, 0)]; [(1%nat, 1); (1%nat, 0); (2%nat, 0)]]
+    [(1%nat, 1); (0%nat, 0)] /\
+  causal_face ex_M causal1 [(1%nat, 1); (0%nat, 0)].
+Proof.
+  split.
+  - exists 0%nat, [(1%nat, 1); (0%nat, 0); (1%nat, 0)]. split; [reflexivity|].
+    split; [simpl; auto|].
+    intros j S' HS' Hj. destruct j as [|[|j]]; [lia| |destruct j; discriminate].
+    simpl in HS'. injection HS' as <-. intros [g [Hg Hsame]].
+    assert (Hin : In (0%nat, 0) g) by (apply Hsame; simpl; auto).
+    simpl in Hg. destruct Hg as [<-|[<-|[<-|[]]]]; simpl in Hin;
+      repeat destruct Hin as [Hin|Hin]; try discriminate; contradiction.
+  - split; [repeat constructor; simpl; lia|].
+    exists [0; 1]%nat. split; [simpl; auto|]. split; [intro v; simpl; tauto|].
+    intros tau Hag. assert (E1 : tau 1%nat = 1) by (apply Hag; simpl; auto).
+    assert (E0 : tau 0%nat = 0) by (apply Hag; simpl; auto).
+    intros a b Ha Hb. simpl in Ha, Hb.
+    destruct Ha as [<-|[<-|[]]]; destruct Hb as [<-|[<-|[]]]; rewrite ?E0, ?E1; simpl; nra.
+Qed.
+
+(** The vertical face over vertex 1 in the first tent is not causal; it is
+    not an outside face (both simplices of the tent have it), so the
+    theorem says something: it had to show that. *)
+Example ex_inner_vertical :
+  ~ causal_face ex_M causal1 [(1%nat, 1); (1%nat, 0)] /\
+  ~ outside_face [[(1%nat, 1); (0%nat, 0); (1%nat, 0)]; [(1%nat, 1); (1%nat, 0); (2%nat, 0)]]
+      [(1%nat, 1); (1%nat, 0)].
+Proof.
+  split.
+  - intros [Hnd _]. simpl in Hnd. apply NoDup_cons_iff in Hnd. simpl in Hnd. tauto.
+  - intros [i [S [HS [Hf Hout]]]]. destruct i as [|[|i]]; simpl in HS.
+    + injection HS as <-. apply (Hout 1%nat [(1%nat, 1); (1%nat, 0); (2%nat, 0)]); auto.
+      exists [(1%nat, 1); (1%nat, 0)]. split; [simpl; auto | intro; tauto].
+    + injection HS as <-. apply (Hout 0%nat [(1%nat, 1); (0%nat, 0); (1%nat, 0)]); auto.
+      exists [(1%nat, 1); (1%nat, 0)]. split; [simpl; auto | intro; tauto].
+    + destruct i; discriminate.
+Qed.
+
+(** The second tent (base 0, on the boundary of the path) has the vertical
+    face over vertex 0 as an outside face; it is not causal, and it is a
+    boundary face. *)
+Example ex_boundary_face :
+  outside_face [[(0%nat, 1); (0%nat, 0); (1%nat, 1)]] [(0%nat, 1); (0%nat, 0)] /\
+  ~ causal_face ex_M causal1 [(0%nat, 1); (0%nat, 0)] /\
+  boundary_face ex_M [(0%nat, 1); (0%nat, 0)].
+Proof.
+  split; [|split].
+  - exists 0%nat, [(0%nat, 1); (0%nat, 0); (1%nat, 1)]. split; [reflexivity|].
+    split; [simpl; auto|]. intros j S' HS' Hj. destruct j as [|j]; [lia|].
+    destruct j; discriminate.
+  - intros [Hnd _]. simpl in Hnd. apply NoDup_cons_iff in Hnd. simpl in Hnd. tauto.
+  - split.
+    + intro Hnd. simpl in Hnd. apply NoDup_cons_iff in Hnd. simpl in Hnd. tauto.
+    + exists 0%nat, [0; 1]%nat. split; [reflexivity|]. split.
+      * intros x Hx. simpl in Hx |- *. tauto.
+      * intros j s2 Hj Hinc. destruct j as [|[|j]]; [reflexivity| |destruct j; discriminate].
+        simpl in Hj. injection Hj as <-. exfalso.
+        assert (H : In 0%nat [1; 2]%nat) by (apply Hinc; simpl; auto).
+        simpl in H. lia.
+Qed.
