@@ -128,6 +128,23 @@ Definition lateral (M : space_mesh) (T : tent) (f : st_simplex) : Prop :=
     In (base T) e /\ f = (base T, apex T) :: lift (bottom T) e /\
     forall j s2, nth_error (star M (base T)) j = Some s2 -> incl e s2 -> j = i.
 
+(** Coupling (what the certifier computes): two simplices of the tent mesh
+    are coupled when they share a face that is not causal. *)
+Definition coupled (M : space_mesh) (causal_on : front -> simplex -> Prop)
+  (tau0 : front) (ps : list pitch) (S1 S2 : st_simplex) : Prop :=
+  In S1 (tent_mesh M tau0 ps) /\ In S2 (tent_mesh M tau0 ps) /\
+  exists f, In f (faces S1) /\ face_of f S2 /\ ~ causal_face M causal_on f.
+
+(** s1 and s2 of star(p) share a facet through p. *)
+Definition adjacent_in_star (M : space_mesh) (p : vertex) (s1 s2 : simplex) : Prop :=
+  In s1 (star M p) /\ In s2 (star M p) /\
+  exists e1 e2, In e1 (faces s1) /\ In e2 (faces s2) /\ In p e1 /\ incl e1 e2 /\ incl e2 e1.
+
+(** star(p) is connected through facets containing p. *)
+Definition star_connected (M : space_mesh) (p : vertex) : Prop :=
+  forall s1 s2, In s1 (star M p) -> In s2 (star M p) ->
+    clos_refl_trans _ (adjacent_in_star M p) s1 s2.
+
 (* ------------------------------------------------------------------ *)
 (** * Lists *)
 
@@ -449,6 +466,154 @@ Proof.
     right. eapply lateral_boundary; eauto.
 Qed.
 
+(* ------------------------------------------------------------------ *)
+(** ** Stronger than the paper: the groups are forced to be the tents *)
+
+(** Two different tents over the same base have different apexes (the
+    later one is strictly higher). *)
+Lemma apex_strictly_rises : forall i j Ti Tj,
+  nth_error (tents_of tau0 ps) i = Some Ti -> nth_error (tents_of tau0 ps) j = Some Tj ->
+  (i < j)%nat -> base Ti = base Tj -> apex Ti < apex Tj.
+Proof.
+  intros i j Ti Tj Hi Hj Hij Eb.
+  destruct (run_tents M causal_on ps tau0 H0 Hrun Tj (nth_error_In _ _ Hj)) as [_ [_ Hltj]].
+  pose proof (run_later M causal_on ps tau0 i j Ti Tj Hrun Hi Hj Hij (base Ti)) as H.
+  unfold top in H. rewrite raise_at in H. rewrite Eb in H. lra.
+Qed.
+
+Lemma apex_point_unique : forall i j Ti Tj,
+  nth_error (tents_of tau0 ps) i = Some Ti -> nth_error (tents_of tau0 ps) j = Some Tj ->
+  (base Ti, apex Ti) = (base Tj, apex Tj) -> i = j.
+Proof.
+  intros i j Ti Tj Hi Hj E. injection E as Eb Ea.
+  destruct (lt_eq_lt_dec i j) as [[Hij|Hij]|Hij]; [|exact Hij|].
+  - pose proof (apex_strictly_rises i j Ti Tj Hi Hj Hij Eb). lra.
+  - pose proof (apex_strictly_rises j i Tj Ti Hj Hi Hij (eq_sym Eb)). lra.
+Qed.
+
+(** A face shared by simplices of two different tents is causal. *)
+Theorem shared_face_causal : forall i j Ti Tj S1 S2 f,
+  nth_error (tents_of tau0 ps) i = Some Ti -> nth_error (tents_of tau0 ps) j = Some Tj ->
+  i <> j -> In S1 (tent_simplices M Ti) -> In S2 (tent_simplices M Tj) ->
+  In f (faces S1) -> face_of f S2 -> causal_face M causal_on f.
+Proof.
+  intros i j Ti Tj S1 S2 f Hi Hj Hij HS1 HS2 Hf [g [Hg Hsame]].
+  destruct (run_tents M causal_on ps tau0 H0 Hrun Ti (nth_error_In _ _ Hi)) as [Hcb [Hct Hlt]].
+  destruct (run_tents M causal_on ps tau0 H0 Hrun Tj (nth_error_In _ _ Hj)) as [_ [_ Hltj]].
+  unfold tent_simplices in HS1, HS2. apply in_map_iff in HS1, HS2.
+  destruct HS1 as [s1 [<- Hs1]]. destruct HS2 as [s2 [<- Hs2]].
+  apply star_In in Hs1. destruct Hs1 as [Hs1M Hp1].
+  destruct (WF s1 Hs1M) as [_ [Hnd1 _]].
+  destruct (tent_face_cases Ti s1 f Hf) as [->|[l1 [a [l2 [Es ->]]]]].
+  - apply bottom_causal; auto.
+  - destruct (Nat.eq_dec a (base Ti)) as [Ea|Ha].
+    + subst s1 a. apply top_causal; auto.
+    + exfalso.
+      assert (Hpe : In (base Ti) (l1 ++ l2)).
+      { rewrite Es in Hp1. apply in_app_iff in Hp1. apply in_app_iff.
+        destruct Hp1 as [H|[H|H]]; auto. congruence. }
+      assert (HA : In (base Ti, apex Ti) (tent_simplex Tj s2)).
+      { apply (faces_incl _ g Hg). apply Hsame. left. reflexivity. }
+      assert (HB : In (base Ti, bottom Ti (base Ti)) (tent_simplex Tj s2)).
+      { apply (faces_incl _ g Hg). apply Hsame. right. apply lift_In.
+        exists (base Ti). auto. }
+      apply tent_simplex_points in HA, HB.
+      destruct HA as [HA|[v [HA _]]].
+      * apply Hij. exact (apex_point_unique i j Ti Tj Hi Hj HA).
+      * injection HA as Ev Ea. subst v.
+        destruct HB as [HB|[w [HB _]]].
+        -- injection HB as Eb Et. rewrite <- Eb in Hltj. lra.
+        -- injection HB as Ew Et. subst w. lra.
+Qed.
+
+(** Each simplex of the tent mesh belongs to one tent only. *)
+Lemma simplex_one_tent : forall i j Ti Tj S,
+  nth_error (tents_of tau0 ps) i = Some Ti -> nth_error (tents_of tau0 ps) j = Some Tj ->
+  In S (tent_simplices M Ti) -> In S (tent_simplices M Tj) -> i = j.
+Proof.
+  intros i j Ti Tj S Hi Hj H1 H2. unfold tent_simplices in H1, H2.
+  apply in_map_iff in H1, H2. destruct H1 as [s1 [<- _]]. destruct H2 as [s2 [E _]].
+  injection E as Eb Ea _. apply (apex_point_unique i j Ti Tj Hi Hj). rewrite Eb, Ea. reflexivity.
+Qed.
+
+Lemma in_tent_mesh : forall S, In S (tent_mesh M tau0 ps) ->
+  exists i T, nth_error (tents_of tau0 ps) i = Some T /\ In S (tent_simplices M T).
+Proof.
+  intros S H. unfold tent_mesh in H. apply in_flat_map in H. destruct H as [T [HT HS]].
+  destruct (In_nth_error _ _ HT) as [i Hi]. exists i, T. auto.
+Qed.
+
+(** The coupled groups lie inside tents: simplices joined by a chain of
+    non-causal shared faces belong to one tent. *)
+Theorem coupled_same_tent : forall S1 S2,
+  In S1 (tent_mesh M tau0 ps) -> clos_refl_trans _ (coupled M causal_on tau0 ps) S1 S2 ->
+  exists i T, nth_error (tents_of tau0 ps) i = Some T /\
+    In S1 (tent_simplices M T) /\ In S2 (tent_simplices M T).
+Proof.
+  intros S1 S2 Hin H. induction H as [x y Hxy|x|x y z Hxy IH1 Hyz IH2].
+  - destruct Hxy as [Hx [Hy [f [Hf [Hfy Hnc]]]]].
+    destruct (in_tent_mesh x Hx) as [i [Ti [Hi HxT]]].
+    destruct (in_tent_mesh y Hy) as [j [Tj [Hj HyT]]].
+    destruct (Nat.eq_dec i j) as [->|Hij].
+    + rewrite Hi in Hj. injection Hj as <-. exists j, Ti. auto.
+    + exfalso. apply Hnc. exact (shared_face_causal i j Ti Tj x y f Hi Hj Hij HxT HyT Hf Hfy).
+  - destruct (in_tent_mesh x Hin) as [i [T [Hi HT]]]. exists i, T. auto.
+  - destruct (IH1 Hin) as [i [Ti [Hi [HxT HyT]]]].
+    assert (Hy : In y (tent_mesh M tau0 ps)).
+    { unfold tent_mesh. apply in_flat_map. exists Ti. split; [eapply nth_error_In; eauto|exact HyT]. }
+    destruct (IH2 Hy) as [j [Tj [Hj [HyT' HzT]]]].
+    pose proof (simplex_one_tent i j Ti Tj y Hi Hj HyT HyT') as <-.
+    rewrite Hi in Hj. injection Hj as <-. exists i, Ti. auto.
+Qed.
+
+(** Two simplices of one tent over star simplices that share a facet
+    through the base share a vertical face: they are coupled. *)
+Theorem adjacent_coupled : forall T s1 s2, In T (tents_of tau0 ps) ->
+  adjacent_in_star M (base T) s1 s2 ->
+  coupled M causal_on tau0 ps (tent_simplex T s1) (tent_simplex T s2).
+Proof.
+  intros T s1 s2 HT [Hs1 [Hs2 [e1 [e2 [He1 [He2 [Hp [Hi12 Hi21]]]]]]]].
+  assert (Hmesh : forall s, In s (star M (base T)) -> In (tent_simplex T s) (tent_mesh M tau0 ps)).
+  { intros s Hs. unfold tent_mesh. apply in_flat_map. exists T. split; [exact HT|].
+    apply in_map. exact Hs. }
+  split; [auto|]. split; [auto|].
+  exists ((base T, apex T) :: lift (bottom T) e1). split; [|split].
+  - rewrite tent_faces. right. apply in_map_iff. exists e1. auto.
+  - exists ((base T, apex T) :: lift (bottom T) e2). split.
+    + rewrite tent_faces. right. apply in_map_iff. exists e2. auto.
+    + intro x. simpl. rewrite !lift_In.
+      split; (intros [H|[v [-> Hv]]]; [left; exact H | right; exists v; split; auto]).
+  - apply vertical_not_causal. exact Hp.
+Qed.
+
+(** When star(base) is connected through facets containing the base, all
+    simplices of the tent are coupled (one coupled group). *)
+Theorem tent_is_coupled : forall T, In T (tents_of tau0 ps) -> star_connected M (base T) ->
+  forall S1 S2, In S1 (tent_simplices M T) -> In S2 (tent_simplices M T) ->
+  clos_refl_trans _ (coupled M causal_on tau0 ps) S1 S2.
+Proof.
+  intros T HT Hconn S1 S2 H1 H2. unfold tent_simplices in H1, H2.
+  apply in_map_iff in H1, H2. destruct H1 as [s1 [<- Hs1]]. destruct H2 as [s2 [<- Hs2]].
+  specialize (Hconn s1 s2 Hs1 Hs2). clear Hs1 Hs2.
+  induction Hconn as [x y Hxy|x|x y z _ IH1 _ IH2].
+  - apply rt_step. apply adjacent_coupled; auto.
+  - apply rt_refl.
+  - apply rt_trans with (tent_simplex T y); [exact IH1|exact IH2].
+Qed.
+
+(** Hence, when every star is connected through facets at its centre, the
+    coupled groups are exactly the tents. *)
+Theorem coupled_iff_same_tent : (forall p, star_connected M p) ->
+  forall S1 S2, In S1 (tent_mesh M tau0 ps) ->
+  clos_refl_trans _ (coupled M causal_on tau0 ps) S1 S2 <->
+  exists T, In T (tents_of tau0 ps) /\ In S1 (tent_simplices M T) /\ In S2 (tent_simplices M T).
+Proof.
+  intros Hconn S1 S2 Hin. split.
+  - intro H. destruct (coupled_same_tent S1 S2 Hin H) as [i [T [Hi [H1 H2]]]].
+    exists T. split; [eapply nth_error_In; eauto|auto].
+  - intros [T [HT [H1 H2]]]. apply (tent_is_coupled T HT (Hconn (base T))); auto.
+Qed.
+
 End Lemma3.
 
 (* ------------------------------------------------------------------ *)
@@ -575,4 +740,47 @@ Proof.
         simpl in Hj. injection Hj as <-. exfalso.
         assert (H : In 0%nat [1; 2]%nat) by (apply Hinc; simpl; auto).
         simpl in H. lia.
+Qed.
+
+(** Every star of the path is connected through facets at its centre. *)
+Example ex_star_connected : forall p, star_connected ex_M p.
+Proof.
+  intros p s1 s2 H1 H2. pose proof H1 as H1'. pose proof H2 as H2'.
+  apply star_In in H1, H2. destruct H1 as [H1 Hp1], H2 as [H2 Hp2].
+  simpl in H1, H2.
+  destruct H1 as [<-|[<-|[]]]; destruct H2 as [<-|[<-|[]]]; try apply rt_refl;
+    assert (Ep : p = 1%nat) by (simpl in Hp1, Hp2; lia); subst p; apply rt_step;
+    (split; [exact H1'|split; [exact H2'|]]); exists [1%nat], [1%nat];
+    (split; [simpl; auto|split; [simpl; auto|split; [simpl; auto|split; apply incl_refl]]]).
+Qed.
+
+Definition ex_S1 : st_simplex := [(1%nat, 1); (0%nat, 0); (1%nat, 0)].
+Definition ex_S2 : st_simplex := [(1%nat, 1); (1%nat, 0); (2%nat, 0)].
+Definition ex_S3 : st_simplex := [(0%nat, 1); (0%nat, 0); (1%nat, 1)].
+
+(** The certifier's groups in the example: the two simplices of the first
+    tent are coupled; the first tent's simplex over [0;1] and the second
+    tent's simplex share the face {(0,0), (1,1)}, which is causal, and they
+    are not coupled, not even through a chain. *)
+Example ex_coupling :
+  clos_refl_trans _ (coupled ex_M causal1 ex_tau0 ex_run) ex_S1 ex_S2 /\
+  face_of [(1%nat, 1); (0%nat, 0)] ex_S3 /\
+  causal_face ex_M causal1 [(1%nat, 1); (0%nat, 0)] /\
+  ~ clos_refl_trans _ (coupled ex_M causal1 ex_tau0 ex_run) ex_S1 ex_S3.
+Proof.
+  destruct ex_hypotheses as [WF [Hl [H0 Hr]]].
+  assert (Hin1 : In ex_S1 (tent_mesh ex_M ex_tau0 ex_run)) by (simpl; auto).
+  split; [|split; [|split]].
+  - apply (coupled_iff_same_tent 1 ex_M WF causal1 Hl ex_tau0 H0 ex_run Hr
+             ex_star_connected ex_S1 ex_S2 Hin1).
+    exists (mk_tent 1%nat ex_tau0 1). split; [simpl; auto|]. split; simpl; auto.
+  - exists [(0%nat, 0); (1%nat, 1)]. split; [simpl; auto|]. intro x. simpl. tauto.
+  - exact (proj2 ex_top_face).
+  - intro H.
+    destruct (coupled_same_tent 1 ex_M WF causal1 Hl ex_tau0 H0 ex_run Hr ex_S1 ex_S3 Hin1 H)
+      as [i [T [Hi [H1 H3]]]].
+    destruct i as [|[|i]]; simpl in Hi; [| |destruct i; discriminate];
+      injection Hi as <-; simpl in H1, H3;
+      repeat destruct H1 as [H1|H1]; try discriminate H1; try contradiction;
+      repeat destruct H3 as [H3|H3]; try discriminate H3; try contradiction.
 Qed.
