@@ -67,7 +67,7 @@
    (verify/properties/lemma3_k_bound.cpp); kernel: tents::SpaceMesh::star,
    the certifier's grouping (tents::verify::certify). *)
 
-Require Import Reals Lra List Arith Lia Relations.
+Require Import Reals Lra List Arith Lia Relations Permutation.
 Require Import Tents.Model.
 Import ListNotations.
 Local Open Scope R_scope.
@@ -108,10 +108,12 @@ Definition boundary_face (M : space_mesh) (f : st_simplex) : Prop :=
   exists i s, nth_error (simplices M) i = Some s /\ incl (map fst f) s /\
     forall j s2, nth_error (simplices M) j = Some s2 -> incl (map fst f) s2 -> j = i.
 
-(** Definition 3. *)
+(** Definition 3: the groups subdivide the mesh (every simplex in exactly
+    one group: a permutation of the concatenation), each has <= k simplices,
+    and their outside faces are causal (or on the domain boundary). *)
 Definition k_satisfies (M : space_mesh) (causal_on : front -> simplex -> Prop)
   (k : nat) (mesh : list st_simplex) (groups : list (list st_simplex)) : Prop :=
-  mesh = concat groups /\
+  Permutation mesh (concat groups) /\
   (forall G, In G groups -> (length G <= k)%nat) /\
   (forall G f, In G groups -> outside_face G f ->
      causal_face M causal_on f \/ boundary_face M f).
@@ -144,6 +146,12 @@ Definition adjacent_in_star (M : space_mesh) (p : vertex) (s1 s2 : simplex) : Pr
 Definition star_connected (M : space_mesh) (p : vertex) : Prop :=
   forall s1 s2, In s1 (star M p) -> In s2 (star M p) ->
     clos_refl_trans _ (adjacent_in_star M p) s1 s2.
+
+(** M is conforming (a pseudo-manifold): a facet of a simplex of M lies in
+    at most one other simplex of M. *)
+Definition conforming (M : space_mesh) : Prop :=
+  forall s1 s2 s3 e, In s1 (simplices M) -> In s2 (simplices M) -> In s3 (simplices M) ->
+    In e (faces s1) -> incl e s2 -> incl e s3 -> s2 <> s1 -> s3 <> s1 -> s2 = s3.
 
 (* ------------------------------------------------------------------ *)
 (** * Lists *)
@@ -355,6 +363,74 @@ Proof.
     + apply (IH (raise tau p t) i j); auto. lia.
 Qed.
 
+Lemma run_apex_above : forall M c ps tau, good_run M c tau ps ->
+  forall T, In T (tents_of tau ps) -> bottom T (base T) < apex T.
+Proof.
+  induction ps as [|[p t] ps IH]; simpl; intros tau Hr T HT; [contradiction|].
+  destruct Hr as [Hlt [_ Hr']]. destruct HT as [<-|HT]; [exact Hlt|exact (IH _ Hr' T HT)].
+Qed.
+
+Lemma NoDup_app_intro {A} : forall (l1 l2 : list A), NoDup l1 -> NoDup l2 ->
+  (forall x, In x l1 -> ~ In x l2) -> NoDup (l1 ++ l2).
+Proof.
+  induction l1 as [|a l1 IH]; simpl; intros l2 H1 H2 Hd; [exact H2|].
+  apply NoDup_cons_iff in H1 as [Ha H1]. constructor.
+  - rewrite in_app_iff. intros [H|H]; [contradiction|exact (Hd a (or_introl eq_refl) H)].
+  - apply IH; [exact H1|exact H2|]. intros x Hx. apply Hd. right. exact Hx.
+Qed.
+
+Lemma NoDup_app_inv {A} : forall (l1 l2 : list A), NoDup (l1 ++ l2) -> NoDup l1 /\ NoDup l2.
+Proof.
+  induction l1 as [|a l1 IH]; simpl; intros l2 H; [split; [constructor|exact H]|].
+  apply NoDup_cons_iff in H as [Ha H]. destruct (IH l2 H) as [H1 H2]. split; [|exact H2].
+  constructor; [|exact H1]. intro H'. apply Ha. apply in_app_iff. left. exact H'.
+Qed.
+
+Lemma NoDup_concat_member {A} : forall (gs : list (list A)) G,
+  NoDup (concat gs) -> In G gs -> NoDup G.
+Proof.
+  intros gs G H HG. destruct (in_split _ _ HG) as [l1 [l2 ->]].
+  rewrite concat_app in H. simpl in H.
+  apply NoDup_app_inv in H as [_ H]. apply NoDup_app_inv in H as [H _]. exact H.
+Qed.
+
+Lemma tent_simplex_inj : forall T s1 s2, tent_simplex T s1 = tent_simplex T s2 -> s1 = s2.
+Proof.
+  intros T s1 s2 E. unfold tent_simplex in E. injection E as E.
+  rewrite <- (lift_fst (bottom T) s1), <- (lift_fst (bottom T) s2), E. reflexivity.
+Qed.
+
+(** No simplex of M listed twice => no simplex of the tent mesh twice. *)
+Lemma tent_mesh_nodup : forall M c ps tau, NoDup (simplices M) -> good_run M c tau ps ->
+  NoDup (flat_map (tent_simplices M) (tents_of tau ps)).
+Proof.
+  intros M c. induction ps as [|[p t] ps IH]; simpl; intros tau Hnd Hr; [constructor|].
+  destruct Hr as [Hlt [_ Hr']]. apply NoDup_app_intro.
+  - unfold tent_simplices. apply FinFun.Injective_map_NoDup.
+    + intros s1 s2. apply tent_simplex_inj.
+    + unfold star. apply NoDup_filter. exact Hnd.
+  - apply IH; auto.
+  - intros S HS HS'. apply in_flat_map in HS'. destruct HS' as [Tj [HTj HSj]].
+    unfold tent_simplices in HS, HSj. apply in_map_iff in HS, HSj.
+    destruct HS as [s1 [<- _]]. destruct HSj as [s2 [E _]].
+    unfold tent_simplex in E. simpl in E. injection E as Eb Ea _.
+    destruct (In_nth_error _ _ HTj) as [j Hj].
+    pose proof (run_rises M c ps (raise tau p t) j Tj Hr' Hj p) as Hrise.
+    rewrite raise_at in Hrise.
+    pose proof (run_apex_above M c ps (raise tau p t) Hr' Tj HTj) as Habove.
+    rewrite Eb, Ea in Habove. lra.
+Qed.
+
+Definition st_vertex_eq_dec : forall x y : st_vertex, {x = y} + {x <> y}.
+Proof.
+  intros [a u] [b v]. destruct (Nat.eq_dec a b) as [->|H].
+  - destruct (Req_EM_T u v) as [->|H']; [left; reflexivity|right; congruence].
+  - right. congruence.
+Defined.
+
+Definition st_simplex_eq_dec : forall x y : st_simplex, {x = y} + {x <> y} :=
+  list_eq_dec st_vertex_eq_dec.
+
 (* ------------------------------------------------------------------ *)
 (** * Lemma 3 *)
 
@@ -458,7 +534,7 @@ Theorem lemma3_k_satisfaction :
     (map (tent_simplices M) (tents_of tau0 ps)).
 Proof.
   split; [|split].
-  - unfold tent_mesh. apply flat_map_concat_map.
+  - unfold tent_mesh. rewrite flat_map_concat_map. apply Permutation_refl.
   - intros G HG. apply in_map_iff in HG. destruct HG as [T [<- _]].
     rewrite tent_size. apply star_le_kmax.
   - intros G f HG Hf. apply in_map_iff in HG. destruct HG as [T [<- HT]].
@@ -612,6 +688,112 @@ Proof.
   - intro H. destruct (coupled_same_tent S1 S2 Hin H) as [i [T [Hi [H1 H2]]]].
     exists T. split; [eapply nth_error_In; eauto|auto].
   - intros [T [HT [H1 H2]]]. apply (tent_is_coupled T HT (Hconn (base T))); auto.
+Qed.
+
+(* ------------------------------------------------------------------ *)
+(** ** No grouping does better: k >= |star(base)| for every tent *)
+
+(** In any grouping that satisfies Definition 3, a group that holds the
+    tent simplex over x also holds the tent simplex over every y of the
+    star that shares a facet through the base with x (their common vertical
+    face would otherwise be an outside face, neither causal nor on the
+    boundary). *)
+Lemma group_closed : NoDup (simplices M) -> conforming M ->
+  forall groups, Permutation (tent_mesh M tau0 ps) (concat groups) ->
+  (forall G f, In G groups -> outside_face G f ->
+     causal_face M causal_on f \/ boundary_face M f) ->
+  forall G T x y, In G groups -> In T (tents_of tau0 ps) ->
+  In (tent_simplex T x) G -> adjacent_in_star M (base T) x y -> In (tent_simplex T y) G.
+Proof.
+  intros Hnd Hconf groups Hperm Hout G T x y HG HT Hx
+    [Hxs [Hys [e1 [e2 [He1 [He2 [Hp [H12 H21]]]]]]]].
+  destruct (in_dec st_simplex_eq_dec (tent_simplex T y) G) as [Hy|Hy]; [exact Hy|exfalso].
+  assert (Hxy : x <> y) by (intro E; subst; contradiction).
+  assert (HndG : NoDup G).
+  { apply (NoDup_concat_member groups G); [|exact HG].
+    apply (Permutation_NoDup Hperm). apply (tent_mesh_nodup M causal_on ps tau0 Hnd Hrun). }
+  destruct (In_nth_error _ _ Hx) as [i Hi].
+  destruct (In_nth_error _ _ HT) as [iT HiT].
+  pose proof Hxs as Hxs'. pose proof Hys as Hys'.
+  apply star_In in Hxs', Hys'. destruct Hxs' as [HxM Hpx]. destruct Hys' as [HyM Hpy].
+  assert (He1y : incl e1 y) by (intros v Hv; exact (faces_incl y e2 He2 v (H12 v Hv))).
+  assert (Hf : In ((base T, apex T) :: lift (bottom T) e1) (faces (tent_simplex T x))).
+  { rewrite tent_faces. right. apply in_map_iff. exists e1. auto. }
+  assert (Houtf : outside_face G ((base T, apex T) :: lift (bottom T) e1)).
+  { exists i, (tent_simplex T x). split; [exact Hi|]. split; [exact Hf|].
+    intros j S' Hj Hji Hface.
+    assert (HS'G : In S' G) by (eapply nth_error_In; eauto).
+    assert (HS'x : S' <> tent_simplex T x).
+    { intro E. subst S'. apply Hji. apply (proj1 (NoDup_nth_error G) HndG j i).
+      - apply nth_error_Some. rewrite Hj. discriminate.
+      - rewrite Hj, Hi. reflexivity. }
+    assert (HS'm : In S' (tent_mesh M tau0 ps)).
+    { apply (Permutation_in _ (Permutation_sym Hperm)). apply in_concat. exists G. auto. }
+    destruct (in_tent_mesh S' HS'm) as [j' [Tj [Hj' HS'T]]].
+    destruct (Nat.eq_dec iT j') as [<-|Hne].
+    - rewrite HiT in Hj'. injection Hj' as <-.
+      unfold tent_simplices in HS'T. apply in_map_iff in HS'T. destruct HS'T as [s' [<- Hs']].
+      apply star_In in Hs'. destruct Hs' as [Hs'M Hps'].
+      assert (Hinc : incl e1 s').
+      { intros v Hv. destruct Hface as [g [Hg Hsame]].
+        assert (Hpt : In (v, bottom T v) (tent_simplex T s')).
+        { apply (faces_incl _ g Hg). apply Hsame. right. apply lift_In. exists v. auto. }
+        apply tent_simplex_points in Hpt. destruct Hpt as [E|[w [E Hw]]].
+        - injection E as -> _. exact Hps'.
+        - injection E as -> _. exact Hw. }
+      assert (Es' : s' = y).
+      { apply (Hconf x s' y e1); auto. intro E. subst s'. apply HS'x. reflexivity. }
+      subst s'. contradiction.
+    - apply (vertical_not_causal M causal_on (bottom T) (base T) (apex T) e1 Hp).
+      apply (shared_face_causal iT j' T Tj (tent_simplex T x) S' _ HiT Hj' Hne); auto.
+      unfold tent_simplices. apply in_map. exact Hxs. }
+  destruct (Hout G _ HG Houtf) as [Hc|[_ [iM [sM [HiM [HincM Huniq]]]]]].
+  - exact (vertical_not_causal M causal_on (bottom T) (base T) (apex T) e1 Hp Hc).
+  - simpl in HincM, Huniq. rewrite lift_fst in HincM, Huniq.
+    destruct (In_nth_error _ _ HxM) as [ix Hix].
+    destruct (In_nth_error _ _ HyM) as [iy Hiy].
+    assert (Ex : ix = iM).
+    { apply (Huniq ix x Hix). intros v [<-|Hv]; [exact Hpx|exact (faces_incl x e1 He1 v Hv)]. }
+    assert (Ey : iy = iM).
+    { apply (Huniq iy y Hiy). intros v [<-|Hv]; [exact Hpy|exact (He1y v Hv)]. }
+    subst ix iy. rewrite Hix in Hiy. injection Hiy as ->. contradiction.
+Qed.
+
+(** Any grouping that satisfies Definition 3 has k >= |star(base)| for every
+    tent whose star is connected through facets at its centre: with
+    [lemma3_k_satisfaction], k = the largest star of a pitched base is the
+    least k. *)
+Theorem k_lower_bound : NoDup (simplices M) -> conforming M ->
+  forall k groups, k_satisfies M causal_on k (tent_mesh M tau0 ps) groups ->
+  forall T, In T (tents_of tau0 ps) -> star_connected M (base T) ->
+  (length (star M (base T)) <= k)%nat.
+Proof.
+  intros Hnd Hconf k groups [Hperm [Hsize Hout]] T HT Hconn.
+  destruct (star M (base T)) as [|s0 rest] eqn:Est; [simpl; lia|].
+  assert (Hs0 : In s0 (star M (base T))) by (rewrite Est; left; reflexivity).
+  assert (HS0 : In (tent_simplex T s0) (concat groups)).
+  { apply (Permutation_in _ Hperm). unfold tent_mesh. apply in_flat_map.
+    exists T. split; [exact HT|]. apply in_map. exact Hs0. }
+  apply in_concat in HS0. destruct HS0 as [G [HG HS0G]].
+  assert (HndG : NoDup G).
+  { apply (NoDup_concat_member groups G); [|exact HG].
+    apply (Permutation_NoDup Hperm). apply (tent_mesh_nodup M causal_on ps tau0 Hnd Hrun). }
+  assert (Hall : forall s, In s (star M (base T)) -> In (tent_simplex T s) G).
+  { intros s Hs. specialize (Hconn s0 s Hs0 Hs).
+    assert (Hgen : forall a b, clos_refl_trans _ (adjacent_in_star M (base T)) a b ->
+              In (tent_simplex T a) G -> In (tent_simplex T b) G).
+    { intros a b H. induction H as [a b Hab|a|a b c _ IH1 _ IH2]; intro Ha; auto.
+      exact (group_closed Hnd Hconf groups Hperm Hout G T a b HG HT Ha Hab). }
+    exact (Hgen s0 s Hconn HS0G). }
+  rewrite <- Est.
+  assert (Hle : (length (tent_simplices M T) <= length G)%nat).
+  { apply NoDup_incl_length.
+    - unfold tent_simplices. apply FinFun.Injective_map_NoDup.
+      + intros s1 s2. apply tent_simplex_inj.
+      + unfold star. apply NoDup_filter. exact Hnd.
+    - intros S HS. unfold tent_simplices in HS. apply in_map_iff in HS.
+      destruct HS as [s [<- Hs]]. exact (Hall s Hs). }
+  rewrite tent_size in Hle. specialize (Hsize G HG). lia.
 Qed.
 
 End Lemma3.
