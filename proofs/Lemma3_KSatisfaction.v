@@ -966,3 +966,221 @@ Proof.
       repeat destruct H1 as [H1|H1]; try discriminate H1; try contradiction;
       repeat destruct H3 as [H3|H3]; try discriminate H3; try contradiction.
 Qed.
+
+(* ------------------------------------------------------------------ *)
+(** * n = 3: the paper's k (the largest node degree) is too small *)
+
+(** Boolean checks for concrete meshes, with their specifications. *)
+Local Open Scope bool_scope.
+
+Definition incl_b (e s : list nat) : bool := forallb (fun v => contains v s) e.
+
+Lemma incl_b_spec : forall e s, incl_b e s = true <-> incl e s.
+Proof.
+  intros e s. unfold incl_b. rewrite forallb_forall. split.
+  - intros H v Hv. apply contains_In. apply H. exact Hv.
+  - intros H v Hv. apply contains_In. apply H. exact Hv.
+Qed.
+
+Definition list_eqb (a b : list nat) : bool :=
+  if list_eq_dec Nat.eq_dec a b then true else false.
+
+Lemma list_eqb_spec : forall a b, list_eqb a b = true <-> a = b.
+Proof.
+  intros a b. unfold list_eqb. destruct (list_eq_dec Nat.eq_dec a b); split; congruence.
+Qed.
+
+Definition conforming_b (M : space_mesh) : bool :=
+  forallb (fun s1 => forallb (fun e => forallb (fun s2 => forallb (fun s3 =>
+     implb (incl_b e s2 && incl_b e s3 && negb (list_eqb s2 s1) && negb (list_eqb s3 s1))
+           (list_eqb s2 s3)) (simplices M)) (simplices M)) (faces s1)) (simplices M).
+
+Lemma conforming_b_spec : forall M, conforming_b M = true -> conforming M.
+Proof.
+  intros M H s1 s2 s3 e H1 H2 H3 He Hi2 Hi3 N2 N3. unfold conforming_b in H.
+  rewrite forallb_forall in H. specialize (H s1 H1).
+  rewrite forallb_forall in H. specialize (H e He).
+  rewrite forallb_forall in H. specialize (H s2 H2).
+  rewrite forallb_forall in H. specialize (H s3 H3).
+  rewrite (proj2 (incl_b_spec e s2) Hi2), (proj2 (incl_b_spec e s3) Hi3) in H.
+  destruct (list_eqb s2 s1) eqn:E2; [apply list_eqb_spec in E2; contradiction|].
+  destruct (list_eqb s3 s1) eqn:E3; [apply list_eqb_spec in E3; contradiction|].
+  simpl in H. apply list_eqb_spec. exact H.
+Qed.
+
+Definition in_b (x : list nat) (l : list (list nat)) : bool := existsb (list_eqb x) l.
+
+Lemma in_b_spec : forall x l, in_b x l = true -> In x l.
+Proof.
+  intros x l H. unfold in_b in H. apply existsb_exists in H.
+  destruct H as [y [Hy E]]. apply list_eqb_spec in E. subst. exact Hy.
+Qed.
+
+Definition adj_b (M : space_mesh) (p : vertex) (s1 s2 : simplex) : bool :=
+  in_b s1 (star M p) && in_b s2 (star M p) &&
+  existsb (fun e1 => contains p e1 &&
+     existsb (fun e2 => incl_b e1 e2 && incl_b e2 e1) (faces s2)) (faces s1).
+
+Lemma adj_b_spec : forall M p s1 s2, adj_b M p s1 s2 = true -> adjacent_in_star M p s1 s2.
+Proof.
+  intros M p s1 s2 H. unfold adj_b in H.
+  apply andb_prop in H as [H H3]. apply andb_prop in H as [H1 H2].
+  split; [apply in_b_spec; exact H1|]. split; [apply in_b_spec; exact H2|].
+  apply existsb_exists in H3. destruct H3 as [e1 [He1 H3]]. apply andb_prop in H3 as [Hp H3].
+  apply existsb_exists in H3. destruct H3 as [e2 [He2 H3]]. apply andb_prop in H3 as [Ha Hb].
+  exists e1, e2. split; [exact He1|]. split; [exact He2|].
+  split; [apply contains_In; exact Hp|].
+  split; apply incl_b_spec; assumption.
+Qed.
+
+Lemma adjacent_sym : forall M p s1 s2, adjacent_in_star M p s1 s2 -> adjacent_in_star M p s2 s1.
+Proof.
+  intros M p s1 s2 [H1 [H2 [e1 [e2 [He1 [He2 [Hp [Ha Hb]]]]]]]].
+  split; [exact H2|]. split; [exact H1|]. exists e2, e1.
+  split; [exact He2|]. split; [exact He1|]. split; [exact (Ha p Hp)|]. split; assumption.
+Qed.
+
+Lemma crt_sym_of {A} (R : A -> A -> Prop) : (forall a b, R a b -> R b a) ->
+  forall x y, clos_refl_trans _ R x y -> clos_refl_trans _ R y x.
+Proof.
+  intros Hs x y H. induction H as [x y H|x|x y z _ IH1 _ IH2].
+  - apply rt_step. auto.
+  - apply rt_refl.
+  - exact (rt_trans _ _ _ _ _ IH2 IH1).
+Qed.
+
+(** deg(p) = |N(p)|: the number of vertices joined to p by an edge. *)
+Definition neighbour_b (M : space_mesh) (p q : vertex) : bool :=
+  negb (Nat.eqb p q) && existsb (fun s => contains p s && contains q s) (simplices M).
+
+Lemma neighbour_b_spec : forall M p q, neighbour_b M p q = true <-> neighbour M p q.
+Proof.
+  intros M p q. unfold neighbour_b, neighbour.
+  rewrite Bool.andb_true_iff, Bool.negb_true_iff, Nat.eqb_neq, existsb_exists. split.
+  - intros [Hpq [s [Hs E]]]. apply andb_prop in E as [E1 E2].
+    apply contains_In in E1, E2. split; [exact Hpq|]. exists s. auto.
+  - intros [Hpq [s [Hs [E1 E2]]]]. split; [exact Hpq|]. exists s. split; [exact Hs|].
+    apply andb_true_intro. split; apply contains_In; assumption.
+Qed.
+
+Definition degree (M : space_mesh) (p : vertex) : nat :=
+  length (filter (neighbour_b M p) (seq 0 (nverts M))).
+
+Definition max_degree (M : space_mesh) : nat :=
+  fold_right max 0%nat (map (degree M) (seq 0 (nverts M))).
+
+(** The octahedron around vertex 0 (at the origin) with vertices 1, 2 at
+    +-e1, 3, 4 at +-e2, 5, 6 at +-e3, cut into its 8 octant tetrahedra
+    [0; a; b; c]: a conforming 3D mesh with one interior vertex. *)
+Definition octa : space_mesh :=
+  mk_mesh 7 [[0;1;3;5]; [0;1;3;6]; [0;1;4;5]; [0;1;4;6];
+             [0;2;3;5]; [0;2;3;6]; [0;2;4;5]; [0;2;4;6]]%nat.
+
+(** |star(0)| = 8, deg(0) = 6, the largest degree is 6, the largest star 8. *)
+Example octa_counts :
+  length (star octa 0%nat) = 8%nat /\ degree octa 0%nat = 6%nat /\
+  max_degree octa = 6%nat /\ kmax octa = 8%nat.
+Proof. repeat split; reflexivity. Qed.
+
+Lemma octa_wf : well_formed 3 octa.
+Proof.
+  intros s Hs. simpl in Hs.
+  repeat destruct Hs as [<-|Hs]; try contradiction;
+    (split; [reflexivity|split; [repeat constructor; simpl; lia | intros v Hv; simpl in Hv |- *; lia]]).
+Qed.
+
+Lemma octa_nodup : NoDup (simplices octa).
+Proof.
+  simpl. repeat constructor; simpl; intro H;
+    repeat destruct H as [H|H]; try discriminate; contradiction.
+Qed.
+
+Lemma octa_conforming : conforming octa.
+Proof. apply conforming_b_spec. vm_compute. reflexivity. Qed.
+
+Ltac adj_step := apply rt_step; apply adj_b_spec; vm_compute; reflexivity.
+
+Lemma octa_to_hub : forall s, In s (star octa 0%nat) ->
+  clos_refl_trans _ (adjacent_in_star octa 0%nat) s [0;1;3;5]%nat.
+Proof.
+  intros s Hs. simpl in Hs.
+  destruct Hs as [<-|[<-|[<-|[<-|[<-|[<-|[<-|[<-|[]]]]]]]]].
+  - apply rt_refl.
+  - adj_step.
+  - adj_step.
+  - apply rt_trans with [0;1;3;6]%nat; adj_step.
+  - adj_step.
+  - apply rt_trans with [0;1;3;6]%nat; adj_step.
+  - apply rt_trans with [0;1;4;5]%nat; adj_step.
+  - apply rt_trans with [0;1;4;6]%nat; [adj_step|].
+    apply rt_trans with [0;1;3;6]%nat; adj_step.
+Qed.
+
+Lemma octa_star_connected : star_connected octa 0%nat.
+Proof.
+  intros s1 s2 H1 H2. apply rt_trans with [0;1;3;5]%nat; [exact (octa_to_hub s1 H1)|].
+  apply crt_sym_of; [apply adjacent_sym|]. exact (octa_to_hub s2 H2).
+Qed.
+
+Definition oct_tau0 : front := fun _ => 0.
+
+(** Lemma 3 with the paper's k fails in 3D: on the octahedron, for every
+    local constraint under which pitching the centre to some time t is a
+    good run, no grouping satisfies Definition 3 with k = the largest node
+    degree (6): the tent at the centre has 8 tetrahedra, all coupled. *)
+Theorem paper_k_fails_3d : forall causal_on t, local causal_on ->
+  front_causal octa causal_on oct_tau0 -> good_run octa causal_on oct_tau0 [(0%nat, t)] ->
+  ~ exists groups, k_satisfies octa causal_on (max_degree octa)
+                     (tent_mesh octa oct_tau0 [(0%nat, t)]) groups.
+Proof.
+  intros c t Hl H0 Hr [groups Hk].
+  pose proof (k_lower_bound 3 octa octa_wf c Hl oct_tau0 H0 [(0%nat, t)] Hr
+                octa_nodup octa_conforming _ groups Hk (mk_tent 0%nat oct_tau0 t)
+                ltac:(simpl; auto) octa_star_connected) as H.
+  change (8 <= 6)%nat in H. lia.
+Qed.
+
+(** The hypotheses are satisfiable, with the genuine cone constraint of
+    slope 1: the linear interpolant of tau on an octant tetrahedron
+    [o; a; b; c] (o the origin, a, b, c at +-e1, +-e2, +-e3) has gradient
+    (+-(tau a - tau o), +-(tau b - tau o), +-(tau c - tau o)), and the
+    constraint is |grad|^2 <= 1.  Pitch the centre to t = 1/2 (|grad|^2 =
+    3/4). *)
+Definition causal_octa (tau : front) (s : simplex) : Prop :=
+  match s with
+  | [o; a; b; c] => (tau a - tau o) ^ 2 + (tau b - tau o) ^ 2 + (tau c - tau o) ^ 2 <= 1
+  | _ => False
+  end.
+
+Lemma causal_octa_local : local causal_octa.
+Proof.
+  intros tau tau' s H Hc. destruct s as [|o [|a [|b [|c [|]]]]]; try contradiction.
+  simpl in Hc |- *.
+  rewrite <- (H o), <- (H a), <- (H b), <- (H c) by (simpl; auto). exact Hc.
+Qed.
+
+Example octa_hypotheses :
+  local causal_octa /\ front_causal octa causal_octa oct_tau0 /\
+  good_run octa causal_octa oct_tau0 [(0%nat, 1/2)].
+Proof.
+  split; [exact causal_octa_local|]. split.
+  - intros s Hs. simpl in Hs. repeat destruct Hs as [<-|Hs]; try contradiction;
+      unfold causal_octa, oct_tau0; nra.
+  - simpl. split; [unfold oct_tau0; lra|]. split; [|exact I].
+    intros s Hs. simpl in Hs. repeat destruct Hs as [<-|Hs]; try contradiction;
+      unfold causal_octa, raise, oct_tau0; simpl; nra.
+Qed.
+
+(** So on this run the tent mesh k-satisfies the constraint with k = 8 (the
+    largest star; Lemma 3 here) and with no k below 8, in particular not
+    with the paper's k = 6. *)
+Example octa_k :
+  k_satisfies octa causal_octa 8 (tent_mesh octa oct_tau0 [(0%nat, 1/2)])
+    (map (tent_simplices octa) (tents_of oct_tau0 [(0%nat, 1/2)])) /\
+  ~ exists groups, k_satisfies octa causal_octa 6
+                     (tent_mesh octa oct_tau0 [(0%nat, 1/2)]) groups.
+Proof.
+  destruct octa_hypotheses as [Hl [H0 Hr]]. split.
+  - exact (lemma3_k_satisfaction 3 octa octa_wf causal_octa Hl oct_tau0 H0 _ Hr).
+  - exact (paper_k_fails_3d causal_octa (1/2) Hl H0 Hr).
+Qed.
