@@ -1184,3 +1184,236 @@ Proof.
   - exact (lemma3_k_satisfaction 3 octa octa_wf causal_octa Hl oct_tau0 H0 _ Hr).
   - exact (paper_k_fails_3d causal_octa (1/2) Hl H0 Hr).
 Qed.
+
+(* ------------------------------------------------------------------ *)
+(** * n = 2: |star(p)| <= deg(p), so the paper's k works in 2D *)
+
+Fixpoint sumn (l : list nat) : nat :=
+  match l with [] => 0%nat | a :: l => (a + sumn l)%nat end.
+
+Lemma sumn_zero {B} : forall (lb : list B), sumn (map (fun _ => 0%nat) lb) = 0%nat.
+Proof. induction lb; simpl; auto. Qed.
+
+Lemma sumn_map_add {B} (g h : B -> nat) : forall lb,
+  sumn (map (fun b => (g b + h b)%nat) lb) = (sumn (map g lb) + sumn (map h lb))%nat.
+Proof. induction lb as [|b lb IH]; simpl; [reflexivity|]. rewrite IH. lia. Qed.
+
+(** Counting pairs both ways. *)
+Lemma sumn_swap {A B} (f : A -> B -> nat) : forall (la : list A) (lb : list B),
+  sumn (map (fun a => sumn (map (f a) lb)) la) =
+  sumn (map (fun b => sumn (map (fun a => f a b) la)) lb).
+Proof.
+  induction la as [|a la IH]; intro lb; simpl.
+  - symmetry. apply sumn_zero.
+  - rewrite IH. symmetry. apply (sumn_map_add (f a) (fun b => sumn (map (fun a0 => f a0 b) la))).
+Qed.
+
+Lemma sumn_ind {A} (P : A -> bool) : forall l,
+  sumn (map (fun x => if P x then 1%nat else 0%nat) l) = length (filter P l).
+Proof. induction l as [|a l IH]; simpl; [reflexivity|]. destruct (P a); simpl; lia. Qed.
+
+Lemma sumn_le {A} (f : A -> nat) c : forall l, (forall x, In x l -> (f x <= c)%nat) ->
+  (sumn (map f l) <= c * length l)%nat.
+Proof.
+  induction l as [|a l IH]; simpl; intro H; [lia|].
+  specialize (H a (or_introl eq_refl)) as Ha. assert (IH' := IH (fun x Hx => H x (or_intror Hx))).
+  lia.
+Qed.
+
+Lemma sumn_eq {A} (f : A -> nat) c : forall l, (forall x, In x l -> f x = c) ->
+  sumn (map f l) = (c * length l)%nat.
+Proof.
+  induction l as [|a l IH]; simpl; intro H; [lia|].
+  rewrite (H a (or_introl eq_refl)), (IH (fun x Hx => H x (or_intror Hx))). lia.
+Qed.
+
+Lemma nodup_same_length {A} : forall (a b : list A), NoDup a -> NoDup b ->
+  (forall x, In x a <-> In x b) -> length a = length b.
+Proof.
+  intros a b Ha Hb H.
+  assert (H1 := NoDup_incl_length Ha (fun x => proj1 (H x))).
+  assert (H2 := NoDup_incl_length Hb (fun x => proj2 (H x))). lia.
+Qed.
+
+Definition neighbours (M : space_mesh) (p : vertex) : list vertex :=
+  filter (neighbour_b M p) (seq 0 (nverts M)).
+
+Lemma neighbours_nodup : forall M p, NoDup (neighbours M p).
+Proof. intros. unfold neighbours. apply NoDup_filter. apply seq_NoDup. Qed.
+
+Lemma fold_max_mono {A} (f g : A -> nat) : forall l, (forall x, In x l -> (f x <= g x)%nat) ->
+  (fold_right max 0%nat (map f l) <= fold_right max 0%nat (map g l))%nat.
+Proof.
+  induction l as [|a l IH]; simpl; intro H; [lia|].
+  specialize (H a (or_introl eq_refl)) as Ha. assert (IH' := IH (fun x Hx => H x (or_intror Hx))).
+  lia.
+Qed.
+
+Section Degree2D.
+
+Variable M : space_mesh.
+Hypothesis WF2 : well_formed 2 M.
+Hypothesis Hconf : conforming M.
+Hypothesis Hnd : NoDup (simplices M).
+
+(** A triangle of star(p) holds exactly 2 neighbours of p. *)
+Lemma per_triangle : forall p s, In s (star M p) ->
+  length (filter (fun q => contains q s) (neighbours M p)) = 2%nat.
+Proof.
+  intros p s Hs. apply star_In in Hs as [HsM Hps].
+  destruct (WF2 s HsM) as [Hlen [Hnds Hlt]].
+  destruct (in_split p s Hps) as [l1 [l2 Es]].
+  assert (H2 : length (l1 ++ l2) = 2%nat).
+  { rewrite Es, app_length in Hlen. simpl in Hlen. rewrite app_length. lia. }
+  rewrite <- H2. apply nodup_same_length.
+  - apply NoDup_filter. apply neighbours_nodup.
+  - rewrite Es in Hnds. exact (NoDup_remove_1 _ _ _ Hnds).
+  - intro q. unfold neighbours. rewrite !filter_In, contains_In, in_seq, neighbour_b_spec.
+    rewrite Es in Hnds. pose proof (NoDup_remove_2 _ _ _ Hnds) as Hp. split.
+    + intros [[_ [Hqp _]] Hq]. rewrite Es in Hq. apply in_app_iff in Hq. apply in_app_iff.
+      destruct Hq as [H|[H|H]]; auto. congruence.
+    + intro Hq. assert (Hqs : In q s) by (rewrite Es; apply in_app_iff; apply in_app_iff in Hq;
+                                         simpl; tauto).
+      split; [|exact Hqs]. split.
+      * split; [lia|]. simpl. pose proof (Hlt q Hqs). lia.
+      * split; [intro E; subst q; contradiction|]. exists s. auto.
+Qed.
+
+(** An edge pq lies in at most 2 triangles of M (conformity). *)
+Lemma per_neighbour : forall p q, In q (neighbours M p) ->
+  (length (filter (contains q) (star M p)) <= 2)%nat.
+Proof.
+  intros p q Hq. unfold neighbours in Hq. apply filter_In in Hq as [_ Hq].
+  apply neighbour_b_spec in Hq as [Hpq _].
+  assert (HF : NoDup (filter (contains q) (star M p))).
+  { apply NoDup_filter. unfold star. apply NoDup_filter. exact Hnd. }
+  assert (Hin : forall s, In s (filter (contains q) (star M p)) ->
+            In s (simplices M) /\ In p s /\ In q s).
+  { intros s Hs. apply filter_In in Hs as [Hs Hqs]. apply star_In in Hs.
+    apply contains_In in Hqs. tauto. }
+  destruct (filter (contains q) (star M p)) as [|s1 [|s2 [|s3 rest]]] eqn:EF;
+    simpl; try lia. exfalso.
+  destruct (Hin s1 (or_introl eq_refl)) as [H1M [Hp1 Hq1]].
+  destruct (Hin s2 (or_intror (or_introl eq_refl))) as [H2M [Hp2 Hq2]].
+  destruct (Hin s3 (or_intror (or_intror (or_introl eq_refl)))) as [H3M [Hp3 Hq3]].
+  apply NoDup_cons_iff in HF as [N1 HF]. apply NoDup_cons_iff in HF as [N2 _].
+  destruct (WF2 s1 H1M) as [Hlen1 [Hnd1 _]].
+  destruct (incl_or_out s1 [p; q]) as [Hinc|[r [Hr Hrpq]]].
+  { pose proof (NoDup_incl_length Hnd1 Hinc). simpl in *. lia. }
+  destruct (in_split r s1 Hr) as [l1 [l2 Es]].
+  assert (Hsub : forall v, In v (l1 ++ l2) -> v = p \/ v = q).
+  { intros v Hv.
+    assert (Hpqr : incl s1 [p; q; r]).
+    { apply NoDup_length_incl.
+      - constructor; [|constructor; [|constructor; [intros []|constructor]]].
+        + intros [E|[E|[]]]; [congruence|]. apply Hrpq. simpl. auto.
+        + intros [E|[]]. apply Hrpq. simpl. auto.
+      - simpl. lia.
+      - intros x [<-|[<-|[<-|[]]]]; auto. }
+    assert (Hvs : In v s1) by (rewrite Es; apply in_app_iff; apply in_app_iff in Hv; simpl; tauto).
+    rewrite Es in Hnd1. pose proof (NoDup_remove_2 _ _ _ Hnd1) as Hr'.
+    destruct (Hpqr v Hvs) as [E|[E|[E|[]]]]; auto. subst v. contradiction. }
+  assert (He : In (l1 ++ l2) (faces s1)) by (rewrite Es; apply faces_app).
+  assert (Hinc : forall s, In p s -> In q s -> incl (l1 ++ l2) s).
+  { intros s Hp Hq' v Hv. destruct (Hsub v Hv) as [->| ->]; assumption. }
+  apply N2. left. symmetry.
+  apply (Hconf s1 s2 s3 (l1 ++ l2) H1M H2M H3M He (Hinc s2 Hp2 Hq2) (Hinc s3 Hp3 Hq3)).
+  - intro E. apply N1. left. exact E.
+  - intro E. apply N1. right. left. exact E.
+Qed.
+
+(** Double counting the pairs (triangle of star(p), neighbour of p in it):
+    2 |star(p)| = sum over neighbours q of #(triangles through pq) <= 2 deg(p). *)
+Theorem star_le_degree_2d : forall p, (length (star M p) <= degree M p)%nat.
+Proof.
+  intro p.
+  set (ind := fun (s : simplex) (q : vertex) => if contains q s then 1%nat else 0%nat).
+  assert (L : sumn (map (fun s => sumn (map (ind s) (neighbours M p))) (star M p)) =
+              (2 * length (star M p))%nat).
+  { apply sumn_eq. intros s Hs. unfold ind. rewrite (sumn_ind (fun q => contains q s)).
+    exact (per_triangle p s Hs). }
+  assert (R : (sumn (map (fun q => sumn (map (fun s => ind s q) (star M p))) (neighbours M p))
+               <= 2 * length (neighbours M p))%nat).
+  { apply sumn_le. intros q Hq. unfold ind. rewrite (sumn_ind (contains q)).
+    exact (per_neighbour p q Hq). }
+  rewrite <- sumn_swap, L in R. unfold degree. fold (neighbours M p). lia.
+Qed.
+
+Corollary kmax_le_max_degree_2d : (kmax M <= max_degree M)%nat.
+Proof.
+  unfold kmax, max_degree. apply fold_max_mono. intros p _. apply star_le_degree_2d.
+Qed.
+
+End Degree2D.
+
+Lemma k_satisfies_mono : forall M c k k' mesh groups, (k <= k')%nat ->
+  k_satisfies M c k mesh groups -> k_satisfies M c k' mesh groups.
+Proof.
+  intros M c k k' mesh groups Hk [H1 [H2 H3]]. split; [exact H1|]. split; [|exact H3].
+  intros G HG. specialize (H2 G HG). lia.
+Qed.
+
+(** Lemma 3 as the paper states it, n = 2: on a conforming triangulation
+    (no triangle listed twice) the tent mesh k-satisfies the cone
+    constraint with k = the highest node degree. *)
+Theorem lemma3_as_stated_2d : forall M causal_on tau0 ps,
+  well_formed 2 M -> conforming M -> NoDup (simplices M) -> local causal_on ->
+  front_causal M causal_on tau0 -> good_run M causal_on tau0 ps ->
+  k_satisfies M causal_on (max_degree M) (tent_mesh M tau0 ps)
+    (map (tent_simplices M) (tents_of tau0 ps)).
+Proof.
+  intros M c tau0 ps WF Hconf Hnd Hl H0 Hr.
+  apply (k_satisfies_mono M c (kmax M)); [apply kmax_le_max_degree_2d; auto|].
+  exact (lemma3_k_satisfaction 2 M WF c Hl tau0 H0 ps Hr).
+Qed.
+
+(** Example: the hexagon fan (regular, unit sides: every edge has length 1),
+    the constraint "slope <= 1 along every edge", the centre pitched from
+    the flat front to time 1. *)
+Definition causal_edges (tau : front) (s : simplex) : Prop :=
+  forall a b, In a s -> In b s -> (tau a - tau b) ^ 2 <= 1.
+
+Lemma causal_edges_local : local causal_edges.
+Proof.
+  intros tau tau' s H Hc a b Ha Hb. rewrite <- (H a Ha), <- (H b Hb). apply Hc; auto.
+Qed.
+
+Definition hex_tau0 : front := fun _ => 0.
+
+Example hexagon_hypotheses :
+  well_formed 2 hexagon /\ conforming hexagon /\ NoDup (simplices hexagon) /\
+  local causal_edges /\ front_causal hexagon causal_edges hex_tau0 /\
+  good_run hexagon causal_edges hex_tau0 [(0%nat, 1)].
+Proof.
+  split; [|split; [|split; [|split; [exact causal_edges_local|split]]]].
+  - intros s Hs. simpl in Hs.
+    repeat destruct Hs as [<-|Hs]; try contradiction;
+      (split; [reflexivity|split; [repeat constructor; simpl; lia | intros v Hv; simpl in Hv |- *; lia]]).
+  - apply conforming_b_spec. vm_compute. reflexivity.
+  - simpl. repeat constructor; simpl; intro H;
+      repeat destruct H as [H|H]; try discriminate; contradiction.
+  - intros s Hs a b Ha Hb. unfold hex_tau0. nra.
+  - simpl. split; [unfold hex_tau0; lra|]. split; [|exact I].
+    intros s Hs a b Ha Hb. simpl in Hs.
+    repeat destruct Hs as [<-|Hs]; try contradiction; simpl in Ha, Hb;
+      repeat destruct Ha as [<-|Ha]; try contradiction;
+      repeat destruct Hb as [<-|Hb]; try contradiction;
+      unfold raise, hex_tau0; simpl; nra.
+Qed.
+
+(** The paper's k for the hexagon is 6 (the centre's degree); the largest
+    star is 6 too, and the rim vertex 1 has degree 3, star 2 (deg - 1 on the
+    boundary). *)
+Example hexagon_counts :
+  max_degree hexagon = 6%nat /\ kmax hexagon = 6%nat /\
+  degree hexagon 1%nat = 3%nat /\ length (star hexagon 1%nat) = 2%nat.
+Proof. repeat split; reflexivity. Qed.
+
+Example hexagon_lemma3 :
+  k_satisfies hexagon causal_edges 6 (tent_mesh hexagon hex_tau0 [(0%nat, 1)])
+    (map (tent_simplices hexagon) (tents_of hex_tau0 [(0%nat, 1)])).
+Proof.
+  destruct hexagon_hypotheses as [WF [Hc [Hnd [Hl [H0 Hr]]]]].
+  rewrite <- (proj1 hexagon_counts).
+  exact (lemma3_as_stated_2d hexagon causal_edges hex_tau0 _ WF Hc Hnd Hl H0 Hr).
+Qed.
