@@ -1249,21 +1249,14 @@ Proof.
   lia.
 Qed.
 
-Section Degree2D.
-
-Variable M : space_mesh.
-Hypothesis WF2 : well_formed 2 M.
-Hypothesis Hconf : conforming M.
-Hypothesis Hnd : NoDup (simplices M).
-
-(** A triangle of star(p) holds exactly 2 neighbours of p. *)
-Lemma per_triangle : forall p s, In s (star M p) ->
-  length (filter (fun q => contains q s) (neighbours M p)) = 2%nat.
+(** A simplex of star(p) holds exactly n neighbours of p. *)
+Lemma per_simplex : forall n M p s, well_formed n M -> In s (star M p) ->
+  length (filter (fun q => contains q s) (neighbours M p)) = n.
 Proof.
-  intros p s Hs. apply star_In in Hs as [HsM Hps].
-  destruct (WF2 s HsM) as [Hlen [Hnds Hlt]].
+  intros n M p s WF Hs. apply star_In in Hs as [HsM Hps].
+  destruct (WF s HsM) as [Hlen [Hnds Hlt]].
   destruct (in_split p s Hps) as [l1 [l2 Es]].
-  assert (H2 : length (l1 ++ l2) = 2%nat).
+  assert (H2 : length (l1 ++ l2) = n).
   { rewrite Es, app_length in Hlen. simpl in Hlen. rewrite app_length. lia. }
   rewrite <- H2. apply nodup_same_length.
   - apply NoDup_filter. apply neighbours_nodup.
@@ -1278,6 +1271,18 @@ Proof.
       * split; [lia|]. simpl. pose proof (Hlt q Hqs). lia.
       * split; [intro E; subst q; contradiction|]. exists s. auto.
 Qed.
+
+Section Degree2D.
+
+Variable M : space_mesh.
+Hypothesis WF2 : well_formed 2 M.
+Hypothesis Hconf : conforming M.
+Hypothesis Hnd : NoDup (simplices M).
+
+(** A triangle of star(p) holds exactly 2 neighbours of p. *)
+Lemma per_triangle : forall p s, In s (star M p) ->
+  length (filter (fun q => contains q s) (neighbours M p)) = 2%nat.
+Proof. intros p s Hs. exact (per_simplex 2 M p s WF2 Hs). Qed.
 
 (** An edge pq lies in at most 2 triangles of M (conformity). *)
 Lemma per_neighbour : forall p q, In q (neighbours M p) ->
@@ -1416,4 +1421,87 @@ Proof.
   destruct hexagon_hypotheses as [WF [Hc [Hnd [Hl [H0 Hr]]]]].
   rewrite <- (proj1 hexagon_counts).
   exact (lemma3_as_stated_2d hexagon causal_edges hex_tau0 _ WF Hc Hnd Hl H0 Hr).
+Qed.
+
+(* ------------------------------------------------------------------ *)
+(** * n = 1: |star(p)| <= deg(p) too *)
+
+(** Double counting, any n: if every neighbour q of p lies in at most c
+    simplices of star(p), then n |star(p)| <= c deg(p). *)
+Lemma double_count : forall n c M p, well_formed n M ->
+  (forall q, In q (neighbours M p) -> (length (filter (contains q) (star M p)) <= c)%nat) ->
+  (n * length (star M p) <= c * degree M p)%nat.
+Proof.
+  intros n c M p WF Hc.
+  set (ind := fun (s : simplex) (q : vertex) => if contains q s then 1%nat else 0%nat).
+  assert (L : sumn (map (fun s => sumn (map (ind s) (neighbours M p))) (star M p)) =
+              (n * length (star M p))%nat).
+  { apply sumn_eq. intros s Hs. unfold ind. rewrite (sumn_ind (fun q => contains q s)).
+    exact (per_simplex n M p s WF Hs). }
+  assert (R : (sumn (map (fun q => sumn (map (fun s => ind s q) (star M p))) (neighbours M p))
+               <= c * length (neighbours M p))%nat).
+  { apply sumn_le. intros q Hq. unfold ind. rewrite (sumn_ind (contains q)). exact (Hc q Hq). }
+  rewrite <- sumn_swap, L in R. unfold degree. fold (neighbours M p). exact R.
+Qed.
+
+(** No two simplices of M on the same vertex set. *)
+Definition no_repeated_simplex (M : space_mesh) : Prop :=
+  forall s1 s2, In s1 (simplices M) -> In s2 (simplices M) -> incl s1 s2 -> incl s2 s1 -> s1 = s2.
+
+Theorem star_le_degree_1d : forall M p, well_formed 1 M -> NoDup (simplices M) ->
+  no_repeated_simplex M -> (length (star M p) <= degree M p)%nat.
+Proof.
+  intros M p WF Hnd Hrep.
+  cut (1 * length (star M p) <= 1 * degree M p)%nat; [lia|].
+  apply (double_count 1 1 M p WF). intros q Hq.
+  unfold neighbours in Hq. apply filter_In in Hq as [_ Hq].
+  apply neighbour_b_spec in Hq as [Hpq _].
+  assert (HF : NoDup (filter (contains q) (star M p))).
+  { apply NoDup_filter. unfold star. apply NoDup_filter. exact Hnd. }
+  assert (Hin : forall s, In s (filter (contains q) (star M p)) ->
+            In s (simplices M) /\ incl s [p; q] /\ incl [p; q] s).
+  { intros s Hs. apply filter_In in Hs as [Hs Hqs]. apply star_In in Hs as [HsM Hps].
+    apply contains_In in Hqs. destruct (WF s HsM) as [Hlen [Hnds _]].
+    assert (H2 : incl [p; q] s) by (intros x [<-|[<-|[]]]; assumption).
+    split; [exact HsM|]. split; [|exact H2].
+    apply NoDup_length_incl; [|simpl; lia|exact H2].
+    constructor; [intros [E|[]]; congruence|constructor; [intros []|constructor]]. }
+  destruct (filter (contains q) (star M p)) as [|s1 [|s2 rest]] eqn:EF; simpl; try lia.
+  exfalso. destruct (Hin s1 (or_introl eq_refl)) as [H1M [H1a H1b]].
+  destruct (Hin s2 (or_intror (or_introl eq_refl))) as [H2M [H2a H2b]].
+  apply NoDup_cons_iff in HF as [N1 _]. apply N1. left.
+  apply Hrep; auto; intros x Hx; auto.
+Qed.
+
+Corollary kmax_le_max_degree_1d : forall M, well_formed 1 M -> NoDup (simplices M) ->
+  no_repeated_simplex M -> (kmax M <= max_degree M)%nat.
+Proof.
+  intros M WF Hnd Hrep. unfold kmax, max_degree. apply fold_max_mono.
+  intros p _. apply star_le_degree_1d; auto.
+Qed.
+
+(** Lemma 3 as the paper states it, n = 1. *)
+Theorem lemma3_as_stated_1d : forall M causal_on tau0 ps,
+  well_formed 1 M -> NoDup (simplices M) -> no_repeated_simplex M -> local causal_on ->
+  front_causal M causal_on tau0 -> good_run M causal_on tau0 ps ->
+  k_satisfies M causal_on (max_degree M) (tent_mesh M tau0 ps)
+    (map (tent_simplices M) (tents_of tau0 ps)).
+Proof.
+  intros M c tau0 ps WF Hnd Hrep Hl H0 Hr.
+  apply (k_satisfies_mono M c (kmax M)); [apply kmax_le_max_degree_1d; auto|].
+  exact (lemma3_k_satisfaction 1 M WF c Hl tau0 H0 ps Hr).
+Qed.
+
+(** The path example: k = max degree = 2. *)
+Example ex_lemma3_as_stated :
+  max_degree ex_M = 2%nat /\
+  k_satisfies ex_M causal1 (max_degree ex_M) (tent_mesh ex_M ex_tau0 ex_run) ex_groups.
+Proof.
+  destruct ex_hypotheses as [WF [Hl [H0 Hr]]]. split; [reflexivity|].
+  apply (lemma3_as_stated_1d ex_M causal1 ex_tau0 ex_run WF); auto.
+  - simpl. constructor; [intros [E|[]]; discriminate|constructor; [intros []|constructor]].
+  - intros s1 s2 H1 H2 Ha Hb. simpl in H1, H2.
+    destruct H1 as [<-|[<-|[]]]; destruct H2 as [<-|[<-|[]]]; try reflexivity; exfalso.
+    + assert (H : In 0%nat [1; 2]%nat) by (apply Ha; simpl; auto). simpl in H. lia.
+    + assert (H : In 2%nat [0; 1]%nat) by (apply Ha; simpl; auto). simpl in H. lia.
 Qed.
