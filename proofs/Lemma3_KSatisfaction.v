@@ -1505,3 +1505,130 @@ Proof.
     + assert (H : In 0%nat [1; 2]%nat) by (apply Ha; simpl; auto). simpl in H. lia.
     + assert (H : In 2%nat [0; 1]%nat) by (apply Ha; simpl; auto). simpl in H. lia.
 Qed.
+
+(* ------------------------------------------------------------------ *)
+(** * n = 3, acute: the icosahedral star *)
+
+(** The general form of the 3D failure: if a pitched base has a connected
+    star larger than the highest node degree, no grouping satisfies
+    Definition 3 with k = the highest node degree. *)
+Theorem degree_k_fails : forall n M c tau0 ps T,
+  well_formed n M -> NoDup (simplices M) -> conforming M -> local c ->
+  front_causal M c tau0 -> good_run M c tau0 ps ->
+  In T (tents_of tau0 ps) -> star_connected M (base T) ->
+  (max_degree M < length (star M (base T)))%nat ->
+  ~ exists groups, k_satisfies M c (max_degree M) (tent_mesh M tau0 ps) groups.
+Proof.
+  intros n M c tau0 ps T WF Hnd Hconf Hl H0 Hr HT Hconn Hlt [groups Hk].
+  pose proof (k_lower_bound n M WF c Hl tau0 H0 ps Hr Hnd Hconf _ groups Hk T HT Hconn).
+  lia.
+Qed.
+
+(** A checker for [star_connected]: the simplices of star(p) reached from
+    [hub] in [fuel] rounds of adjacency. *)
+Fixpoint reach (M : space_mesh) (p : vertex) (hub : simplex) (fuel : nat) : list simplex :=
+  match fuel with
+  | O => [hub]
+  | S k => let R := reach M p hub k in
+           R ++ filter (fun s => negb (in_b s R) && existsb (fun r => adj_b M p r s) R) (star M p)
+  end.
+
+Lemma reach_sound : forall M p hub k s, In s (reach M p hub k) ->
+  clos_refl_trans _ (adjacent_in_star M p) hub s.
+Proof.
+  intros M p hub. induction k as [|k IH]; simpl; intros s Hs.
+  - destruct Hs as [<-|[]]. apply rt_refl.
+  - apply in_app_iff in Hs. destruct Hs as [Hs|Hs]; [exact (IH s Hs)|].
+    apply filter_In in Hs as [_ Hs]. apply andb_prop in Hs as [_ Hs].
+    apply existsb_exists in Hs. destruct Hs as [r [Hr Hadj]].
+    apply rt_trans with r; [exact (IH r Hr)|]. apply rt_step. apply adj_b_spec. exact Hadj.
+Qed.
+
+Definition star_connected_b (M : space_mesh) (p : vertex) (hub : simplex) (fuel : nat) : bool :=
+  let R := reach M p hub fuel in forallb (fun s => in_b s R) (star M p).
+
+Lemma star_connected_b_spec : forall M p hub fuel,
+  star_connected_b M p hub fuel = true -> star_connected M p.
+Proof.
+  intros M p hub fuel H s1 s2 H1 H2. unfold star_connected_b in H. rewrite forallb_forall in H. apply rt_trans with hub.
+  - apply crt_sym_of; [apply adjacent_sym|]. apply (reach_sound M p hub fuel).
+    apply in_b_spec. apply H. exact H1.
+  - apply (reach_sound M p hub fuel). apply in_b_spec. apply H. exact H2.
+Qed.
+
+(** Centre 0 at the origin, vertices 1..12 of a regular icosahedron (edge 1,
+    circumradius 0.951), 20 tetrahedra [0; a; b; c] over its faces.  All
+    dihedral angles are acute: 72 degrees at the radial edges, 69.1 degrees
+    at the rim edges (computed outside Coq; the model has no coordinates),
+    so this mesh meets the paper's acuteness hypothesis. *)
+Definition icosa : space_mesh :=
+  mk_mesh 13 [[0;1;2;3]; [0;1;2;8]; [0;1;3;7]; [0;1;6;7]; [0;1;6;8];
+              [0;2;3;9]; [0;2;4;8]; [0;2;4;9]; [0;3;5;7]; [0;3;5;9];
+              [0;4;8;12]; [0;4;9;10]; [0;4;10;12]; [0;5;7;11]; [0;5;9;10];
+              [0;5;10;11]; [0;6;7;11]; [0;6;8;12]; [0;6;11;12]; [0;10;11;12]]%nat.
+
+(** deg(0) = 12 = the highest degree (the rim vertices have 6), |star(0)| = 20
+    (= 2 deg - 4, Euler on the link). *)
+Example icosa_counts :
+  length (star icosa 0%nat) = 20%nat /\ degree icosa 0%nat = 12%nat /\
+  degree icosa 1%nat = 6%nat /\ max_degree icosa = 12%nat /\ kmax icosa = 20%nat.
+Proof. repeat split; vm_compute; reflexivity. Qed.
+
+Lemma icosa_wf : well_formed 3 icosa.
+Proof.
+  intros s Hs. simpl in Hs.
+  repeat destruct Hs as [<-|Hs]; try contradiction;
+    (split; [reflexivity|split; [repeat constructor; simpl; lia | intros v Hv; simpl in Hv |- *; lia]]).
+Qed.
+
+Lemma icosa_nodup : NoDup (simplices icosa).
+Proof.
+  simpl. repeat constructor; simpl; intro H;
+    repeat destruct H as [H|H]; try discriminate; contradiction.
+Qed.
+
+Lemma icosa_conforming : conforming icosa.
+Proof. apply conforming_b_spec. vm_compute. reflexivity. Qed.
+
+Lemma icosa_star_connected : star_connected icosa 0%nat.
+Proof. apply (star_connected_b_spec icosa 0%nat [0;1;2;3]%nat 5). vm_compute. reflexivity. Qed.
+
+Lemma causal_edges_bounded : forall M tau, (forall v, 0 <= tau v <= 1) ->
+  front_causal M causal_edges tau.
+Proof.
+  intros M tau H s _ a b _ _. destruct (H a), (H b). nra.
+Qed.
+
+(** A good run: the flat front, the centre pitched to 1/2, the constraint
+    "time difference at most 1 along every edge" (any local constraint would
+    do: [degree_k_fails] quantifies over all of them). *)
+Example icosa_hypotheses :
+  local causal_edges /\ front_causal icosa causal_edges hex_tau0 /\
+  good_run icosa causal_edges hex_tau0 [(0%nat, 1/2)].
+Proof.
+  split; [exact causal_edges_local|]. split.
+  - apply causal_edges_bounded. intro v. unfold hex_tau0. lra.
+  - simpl. split; [unfold hex_tau0; lra|]. split; [|exact I].
+    apply causal_edges_bounded. intro v. unfold raise, hex_tau0.
+    destruct (Nat.eqb v 0%nat); lra.
+Qed.
+
+(** Lemma 3 with the paper's k fails on an acute 3D mesh: k = 20 works
+    (Lemma 3 with the largest star), k = 12 = the highest degree does not. *)
+Example icosa_k :
+  k_satisfies icosa causal_edges 20 (tent_mesh icosa hex_tau0 [(0%nat, 1/2)])
+    (map (tent_simplices icosa) (tents_of hex_tau0 [(0%nat, 1/2)])) /\
+  ~ exists groups, k_satisfies icosa causal_edges 12
+                     (tent_mesh icosa hex_tau0 [(0%nat, 1/2)]) groups.
+Proof.
+  destruct icosa_hypotheses as [Hl [H0 Hr]].
+  destruct icosa_counts as [Hstar [_ [_ [Hmax Hkmax]]]]. split.
+  - pose proof (lemma3_k_satisfaction 3 icosa icosa_wf causal_edges Hl hex_tau0 H0 _ Hr) as H.
+    rewrite Hkmax in H. exact H.
+  - intro Hex.
+    apply (degree_k_fails 3 icosa causal_edges hex_tau0 _ (mk_tent 0%nat hex_tau0 (1/2))
+             icosa_wf icosa_nodup icosa_conforming Hl H0 Hr ltac:(simpl; auto)
+             icosa_star_connected).
+    + cbn [base]. rewrite Hmax, Hstar. lia.
+    + rewrite Hmax. exact Hex.
+Qed.
