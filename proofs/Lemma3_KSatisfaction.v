@@ -1,71 +1,97 @@
 (* Lemma3_KSatisfaction.v -- Lemma 3 of Ungor & Sheffer (k-satisfaction),
    on the shared model Model.v.
 
-   The paper.
+   THE PAPER.
      Definition 3 (k-satisfaction): "A mesh M of a domain D k-satisfies a
      cone constraint function alpha() if the mesh elements can be subdivided
      into groups of k or less elements such that the outside faces of each
      group satisfy the cone constraint."
      Lemma 3 (k-satisfaction): "The tent-pitching algorithm generates a mesh
      that k-satisfies the cone constraint alpha() where k is the highest node
-     degree in the input space sub-domain mesh."
+     degree in the input space sub-domain mesh."  (Its proof: a tent has
+     |N(p)| simplices, |N(p)| - 1 on the boundary, and its outer faces are
+     causal by Lemma 2.)
 
-   The Coq statement, in words.  Fix a space mesh M (well_formed n M: every
-   simplex has n+1 distinct vertices), a causality predicate
-   [causal_on : front -> simplex -> Prop] that reads the front on the
-   simplex only ([local]), an initial causal front tau0 and a run ps of the
-   algorithm in which every apex is strictly above its base and every front
-   is causal ([good_run]: what Lemmas 1 and 2 supply).
-   - A space-time face f (a list of space-time points) is *causal*
-     ([causal_face]) when its space vertices are pairwise distinct (f is the
-     graph of a linear function over a space simplex, not vertical), they
-     form (as a set) a simplex s of M, and causal_on tau s holds for every
-     front tau that takes f's times at f's vertices.  Causality of a face is
-     thus read from the face's own points, not from the tent it came from.
-     A vertical face (two points over one space vertex) is never causal.
-   - The *outside faces* of a group G of space-time simplices
-     ([outside_face]): faces of a simplex of G (at position i) that are not,
-     as a set of points, a face of a simplex of G at another position.
-   - A *boundary face* ([boundary_face]) is a vertical face whose space
-     vertices lie in exactly one simplex of M (counted by position): it is
-     over the boundary of the space domain.  The paper's Definition 3 does
-     not exempt them, but its cone constraint can never hold on a vertical
-     face (alpha <= alpha_1 < pi/2), and the paper's tents have such faces
-     at boundary vertices; so the faithful reading exempts the domain's
-     lateral boundary, and we state it explicitly.
-   - [k_satisfies M causal_on k mesh groups]: mesh = concatenation of the
-     groups, every group has <= k simplices, every outside face of every
-     group is causal or a boundary face.  (Definition 3.)
-   [lemma3_k_satisfaction]: the tent mesh of the run k-satisfies the
-   constraint with groups = the tents and k = [kmax M], the largest star
-   |star(p)| over the vertices.  On the way: [outside_causal_or_lateral]
-   (every outside face of a tent is its bottom face or its top face, both
-   causal, or a vertical face over a facet through the base that lies in
-   only one simplex of star(base)), [tent_size] (a tent has |star(base)|
-   simplices), [star_le_kmax].
+   THE DEFINITIONS HERE.
+   - A space-time face f (a list of space-time points) is causal
+     ([causal_face M causal_on f]) when its space vertices are pairwise
+     distinct (f is not vertical), they are (as a set) a simplex s of M, and
+     causal_on tau s holds for every front tau taking f's times at f's
+     vertices (such fronts exist; with [local] causal_on all give the same
+     answer).  It is read from the face's own points, not from its tent.  A
+     vertical face (two points over one space vertex) is never causal.
+   - [outside_face G f]: f is a face of the simplex at some position i of
+     the group G, and (as a set of points) no face of the simplex at any
+     other position of G.
+   - [boundary_face M f]: f is vertical and exactly one simplex of M (by
+     position) contains its space vertices: f is over the boundary of the
+     space domain.  These are exempted: Definition 3 read literally would
+     demand the cone constraint on them too, which no vertical face can meet
+     (alpha <= alpha_1 < pi/2), while every tent at a boundary vertex has
+     such faces; the paper evidently means the faces between groups.
+   - [k_satisfies M causal_on k mesh groups] (Definition 3): mesh is a
+     permutation of the concatenation of the groups (a subdivision), every
+     group has <= k simplices, and every outside face of every group is
+     causal or a boundary face.
+   - The run: a space mesh M (well_formed n M), a causality predicate
+     causal_on that is [local], a causal initial front tau0, a run ps with
+     [good_run] (each apex strictly above its base, every front causal: what
+     Lemmas 1 and 2 supply).  Groups = the tents; kmax M = the largest star;
+     max_degree M = the highest node degree |N(p)| ([degree]).
 
-   Stronger than the paper (why the groups are the tents, not just some
-   grouping): [shared_face_causal]: a face shared by simplices of two
-   *different* tents is causal (fronts rise strictly at each pitch, so two
-   tents never share a vertical face).  Hence [coupled_same_tent]: the
-   groups of simplices coupled across non-causal faces (reflexive-transitive
-   closure of "share a non-causal face") lie inside single tents; and
-   [adjacent_coupled] / [tent_is_coupled]: two simplices of one tent over
-   star simplices sharing a facet through the base share a vertical face,
-   so when star(p) is connected through facets containing p (a hypothesis,
-   true for the stars of a conforming mesh; e.g. every star of path_mesh)
-   the coupled groups are exactly the tents ([coupled_iff_same_tent]).
+   THE THEOREMS.
+   Any n:
+   - [lemma3_k_satisfaction]: the tent mesh k-satisfies the constraint with
+     groups = the tents and k = kmax M.  Via [outside_causal_or_lateral]
+     (an outside face of a tent is its bottom face or a top face, both
+     causal, or a vertical face over a facet through the base lying in only
+     one simplex of star(base)), [lateral_boundary] (such a face is a
+     boundary face), [tent_size] (|tent| = |star(base)|), [star_le_kmax].
+   - [k_lower_bound] (no grouping does better): if M is conforming (a facet
+     lies in at most two simplices) with no simplex listed twice, every
+     grouping satisfying Definition 3 has k >= |star(base T)| for every tent
+     T with a star connected through facets at its centre.
+   - Why the groups are the tents (what the certifier recovers):
+     [shared_face_causal]: a face shared by simplices of two different tents
+     is causal (fronts rise strictly, so no two tents share a vertical
+     face); [coupled_same_tent]: simplices joined by a chain of non-causal
+     shared faces are in one tent; [adjacent_coupled], [tent_is_coupled]:
+     tent simplices over star simplices sharing a facet through the base are
+     coupled; [coupled_iff_same_tent]: with every star connected through
+     facets at its centre, the coupled groups are exactly the tents.
+   n = 2: [star_le_degree_2d] (|star(p)| <= deg(p) on a conforming
+     triangulation, by double counting: each triangle of star(p) holds 2
+     neighbours, each edge pq lies in <= 2 triangles), hence
+     [lemma3_as_stated_2d]: k = the highest node degree works.
+   n = 1: [star_le_degree_1d] (no two segments on the same two vertices),
+     hence [lemma3_as_stated_1d].
+   n = 3: [degree_k_fails]: if a pitched base has a connected star larger
+     than the highest node degree, NO grouping satisfies Definition 3 with
+     k = the highest degree.  This happens: in a tetrahedral mesh an
+     interior vertex of degree d has 2d - 4 tetrahedra (Euler on its link).
+     [icosa_k]: the icosahedral star (centre of degree 12 = the highest
+     degree, 20 tetrahedra, all dihedral angles acute, 69.1 to 72 degrees),
+     flat front, centre pitched: k = 20 works, k = 12 does not.
+     [paper_k_fails_3d], [octa_k]: the same on the octahedral star
+     (degree 6, 8 tetrahedra; right-angled, so outside the paper's
+     acuteness hypothesis, but the simplest).
 
-   Verdict: holds as stated (with k = the largest star instead of the
-   largest degree: |star(p)| = deg(p) for an interior vertex in 1D and 2D and
-   deg(p) - 1 on the 2D boundary, which is not formalized here; the largest
-   star is <= the largest degree there), with the domain's lateral boundary
-   exempted explicitly; the coupling part is stronger than the paper.
+   VERDICT.  n = 1, 2: holds as stated (k = highest node degree), for
+   conforming meshes, with the domain's lateral boundary faces exempted
+   explicitly.  Any n: holds with k = the largest star, and that k is
+   optimal (stronger than the paper).  n = 3: FALSE as stated (the paper
+   claims its proofs apply to any n): k must be at least the largest star,
+   which exceeds the highest degree, on an acute mesh too.  The combinatorial
+   model has no coordinates: acuteness of the icosahedral star is checked
+   outside Coq (a comment below); the failure does not depend on geometry.
 
    Property tests: Lemma3_KBound.TentSizeEqualsStar,
    Lemma3_KBound.CertifierGroupsAreTheTents
    (verify/properties/lemma3_k_bound.cpp); kernel: tents::SpaceMesh::star,
-   the certifier's grouping (tents::verify::certify). *)
+   tents::SpaceMesh::largest_star, the certifier's grouping
+   tents::verify::detail::group_simplices (verify/certify/src/groups.cpp:
+   union of simplices across non-causal interior faces = [coupled]),
+   called by tents::verify::certify. *)
 
 Require Import Reals Lra List Arith Lia Relations Permutation.
 Require Import Tents.Model.
