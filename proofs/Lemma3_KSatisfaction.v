@@ -17,8 +17,8 @@
      ([causal_face M causal_on f]) when its space vertices are pairwise
      distinct (f is not vertical), they are (as a set) a simplex s of M, and
      causal_on tau s holds for every front tau taking f's times at f's
-     vertices (such fronts exist; with [local] causal_on all give the same
-     answer).  It is read from the face's own points, not from its tent.  A
+     vertices (such fronts exist: [front_through_agrees]; for a [local]
+     causal_on one of them decides: [causal_face_intro]).  It is read from the face's own points, not from its tent.  A
      vertical face (two points over one space vertex) is never causal.
    - [outside_face G f]: f is a face of the simplex at some position i of
      the group G, and (as a set of points) no face of the simplex at any
@@ -281,6 +281,33 @@ Proof.
     simpl. destruct (P a).
     + exists (S i'), (S j'). simpl. auto.
     + exists i', j'. auto.
+Qed.
+
+(** [causal_face] is not vacuous: a non-vertical face has a front through
+    its points, and for a local predicate one such front decides. *)
+Definition front_through (f : st_simplex) : front :=
+  fun v => match find (fun x => Nat.eqb (fst x) v) f with Some x => snd x | None => 0 end.
+
+Lemma front_through_agrees : forall f, NoDup (map fst f) -> agrees (front_through f) f.
+Proof.
+  induction f as [|[u t] f IH]; intros Hnd v t' Hin; [destruct Hin|].
+  simpl in Hnd. apply NoDup_cons_iff in Hnd as [Hu Hnd].
+  unfold front_through. simpl. destruct Hin as [E|Hin].
+  - injection E as -> ->. rewrite Nat.eqb_refl. reflexivity.
+  - assert (Hv : u <> v).
+    { intro E. subst v. apply Hu. apply in_map_iff. exists (u, t'). auto. }
+    apply Nat.eqb_neq in Hv. rewrite Hv. exact (IH Hnd v t' Hin).
+Qed.
+
+Lemma causal_face_intro : forall M c f s, local c -> NoDup (map fst f) ->
+  In s (simplices M) -> (forall v, In v s <-> In v (map fst f)) ->
+  (exists tau, agrees tau f /\ c tau s) -> causal_face M c f.
+Proof.
+  intros M c f s Hl Hnd Hs Hset [tau [Hag Hc]]. split; [exact Hnd|].
+  exists s. split; [exact Hs|]. split; [exact Hset|].
+  intros tau' Hag'. apply (Hl tau); [|exact Hc].
+  intros v Hv. apply Hset in Hv. apply in_map_iff in Hv. destruct Hv as [[v' t] [E Hin]].
+  simpl in E. subst v'. rewrite (Hag v t Hin), (Hag' v t Hin). reflexivity.
 Qed.
 
 (* ------------------------------------------------------------------ *)
