@@ -18,8 +18,9 @@
      distinct (f is not vertical), they are (as a set) a simplex s of M, and
      causal_on tau s holds for every front tau taking f's times at f's
      vertices (such fronts exist: [front_through_agrees]; for a [local]
-     causal_on one of them decides: [causal_face_intro]).  It is read from the face's own points, not from its tent.  A
-     vertical face (two points over one space vertex) is never causal.
+     causal_on one of them decides: [causal_face_intro]).  It is read from
+     the face's own points, not from its tent.  A vertical face (two points
+     over one space vertex) is never causal.
    - [outside_face G f]: f is a face of the simplex at some position i of
      the group G, and (as a set of points) no face of the simplex at any
      other position of G.
