@@ -9,6 +9,7 @@
 #include <map>
 
 #include "property_support.hpp"
+#include "tents/support/acute_meshes.hpp"
 
 namespace tents::properties {
 namespace {
@@ -83,6 +84,41 @@ RC_GTEST_PROP(Lemma3_KBound, CertifierGroupsAreTheTents, ()) {
           "certifier k " + std::to_string(c.k) + " != largest star " + std::to_string(k));
     }
   });
+}
+
+// Lemma 3 with k = the highest node degree is false in 3D (proofs/Lemma3_KSatisfaction.v:
+// degree_k_fails, icosa_k): the centre of the icosahedral star has degree 12, the highest,
+// but its tent has 20 tetrahedra, which the certifier must keep in one group (they are
+// joined across vertical faces), so k = 20 = the largest star.
+TEST(Lemma3_Regression, IcosahedralStarTentExceedsHighestDegree) {
+  const SpaceMesh mesh = SpaceMesh::build(support::icosahedral_star(), {true});  // acute
+  int highest_degree = 0, centre = -1;
+  for (int p = 0; p < mesh.vertex_count(); ++p) {
+    const int degree = static_cast<int>(mesh.neighbours(p).size());
+    if (degree > highest_degree) highest_degree = degree, centre = p;
+  }
+  ASSERT_EQ(highest_degree, 12);
+  EXPECT_EQ(mesh.star(centre).size(), 20u);
+  EXPECT_EQ(mesh.largest_star(), 20);
+
+  const auto field = constant_slope_field(1.0);
+  CollectingSink sink;
+  PitchOptions options;
+  options.end_time = 0.25;
+  const SlabResult result = pitch_slab(mesh, *field, {}, 0.0, options, sink);
+  ASSERT_TRUE(result.completed);
+  int centre_tents = 0;
+  for (std::size_t i = 0; i < sink.tents.size(); ++i) {
+    if (sink.tents[i].base != centre) continue;
+    ++centre_tents;
+    EXPECT_EQ(sink.tent_size[i], 20);
+  }
+  EXPECT_GE(centre_tents, 1);
+  const verify::Certificate c = certify_sink(sink);
+  EXPECT_TRUE(c.certified);
+  EXPECT_EQ(c.k, 20);
+  EXPECT_GT(c.k, highest_degree);  // no grouping with k = the highest degree
+  EXPECT_FALSE(certify_sink(sink, 12).certified);
 }
 
 }  // namespace
