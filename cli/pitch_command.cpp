@@ -43,8 +43,29 @@ struct PitchArguments {
   bool split = false;
   bool allow_non_acute = false;
   bool quiet = false;
+  std::string numbers;  // empty: the format's default
+  std::string vtu_encoding = "base64";
   FieldOptions field;
 };
+
+// --numbers and --vtu-encoding, checked before any work.
+WriterOptions writer_options(const PitchArguments& args) {
+  WriterOptions options;
+  if (args.numbers == "hex") {
+    options.numbers = NumberStyle::hex;
+  } else if (args.numbers == "decimal") {
+    options.numbers = NumberStyle::decimal;
+  } else if (!args.numbers.empty()) {
+    throw InputError("--numbers", 0, "expected 'hex' or 'decimal', got '" + args.numbers + "'");
+  }
+  if (args.vtu_encoding == "ascii") {
+    options.vtu_encoding = VtuEncoding::ascii;
+  } else if (args.vtu_encoding != "base64") {
+    throw InputError("--vtu-encoding", 0,
+                     "expected 'base64' or 'ascii', got '" + args.vtu_encoding + "'");
+  }
+  return options;
+}
 
 // Streams the pitcher's vertices and simplices into the writer, and tent records into the
 // optional tents file; shows progress.
@@ -187,6 +208,7 @@ void check_outputs(const std::vector<std::pair<const char*, std::string>>& outpu
 int run_pitch(const PitchArguments& args) {
   const auto started = std::chrono::steady_clock::now();
   check_outputs({{"-o", args.output}, {"--report", args.report}, {"--tents", args.tents_file}});
+  const WriterOptions output_options = writer_options(args);
   const SpaceMeshData data = read_space_mesh(args.mesh);
   if (data.times && args.start_given) {
     throw InputError(args.mesh, data.times_line,
@@ -261,7 +283,7 @@ int run_pitch(const PitchArguments& args) {
     options.mode = mode;
   }
 
-  auto writer = make_spacetime_writer(args.output, mesh.dimension());
+  auto writer = make_spacetime_writer(args.output, mesh.dimension(), output_options);
   TempOutput tents_output(args.tents_file);
   // Opened before pitching too: a report that cannot be written stops the run here.
   TempOutput report_output(args.report);
@@ -424,6 +446,14 @@ void add_pitch_command(CLI::App& app, int* exit_code) {
   pitch->add_flag("--split", args->split, "1D: split tents along the causal diagonal (k = 1)");
   pitch->add_flag("--allow-non-acute", args->allow_non_acute,
                   "Do not reject non-acute elements (the paper's guarantees then do not hold)");
+  pitch->add_option("--numbers", args->numbers,
+                    "How .stm and .msh (and ascii .vtu) spell the doubles, all exactly: hex "
+                    "(C99 hex floats where a short decimal is not exact; default for .stm) or "
+                    "decimal (exact decimal expansions; default for .msh and .vtu)");
+  pitch
+      ->add_option("--vtu-encoding", args->vtu_encoding,
+                   ".vtu arrays: base64 (VTK inline binary, exact) or ascii")
+      ->capture_default_str();
   pitch->add_flag("-q,--quiet", args->quiet, "No summary or progress on stderr");
   pitch->footer(
       "Examples:\n"

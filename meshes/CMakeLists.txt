@@ -18,6 +18,7 @@ add_library(tents_meshes STATIC
   src/temp_part.cpp
   src/spacetime_writer.cpp
   src/gmsh_writer.cpp
+  src/base64.cpp
   src/vtu_writer.cpp
   src/native_writer.cpp
   src/space_writer.cpp

@@ -54,11 +54,27 @@ stored_cones() {  # FILE
   /usr/bin/python3 - "$1" <<'PY'
 import re, sys
 from fractions import Fraction
+import base64, struct
+def num(x):
+    # tents writes C99 hex floats where a short decimal is not exact.
+    return Fraction(float.fromhex(x)) if "x" in x.lower() else Fraction(x)
+def vtu_rows(text, name):
+    m = re.search(r'<DataArray([^>]*)Name="%s"([^>]*)>(.*?)</DataArray>' % name, text, re.S)
+    if m is None:
+        return None
+    attrs = m.group(1) + m.group(2)
+    if 'format="binary"' in attrs:  # base64 of a UInt64 byte count, then the values
+        raw = base64.b64decode("".join(m.group(3).split()))[8:]
+        c = re.search(r'NumberOfComponents="(\d+)"', attrs)
+        comps = int(c.group(1)) if c else 1
+        vals = struct.unpack("<%d%s" % (len(raw) // 8, "d" if "Float64" in attrs else "q"), raw)
+        return [[Fraction(v) for v in vals[i:i + comps]] for i in range(0, len(vals), comps)]
+    return [[num(x) for x in l.split()] for l in m.group(3).split("\n") if l.strip()]
 path = sys.argv[1]
 text = open(path).read()
 lines = text.splitlines()
 def rows(start, count, skip):
-    return [Fraction(l.split()[1 if skip else 0]) for l in lines[start:start + count]]
+    return [num(l.split()[1 if skip else 0]) for l in lines[start:start + count]]
 def stm(name):
     for i, l in enumerate(lines):
         w = l.split()
@@ -69,8 +85,8 @@ def msh(name):
         if l == "$NodeData" and lines[i + 2] == '"%s"' % name:
             return rows(i + 9, int(lines[i + 8]), True)
 def vtu(name):
-    m = re.search(r'<DataArray[^>]*Name="%s"[^>]*>(.*?)</DataArray>' % name, text, re.S)
-    return None if m is None else [Fraction(l.split()[0]) for l in m.group(1).split("\n") if l.strip()]
+    r = vtu_rows(text, name)
+    return None if r is None else [row[0] for row in r]
 if path.endswith(".stm"):
     slopes, speeds = stm("slopes"), None
 elif path.endswith(".msh"):
@@ -173,7 +189,9 @@ def block(path, name):
             return lines[i + 1:i + 1 + int(w[1])]
 # The kernel's space coordinates: the doubles nearest the file's decimals.
 below = {Fraction(float(l.split()[0])): slopes[i] for i, l in enumerate(block(space, "vertices"))}
-open(out, "w").write("".join(below[Fraction(l.split()[0])] + "\n"
+def num(x):
+    return Fraction(float.fromhex(x)) if "x" in x.lower() else Fraction(x)
+open(out, "w").write("".join(below[num(l.split()[0])] + "\n"
                              for l in block(spacetime, "vertices")))
 PY
 three_ways slope-file "$interval" 1 "stm msh vtu" \

@@ -70,13 +70,29 @@ stored_cones() {  # FILE -> one line per vertex: "SLOPE_FRACTION [METRIC_FRACTIO
   /usr/bin/python3 - "$1" <<'PY'
 import re, sys
 from fractions import Fraction
+import base64, struct
+def num(x):
+    # tents writes C99 hex floats where a short decimal is not exact.
+    return Fraction(float.fromhex(x)) if "x" in x.lower() else Fraction(x)
+def vtu_rows(text, name):
+    m = re.search(r'<DataArray([^>]*)Name="%s"([^>]*)>(.*?)</DataArray>' % name, text, re.S)
+    if m is None:
+        return None
+    attrs = m.group(1) + m.group(2)
+    if 'format="binary"' in attrs:  # base64 of a UInt64 byte count, then the values
+        raw = base64.b64decode("".join(m.group(3).split()))[8:]
+        c = re.search(r'NumberOfComponents="(\d+)"', attrs)
+        comps = int(c.group(1)) if c else 1
+        vals = struct.unpack("<%d%s" % (len(raw) // 8, "d" if "Float64" in attrs else "q"), raw)
+        return [[Fraction(v) for v in vals[i:i + comps]] for i in range(0, len(vals), comps)]
+    return [[num(x) for x in l.split()] for l in m.group(3).split("\n") if l.strip()]
 path = sys.argv[1]
 text = open(path).read()
 def section(lines, start, count, skip_tag):
     rows = []
     for line in lines[start:start + count]:
         parts = line.split()
-        rows.append([Fraction(x) for x in (parts[1:] if skip_tag else parts)])
+        rows.append([num(x) for x in (parts[1:] if skip_tag else parts)])
     return rows
 if path.endswith(".stm"):
     lines = text.splitlines()
@@ -98,8 +114,7 @@ elif path.endswith(".msh"):
     slopes, speeds, metrics = block("slope"), block("speed"), block("metric")
 else:
     def block(name):
-        m = re.search(r'<DataArray[^>]*Name="%s"[^>]*>(.*?)</DataArray>' % name, text, re.S)
-        return None if m is None else [[Fraction(x) for x in l.split()] for l in m.group(1).split("\n") if l.strip()]
+        return vtu_rows(text, name)
     slopes, speeds, metrics = block("slope"), block("speed"), block("metric")
 for i, s in enumerate(slopes):
     cone = s[0] / (speeds[i][0] if speeds else 1)

@@ -8,7 +8,6 @@
 #include <ostream>
 
 #include "streaming_writer.hpp"
-#include "tents/number/format.hpp"
 
 namespace tents::detail {
 namespace {
@@ -17,26 +16,33 @@ enum Part { kCoordinates, kElements, kSlopes, kSpeeds, kMetrics, kTents, kLevels
 
 class GmshWriter final : public StreamingWriter {
  public:
-  GmshWriter(const std::string& path, int space_dimension)
+  GmshWriter(const std::string& path, int space_dimension, NumberStyle style)
       : StreamingWriter(
             path, space_dimension,
-            {"coordinates", "elements", "slopes", "speeds", "metrics", "tents", "levels"}) {}
+            {"coordinates", "elements", "slopes", "speeds", "metrics", "tents", "levels"}),
+        style_(style) {}
 
  private:
   void write_vertex(long id, std::span<const double> space_and_time, double slope, double speed,
                     std::span<const double> metric) override {
-    std::ostream& out = part(kCoordinates);
+    line_.clear();
     for (std::size_t i = 0; i < space_and_time.size(); ++i) {
-      if (i > 0) out << ' ';
-      out << exact_decimal(space_and_time[i]);
+      if (i > 0) line_ += ' ';
+      append_exact(line_, space_and_time[i], style_);
     }
-    if (space_and_time.size() < 3) out << " 0";  // (x, t) becomes (x, t, 0)
-    out << '\n';
-    const ConeText cone = cone_text(slope, speed);
-    part(kSlopes) << id + 1 << ' ' << cone.slope << '\n';
-    part(kSpeeds) << id + 1 << ' ' << cone.speed << '\n';
-    part(kMetrics) << id + 1 << ' ' << metric_text(space_dimension(), metric) << '\n';
-    any_speed_ = any_speed_ || cone.speed != "1";
+    if (space_and_time.size() < 3) line_ += " 0";  // (x, t) becomes (x, t, 0)
+    line_ += '\n';
+    put(kCoordinates, line_);
+    const ConeDoubles cone = cone_doubles(slope, speed);
+    node_line(id, cone.slope, kSlopes);
+    node_line(id, cone.speed, kSpeeds);
+    line_.clear();
+    append_integer(line_, id + 1);
+    line_ += ' ';
+    append_metric(line_, space_dimension(), metric, style_);
+    line_ += '\n';
+    put(kMetrics, line_);
+    any_speed_ = any_speed_ || cone.speed != 1.0;
     any_metric_ = any_metric_ || !metric.empty();
   }
 
@@ -100,14 +106,26 @@ class GmshWriter final : public StreamingWriter {
     out << "$End" << section << '\n';
   }
 
+  void node_line(long id, double value, Part values) {
+    line_.clear();
+    append_integer(line_, id + 1);
+    line_ += ' ';
+    append_exact(line_, value, style_);
+    line_ += '\n';
+    put(values, line_);
+  }
+
+  NumberStyle style_;
+  std::string line_;  // reused: no allocation per number
   bool any_speed_ = false;
   bool any_metric_ = false;
 };
 
 }  // namespace
 
-std::unique_ptr<SpaceTimeWriter> make_gmsh_writer(const std::string& path, int space_dimension) {
-  return std::make_unique<GmshWriter>(path, space_dimension);
+std::unique_ptr<SpaceTimeWriter> make_gmsh_writer(const std::string& path, int space_dimension,
+                                                  NumberStyle style) {
+  return std::make_unique<GmshWriter>(path, space_dimension, style);
 }
 
 }  // namespace tents::detail

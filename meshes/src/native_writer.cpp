@@ -4,7 +4,6 @@
 #include <ostream>
 
 #include "streaming_writer.hpp"
-#include "tents/number/format.hpp"
 
 namespace tents::detail {
 namespace {
@@ -13,34 +12,45 @@ enum Part { kVertices, kSimplices, kSlopes, kMetrics, kTents };
 
 class NativeWriter final : public StreamingWriter {
  public:
-  NativeWriter(const std::string& path, int space_dimension)
+  NativeWriter(const std::string& path, int space_dimension, NumberStyle style)
       : StreamingWriter(path, space_dimension,
-                        {"vertices", "simplices", "slopes", "metrics", "tents"}) {}
+                        {"vertices", "simplices", "slopes", "metrics", "tents"}),
+        style_(style) {}
 
  private:
   void write_vertex(long, std::span<const double> space_and_time, double slope, double speed,
                     std::span<const double> metric) override {
-    std::ostream& out = part(kVertices);
+    line_.clear();
     for (std::size_t i = 0; i < space_and_time.size(); ++i) {
-      if (i > 0) out << ' ';
-      out << exact_decimal(space_and_time[i]);
+      if (i > 0) line_ += ' ';
+      append_exact(line_, space_and_time[i], style_);
     }
-    out << '\n';
-    part(kSlopes) << slope_text(slope, speed) << '\n';
+    line_ += '\n';
+    put(kVertices, line_);
+    line_.clear();
+    append_slope(line_, slope, speed, style_);
+    line_ += '\n';
+    put(kSlopes, line_);
     // Isotropic vertices of a mesh that has anisotropic ones get the identity metric.
-    part(kMetrics) << metric_text(space_dimension(), metric) << '\n';
+    line_.clear();
+    append_metric(line_, space_dimension(), metric, style_);
+    line_ += '\n';
+    put(kMetrics, line_);
     any_metric_ = any_metric_ || !metric.empty();
   }
-  bool any_metric_ = false;
 
   void write_simplex(long, std::span<const long> vertex_ids, long tent, long) override {
-    std::ostream& out = part(kSimplices);
+    line_.clear();
     for (std::size_t i = 0; i < vertex_ids.size(); ++i) {
-      if (i > 0) out << ' ';
-      out << vertex_ids[i];
+      if (i > 0) line_ += ' ';
+      append_integer(line_, vertex_ids[i]);
     }
-    out << '\n';
-    part(kTents) << tent << '\n';
+    line_ += '\n';
+    put(kSimplices, line_);
+    line_.clear();
+    append_integer(line_, tent);
+    line_ += '\n';
+    put(kTents, line_);
   }
 
   void write_file(std::ostream& out) override {
@@ -58,12 +68,17 @@ class NativeWriter final : public StreamingWriter {
     out << "tents " << simplex_count() << '\n';
     append_part(kTents, out);
   }
+
+  NumberStyle style_;
+  std::string line_;  // reused: no allocation per number
+  bool any_metric_ = false;
 };
 
 }  // namespace
 
-std::unique_ptr<SpaceTimeWriter> make_native_writer(const std::string& path, int space_dimension) {
-  return std::make_unique<NativeWriter>(path, space_dimension);
+std::unique_ptr<SpaceTimeWriter> make_native_writer(const std::string& path, int space_dimension,
+                                                    NumberStyle style) {
+  return std::make_unique<NativeWriter>(path, space_dimension, style);
 }
 
 }  // namespace tents::detail

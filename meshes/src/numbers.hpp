@@ -7,6 +7,7 @@
 #include <string>
 #include <string_view>
 
+#include "tents/meshes/spacetime_writer.hpp"  // NumberStyle
 #include "tents/number/rational.hpp"
 
 namespace tents::detail {
@@ -15,9 +16,29 @@ namespace tents::detail {
 std::string quoted(std::string_view token);
 
 // The exact value of `token`; `what` names the quantity for messages ("coordinate",
-// "slope"). Throws InputError(file, line, ...).
+// "slope"). Besides parse_rational's integers, decimals and p/q it reads C99 hexadecimal
+// floats as strtod does ([+-]0xH[.H][p[+-]D], the exponent optional), exactly: a hex float
+// is a dyadic rational, however many digits it has. Throws InputError(file, line, ...).
 Rational parse_number(std::string_view token, std::string_view what, const std::string& file,
                       long line);
+
+// The exact value of a hexadecimal float token ("0x1.8p-3", "-0X1P+0"); nullopt when the
+// token does not start with [+-]0x. Throws InputError for a malformed one or one outside
+// the range of doubles (|x| >= 2^1024 or 0 < |x| < 2^-1074), as strtod would overflow or
+// underflow.
+std::optional<Rational> parse_hex_float(std::string_view token, const std::string& file, long line);
+
+// Appends the exact text of the finite `value` in `style` to `out`. The hex style and short
+// decimals do not allocate beyond `out`'s growth.
+void append_exact(std::string& out, double value, NumberStyle style);
+
+// True when the shortest round-trip decimal `text` (std::to_chars' output for `value`)
+// denotes exactly `value`: 64-bit integer arithmetic (rationals only for integers of more
+// than 19 digits).
+bool shortest_is_exact(double value, std::string_view text);
+
+// Appends a decimal integer.
+void append_integer(std::string& out, long long value);
 
 // An integer in [min, max]; `what` names it ("node tag", "vertex index").
 long long parse_integer(std::string_view token, std::string_view what, long long min, long long max,

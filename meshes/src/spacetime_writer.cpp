@@ -49,33 +49,33 @@ void StreamingWriter::require_open(const char* operation) const {
   }
 }
 
-std::string slope_text(double slope, double speed) {
-  if (speed == 1.0) return exact_decimal(slope);
+void append_slope(std::string& out, double slope, double speed, NumberStyle style) {
+  if (speed == 1.0) return append_exact(out, slope, style);
   const Rational ratio = Rational(slope) / Rational(speed);
   double as_double = 0.0;
-  if (exactly_double(ratio, &as_double)) return exact_decimal(as_double);
-  return exact_text(ratio);
+  if (exactly_double(ratio, &as_double)) return append_exact(out, as_double, style);
+  out += exact_text(ratio);
 }
 
-ConeText cone_text(double slope, double speed) {
-  if (speed == 1.0) return {exact_decimal(slope), "1"};
+ConeDoubles cone_doubles(double slope, double speed) {
+  if (speed == 1.0) return {slope, 1.0};
   double as_double = 0.0;
-  if (exactly_double(Rational(slope) / Rational(speed), &as_double)) {
-    return {exact_decimal(as_double), "1"};
-  }
-  return {exact_decimal(slope), exact_decimal(speed)};
+  if (exactly_double(Rational(slope) / Rational(speed), &as_double)) return {as_double, 1.0};
+  return {slope, speed};
 }
 
-std::string metric_text(int n, std::span<const double> metric) {
-  std::string out;
+void append_metric(std::string& out, int n, std::span<const double> metric, NumberStyle style) {
   for (int j = 0; j < n; ++j) {
     for (int i = 0; i <= j; ++i) {
       const auto k = static_cast<std::size_t>(j * (j + 1) / 2 + i);
       if (k > 0) out += ' ';
-      out += metric.empty() ? (i == j ? "1" : "0") : exact_decimal(metric[k]);
+      if (metric.empty()) {
+        out += i == j ? '1' : '0';
+      } else {
+        append_exact(out, metric[k], style);
+      }
     }
   }
-  return out;
 }
 
 long StreamingWriter::add_vertex(std::span<const double> space_and_time, double slope, double speed,
@@ -177,8 +177,8 @@ std::string output_target(const std::string& path) {
   return target.string();
 }
 
-std::unique_ptr<SpaceTimeWriter> make_spacetime_writer(const std::string& path,
-                                                       int space_dimension) {
+std::unique_ptr<SpaceTimeWriter> make_spacetime_writer(const std::string& path, int space_dimension,
+                                                       const WriterOptions& options) {
   const std::string extension = detail::lowercase_extension(path);
   if (extension != ".msh" && extension != ".vtu" && extension != ".stm") {
     throw InputError(
@@ -188,12 +188,16 @@ std::unique_ptr<SpaceTimeWriter> make_spacetime_writer(const std::string& path,
     throw InputError(path, 0,
                      "space dimension must be 1, 2 or 3, not " + std::to_string(space_dimension));
   }
-  if (extension == ".stm") return detail::make_native_writer(path, space_dimension);
+  if (extension == ".stm") {
+    return detail::make_native_writer(path, space_dimension,
+                                      options.numbers.value_or(NumberStyle::hex));
+  }
   if (space_dimension > 2) {
     throw InputError(path, 0, "format " + extension + " holds at most 2D x TIME; use .stm");
   }
-  if (extension == ".msh") return detail::make_gmsh_writer(path, space_dimension);
-  return detail::make_vtu_writer(path, space_dimension);
+  const NumberStyle style = options.numbers.value_or(NumberStyle::decimal);
+  if (extension == ".msh") return detail::make_gmsh_writer(path, space_dimension, style);
+  return detail::make_vtu_writer(path, space_dimension, style, options.vtu_encoding);
 }
 
 }  // namespace tents

@@ -10,27 +10,28 @@
 #include <string>
 #include <vector>
 
+#include "numbers.hpp"
 #include "temp_part.hpp"
 #include "tents/meshes/spacetime_writer.hpp"
 
 namespace tents::detail {
 
 // slope / speed exactly, as the native format stores it: the double when it is one,
-// otherwise p/q.
-std::string slope_text(double slope, double speed);
+// otherwise p/q. Appended to `out`.
+void append_slope(std::string& out, double slope, double speed, NumberStyle style);
 
 // The isotropic part of a cone for formats that hold floats only (Gmsh, VTU): a "slope" and
 // a "speed" whose ratio is exactly slope / speed. (the ratio, 1) when the ratio is a double,
 // so that the slope column shows the cone; otherwise the two doubles as given.
-struct ConeText {
-  std::string slope;
-  std::string speed;
+struct ConeDoubles {
+  double slope;
+  double speed;
 };
-ConeText cone_text(double slope, double speed);
+ConeDoubles cone_doubles(double slope, double speed);
 
-// The n(n+1)/2 packed entries of the metric, space-separated, as exact decimals; the
-// identity for an isotropic cone (empty `metric`).
-std::string metric_text(int n, std::span<const double> metric);
+// The n(n+1)/2 packed entries of the metric, space-separated, exactly; the identity for an
+// isotropic cone (empty `metric`). Appended to `out`.
+void append_metric(std::string& out, int n, std::span<const double> metric, NumberStyle style);
 
 class StreamingWriter : public SpaceTimeWriter {
  public:
@@ -51,6 +52,12 @@ class StreamingWriter : public SpaceTimeWriter {
   virtual void write_file(std::ostream& out) = 0;
 
   std::ostream& part(std::size_t index) { return parts_[index]->out(); }
+  // Writes `text` to a part: lines are built in a reused string and written whole, which
+  // costs far less than formatting number by number through the stream.
+  void put(std::size_t index, const std::string& text) {
+    parts_[index]->out().write(text.data(), static_cast<std::streamsize>(text.size()));
+  }
+  const std::string& part_path(std::size_t index) const { return parts_[index]->path(); }
   void append_part(std::size_t index, std::ostream& out) const { parts_[index]->append_to(out); }
 
   int space_dimension() const { return space_dimension_; }
@@ -72,8 +79,11 @@ class StreamingWriter : public SpaceTimeWriter {
 };
 
 // The formats; `path` has been checked to have the right extension and dimension.
-std::unique_ptr<SpaceTimeWriter> make_gmsh_writer(const std::string& path, int space_dimension);
-std::unique_ptr<SpaceTimeWriter> make_vtu_writer(const std::string& path, int space_dimension);
-std::unique_ptr<SpaceTimeWriter> make_native_writer(const std::string& path, int space_dimension);
+std::unique_ptr<SpaceTimeWriter> make_gmsh_writer(const std::string& path, int space_dimension,
+                                                  NumberStyle style);
+std::unique_ptr<SpaceTimeWriter> make_vtu_writer(const std::string& path, int space_dimension,
+                                                 NumberStyle style, VtuEncoding encoding);
+std::unique_ptr<SpaceTimeWriter> make_native_writer(const std::string& path, int space_dimension,
+                                                    NumberStyle style);
 
 }  // namespace tents::detail

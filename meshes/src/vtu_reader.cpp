@@ -1,13 +1,17 @@
-// VTK XML unstructured grids (.vtu) with ASCII data arrays as space-time meshes: Points,
-// Cells (connectivity, offsets, types), optional PointData "slope" (with "speed" and
-// "metric" where tents' writer needs them to hold a cone exactly) and CellData "tent".
-// Binary and appended data are rejected: their numbers are not text we can read exactly.
+// VTK XML unstructured grids (.vtu) with ASCII or inline binary (base64) data arrays as
+// space-time meshes: Points, Cells (connectivity, offsets, types), optional PointData
+// "slope" (with "speed" and "metric" where tents' writer needs them to hold a cone exactly)
+// and CellData "tent". Binary values are read exactly (a Float64 is the double its bytes
+// are). Appended and compressed data are rejected.
 
+#include <cmath>
+#include <cstring>
 #include <limits>
 #include <map>
 #include <optional>
 #include <vector>
 
+#include "base64.hpp"
 #include "numbers.hpp"
 #include "tents/meshes/readers.hpp"
 #include "tents/number/error.hpp"
@@ -42,6 +46,7 @@ class VtuParser {
                      " is not supported (expected UnstructuredGrid)");
         }
         seen_file = true;
+        file_tag(tag);
       } else if (tag.name == "AppendedData") {
         scan_.fail("appended VTU data is not supported; write ASCII data arrays");
       } else if (tag.name == "Piece") {
@@ -59,6 +64,122 @@ class VtuParser {
 
  private:
   const std::string& file() const { return scan_.name(); }
+
+  void file_tag(const XmlTag& tag) {
+    const std::string header = tag.attribute("header_type", "UInt32");
+    if (header == "UInt64") {
+      header_bytes_ = 8;
+    } else if (header != "UInt32") {
+      scan_.fail("header_type " + detail::quoted(header) + " is not UInt32 or UInt64");
+    }
+    const std::string order = tag.attribute("byte_order", "LittleEndian");
+    if (order != "LittleEndian" && order != "BigEndian") {
+      scan_.fail("byte_order " + detail::quoted(order) + " is not LittleEndian or BigEndian");
+    }
+    big_endian_ = order == "BigEndian";
+    if (!tag.attribute("compressor").empty()) {
+      scan_.fail("compressed VTU data is not supported; write uncompressed binary or ASCII");
+    }
+  }
+
+  // A binary DataArray's values, decoded: the base64 text up to the next tag, less its
+  // byte-count header, and the size and kind of its type.
+  struct BinaryValues {
+    std::string bytes;
+    std::size_t size = 8;  // bytes per value
+    char kind = 'f';       // f(loat), i(nt), u(nsigned)
+    long line = 0;
+    std::size_t count() const { return bytes.size() / size; }
+  };
+
+  BinaryValues binary_values(const XmlTag& tag) {
+    BinaryValues out;
+    out.line = tag.line;
+    const std::string type = tag.attribute("type");
+    static const std::map<std::string, std::pair<std::size_t, char>> kTypes = {
+        {"Float64", {8, 'f'}}, {"Float32", {4, 'f'}}, {"Int64", {8, 'i'}},  {"Int32", {4, 'i'}},
+        {"Int16", {2, 'i'}},   {"Int8", {1, 'i'}},    {"UInt64", {8, 'u'}}, {"UInt32", {4, 'u'}},
+        {"UInt16", {2, 'u'}},  {"UInt8", {1, 'u'}}};
+    const auto found = kTypes.find(type);
+    if (found == kTypes.end()) {
+      throw InputError(file(), tag.line,
+                       "binary DataArray type " + detail::quoted(type) + " is not supported");
+    }
+    out.size = found->second.first;
+    out.kind = found->second.second;
+    detail::Base64Decoder decoder;
+    std::string chunk;
+    while (scan_.next_text_chunk(&chunk, std::size_t{1} << 16)) {
+      if (!decoder.decode(chunk, out.bytes)) {
+        throw InputError(file(), tag.line, "binary DataArray: not base64 data");
+      }
+    }
+    if (!decoder.complete()) {
+      throw InputError(file(), tag.line,
+                       "binary DataArray: the base64 data ends inside a group of four characters");
+    }
+    if (out.bytes.size() < header_bytes_) {
+      throw InputError(file(), tag.line, "binary DataArray shorter than its byte count header");
+    }
+    const std::uint64_t announced = unsigned_at(out.bytes, 0, header_bytes_);
+    const std::uint64_t held = out.bytes.size() - header_bytes_;
+    if (announced != held || held % out.size != 0) {
+      throw InputError(file(), tag.line,
+                       "binary DataArray announces " + std::to_string(announced) +
+                           " bytes but holds " + std::to_string(held) + " (values of " +
+                           std::to_string(out.size) + " bytes each)");
+    }
+    out.bytes.erase(0, header_bytes_);
+    return out;
+  }
+
+  std::uint64_t unsigned_at(const std::string& bytes, std::size_t at, std::size_t size) const {
+    std::uint64_t value = 0;
+    for (std::size_t k = 0; k < size; ++k) {
+      const std::size_t byte = big_endian_ ? k : size - 1 - k;
+      value = (value << 8) | static_cast<unsigned char>(bytes[at + byte]);
+    }
+    return value;
+  }
+
+  // Value i exactly; `what` names it for messages.
+  Rational binary_number(const BinaryValues& values, std::size_t i, const std::string& what) {
+    const std::uint64_t bits = unsigned_at(values.bytes, i * values.size, values.size);
+    if (values.kind == 'u') return Rational(Integer(bits));
+    if (values.kind == 'i') return Rational(signed_value(bits, values.size));
+    double value = 0.0;
+    if (values.size == 8) {
+      std::memcpy(&value, &bits, sizeof value);
+    } else {
+      float single = 0.0f;
+      const auto low = static_cast<std::uint32_t>(bits);
+      std::memcpy(&single, &low, sizeof single);
+      value = single;
+    }
+    if (std::isnan(value)) throw InputError(file(), values.line, "NaN is not a " + what);
+    if (std::isinf(value)) throw InputError(file(), values.line, "infinity is not a " + what);
+    return Rational(value);
+  }
+
+  static long long signed_value(std::uint64_t bits, std::size_t size) {
+    if (size < 8 && (bits >> (8 * size - 1)) != 0) bits |= ~std::uint64_t{0} << (8 * size);
+    return static_cast<long long>(bits);
+  }
+
+  // Value i of an integer array: a non-negative integer.
+  long long binary_integer(const BinaryValues& values, std::size_t i) {
+    if (values.kind == 'f') {
+      throw InputError(file(), values.line, "binary Cells arrays must have an integer type");
+    }
+    const std::uint64_t bits = unsigned_at(values.bytes, i * values.size, values.size);
+    const long long value =
+        values.kind == 'i' ? signed_value(bits, values.size) : static_cast<long long>(bits);
+    if (value < 0 || (values.kind == 'u' && bits > std::numeric_limits<long long>::max())) {
+      throw InputError(file(), values.line,
+                       "integer " + std::to_string(value) + " out of range in a Cells array");
+    }
+    return value;
+  }
 
   void piece(const XmlTag& tag) {
     if (point_count_) scan_.fail("more than one Piece is not supported");
@@ -88,10 +209,12 @@ class VtuParser {
   // Reads one DataArray according to where it sits; unknown arrays are skipped.
   void data_array(const XmlTag& tag) {
     const std::string format = tag.attribute("format", "ascii");
-    if (format != "ascii") {
+    if (format != "ascii" && format != "binary") {
       scan_.fail("DataArray format " + detail::quoted(format) +
-                 " is not supported; write ASCII (format=\"ascii\")");
+                 " is not supported; write ASCII or inline binary (format=\"ascii\" or "
+                 "\"binary\")");
     }
+    binary_ = format == "binary";
     const std::string parent = open_.empty() ? "" : open_.back();
     const std::string name = tag.attribute("Name");
     if (!point_count_ && (parent == "Points" || parent == "Cells" || parent == "PointData" ||
@@ -103,11 +226,11 @@ class VtuParser {
       if (parent == "Points") {
         points(tag);
       } else if (parent == "Cells" && name == "connectivity") {
-        integers(&cells_.connectivity, &cells_.connectivity_lines, &has_connectivity_);
+        integers(tag, &cells_.connectivity, &cells_.connectivity_lines, &has_connectivity_);
       } else if (parent == "Cells" && name == "offsets") {
-        integers(&offsets_, nullptr, &has_offsets_);
+        integers(tag, &offsets_, nullptr, &has_offsets_);
       } else if (parent == "Cells" && name == "types") {
-        integers(&cells_.types, &cells_.type_lines, &has_types_);
+        integers(tag, &cells_.types, &cells_.type_lines, &has_types_);
       } else if (parent == "PointData" && name == "slope") {
         values(name, tag, &slopes_);
       } else if (parent == "PointData" && name == "speed") {
@@ -132,15 +255,25 @@ class VtuParser {
       scan_.fail("Points must have NumberOfComponents=\"3\"");
     }
     points_.points.reserve(detail::capped_reserve(*point_count_));
-    std::string token;
     std::array<Rational, 3> point;
     int axis = 0;
-    while (scan_.next_text_token(&token)) {
-      point[axis] = detail::parse_number(token, "coordinate", file(), scan_.line());
-      if (axis == 0) points_.lines.push_back(scan_.line());
+    const auto add = [&](Rational value, long line) {
+      point[axis] = std::move(value);
+      if (axis == 0) points_.lines.push_back(line);
       if (++axis == 3) {
         points_.points.push_back(std::move(point));
         axis = 0;
+      }
+    };
+    if (binary_) {
+      const BinaryValues values = binary_values(tag);
+      for (std::size_t i = 0; i < values.count(); ++i) {
+        add(binary_number(values, i, "coordinate"), values.line);
+      }
+    } else {
+      std::string token;
+      while (scan_.next_text_token(&token)) {
+        add(detail::parse_number(token, "coordinate", file(), scan_.line()), scan_.line());
       }
     }
     if (axis != 0 || points_.points.size() != *point_count_) {
@@ -149,9 +282,19 @@ class VtuParser {
     }
   }
 
-  void integers(std::vector<long long>* out, std::vector<long>* lines, bool* seen) {
+  void integers(const XmlTag& tag, std::vector<long long>* out, std::vector<long>* lines,
+                bool* seen) {
     if (*seen) scan_.fail("duplicate Cells array");
     *seen = true;
+    if (binary_) {
+      const BinaryValues values = binary_values(tag);
+      out->reserve(values.count());
+      for (std::size_t i = 0; i < values.count(); ++i) {
+        out->push_back(binary_integer(values, i));
+        if (lines != nullptr) lines->push_back(values.line);
+      }
+      return;
+    }
     std::string token;
     while (scan_.next_text_token(&token)) {
       out->push_back(detail::parse_integer(
@@ -176,6 +319,15 @@ class VtuParser {
       metric_components_ = static_cast<std::size_t>(components[0] - '0');
     }
     detail::VtkValues array;
+    if (binary_) {
+      const BinaryValues binary = binary_values(tag);
+      for (std::size_t i = 0; i < binary.count(); ++i) {
+        array.values.push_back(binary_number(binary, i, name));
+        array.lines.push_back(binary.line);
+      }
+      *out = std::move(array);
+      return;
+    }
     std::string token;
     while (scan_.next_text_token(&token)) {
       array.values.push_back(detail::parse_number(token, name, file(), scan_.line()));
@@ -267,6 +419,9 @@ class VtuParser {
   }
 
   XmlScanner scan_;
+  std::size_t header_bytes_ = 4;  // binary byte counts: UInt32 unless header_type says UInt64
+  bool big_endian_ = false;
+  bool binary_ = false;            // the current DataArray is format="binary"
   std::vector<std::string> open_;  // the elements enclosing the current position
   std::optional<std::size_t> point_count_;
   std::optional<std::size_t> cell_count_;

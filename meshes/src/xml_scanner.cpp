@@ -96,6 +96,17 @@ bool XmlScanner::next_text_token(std::string* token) {
   return true;
 }
 
+bool XmlScanner::next_text_chunk(std::string* chunk, std::size_t max) {
+  chunk->clear();
+  while (chunk->size() < max) {
+    const int c = peek();
+    if (c == kEnd || c == '<') break;
+    get();
+    if (!is_space(c)) chunk->push_back(static_cast<char>(c));
+  }
+  return !chunk->empty();
+}
+
 bool XmlScanner::next_tag(XmlTag* tag) {
   for (;;) {
     int c = get();

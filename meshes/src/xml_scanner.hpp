@@ -36,6 +36,9 @@ class XmlScanner {
   // The next token of the text before the next tag; false when a tag (or the end) comes
   // first, which is then left for next_tag.
   bool next_text_token(std::string* token);
+  // Up to `max` characters of the text before the next tag, whitespace dropped (base64 data
+  // may be one line of any length); false when a tag (or the end) comes first.
+  bool next_text_chunk(std::string* chunk, std::size_t max);
 
   const std::string& name() const { return name_; }
   long line() const { return line_; }

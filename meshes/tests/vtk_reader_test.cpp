@@ -226,13 +226,35 @@ std::string vtu_with(const std::string& original, const std::string& replacement
   return text.replace(text.find(original), original.size(), replacement);
 }
 
-TEST(VtuReaderErrors, BinaryDataArraysAreRejected) {
+// Inline binary is read (writer_test round-trips it); its text must be base64.
+TEST(VtuReaderErrors, BinaryDataArrayThatIsNotBase64IsRejected) {
   expect_input_error(
       [] {
         read_text(read_spacetime_vtu, vtu_with(R"(NumberOfComponents="3" format="ascii")",
                                                R"(NumberOfComponents="3" format="binary")"));
       },
-      16, "DataArray format 'binary' is not supported");
+      16, "binary DataArray");
+}
+
+TEST(VtuReaderErrors, CompressedDataIsRejected) {
+  expect_input_error(
+      [] {
+        read_text(read_spacetime_vtu,
+                  vtu_with("<VTKFile ", R"(<VTKFile compressor="vtkZLibDataCompressor" )"));
+      },
+      3, "compressed VTU data is not supported");
+}
+
+TEST(VtuReaderErrors, BinaryByteCountMustMatchTheData) {
+  // Without header_type the count is a UInt32: "EAAAAA==" says 16 bytes, then 8 follow
+  // ("AAAAAAAAAAA=").
+  expect_input_error(
+      [] {
+        read_text(read_spacetime_vtu,
+                  vtu_with(R"(Name="slope" format="ascii">1 0.5 2)",
+                           R"(Name="slope" format="binary">EAAAAA==AAAAAAAAAAA=)"));
+      },
+      7, "binary DataArray announces 16 bytes but holds 8");
 }
 
 TEST(VtuReaderErrors, AppendedDataIsRejected) {

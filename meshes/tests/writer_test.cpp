@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include "tents/meshes/readers.hpp"
 #include "tents/meshes/spacetime_writer.hpp"
@@ -57,9 +58,42 @@ Slab slab_3d() {
           {0}};
 }
 
+// Doubles at the edges of the format: subnormals, the largest, negative zero, and values
+// whose shortest decimal is not the double (0.1, 1/3), so every writer must spell them
+// exactly.
+Slab slab_edges() {
+  const double tiny = std::numeric_limits<double>::denorm_min();
+  const double big = std::numeric_limits<double>::max();
+  return {1,
+          {{tiny, 0.0},
+           {big, -0.0},
+           {-0.0, 1.0 / 3.0},
+           {0.1, std::numeric_limits<double>::min()},
+           {-big, 0x0.fffffffffffffp-1022},
+           {-0.1, 1e23}},
+          {1.0 / 3.0, 0.1, big, tiny, 1e-300, 3.0},
+          {{0, 1, 2}, {3, 4, 5}},
+          {0, 1},
+          {0, 0}};
+}
+
+// "stm", "stm_decimal", "vtu_ascii_hex", ...: the extension, then the options.
+struct Variant {
+  std::string extension;
+  WriterOptions options;
+};
+Variant variant(const std::string& name) {
+  Variant v{"." + name.substr(0, 3), {}};
+  if (name.find("decimal") != std::string::npos) v.options.numbers = NumberStyle::decimal;
+  if (name.find("hex") != std::string::npos) v.options.numbers = NumberStyle::hex;
+  if (name.find("ascii") != std::string::npos) v.options.vtu_encoding = VtuEncoding::ascii;
+  return v;
+}
+
 // `fresh`: the path does not exist yet, and must not until finish().
-void write(const Slab& slab, const std::string& path, bool fresh = true) {
-  auto writer = make_spacetime_writer(path, slab.n);
+void write(const Slab& slab, const std::string& path, bool fresh = true,
+           const WriterOptions& options = {}) {
+  auto writer = make_spacetime_writer(path, slab.n, options);
   for (std::size_t i = 0; i < slab.vertices.size(); ++i) {
     EXPECT_EQ(writer->add_vertex(slab.vertices[i], slab.slopes[i]), static_cast<long>(i));
   }
@@ -101,13 +135,24 @@ class WriterRoundTrip : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(WriterRoundTrip, OneAndTwoDimensionsTimesTime) {
   ScratchDir dir;
+  const Variant v = variant(GetParam());
   for (const Slab& slab : {slab_1d(), slab_2d()}) {
-    const std::string path = dir.file("slab" + std::to_string(slab.n) + GetParam());
-    write(slab, path);
+    const std::string path = dir.file("slab" + std::to_string(slab.n) + v.extension);
+    write(slab, path, true, v.options);
     expect_same(slab, read_spacetime_mesh(path));
   }
   // Only the outputs are left: the temporary parts are gone.
   EXPECT_EQ(dir.listing().size(), 2u);
+}
+
+// Every writer and its reader, in every number style, give back edge doubles exactly
+// (compared as rationals by expect_same).
+TEST_P(WriterRoundTrip, EdgeDoublesAreExact) {
+  ScratchDir dir;
+  const Variant v = variant(GetParam());
+  const std::string path = dir.file("edges" + v.extension);
+  write(slab_edges(), path, true, v.options);
+  expect_same(slab_edges(), read_spacetime_mesh(path));
 }
 
 // Cones a slope alone cannot hold: a wave speed whose slope 1/C is not a double (speed 3),
@@ -142,8 +187,9 @@ TEST_P(WriterRoundTrip, WaveSpeedAndAnisotropicConesAreExact) {
           cones.push_back({0.7, 3.0, metric});
       }
     }
-    const std::string path = dir.file("cones" + std::to_string(n) + GetParam());
-    auto writer = make_spacetime_writer(path, n);
+    const Variant v = variant(GetParam());
+    const std::string path = dir.file("cones" + std::to_string(n) + v.extension);
+    auto writer = make_spacetime_writer(path, n, v.options);
     for (std::size_t i = 0; i < slab.vertices.size(); ++i) {
       writer->add_vertex(slab.vertices[i], cones[i].slope, cones[i].speed, cones[i].metric);
     }
@@ -169,8 +215,10 @@ TEST_P(WriterRoundTrip, WaveSpeedAndAnisotropicConesAreExact) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Formats, WriterRoundTrip, ::testing::Values(".msh", ".vtu", ".stm"),
-                         [](const auto& info) { return info.param.substr(1); });
+INSTANTIATE_TEST_SUITE_P(Formats, WriterRoundTrip,
+                         ::testing::Values("msh", "msh_hex", "msh_decimal", "vtu", "vtu_ascii",
+                                           "vtu_ascii_hex", "stm", "stm_hex", "stm_decimal"),
+                         [](const auto& info) { return info.param; });
 
 TEST(Writer, NativeHoldsThreeDimensionsTimesTime) {
   ScratchDir dir;
@@ -182,13 +230,44 @@ TEST(Writer, NativeHoldsThreeDimensionsTimesTime) {
 TEST(Writer, CoordinatesAreExactDecimals) {
   ScratchDir dir;
   const std::string path = dir.file("slab.stm");
-  write(slab_1d(), path);
+  write(slab_1d(), path, true, {NumberStyle::decimal, VtuEncoding::ascii});
   std::ifstream in(path);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("0.1000000000000000055511151231257827021181583404541015625 0\n"),
             std::string::npos)
       << text;
   EXPECT_NE(text.find("\n0.5\n"), std::string::npos) << text;  // shortest when exact
+}
+
+// The default .stm style: hex floats where the shortest decimal is not the double.
+TEST(Writer, NativeDefaultIsHexWhereDecimalsAreNotExact) {
+  ScratchDir dir;
+  const std::string path = dir.file("slab.stm");
+  write(slab_1d(), path);
+  std::ifstream in(path);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("\n0x1.999999999999ap-4 0\n"), std::string::npos) << text;  // 0.1
+  EXPECT_NE(text.find("\n0.5\n"), std::string::npos) << text;  // shortest when exact
+  EXPECT_EQ(text.find("0.1000000000000000055511151231257827021181583404541015625"),
+            std::string::npos);
+}
+
+TEST(Writer, VtuDefaultIsInlineBase64WithUInt64Counts) {
+  ScratchDir dir;
+  const std::string path = dir.file("slab.vtu");
+  write(slab_1d(), path);
+  std::ifstream in(path);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find(R"(version="1.0" byte_order="LittleEndian" header_type="UInt64")"),
+            std::string::npos);
+  EXPECT_EQ(text.find(R"(format="ascii")"), std::string::npos);
+  // The slopes of slab_1d (1, 0.5, 0.1, 3) after their byte count 32, as Python's
+  // base64.b64encode(struct.pack("<Q4d", 32, 1.0, 0.5, 0.1, 3.0)) spells them.
+  EXPECT_NE(text.find(R"(Name="slope" format="binary">
+IAAAAAAAAAAAAAAAAADwPwAAAAAAAOA/mpmZmZmZuT8AAAAAAAAIQA==
+)"),
+            std::string::npos)
+      << text;
 }
 
 TEST(Writer, GmshFileHasLevelsView) {

@@ -6,10 +6,30 @@
 // written as exactly the double it is (tents/number/format.hpp).
 
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 
 namespace tents {
+
+// How the text formats spell a double; every style is exact (the text denotes the double
+// itself). decimal: the shortest decimal when it IS the double (0.5, 3), else the exact
+// decimal expansion (up to 767 significant digits). hex: the shortest decimal when it IS
+// the double, else the shortest C99 hexadecimal float ("0x1.5555555555555p-2", at most 24
+// characters), which strtod, std::from_chars (hex) and Python's float.fromhex read exactly.
+enum class NumberStyle { decimal, hex };
+
+// How a .vtu holds its arrays: ascii (numbers as text in the number style) or base64 (VTK's
+// inline format="binary": raw little-endian Float64 / Int64 bytes after a UInt64 byte
+// count, base64-encoded; exact, and what ParaView writes itself).
+enum class VtuEncoding { ascii, base64 };
+
+struct WriterOptions {
+  // Unset: the format's default, hex for .stm (tents reads it back; fastest) and decimal
+  // for .msh and an ascii .vtu (other tools' readers, some of which take no hex floats).
+  std::optional<NumberStyle> numbers;
+  VtuEncoding vtu_encoding = VtuEncoding::base64;
+};
 
 class SpaceTimeWriter {
  public:
@@ -41,9 +61,9 @@ class SpaceTimeWriter {
 std::string output_target(const std::string& path);
 
 // Chooses the format from the extension of `path`: .msh (Gmsh 4.1 ASCII, n <= 2), .vtu
-// (VTK XML ASCII with tent id and level as cell data, n <= 2), .stm (native, any n).
+// (VTK XML with tent id and level as cell data, n <= 2), .stm (native, any n).
 // Throws tents::InputError for an unknown extension or a dimension the format cannot hold.
-std::unique_ptr<SpaceTimeWriter> make_spacetime_writer(const std::string& path,
-                                                       int space_dimension);
+std::unique_ptr<SpaceTimeWriter> make_spacetime_writer(const std::string& path, int space_dimension,
+                                                       const WriterOptions& options = {});
 
 }  // namespace tents
