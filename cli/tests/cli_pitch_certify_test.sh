@@ -266,5 +266,40 @@ else
   echo "FAIL symlink --order: the target does not hold the order"; failures=$((failures + 1))
 fi
 
+# Number styles and VTU encodings (formats.md): every one certifies; the styles spell the
+# same doubles (the simplices and tents sections are identical); a bad style is exit 2.
+for variant in "stm --numbers hex" "stm --numbers decimal" "msh --numbers hex" \
+               "vtu --vtu-encoding ascii" "vtu --vtu-encoding ascii --numbers hex"; do
+  set -- $variant
+  ext=$1
+  shift
+  out="$work/style-$ext-$(echo "$*" | tr -c 'a-z' '_').$ext"
+  if "$tents" pitch "$data/strip-equilateral.sm" --until 0.5 --wave-speed 3 -o "$out" "$@" \
+       --quiet && "$tents" certify "$out" --quiet; then
+    passes=$((passes + 1))
+  else
+    echo "FAIL $variant: pitch or certify failed"; failures=$((failures + 1))
+  fi
+done
+if grep -q '0x1\.' "$work/style-stm-__numbers_hex_.stm" &&
+   ! grep -q '0x' "$work/style-stm-__numbers_decimal_.stm" &&
+   diff <(sed -n '/^simplices/,$p' "$work/style-stm-__numbers_hex_.stm") \
+        <(sed -n '/^simplices/,$p' "$work/style-stm-__numbers_decimal_.stm") >/dev/null; then
+  passes=$((passes + 1))
+else
+  echo "FAIL --numbers: hex and decimal .stm differ beyond the spelling of numbers"
+  failures=$((failures + 1))
+fi
+for bad in "--numbers octal" "--vtu-encoding raw"; do
+  set -- $bad
+  "$tents" pitch "$data/strip-equilateral.sm" --until 0.5 --slope 1 -o "$work/bad.stm" "$@" \
+    --quiet 2>"$work/bad.err"
+  if [ $? -eq 2 ] && grep -q "^error: $1" "$work/bad.err" && [ ! -e "$work/bad.stm" ]; then
+    passes=$((passes + 1))
+  else
+    echo "FAIL $bad: expected exit 2 and one error line"; failures=$((failures + 1))
+  fi
+done
+
 echo "cli-certify: $passes passed, $failures failed"
 [ "$failures" -eq 0 ]
