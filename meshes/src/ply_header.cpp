@@ -43,7 +43,18 @@ void check_ascii_lists(const PlyHeader& header, TextScanner& scan, const std::st
     for (std::uintmax_t i = 0; i < element.count; ++i) {
       for (const PlyProperty& property : element.property_types) {
         if (!scan.next_token(&token)) return;  // a short file: OpenMesh's to report
-        if (!property.list) continue;
+        if (!property.list) {
+          // OpenMesh would misread a hex float (as 0, then garbage) without a word.
+          std::string_view number = token;
+          if (!number.empty() && (number[0] == '+' || number[0] == '-')) number.remove_prefix(1);
+          if (number.size() >= 2 && number[0] == '0' && (number[1] == 'x' || number[1] == 'X')) {
+            throw InputError(path, scan.line(),
+                             "hexadecimal float " + quoted(token) +
+                                 " in a PLY file: PLY is read through OpenMesh, which takes "
+                                 "decimals only");
+          }
+          continue;
+        }
         const auto left = scan.bytes_left().value_or(0);
         const long long count = parse_integer(
             token, "list count", 0, std::numeric_limits<long long>::max(), path, scan.line());

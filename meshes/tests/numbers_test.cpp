@@ -8,8 +8,10 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <limits>
 #include <random>
+#include <sstream>
 
 #include "tents/meshes/readers.hpp"
 #include "tents/number/parse.hpp"
@@ -78,6 +80,27 @@ TEST(HexFloat, ReadersTakeThem) {
             "tents-space 1\ndimension 1\nvertices 2\n0\n0x1.gp0\nsimplices 1\n0 1\n");
       },
       5, "bad hexadecimal float '0x1.gp0'");
+}
+
+TEST(HexFloat, OffAndSlopeFilesTakeThem) {
+  const auto mesh =
+      testing::read_text(read_space_off, "OFF\n3 1 0\n0 0 0\n0x1p0 0 0\n0 0x1.8p-1 0\n3 0 1 2\n");
+  EXPECT_EQ(mesh.coordinates[2], q(1));
+  EXPECT_EQ(mesh.coordinates[5], q(3, 4));
+  std::istringstream slopes("0x1p-2\n0.5\n");
+  EXPECT_EQ(read_slope_stream(slopes, "slopes", 2), (std::vector<Rational>{q(1, 4), q(1, 2)}));
+}
+
+// PLY goes through OpenMesh, which reads decimals only: a hex float is one clear error, not
+// a misread coordinate.
+TEST(HexFloat, PlyRefusesThemClearly) {
+  testing::ScratchDir dir;
+  const std::string path = dir.file("hex.ply");
+  std::ofstream(path) << "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                         "property float y\nproperty float z\nelement face 1\n"
+                         "property list uchar int vertex_indices\nend_header\n"
+                         "0 0 0\n0x1p0 0 0\n0 1 0\n3 0 1 2\n";
+  expect_input_error([&] { read_space_mesh(path); }, 11, "hexadecimal float '0x1p0' in a PLY file");
 }
 
 const double kEdges[] = {0.0,
