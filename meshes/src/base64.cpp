@@ -19,18 +19,31 @@ constexpr std::size_t kTextChunk = 1 << 16;
 }  // namespace
 
 void Base64Encoder::write(const unsigned char* bytes, std::size_t count) {
-  for (std::size_t i = 0; i < count; ++i) {
-    pending_[pending_count_++] = bytes[i];
-    if (pending_count_ == 3) {
-      const std::uint32_t group =
-          (std::uint32_t{pending_[0]} << 16) | (std::uint32_t{pending_[1]} << 8) | pending_[2];
-      text_ += kAlphabet[(group >> 18) & 63];
-      text_ += kAlphabet[(group >> 12) & 63];
-      text_ += kAlphabet[(group >> 6) & 63];
-      text_ += kAlphabet[group & 63];
-      pending_count_ = 0;
-      if (text_.size() >= kTextChunk) flush_text();
-    }
+  std::size_t i = 0;
+  if (pending_count_ > 0) {
+    while (pending_count_ < 3 && i < count) pending_[pending_count_++] = bytes[i++];
+    if (pending_count_ < 3) return;
+    pending_count_ = 0;
+    encode_groups(pending_, 1);
+  }
+  const std::size_t groups = (count - i) / 3;
+  encode_groups(bytes + i, groups);
+  i += 3 * groups;
+  while (i < count) pending_[pending_count_++] = bytes[i++];
+  if (text_.size() >= kTextChunk) flush_text();
+}
+
+void Base64Encoder::encode_groups(const unsigned char* bytes, std::size_t groups) {
+  const std::size_t start = text_.size();
+  text_.resize(start + 4 * groups);
+  char* out = text_.data() + start;
+  for (std::size_t g = 0; g < groups; ++g, bytes += 3, out += 4) {
+    const std::uint32_t group =
+        (std::uint32_t{bytes[0]} << 16) | (std::uint32_t{bytes[1]} << 8) | bytes[2];
+    out[0] = kAlphabet[(group >> 18) & 63];
+    out[1] = kAlphabet[(group >> 12) & 63];
+    out[2] = kAlphabet[(group >> 6) & 63];
+    out[3] = kAlphabet[group & 63];
   }
 }
 

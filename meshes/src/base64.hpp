@@ -19,6 +19,7 @@ class Base64Encoder {
 
  private:
   void flush_text();
+  void encode_groups(const unsigned char* bytes, std::size_t groups);
   std::ostream& out_;
   unsigned char pending_[3] = {0, 0, 0};
   int pending_count_ = 0;
