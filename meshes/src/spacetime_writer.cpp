@@ -12,7 +12,6 @@
 
 #include "streaming_writer.hpp"
 #include "tents/number/error.hpp"
-#include "tents/number/format.hpp"
 #include "tents/number/rational.hpp"
 
 namespace tents {
