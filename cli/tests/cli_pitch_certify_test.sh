@@ -70,13 +70,29 @@ stored_cones() {  # FILE -> one line per vertex: "SLOPE_FRACTION [METRIC_FRACTIO
   /usr/bin/python3 - "$1" <<'PY'
 import re, sys
 from fractions import Fraction
+import base64, struct
+def num(x):
+    # tents writes C99 hex floats where a short decimal is not exact.
+    return Fraction(float.fromhex(x)) if "x" in x.lower() else Fraction(x)
+def vtu_rows(text, name):
+    m = re.search(r'<DataArray([^>]*)Name="%s"([^>]*)>(.*?)</DataArray>' % name, text, re.S)
+    if m is None:
+        return None
+    attrs = m.group(1) + m.group(2)
+    if 'format="binary"' in attrs:  # base64 of a UInt64 byte count, then the values
+        raw = base64.b64decode("".join(m.group(3).split()))[8:]
+        c = re.search(r'NumberOfComponents="(\d+)"', attrs)
+        comps = int(c.group(1)) if c else 1
+        vals = struct.unpack("<%d%s" % (len(raw) // 8, "d" if "Float64" in attrs else "q"), raw)
+        return [[Fraction(v) for v in vals[i:i + comps]] for i in range(0, len(vals), comps)]
+    return [[num(x) for x in l.split()] for l in m.group(3).split("\n") if l.strip()]
 path = sys.argv[1]
 text = open(path).read()
 def section(lines, start, count, skip_tag):
     rows = []
     for line in lines[start:start + count]:
         parts = line.split()
-        rows.append([Fraction(x) for x in (parts[1:] if skip_tag else parts)])
+        rows.append([num(x) for x in (parts[1:] if skip_tag else parts)])
     return rows
 if path.endswith(".stm"):
     lines = text.splitlines()
@@ -98,8 +114,7 @@ elif path.endswith(".msh"):
     slopes, speeds, metrics = block("slope"), block("speed"), block("metric")
 else:
     def block(name):
-        m = re.search(r'<DataArray[^>]*Name="%s"[^>]*>(.*?)</DataArray>' % name, text, re.S)
-        return None if m is None else [[Fraction(x) for x in l.split()] for l in m.group(1).split("\n") if l.strip()]
+        return vtu_rows(text, name)
     slopes, speeds, metrics = block("slope"), block("speed"), block("metric")
 for i, s in enumerate(slopes):
     cone = s[0] / (speeds[i][0] if speeds else 1)
@@ -250,6 +265,41 @@ if grep -q "^# simplex group level" "$work/real/order.txt"; then
 else
   echo "FAIL symlink --order: the target does not hold the order"; failures=$((failures + 1))
 fi
+
+# Number styles and VTU encodings (formats.md): every one certifies; the styles spell the
+# same doubles (the simplices and tents sections are identical); a bad style is exit 2.
+for variant in "stm --numbers hex" "stm --numbers decimal" "msh --numbers hex" \
+               "vtu --vtu-encoding ascii" "vtu --vtu-encoding ascii --numbers hex"; do
+  set -- $variant
+  ext=$1
+  shift
+  out="$work/style-$ext-$(echo "$*" | tr -c 'a-z' '_').$ext"
+  if "$tents" pitch "$data/strip-equilateral.sm" --until 0.5 --wave-speed 3 -o "$out" "$@" \
+       --quiet && "$tents" certify "$out" --quiet; then
+    passes=$((passes + 1))
+  else
+    echo "FAIL $variant: pitch or certify failed"; failures=$((failures + 1))
+  fi
+done
+if grep -q '0x1\.' "$work/style-stm-__numbers_hex_.stm" &&
+   ! grep -q '0x' "$work/style-stm-__numbers_decimal_.stm" &&
+   diff <(sed -n '/^simplices/,$p' "$work/style-stm-__numbers_hex_.stm") \
+        <(sed -n '/^simplices/,$p' "$work/style-stm-__numbers_decimal_.stm") >/dev/null; then
+  passes=$((passes + 1))
+else
+  echo "FAIL --numbers: hex and decimal .stm differ beyond the spelling of numbers"
+  failures=$((failures + 1))
+fi
+for bad in "--numbers octal" "--vtu-encoding raw"; do
+  set -- $bad
+  "$tents" pitch "$data/strip-equilateral.sm" --until 0.5 --slope 1 -o "$work/bad.stm" "$@" \
+    --quiet 2>"$work/bad.err"
+  if [ $? -eq 2 ] && grep -q "^error: $1" "$work/bad.err" && [ ! -e "$work/bad.stm" ]; then
+    passes=$((passes + 1))
+  else
+    echo "FAIL $bad: expected exit 2 and one error line"; failures=$((failures + 1))
+  fi
+done
 
 echo "cli-certify: $passes passed, $failures failed"
 [ "$failures" -eq 0 ]
