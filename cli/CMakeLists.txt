@@ -6,6 +6,7 @@ add_executable(tents
   pitch_command.cpp
   certify_command.cpp
   generate_command.cpp
+  bench_command.cpp
 )
 target_compile_definitions(tents PRIVATE TENTS_VERSION="${PROJECT_VERSION}")
 target_link_libraries(tents PRIVATE tents_kernel tents_meshes tents_certify CLI11::CLI11

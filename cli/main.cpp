@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "bench_command.hpp"
 #include "certify_command.hpp"
 #include "exit_codes.hpp"
 #include "generate_command.hpp"
@@ -28,12 +29,14 @@ int run(int argc, char** argv) {
       "  tents certify slab.stm --report certificate.json --order schedule.txt\n"
       "  tents certify ngstents-out.vtk --wave-speed 1 --k 12\n"
       "  tents generate a15 --cells 11,11,11 -o block.sm\n"
+      "  tents bench pitch lattice.sm --until 0.25 --slope 1 --json bench.json\n"
       "\nExit codes: 0 success (CERTIFIED), 1 not completed / NOT CERTIFIED, 2 bad input or "
       "usage, 3 out of memory or internal error.");
   int exit_code = kSuccess;
   add_pitch_command(app, &exit_code);
   add_certify_command(app, &exit_code);
   add_generate_command(app, &exit_code);
+  add_bench_command(app, &exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -51,6 +51,7 @@ add_library(tents_pitch STATIC
   src/pitch/erickson_rule.cpp
   src/pitch/ngstents_rules.cpp
   src/pitch/ngstents_vol_rule.cpp
+  src/pitch/double_reference_pitcher.cpp
 )
 target_link_libraries(tents_pitch PUBLIC tents_mesh tents_field tents_predicates tents_number)
 

@@ -1,0 +1,343 @@
+// `tents bench`: the kernel and the certifier timed alone, with no output (issue 14).
+
+#include "bench_command.hpp"
+
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <iomanip>
+#include <iostream>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "exit_codes.hpp"
+#include "field_options.hpp"
+#include "report_file.hpp"
+#include "tents/mesh/space_mesh.hpp"
+#include "tents/meshes/readers.hpp"
+#include "tents/number/error.hpp"
+#include "tents/number/parse.hpp"
+#include "tents/number/sign.hpp"
+#include "tents/pitch/double_reference_pitcher.hpp"
+#include "tents/pitch/pitch_slab.hpp"
+#include "tents/verify/certify.hpp"
+
+namespace tents::cli {
+namespace {
+
+struct BenchPitchArguments {
+  std::string mesh;
+  std::string until;
+  std::string start = "0";
+  std::string heuristic = "lowest-node";
+  std::string mode = "auto";
+  int repeat = 3;
+  std::string json;
+  FieldOptions field;
+};
+
+struct BenchCertifyArguments {
+  std::string mesh;
+  int repeat = 1;
+  std::string json;
+};
+
+// Counts what it is given and keeps nothing: the pitcher alone is timed.
+struct CountingSink final : TentSink {
+  long vertices = 0;
+  long add_vertex(std::span<const double>, double, const Cone&) override { return vertices++; }
+  void add_tent(const TentView&) override {}
+};
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+double parse_time(const std::string& text, const char* option) {
+  const auto value = parse_double(text);
+  if (!value) throw InputError(option, 0, "'" + text + "' is not a finite number");
+  return *value;
+}
+
+// As `tents pitch`: auto is the paper's mode on an acute mesh with isotropic cones, the box
+// rule otherwise (the pitch command's --allow-non-acute has no counterpart here).
+SpaceMesh build_mesh(const SpaceMeshData& data, const std::string& mode_name, ProgressMode* mode) {
+  if (mode_name != "auto") {
+    const auto named = progress_mode_from_name(mode_name);
+    if (!named) {
+      throw InputError("--mode", 0,
+                       "unknown mode '" + mode_name +
+                           "' (auto, paper, box, hybrid, erickson, ngstents-edge, ngstents-vol)");
+    }
+    *mode = *named;
+    if (*named != ProgressMode::paper) return SpaceMesh::build(data, MeshOptions{false});
+  }
+  try {
+    SpaceMesh mesh = SpaceMesh::build(data, MeshOptions{true});
+    if (mode_name == "auto") *mode = ProgressMode::paper;
+    return mesh;
+  } catch (const NonAcuteError& e) {
+    if (mode_name == "paper") throw InputError(e.file(), e.line(), e.message("use --mode box"));
+  }
+  *mode = ProgressMode::box;
+  return SpaceMesh::build(data, MeshOptions{false});
+}
+
+// stdout carries the JSON with --json -; the table then goes to stderr.
+std::ostream& table_stream(const std::string& json) {
+  return json == "-" ? std::cerr : std::cout;
+}
+
+void write_json(const std::string& path, const nlohmann::ordered_json& report) {
+  if (path.empty()) return;
+  if (path == "-") {
+    std::cout << report.dump(2) << "\n";
+  } else {
+    write_report_file(path, report);
+  }
+}
+
+void check_json_path(const std::string& path) {
+  // Opened (and removed) before any work, so that an unusable path costs no run.
+  if (!path.empty() && path != "-") TempOutput probe(path);
+}
+
+int run_bench_pitch(const BenchPitchArguments& args) {
+  check_json_path(args.json);
+  const SpaceMeshData data = read_space_mesh(args.mesh);
+  ProgressMode mode = ProgressMode::paper;
+  const SpaceMesh mesh = build_mesh(data, args.mode, &mode);
+  const auto heuristic = heuristic_from_name(args.heuristic);
+  if (!heuristic) {
+    throw InputError("--heuristic", 0,
+                     "unknown heuristic '" + args.heuristic +
+                         "' (lowest-apex, face-angle, max-volume, lowest-node)");
+  }
+  PitchOptions options;
+  options.end_time = parse_time(args.until, "--until");
+  options.heuristic = *heuristic;
+  const double start = parse_time(args.start, "--start");
+  std::vector<double> times;
+  if (data.times) {
+    for (const auto& t : *data.times) times.push_back(nearest_double(t));
+  } else if (!(options.end_time > start)) {
+    throw InputError("--until", 0, "the slab end must lie above the start time");
+  }
+  const auto field = pitch_field(args.field, data.vertex_count(), data.slopes, args.mesh);
+  std::vector<Cone> cones(mesh.vertex_count());
+  bool isotropic = true;
+  for (int v = 0; v < mesh.vertex_count(); ++v) {
+    cones[v] = field->at(v, mesh.point(v), times.empty() ? start : times[v]);
+    isotropic = isotropic && (cones[v].isotropic || !mesh.active(v));
+  }
+  if (args.mode == "auto" && mode == ProgressMode::paper && !isotropic) mode = ProgressMode::box;
+  options.mode = mode;
+
+  double best = std::numeric_limits<double>::infinity();
+  SlabResult result;
+  FilterStats filter;
+  for (int r = 0; r < args.repeat; ++r) {
+    CountingSink sink;
+    filter_stats() = {};
+    const auto started = std::chrono::steady_clock::now();
+    result = pitch_slab(mesh, *field, times, start, options, sink);
+    best = std::min(best, seconds_since(started));
+    filter = filter_stats();
+    if (!result.completed) {
+      std::cerr << "error: " << args.mesh << ": the front got stuck before t = " << args.until
+                << " in " << progress_mode_name(mode) << " mode at " << describe_stuck_bases(result)
+                << "\n";
+      return kNotCompleted;
+    }
+  }
+  const long tents = result.stats.tents;
+  const double decisions = static_cast<double>(filter.decided_by_filter + filter.needed_exact);
+
+  std::optional<double> double_best;
+  DoubleReferenceResult reference;
+  if (isotropic) {
+    double_best = std::numeric_limits<double>::infinity();
+    for (int r = 0; r < args.repeat; ++r) {
+      const auto started = std::chrono::steady_clock::now();
+      reference = pitch_double_reference(mesh, times, start, options.end_time, cones);
+      double_best = std::min(*double_best, seconds_since(started));
+    }
+  }
+
+  nlohmann::ordered_json report;
+  report["mesh"] = args.mesh;
+  report["dimension"] = mesh.dimension();
+  report["space_vertices"] = mesh.vertex_count();
+  report["field"] = field->description();
+  report["heuristic"] = heuristic_name(options.heuristic);
+  report["mode"] = progress_mode_name(mode);
+  report["until"] = args.until;
+  report["repeat"] = args.repeat;
+  report["tents"] = tents;
+  report["simplices"] = result.stats.simplices;
+  report["seconds"] = best;
+  report["ns_per_tent"] = tents > 0 ? best * 1e9 / static_cast<double>(tents) : 0.0;
+  report["tents_per_second"] = best > 0 ? static_cast<double>(tents) / best : 0.0;
+  report["decisions"] = filter.decided_by_filter + filter.needed_exact;
+  report["decisions_per_tent"] = tents > 0 ? decisions / static_cast<double>(tents) : 0.0;
+  report["exact_share"] =
+      decisions > 0 ? static_cast<double>(filter.needed_exact) / decisions : 0.0;
+  report["double_pitcher"] = "reference (kernel/include/tents/pitch/double_reference_pitcher.hpp)";
+  if (double_best) {
+    const auto dt = static_cast<double>(reference.tents);
+    report["double_completed"] = reference.completed;
+    report["double_tents"] = reference.tents;
+    report["double_seconds"] = *double_best;
+    report["double_ns_per_tent"] = reference.tents > 0 ? *double_best * 1e9 / dt : 0.0;
+    // Per tent, since the two need not pitch the same number of tents.
+    report["exact_over_double"] = reference.tents > 0 && tents > 0 && *double_best > 0
+                                      ? (best / static_cast<double>(tents)) / (*double_best / dt)
+                                      : 0.0;
+  } else {
+    report["double_completed"] = nullptr;
+    report["double_tents"] = nullptr;
+    report["double_seconds"] = nullptr;
+    report["double_ns_per_tent"] = nullptr;
+    report["exact_over_double"] = nullptr;
+  }
+
+  std::ostream& out = table_stream(args.json);
+  const auto line = [&out](const char* key, const std::string& value) {
+    out << std::left << std::setw(20) << key << value << "\n";
+  };
+  const auto number = [](const nlohmann::ordered_json& v) {
+    if (v.is_null()) return std::string("- (anisotropic cones)");
+    std::ostringstream s;
+    s << std::setprecision(4) << v.get<double>();
+    return s.str();
+  };
+  line("tents", std::to_string(tents));
+  line("seconds", number(report["seconds"]) + " (best of " + std::to_string(args.repeat) + ")");
+  line("ns_per_tent", number(report["ns_per_tent"]));
+  line("decisions_per_tent", number(report["decisions_per_tent"]));
+  line("exact_share", number(report["exact_share"]));
+  line("double_tents", report["double_tents"].is_null() ? number(report["double_tents"])
+                                                        : std::to_string(reference.tents));
+  line("double_seconds", report["double_seconds"].is_null()
+                             ? number(report["double_seconds"])
+                             : number(report["double_seconds"]) + " (the plain-double reference)");
+  line("double_ns_per_tent", number(report["double_ns_per_tent"]));
+  line("exact_over_double", number(report["exact_over_double"]));
+  write_json(args.json, report);
+  return kSuccess;
+}
+
+// The process's peak resident set (ru_maxrss is in KiB on Linux): reading the file counts.
+long peak_bytes() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<long>(usage.ru_maxrss) * 1024;
+}
+
+int run_bench_certify(const BenchCertifyArguments& args) {
+  check_json_path(args.json);
+  auto started = std::chrono::steady_clock::now();
+  const SpaceTimeMeshData data = read_spacetime_mesh(args.mesh);
+  const double read_seconds = seconds_since(started);
+  verify::CertifyOptions options;  // `tents certify FILE`'s defaults: the file's cones
+  options.weld = true;
+  double best = std::numeric_limits<double>::infinity();
+  verify::Certificate certificate;
+  for (int r = 0; r < args.repeat; ++r) {
+    started = std::chrono::steady_clock::now();
+    certificate = verify::certify(data, options);
+    best = std::min(best, seconds_since(started));
+  }
+  nlohmann::ordered_json report;
+  report["mesh"] = args.mesh;
+  report["certified"] = certificate.certified;
+  report["vertices"] = certificate.vertices;
+  report["simplices"] = certificate.simplices;
+  report["repeat"] = args.repeat;
+  report["read_seconds"] = read_seconds;
+  report["seconds"] = best;
+  report["simplices_per_second"] =
+      best > 0 ? static_cast<double>(certificate.simplices) / best : 0.0;
+  report["peak_bytes"] = peak_bytes();
+  std::ostream& out = table_stream(args.json);
+  const auto line = [&out](const char* key, const std::string& value) {
+    out << std::left << std::setw(22) << key << value << "\n";
+  };
+  const auto number = [](double v) {
+    std::ostringstream s;
+    s << std::setprecision(4) << v;
+    return s.str();
+  };
+  line("certified", certificate.certified ? "yes" : "NO");
+  line("simplices", std::to_string(certificate.simplices));
+  line("read_seconds", number(read_seconds));
+  line("seconds", number(best) + " (best of " + std::to_string(args.repeat) + ")");
+  line("simplices_per_second", number(report["simplices_per_second"].get<double>()));
+  line("peak_bytes", std::to_string(peak_bytes()) + " (the process peak)");
+  write_json(args.json, report);
+  return certificate.certified ? kSuccess : kNotCompleted;
+}
+
+}  // namespace
+
+void add_bench_command(CLI::App& app, int* exit_code) {
+  CLI::App* bench = app.add_subcommand("bench", "Time the kernel and the certifier alone");
+  bench->require_subcommand(1);
+
+  auto p = std::make_shared<BenchPitchArguments>();
+  CLI::App* pitch = bench->add_subcommand(
+      "pitch",
+      "Pitch with no output (a counting sink), then the plain-double reference pitcher on "
+      "the same mesh");
+  pitch->add_option("SPACE_MESH", p->mesh, "Space mesh (.msh, .sm, .off, .obj, .ply)")->required();
+  pitch->add_option("--until", p->until, "Slab end time T")->required();
+  pitch->add_option("--start", p->start, "Start time of a flat initial front (default 0)");
+  p->field.add_to(*pitch, true);
+  pitch->add_option("--heuristic", p->heuristic,
+                    "Base choice: lowest-node (default here: what the reference does), "
+                    "lowest-apex, face-angle, max-volume");
+  pitch->add_option("--mode", p->mode, "Progress rule, as tents pitch --mode")
+      ->capture_default_str();
+  pitch->add_option("--repeat", p->repeat, "Runs of each pitcher; the best time counts")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  pitch->add_option("--json", p->json, "Write the numbers as JSON (- for stdout)");
+  pitch->footer(
+      "Keys: tents, simplices, seconds (best of --repeat), ns_per_tent, tents_per_second,\n"
+      "decisions (predicate decisions), decisions_per_tent, exact_share (the share of\n"
+      "decisions that reached an exact stage), double_tents, double_seconds,\n"
+      "double_ns_per_tent, exact_over_double (ns per tent, exact / double).\n"
+      "double_seconds times the plain-double REFERENCE pitcher (kernel/include/tents/pitch/\n"
+      "double_reference_pitcher.hpp: lowest vertex first, binary heap, cone-plane apex in\n"
+      "double, isotropic cones at the start, causality only, nothing confirmed), not the\n"
+      "kernel's Pitcher with double decisions; null for anisotropic cones.\n"
+      "Examples:\n"
+      "  tents bench pitch meshes/data/strip-equilateral.sm --until 1 --slope 1\n"
+      "  tents bench pitch lattice-129.sm --until 0.25 --slope 1 --repeat 5 --json bench.json\n"
+      "  tents bench pitch meshes/data/interval-10.sm --until 2 --wave-speed 2 --json -");
+  pitch->callback([p, exit_code] { *exit_code = run_bench_pitch(*p); });
+
+  auto c = std::make_shared<BenchCertifyArguments>();
+  CLI::App* certify = bench->add_subcommand(
+      "certify", "Certify as tents certify FILE does (the file's cones) and time it");
+  certify->add_option("SPACETIME_MESH", c->mesh, "Space-time mesh (.msh, .vtk, .vtu, .stm)")
+      ->required();
+  certify->add_option("--repeat", c->repeat, "Runs of the certifier; the best time counts")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  certify->add_option("--json", c->json, "Write the numbers as JSON (- for stdout)");
+  certify->footer(
+      "Keys: certified, vertices, simplices, repeat, read_seconds (reading the file),\n"
+      "seconds (certify alone, best of --repeat), simplices_per_second, peak_bytes (the\n"
+      "PROCESS's peak resident memory, getrusage ru_maxrss: the mesh as read included).\n"
+      "Exit 1 when the file does not certify.\n"
+      "Examples:\n"
+      "  tents bench certify slab.stm\n"
+      "  tents bench certify slab.stm --repeat 3 --json certify-bench.json");
+  certify->callback([c, exit_code] { *exit_code = run_bench_certify(*c); });
+}
+
+}  // namespace tents::cli
