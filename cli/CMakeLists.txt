@@ -32,6 +32,10 @@ if(TENTS_BUILD_TESTS)
   add_test(NAME cli.modes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_modes_test.sh
                                   $<TARGET_FILE:tents> ${PROJECT_SOURCE_DIR}/meshes/data)
   set_tests_properties(cli.modes PROPERTIES LABELS cli)
+  # Issue 14: tents bench pitch / bench certify (JSON keys, tents > 0, exit 2 on bad input).
+  add_test(NAME cli.bench COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_bench_test.sh
+                                  $<TARGET_FILE:tents> ${PROJECT_SOURCE_DIR}/meshes/data)
+  set_tests_properties(cli.bench PROPERTIES LABELS cli)
   # Issue 11: meshes Gmsh makes at test time from meshes/geo/*.geo (Debian package gmsh).
   find_program(GMSH gmsh)
   if(GMSH)

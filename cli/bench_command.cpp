@@ -302,7 +302,7 @@ void add_bench_command(CLI::App& app, int* exit_code) {
   pitch->add_option("--mode", p->mode, "Progress rule, as tents pitch --mode")
       ->capture_default_str();
   pitch->add_option("--repeat", p->repeat, "Runs of each pitcher; the best time counts")
-      ->check(CLI::PositiveNumber)
+      ->check(CLI::Range(1, 1000000))
       ->capture_default_str();
   pitch->add_option("--json", p->json, "Write the numbers as JSON (- for stdout)");
   pitch->footer(
@@ -326,7 +326,7 @@ void add_bench_command(CLI::App& app, int* exit_code) {
   certify->add_option("SPACETIME_MESH", c->mesh, "Space-time mesh (.msh, .vtk, .vtu, .stm)")
       ->required();
   certify->add_option("--repeat", c->repeat, "Runs of the certifier; the best time counts")
-      ->check(CLI::PositiveNumber)
+      ->check(CLI::Range(1, 1000000))
       ->capture_default_str();
   certify->add_option("--json", c->json, "Write the numbers as JSON (- for stdout)");
   certify->footer(

@@ -11,6 +11,7 @@ add_executable(kernel_tests
   scale_invariance_test.cpp
   progress_rules_test.cpp
   ngstents_rules_test.cpp
+  double_reference_pitcher_test.cpp
 )
 # The pitch layer's internal headers (the apex search, the distinct cones of a face) are
 # tested on their own.
