@@ -21,6 +21,7 @@
 #include "tents/number/error.hpp"
 #include "tents/number/parse.hpp"
 #include "tents/number/sign.hpp"
+#include "tents/pitch/double_decision_pitcher.hpp"
 #include "tents/pitch/double_reference_pitcher.hpp"
 #include "tents/pitch/pitch_slab.hpp"
 #include "tents/verify/certify.hpp"
@@ -60,6 +61,32 @@ double parse_time(const std::string& text, const char* option) {
   const auto value = parse_double(text);
   if (!value) throw InputError(option, 0, "'" + text + "' is not a finite number");
   return *value;
+}
+
+struct DoubleRun {
+  bool completed = false;
+  long tents = 0;
+};
+
+// The kernel's Pitcher with plain double decisions, driven as pitch_slab drives the exact
+// one for a field that does not change in time (the apex's own cone checked, the apex
+// lowered for it when it is stricter, the base set aside when no apex is left).
+DoubleRun pitch_with_double_decisions(const SpaceMesh& mesh, const ConeField& field,
+                                      std::span<const double> times, double start,
+                                      std::span<const Cone> cones, const PitchOptions& options) {
+  CountingSink sink;
+  std::vector<double> front(times.begin(), times.end());
+  if (front.empty()) front.assign(mesh.vertex_count(), start);
+  const auto pitcher = make_double_decision_pitcher(mesh, front, cones, options, sink);
+  while (auto tent = pitcher->propose()) {
+    const Cone cone = field.at(tent->base, mesh.point(tent->base), tent->apex);
+    if (!pitcher->satisfies(*tent, cone) && !pitcher->adjust(*tent, cone)) {
+      pitcher->set_aside(tent->base);
+      continue;
+    }
+    pitcher->commit(*tent, cone);
+  }
+  return {pitcher->finished(), pitcher->stats().tents};
 }
 
 // As `tents pitch`: auto is the paper's mode on an acute mesh with isotropic cones, the box
@@ -156,16 +183,30 @@ int run_bench_pitch(const BenchPitchArguments& args) {
   const long tents = result.stats.tents;
   const double decisions = static_cast<double>(filter.decided_by_filter + filter.needed_exact);
 
-  std::optional<double> double_best;
+  double double_best = std::numeric_limits<double>::infinity();
+  DoubleRun plain;
+  for (int r = 0; r < args.repeat; ++r) {
+    const auto started = std::chrono::steady_clock::now();
+    plain = pitch_with_double_decisions(mesh, *field, times, start, cones, options);
+    double_best = std::min(double_best, seconds_since(started));
+  }
+
+  std::optional<double> reference_best;
   DoubleReferenceResult reference;
   if (isotropic) {
-    double_best = std::numeric_limits<double>::infinity();
+    reference_best = std::numeric_limits<double>::infinity();
     for (int r = 0; r < args.repeat; ++r) {
       const auto started = std::chrono::steady_clock::now();
       reference = pitch_double_reference(mesh, times, start, options.end_time, cones);
-      double_best = std::min(*double_best, seconds_since(started));
+      reference_best = std::min(*reference_best, seconds_since(started));
     }
   }
+  // Per tent, since two pitchers need not pitch the same number of tents.
+  const double exact_ns = tents > 0 ? best * 1e9 / static_cast<double>(tents) : 0.0;
+  const auto ns_per_tent = [](double seconds, long count) {
+    return count > 0 ? seconds * 1e9 / static_cast<double>(count) : 0.0;
+  };
+  const auto ratio = [exact_ns](double ns) { return ns > 0 && exact_ns > 0 ? exact_ns / ns : 0.0; };
 
   nlohmann::ordered_json report;
   report["mesh"] = args.mesh;
@@ -179,34 +220,33 @@ int run_bench_pitch(const BenchPitchArguments& args) {
   report["tents"] = tents;
   report["simplices"] = result.stats.simplices;
   report["seconds"] = best;
-  report["ns_per_tent"] = tents > 0 ? best * 1e9 / static_cast<double>(tents) : 0.0;
+  report["ns_per_tent"] = exact_ns;
   report["tents_per_second"] = best > 0 ? static_cast<double>(tents) / best : 0.0;
   report["decisions"] = filter.decided_by_filter + filter.needed_exact;
   report["decisions_per_tent"] = tents > 0 ? decisions / static_cast<double>(tents) : 0.0;
   report["exact_share"] =
       decisions > 0 ? static_cast<double>(filter.needed_exact) / decisions : 0.0;
-  report["double_pitcher"] = "reference (kernel/include/tents/pitch/double_reference_pitcher.hpp)";
-  if (double_best) {
-    const auto dt = static_cast<double>(reference.tents);
-    report["double_completed"] = reference.completed;
-    report["double_tents"] = reference.tents;
-    report["double_seconds"] = *double_best;
-    report["double_ns_per_tent"] = reference.tents > 0 ? *double_best * 1e9 / dt : 0.0;
-    // Per tent, since the two need not pitch the same number of tents.
-    report["exact_over_double"] = reference.tents > 0 && tents > 0 && *double_best > 0
-                                      ? (best / static_cast<double>(tents)) / (*double_best / dt)
-                                      : 0.0;
+  report["double_completed"] = plain.completed;
+  report["double_tents"] = plain.tents;
+  report["double_seconds"] = double_best;
+  report["double_ns_per_tent"] = ns_per_tent(double_best, plain.tents);
+  report["exact_over_double"] = ratio(ns_per_tent(double_best, plain.tents));
+  if (reference_best) {
+    report["reference_completed"] = reference.completed;
+    report["reference_tents"] = reference.tents;
+    report["reference_seconds"] = *reference_best;
+    report["reference_ns_per_tent"] = ns_per_tent(*reference_best, reference.tents);
+    report["exact_over_reference"] = ratio(ns_per_tent(*reference_best, reference.tents));
   } else {
-    report["double_completed"] = nullptr;
-    report["double_tents"] = nullptr;
-    report["double_seconds"] = nullptr;
-    report["double_ns_per_tent"] = nullptr;
-    report["exact_over_double"] = nullptr;
+    for (const char* key : {"reference_completed", "reference_tents", "reference_seconds",
+                            "reference_ns_per_tent", "exact_over_reference"}) {
+      report[key] = nullptr;
+    }
   }
 
   std::ostream& out = table_stream(args.json);
   const auto line = [&out](const char* key, const std::string& value) {
-    out << std::left << std::setw(20) << key << value << "\n";
+    out << std::left << std::setw(23) << key << value << "\n";
   };
   const auto number = [](const nlohmann::ordered_json& v) {
     if (v.is_null()) return std::string("- (anisotropic cones)");
@@ -219,13 +259,16 @@ int run_bench_pitch(const BenchPitchArguments& args) {
   line("ns_per_tent", number(report["ns_per_tent"]));
   line("decisions_per_tent", number(report["decisions_per_tent"]));
   line("exact_share", number(report["exact_share"]));
-  line("double_tents", report["double_tents"].is_null() ? number(report["double_tents"])
-                                                        : std::to_string(reference.tents));
-  line("double_seconds", report["double_seconds"].is_null()
-                             ? number(report["double_seconds"])
-                             : number(report["double_seconds"]) + " (the plain-double reference)");
+  line("double_tents", std::to_string(plain.tents) + " (the kernel's Pitcher, double decisions)");
+  line("double_seconds", number(report["double_seconds"]));
   line("double_ns_per_tent", number(report["double_ns_per_tent"]));
   line("exact_over_double", number(report["exact_over_double"]));
+  line("reference_tents", report["reference_tents"].is_null()
+                              ? number(report["reference_tents"])
+                              : std::to_string(reference.tents) + " (the plain-double reference)");
+  line("reference_seconds", number(report["reference_seconds"]));
+  line("reference_ns_per_tent", number(report["reference_ns_per_tent"]));
+  line("exact_over_reference", number(report["exact_over_reference"]));
   write_json(args.json, report);
   return kSuccess;
 }
@@ -290,8 +333,8 @@ void add_bench_command(CLI::App& app, int* exit_code) {
   auto p = std::make_shared<BenchPitchArguments>();
   CLI::App* pitch = bench->add_subcommand(
       "pitch",
-      "Pitch with no output (a counting sink), then the plain-double reference pitcher on "
-      "the same mesh");
+      "Pitch with no output (a counting sink), then the same Pitcher with plain double "
+      "decisions and a plain-double reference pitcher, on the same mesh in the same run");
   pitch->add_option("SPACE_MESH", p->mesh, "Space mesh (.msh, .sm, .off, .obj, .ply)")->required();
   pitch->add_option("--until", p->until, "Slab end time T")->required();
   pitch->add_option("--start", p->start, "Start time of a flat initial front (default 0)");
@@ -306,14 +349,19 @@ void add_bench_command(CLI::App& app, int* exit_code) {
       ->capture_default_str();
   pitch->add_option("--json", p->json, "Write the numbers as JSON (- for stdout)");
   pitch->footer(
-      "Keys: tents, simplices, seconds (best of --repeat), ns_per_tent, tents_per_second,\n"
-      "decisions (predicate decisions), decisions_per_tent, exact_share (the share of\n"
-      "decisions that reached an exact stage), double_tents, double_seconds,\n"
-      "double_ns_per_tent, exact_over_double (ns per tent, exact / double).\n"
-      "double_seconds times the plain-double REFERENCE pitcher (kernel/include/tents/pitch/\n"
+      "Keys: tents, simplices, seconds (pitch_slab, exact; best of --repeat), ns_per_tent,\n"
+      "tents_per_second, decisions (predicate decisions), decisions_per_tent, exact_share\n"
+      "(the share of decisions that reached an exact stage);\n"
+      "double_tents, double_seconds, double_ns_per_tent, exact_over_double: the kernel's own\n"
+      "Pitcher with every causality decision in plain double (make_double_decision_pitcher:\n"
+      "the number policy is a template parameter of the Pitcher, used only here), driven by\n"
+      "propose / commit at the field's cone;\n"
+      "reference_tents, reference_seconds, reference_ns_per_tent, exact_over_reference: a\n"
+      "~100-line plain-double reference pitcher (kernel/include/tents/pitch/\n"
       "double_reference_pitcher.hpp: lowest vertex first, binary heap, cone-plane apex in\n"
-      "double, isotropic cones at the start, causality only, nothing confirmed), not the\n"
-      "kernel's Pitcher with double decisions; null for anisotropic cones.\n"
+      "double, isotropic cones at the start, causality only), null on anisotropic cones.\n"
+      "Ratios are per tent (ns per tent, exact / the other). Neither double pitcher's tents\n"
+      "are confirmed: they are yardsticks, never output.\n"
       "Examples:\n"
       "  tents bench pitch meshes/data/strip-equilateral.sm --until 1 --slope 1\n"
       "  tents bench pitch lattice-129.sm --until 0.25 --slope 1 --repeat 5 --json bench.json\n"

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Issue 14: `tents bench pitch` and `tents bench certify` on bundled meshes. The JSON (to a
-# file and to stdout) holds every documented key, the pitchers pitched (tents > 0, the
-# double reference too on isotropic cones, null on anisotropic ones), the certifier saw
-# simplices and reports the process peak; bad input exits 2 with one `error:` line.
+# file and to stdout) holds every documented key; the pitchers pitched (tents > 0: the
+# kernel, its Pitcher with double decisions, and the double reference on isotropic cones,
+# null on anisotropic ones); the certifier saw simplices and reports the process peak; bad
+# input exits 2 with one `error:` line.
 # Usage: cli_bench_test.sh TENTS_BINARY MESH_DIR
 set -u
 tents=$1
@@ -29,12 +30,13 @@ sys.exit(1 if bad else 0)
 PY
 }
 
-pitch_keys='all(k in j for k in ["tents", "simplices", "seconds", "ns_per_tent", "tents_per_second", "decisions", "decisions_per_tent", "exact_share", "double_tents", "double_seconds", "double_ns_per_tent", "exact_over_double", "mode", "heuristic"])'
+pitch_keys='all(k in j for k in ["tents", "simplices", "seconds", "ns_per_tent", "tents_per_second", "decisions", "decisions_per_tent", "exact_share", "double_tents", "double_seconds", "double_ns_per_tent", "exact_over_double", "reference_tents", "reference_seconds", "reference_ns_per_tent", "exact_over_reference", "mode", "heuristic"])'
 
 # 2D, to a file, with the human table on stdout.
 if "$tents" bench pitch "$data/strip-equilateral.sm" --until 1 --slope 1 --repeat 2 \
   --json "$work/p2.json" >"$work/table.txt" 2>"$work/err.txt"; then pass; else fail "bench pitch 2D exit"; fi
 check_json "$work/p2.json" "$pitch_keys" 'j["tents"] > 0' 'j["double_tents"] > 0' \
+  'j["reference_tents"] > 0' 'j["double_completed"] is True' 'j["reference_completed"] is True' \
   'j["seconds"] > 0' 'j["double_seconds"] > 0' '0 <= j["exact_share"] <= 1' \
   'j["decisions_per_tent"] > 0' 'j["repeat"] == 2' 'j["mode"] == "paper"' \
   'j["heuristic"] == "lowest-node"'
@@ -45,13 +47,15 @@ grep -q '^exact_over_double ' "$work/table.txt" && pass || fail "no exact_over_d
 if "$tents" bench pitch "$data/interval-10.sm" --until 2 --wave-speed 2 --repeat 1 --json - \
   >"$work/p1.json" 2>"$work/err1.txt"; then pass; else fail "bench pitch 1D exit"; fi
 check_json "$work/p1.json" "$pitch_keys" 'j["tents"] > 0' 'j["double_tents"] > 0' \
-  'j["dimension"] == 1'
+  'j["reference_tents"] > 0' 'j["dimension"] == 1'
 grep -q '^tents ' "$work/err1.txt" && pass || fail "--json -: no table on stderr"
 
-# Anisotropic cones: the exact kernel runs, the isotropic reference does not.
+# Anisotropic cones: the exact kernel and its double-decision twin run, the isotropic
+# reference does not.
 if "$tents" bench pitch "$data/strip-equilateral.sm" --until 0.5 --field aniso:1,0.5,0 \
   --repeat 1 --json "$work/pa.json" >/dev/null 2>&1; then pass; else fail "bench pitch aniso exit"; fi
-check_json "$work/pa.json" "$pitch_keys" 'j["tents"] > 0' 'j["double_seconds"] is None'
+check_json "$work/pa.json" "$pitch_keys" 'j["tents"] > 0' 'j["double_tents"] > 0' \
+  'j["reference_seconds"] is None'
 
 # bench certify on what pitch writes.
 "$tents" pitch "$data/strip-equilateral.sm" --until 1 --slope 1 -o "$work/slab.stm" -q

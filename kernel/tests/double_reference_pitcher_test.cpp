@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "tents/field/cone_field.hpp"
+#include "tents/number/sign.hpp"
+#include "tents/pitch/double_decision_pitcher.hpp"
 #include "tents/pitch/pitch_slab.hpp"
 #include "tents/support/acute_meshes.hpp"
 
@@ -56,6 +58,35 @@ TEST(DoubleReferencePitcher, PitchesAsManyTentsAsTheKernel) {
   EXPECT_GT(plain.tents, mesh.vertex_count());
   EXPECT_NEAR(static_cast<double>(plain.tents), static_cast<double>(exact.stats.tents),
               0.05 * static_cast<double>(exact.stats.tents));
+}
+
+// The kernel's Pitcher with double decisions (the bench's double_seconds) pitches the same
+// slab as the exact one, give or take the tents that rounding moves by an ulp, and reaches
+// T.
+TEST(DoubleDecisionPitcher, PitchesTheSlabLikeTheExactPitcher) {
+  const SpaceMesh mesh = SpaceMesh::build(support::equilateral_patch(16, 16, 0.25), {});
+  const std::vector<double> times(mesh.vertex_count(), 0.0);
+  const std::vector<Cone> cones(mesh.vertex_count(), Cone::from_slope(1.0));
+  PitchOptions options;
+  options.end_time = 2.0;
+  options.heuristic = Heuristic::lowest_node;
+  long tents[2] = {0, 0};
+  for (int plain = 0; plain < 2; ++plain) {
+    NullSink sink;
+    const auto pitcher = plain ? make_double_decision_pitcher(mesh, times, cones, options, sink)
+                               : make_pitcher(mesh, times, cones, options, sink);
+    filter_stats() = {};
+    while (auto tent = pitcher->propose()) pitcher->commit(*tent, cones[tent->base]);
+    EXPECT_TRUE(pitcher->finished());
+    tents[plain] = pitcher->stats().tents;
+    // Double decisions never reach the filter's counters.
+    if (plain) {
+      EXPECT_EQ(filter_stats().decided_by_filter + filter_stats().needed_exact, 0u);
+    }
+  }
+  EXPECT_GT(tents[0], mesh.vertex_count());
+  EXPECT_NEAR(static_cast<double>(tents[1]), static_cast<double>(tents[0]),
+              0.02 * static_cast<double>(tents[0]));
 }
 
 TEST(DoubleReferencePitcher, RejectsAnisotropicCones) {

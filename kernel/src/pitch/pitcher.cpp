@@ -13,6 +13,7 @@
 #include "tents/mesh/dimension.hpp"
 #include "tents/number/error.hpp"
 #include "tents/pitch/apex_guess.hpp"
+#include "tents/pitch/double_decision_pitcher.hpp"
 #include "tents/predicates/acute.hpp"
 #include "tents/predicates/causal_face.hpp"
 #include "tents/predicates/orientation.hpp"
@@ -45,7 +46,27 @@ namespace {
 
 constexpr int kMaxExtraCones = 2;
 
-template <int Dim>
+// The pitcher's causality decisions: exact (every pitch), or plain double for `tents bench`
+// alone (make_double_decision_pitcher), to measure what exactness costs in the same code.
+struct ExactDecisions {
+  template <int Dim>
+  static bool causal(const FaceCoordinates<Dim, double>& face, std::span<const Cone> cones) {
+    return face_is_causal<Dim, double, double>(face, cones);
+  }
+};
+struct DoubleDecisions {
+  template <int Dim>
+  static bool causal(const FaceCoordinates<Dim, double>& face, std::span<const Cone> cones) {
+    const FaceGradient<double, Dim> g = face_gradient<double, Dim>(face);
+    if (g.det == 0.0) return false;
+    for (const Cone& cone : cones) {
+      if (cone_margin(g, cone) < 0.0) return false;
+    }
+    return true;
+  }
+};
+
+template <int Dim, class Decide = ExactDecisions>
 class PitcherImpl final : public Pitcher {
  public:
   PitcherImpl(const SpaceMesh& mesh, std::span<const double> times, std::span<const Cone> cones,
@@ -325,7 +346,7 @@ class PitcherImpl final : public Pitcher {
         face.time[i] = time_[v];
         cones[i] = cone_[v];
       }
-      if (!face_is_causal<Dim, double, double>(face, cones)) {
+      if (!Decide::template causal<Dim>(face, cones)) {
         throw InputError(mesh_.file(), mesh_.simplex_line(s),
                          "the initial front is not causal on simplex " + std::to_string(s));
       }
@@ -360,7 +381,7 @@ class PitcherImpl final : public Pitcher {
         }
       }
       for (const Cone& c : extra) add_distinct(cones, count, c);
-      if (!face_is_causal<Dim, double, double>(face, std::span<const Cone>(cones.data(), count))) {
+      if (!Decide::template causal<Dim>(face, std::span<const Cone>(cones.data(), count))) {
         return false;
       }
     }
@@ -549,7 +570,7 @@ class PitcherImpl final : public Pitcher {
       diagonal.space = {{{mesh_.point(q1)[0]}, {mesh_.point(q2)[0]}}};
       diagonal.time = {time_[q1], time_[q2]};
       const Cone cones[2] = {cone_[q1], cone_[q2]};
-      if (!face_is_causal<1, double, double>(diagonal, cones)) return false;
+      if (!Decide::template causal<1>(diagonal, cones)) return false;
       auto triangle = [&](double t) {
         SimplexPoints<2, double> tri{};
         tri[0] = {mesh_.point(q1)[0], time_[q1]};
@@ -606,6 +627,20 @@ std::unique_ptr<Pitcher> make_pitcher(const SpaceMesh& mesh, std::span<const dou
     constexpr int Dim = decltype(d)::value;
     return std::make_unique<PitcherImpl<Dim>>(mesh, initial_times, initial_cones, options, sink,
                                               rule_cones);
+  });
+}
+
+std::unique_ptr<Pitcher> make_double_decision_pitcher(const SpaceMesh& mesh,
+                                                      std::span<const double> initial_times,
+                                                      std::span<const Cone> initial_cones,
+                                                      const PitchOptions& options, TentSink& sink) {
+  if (!std::isfinite(options.end_time)) {
+    throw InputError(mesh.file(), 0, "the slab end time must be finite");
+  }
+  return with_dimension(mesh.dimension(), [&](auto d) -> std::unique_ptr<Pitcher> {
+    constexpr int Dim = decltype(d)::value;
+    return std::make_unique<PitcherImpl<Dim, DoubleDecisions>>(
+        mesh, initial_times, initial_cones, options, sink, std::span<const Cone>());
   });
 }
 
