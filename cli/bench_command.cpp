@@ -6,7 +6,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <exception>
 #include <iomanip>
 #include <iostream>
 #include <limits>
@@ -66,6 +68,7 @@ double parse_time(const std::string& text, const char* option) {
 struct DoubleRun {
   bool completed = false;
   long tents = 0;
+  std::string error;  // why it stopped, when a double decision broke the pitcher's contract
 };
 
 // The kernel's Pitcher with plain double decisions, driven as pitch_slab drives the exact
@@ -86,7 +89,7 @@ DoubleRun pitch_with_double_decisions(const SpaceMesh& mesh, const ConeField& fi
     }
     pitcher->commit(*tent, cone);
   }
-  return {pitcher->finished(), pitcher->stats().tents};
+  return {pitcher->finished(), pitcher->stats().tents, {}};
 }
 
 // As `tents pitch`: auto is the paper's mode on an acute mesh with isotropic cones, the box
@@ -150,6 +153,15 @@ int run_bench_pitch(const BenchPitchArguments& args) {
   std::vector<double> times;
   if (data.times) {
     for (const auto& t : *data.times) times.push_back(nearest_double(t));
+    // As `tents pitch`: the field is asked about these times, so they are checked first.
+    for (std::size_t v = 0; v < times.size(); ++v) {
+      if (!(std::isfinite(times[v]) && times[v] <= options.end_time)) {
+        throw InputError(args.mesh, data.times_line,
+                         "the initial time of vertex " + std::to_string(v) +
+                             " is not a finite double at or below the slab end --until " +
+                             args.until);
+      }
+    }
   } else if (!(options.end_time > start)) {
     throw InputError("--until", 0, "the slab end must lie above the start time");
   }
@@ -185,9 +197,15 @@ int run_bench_pitch(const BenchPitchArguments& args) {
 
   double double_best = std::numeric_limits<double>::infinity();
   DoubleRun plain;
-  for (int r = 0; r < args.repeat; ++r) {
+  for (int r = 0; r < args.repeat && plain.error.empty(); ++r) {
     const auto started = std::chrono::steady_clock::now();
-    plain = pitch_with_double_decisions(mesh, *field, times, start, cones, options);
+    try {
+      plain = pitch_with_double_decisions(mesh, *field, times, start, cones, options);
+    } catch (const std::exception& e) {
+      // Rounding can make a double decision contradict an exact one (an initial front
+      // that is causal only exactly, say): the benchmark says so and goes on.
+      plain = {false, 0, e.what()};
+    }
     double_best = std::min(double_best, seconds_since(started));
   }
 
@@ -211,7 +229,9 @@ int run_bench_pitch(const BenchPitchArguments& args) {
   nlohmann::ordered_json report;
   report["mesh"] = args.mesh;
   report["dimension"] = mesh.dimension();
-  report["space_vertices"] = mesh.vertex_count();
+  int active = 0;
+  for (int v = 0; v < mesh.vertex_count(); ++v) active += mesh.active(v) ? 1 : 0;
+  report["space_vertices"] = active;
   report["field"] = field->description();
   report["heuristic"] = heuristic_name(options.heuristic);
   report["mode"] = progress_mode_name(mode);
@@ -231,6 +251,7 @@ int run_bench_pitch(const BenchPitchArguments& args) {
   report["double_seconds"] = double_best;
   report["double_ns_per_tent"] = ns_per_tent(double_best, plain.tents);
   report["exact_over_double"] = ratio(ns_per_tent(double_best, plain.tents));
+  if (!plain.error.empty()) report["double_error"] = plain.error;
   if (reference_best) {
     report["reference_completed"] = reference.completed;
     report["reference_tents"] = reference.tents;
