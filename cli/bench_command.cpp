@@ -3,6 +3,7 @@
 #include "bench_command.hpp"
 
 #include <sys/resource.h>
+#include <time.h>
 
 #include <algorithm>
 #include <chrono>
@@ -58,6 +59,28 @@ struct CountingSink final : TentSink {
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
+
+double process_cpu_seconds() {
+  timespec now{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
+
+// The best wall-clock and the best CPU time over the runs: on a shared machine the wall
+// clock is what a user waits, and the CPU time (all of the process's threads, so that a
+// parallel certifier counts whole) what the code costs.
+struct BestTime {
+  double wall = std::numeric_limits<double>::infinity();
+  double cpu = std::numeric_limits<double>::infinity();
+  template <class Run>
+  void time(Run&& run) {
+    const auto started = std::chrono::steady_clock::now();
+    const double cpu_started = process_cpu_seconds();
+    run();
+    cpu = std::min(cpu, process_cpu_seconds() - cpu_started);
+    wall = std::min(wall, seconds_since(started));
+  }
+};
 
 double parse_time(const std::string& text, const char* option) {
   const auto value = parse_double(text);
@@ -175,15 +198,13 @@ int run_bench_pitch(const BenchPitchArguments& args) {
   if (args.mode == "auto" && mode == ProgressMode::paper && !isotropic) mode = ProgressMode::box;
   options.mode = mode;
 
-  double best = std::numeric_limits<double>::infinity();
+  BestTime exact_time;
   SlabResult result;
   FilterStats filter;
   for (int r = 0; r < args.repeat; ++r) {
     CountingSink sink;
     filter_stats() = {};
-    const auto started = std::chrono::steady_clock::now();
-    result = pitch_slab(mesh, *field, times, start, options, sink);
-    best = std::min(best, seconds_since(started));
+    exact_time.time([&] { result = pitch_slab(mesh, *field, times, start, options, sink); });
     filter = filter_stats();
     if (!result.completed) {
       std::cerr << "error: " << args.mesh << ": the front got stuck before t = " << args.until
@@ -195,36 +216,42 @@ int run_bench_pitch(const BenchPitchArguments& args) {
   const long tents = result.stats.tents;
   const double decisions = static_cast<double>(filter.decided_by_filter + filter.needed_exact);
 
-  double double_best = std::numeric_limits<double>::infinity();
+  BestTime double_time;
   DoubleRun plain;
   for (int r = 0; r < args.repeat && plain.error.empty(); ++r) {
-    const auto started = std::chrono::steady_clock::now();
-    try {
-      plain = pitch_with_double_decisions(mesh, *field, times, start, cones, options);
-    } catch (const std::exception& e) {
-      // Rounding can make a double decision contradict an exact one (an initial front
-      // that is causal only exactly, say): the benchmark says so and goes on.
-      plain = {false, 0, e.what()};
-    }
-    double_best = std::min(double_best, seconds_since(started));
+    double_time.time([&] {
+      try {
+        plain = pitch_with_double_decisions(mesh, *field, times, start, cones, options);
+      } catch (const std::exception& e) {
+        // Rounding can make a double decision contradict an exact one (an initial front
+        // that is causal only exactly, say): the benchmark says so and goes on.
+        plain = {false, 0, e.what()};
+      }
+    });
   }
 
-  std::optional<double> reference_best;
+  std::optional<BestTime> reference_time;
   DoubleReferenceResult reference;
   if (isotropic) {
-    reference_best = std::numeric_limits<double>::infinity();
+    reference_time.emplace();
     for (int r = 0; r < args.repeat; ++r) {
-      const auto started = std::chrono::steady_clock::now();
-      reference = pitch_double_reference(mesh, times, start, options.end_time, cones);
-      reference_best = std::min(*reference_best, seconds_since(started));
+      reference_time->time(
+          [&] { reference = pitch_double_reference(mesh, times, start, options.end_time, cones); });
     }
   }
+  const double best = exact_time.wall;
   // Per tent, since two pitchers need not pitch the same number of tents.
   const double exact_ns = tents > 0 ? best * 1e9 / static_cast<double>(tents) : 0.0;
   const auto ns_per_tent = [](double seconds, long count) {
     return count > 0 ? seconds * 1e9 / static_cast<double>(count) : 0.0;
   };
   const auto ratio = [exact_ns](double ns) { return ns > 0 && exact_ns > 0 ? exact_ns / ns : 0.0; };
+  // The same ratio in CPU time (per tent).
+  const auto cpu_ratio = [&](double cpu, long count) {
+    return cpu > 0 && count > 0 && tents > 0 && exact_time.cpu > 0
+               ? (exact_time.cpu / static_cast<double>(tents)) / (cpu / static_cast<double>(count))
+               : 0.0;
+  };
 
   nlohmann::ordered_json report;
   report["mesh"] = args.mesh;
@@ -240,6 +267,7 @@ int run_bench_pitch(const BenchPitchArguments& args) {
   report["tents"] = tents;
   report["simplices"] = result.stats.simplices;
   report["seconds"] = best;
+  report["cpu_seconds"] = exact_time.cpu;
   report["ns_per_tent"] = exact_ns;
   report["tents_per_second"] = best > 0 ? static_cast<double>(tents) / best : 0.0;
   report["decisions"] = filter.decided_by_filter + filter.needed_exact;
@@ -248,19 +276,24 @@ int run_bench_pitch(const BenchPitchArguments& args) {
       decisions > 0 ? static_cast<double>(filter.needed_exact) / decisions : 0.0;
   report["double_completed"] = plain.completed;
   report["double_tents"] = plain.tents;
-  report["double_seconds"] = double_best;
-  report["double_ns_per_tent"] = ns_per_tent(double_best, plain.tents);
-  report["exact_over_double"] = ratio(ns_per_tent(double_best, plain.tents));
+  report["double_seconds"] = double_time.wall;
+  report["double_cpu_seconds"] = double_time.cpu;
+  report["double_ns_per_tent"] = ns_per_tent(double_time.wall, plain.tents);
+  report["exact_over_double"] = ratio(ns_per_tent(double_time.wall, plain.tents));
+  report["exact_over_double_cpu"] = cpu_ratio(double_time.cpu, plain.tents);
   if (!plain.error.empty()) report["double_error"] = plain.error;
-  if (reference_best) {
+  if (reference_time) {
     report["reference_completed"] = reference.completed;
     report["reference_tents"] = reference.tents;
-    report["reference_seconds"] = *reference_best;
-    report["reference_ns_per_tent"] = ns_per_tent(*reference_best, reference.tents);
-    report["exact_over_reference"] = ratio(ns_per_tent(*reference_best, reference.tents));
+    report["reference_seconds"] = reference_time->wall;
+    report["reference_cpu_seconds"] = reference_time->cpu;
+    report["reference_ns_per_tent"] = ns_per_tent(reference_time->wall, reference.tents);
+    report["exact_over_reference"] = ratio(ns_per_tent(reference_time->wall, reference.tents));
+    report["exact_over_reference_cpu"] = cpu_ratio(reference_time->cpu, reference.tents);
   } else {
-    for (const char* key : {"reference_completed", "reference_tents", "reference_seconds",
-                            "reference_ns_per_tent", "exact_over_reference"}) {
+    for (const char* key :
+         {"reference_completed", "reference_tents", "reference_seconds", "reference_cpu_seconds",
+          "reference_ns_per_tent", "exact_over_reference", "exact_over_reference_cpu"}) {
       report[key] = nullptr;
     }
   }
@@ -277,19 +310,26 @@ int run_bench_pitch(const BenchPitchArguments& args) {
   };
   line("tents", std::to_string(tents));
   line("seconds", number(report["seconds"]) + " (best of " + std::to_string(args.repeat) + ")");
+  line("cpu_seconds", number(report["cpu_seconds"]) + " (process CPU)");
   line("ns_per_tent", number(report["ns_per_tent"]));
   line("decisions_per_tent", number(report["decisions_per_tent"]));
   line("exact_share", number(report["exact_share"]));
   line("double_tents", std::to_string(plain.tents) + " (the kernel's Pitcher, double decisions)");
   line("double_seconds", number(report["double_seconds"]));
   line("double_ns_per_tent", number(report["double_ns_per_tent"]));
-  line("exact_over_double", number(report["exact_over_double"]));
+  line("double_cpu_seconds", number(report["double_cpu_seconds"]));
+  line("exact_over_double", number(report["exact_over_double"]) +
+                                " (CPU time: " + number(report["exact_over_double_cpu"]) + ")");
   line("reference_tents", report["reference_tents"].is_null()
                               ? number(report["reference_tents"])
                               : std::to_string(reference.tents) + " (the plain-double reference)");
   line("reference_seconds", number(report["reference_seconds"]));
   line("reference_ns_per_tent", number(report["reference_ns_per_tent"]));
-  line("exact_over_reference", number(report["exact_over_reference"]));
+  line("reference_cpu_seconds", number(report["reference_cpu_seconds"]));
+  line("exact_over_reference", report["exact_over_reference"].is_null()
+                                   ? number(report["exact_over_reference"])
+                                   : number(report["exact_over_reference"]) + " (CPU time: " +
+                                         number(report["exact_over_reference_cpu"]) + ")");
   write_json(args.json, report);
   return kSuccess;
 }
@@ -308,13 +348,12 @@ int run_bench_certify(const BenchCertifyArguments& args) {
   const double read_seconds = seconds_since(started);
   verify::CertifyOptions options;  // `tents certify FILE`'s defaults: the file's cones
   options.weld = true;
-  double best = std::numeric_limits<double>::infinity();
+  BestTime certify_time;
   verify::Certificate certificate;
   for (int r = 0; r < args.repeat; ++r) {
-    started = std::chrono::steady_clock::now();
-    certificate = verify::certify(data, options);
-    best = std::min(best, seconds_since(started));
+    certify_time.time([&] { certificate = verify::certify(data, options); });
   }
+  const double best = certify_time.wall;
   nlohmann::ordered_json report;
   report["mesh"] = args.mesh;
   report["certified"] = certificate.certified;
@@ -323,6 +362,7 @@ int run_bench_certify(const BenchCertifyArguments& args) {
   report["repeat"] = args.repeat;
   report["read_seconds"] = read_seconds;
   report["seconds"] = best;
+  report["cpu_seconds"] = certify_time.cpu;
   report["simplices_per_second"] =
       best > 0 ? static_cast<double>(certificate.simplices) / best : 0.0;
   report["peak_bytes"] = peak_bytes();
@@ -339,6 +379,7 @@ int run_bench_certify(const BenchCertifyArguments& args) {
   line("simplices", std::to_string(certificate.simplices));
   line("read_seconds", number(read_seconds));
   line("seconds", number(best) + " (best of " + std::to_string(args.repeat) + ")");
+  line("cpu_seconds", number(certify_time.cpu) + " (process CPU)");
   line("simplices_per_second", number(report["simplices_per_second"].get<double>()));
   line("peak_bytes", std::to_string(peak_bytes()) + " (the process peak)");
   write_json(args.json, report);
@@ -370,7 +411,8 @@ void add_bench_command(CLI::App& app, int* exit_code) {
       ->capture_default_str();
   pitch->add_option("--json", p->json, "Write the numbers as JSON (- for stdout)");
   pitch->footer(
-      "Keys: tents, simplices, seconds (pitch_slab, exact; best of --repeat), ns_per_tent,\n"
+      "Keys: tents, simplices, seconds (pitch_slab, exact; best of --repeat; cpu_seconds:\n"
+      "the best CPU time of the process, what counts on a busy machine), ns_per_tent,\n"
       "tents_per_second, decisions (predicate decisions), decisions_per_tent, exact_share\n"
       "(the share of decisions that reached an exact stage);\n"
       "double_tents, double_seconds, double_ns_per_tent, exact_over_double: the kernel's own\n"
@@ -381,8 +423,9 @@ void add_bench_command(CLI::App& app, int* exit_code) {
       "~100-line plain-double reference pitcher (kernel/include/tents/pitch/\n"
       "double_reference_pitcher.hpp: lowest vertex first, binary heap, cone-plane apex in\n"
       "double, isotropic cones at the start, causality only), null on anisotropic cones.\n"
-      "Ratios are per tent (ns per tent, exact / the other). Neither double pitcher's tents\n"
-      "are confirmed: they are yardsticks, never output.\n"
+      "double_cpu_seconds and reference_cpu_seconds likewise. Ratios are per tent (ns per\n"
+      "tent, exact / the other; *_cpu: in CPU time). Neither double pitcher's tents are\n"
+      "confirmed: they are yardsticks, never output.\n"
       "Examples:\n"
       "  tents bench pitch meshes/data/strip-equilateral.sm --until 1 --slope 1\n"
       "  tents bench pitch lattice-129.sm --until 0.25 --slope 1 --repeat 5 --json bench.json\n"
@@ -400,8 +443,9 @@ void add_bench_command(CLI::App& app, int* exit_code) {
   certify->add_option("--json", c->json, "Write the numbers as JSON (- for stdout)");
   certify->footer(
       "Keys: certified, vertices, simplices, repeat, read_seconds (reading the file),\n"
-      "seconds (certify alone, best of --repeat), simplices_per_second, peak_bytes (the\n"
-      "PROCESS's peak resident memory, getrusage ru_maxrss: the mesh as read included).\n"
+      "seconds (certify alone, best of --repeat), cpu_seconds (its best process CPU time,\n"
+      "all threads), simplices_per_second, peak_bytes (the PROCESS's peak resident memory,\n"
+      "getrusage ru_maxrss: the mesh as read included).\n"
       "Exit 1 when the file does not certify.\n"
       "Examples:\n"
       "  tents bench certify slab.stm\n"

@@ -30,14 +30,15 @@ sys.exit(1 if bad else 0)
 PY
 }
 
-pitch_keys='all(k in j for k in ["tents", "simplices", "seconds", "ns_per_tent", "tents_per_second", "decisions", "decisions_per_tent", "exact_share", "double_tents", "double_seconds", "double_ns_per_tent", "exact_over_double", "reference_tents", "reference_seconds", "reference_ns_per_tent", "exact_over_reference", "mode", "heuristic"])'
+pitch_keys='all(k in j for k in ["tents", "simplices", "seconds", "ns_per_tent", "tents_per_second", "decisions", "decisions_per_tent", "exact_share", "double_tents", "double_seconds", "double_ns_per_tent", "exact_over_double", "reference_tents", "reference_seconds", "reference_ns_per_tent", "exact_over_reference", "cpu_seconds", "double_cpu_seconds", "reference_cpu_seconds", "exact_over_double_cpu", "exact_over_reference_cpu", "mode", "heuristic"])'
 
 # 2D, to a file, with the human table on stdout.
 if "$tents" bench pitch "$data/strip-equilateral.sm" --until 1 --slope 1 --repeat 2 \
   --json "$work/p2.json" >"$work/table.txt" 2>"$work/err.txt"; then pass; else fail "bench pitch 2D exit"; fi
 check_json "$work/p2.json" "$pitch_keys" 'j["tents"] > 0' 'j["double_tents"] > 0' \
   'j["reference_tents"] > 0' 'j["double_completed"] is True' 'j["reference_completed"] is True' \
-  'j["seconds"] > 0' 'j["double_seconds"] > 0' '0 <= j["exact_share"] <= 1' \
+  'j["seconds"] > 0' 'j["double_seconds"] > 0' 'j["cpu_seconds"] > 0' \
+  '0 <= j["exact_share"] <= 1' \
   'j["decisions_per_tent"] > 0' 'j["repeat"] == 2' 'j["mode"] == "paper"' \
   'j["heuristic"] == "lowest-node"'
 grep -q '^ns_per_tent ' "$work/table.txt" && pass || fail "no ns_per_tent line in the table"
@@ -65,7 +66,7 @@ else
   fail "bench certify exit"
 fi
 check_json "$work/c.json" \
-  'all(k in j for k in ["certified", "simplices", "seconds", "simplices_per_second", "peak_bytes", "read_seconds"])' \
+  'all(k in j for k in ["certified", "simplices", "seconds", "simplices_per_second", "peak_bytes", "read_seconds", "cpu_seconds"])' \
   'j["certified"] is True' 'j["simplices"] > 0' 'j["peak_bytes"] > 0' 'j["seconds"] > 0'
 
 # Bad input: exit 2, one error line naming the culprit (FILE:LINE for a bad file).
