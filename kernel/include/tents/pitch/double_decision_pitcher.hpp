@@ -3,7 +3,9 @@
 // (the face margin of causal_face.hpp evaluated in double, no filter, no exact stage): the
 // same heap, apex guesses, apex search and bookkeeping as make_pitcher, so that `tents bench
 // pitch` measures what exactness alone costs. For that benchmark only: nothing it decides is
-// confirmed, so its tents may lie an ulp outside their cones. The Pitcher's number policy
+// confirmed, so its tents may lie an ulp outside their cones. Only the face causality
+// decisions change: the 1D split's orientation and the progress rules (modes other than
+// paper) decide as they always do. The Pitcher's number policy
 // (ExactDecisions / DoubleDecisions) is a template parameter in pitcher.cpp; make_pitcher
 // always takes the exact one.
 
