@@ -76,7 +76,7 @@ void round_largest_ratios(const Work<Input>& work, const FaceTable& table,
       d.ratio = std::min(d.ratio, best);
       continue;
     }
-    const ConeFace<N, Input> face = cone_face<N>(work, table.interior[f].key);
+    const ConeFace<N, Input> face = cone_face<N>(work, table.key(f));
     if (best >= 0.0 && compare_ratio<N>(face, lipschitz, best) <= 0) {
       d.ratio = std::min(d.ratio, best);
       continue;
@@ -99,7 +99,7 @@ std::vector<FaceDecision> decide_faces(const Work<Input>& work, const FaceTable&
   for (std::size_t f = 0; f < table.interior.size(); ++f) {
     const SharedFace& face = table.interior[f];
     FaceDecision& decision = decisions[f];
-    const ConeFace<N, Input> cone_input = cone_face<N>(work, face.key);
+    const ConeFace<N, Input> cone_input = cone_face<N>(work, table.key(f));
     SimplexPoints<D, Input> points;
     for (int i = 0; i <= N; ++i) points[i] = cone_input.points[i];
     std::array<int, 2> side{};

@@ -69,7 +69,7 @@ template <int N, class Input>
 void decide(const Work<Input>& work, const CertifyOptions& options, Certificate& out) {
   std::vector<signed char> orientation;
   decide_volumes<N>(work, options, out, orientation);  // 1
-  const FaceTable table = build_face_table(work.simplices, N, options, out);
+  const FaceTable table = build_face_table(work.simplices, N, work.vertex_count(), options, out);
   check_coverage<N>(work, table, orientation, options, out);  // 6, cracks, winding
   out.nonconforming_faces += out.cracked_faces;
   const std::vector<FaceDecision> decisions = decide_faces<N>(work, table);  // 2 and 3
@@ -77,10 +77,11 @@ void decide(const Work<Input>& work, const CertifyOptions& options, Certificate&
     const FaceDecision& d = decisions[f];
     const SharedFace& face = table.interior[f];
     if (!d.conforming) {
+      const FaceKey key = table.key(f);
       ++out.nonconforming_faces;
       if (reported(out, "non-conforming") < options.max_reported) {
         out.violations.push_back({"non-conforming", face.simplex[0], face.simplex[1],
-                                  std::vector<long>(face.key.begin(), face.key.begin() + N + 1),
+                                  std::vector<long>(key.begin(), key.begin() + N + 1),
                                   "the opposite vertices are not strictly on opposite sides"});
       }
     }
@@ -98,8 +99,9 @@ void decide(const Work<Input>& work, const CertifyOptions& options, Certificate&
     const SharedFace& face = table.interior[f];
     if (decisions[f].causal || out.group_of[face.simplex[0]] != out.largest_group) continue;
     if (reported(out, "non-causal") >= options.max_reported) break;
+    const FaceKey key = table.key(f);
     out.violations.push_back({"non-causal", face.simplex[0], face.simplex[1],
-                              std::vector<long>(face.key.begin(), face.key.begin() + N + 1),
+                              std::vector<long>(key.begin(), key.begin() + N + 1),
                               std::isfinite(decisions[f].ratio)
                                   ? "slope ratio " + shortest(decisions[f].ratio)
                                   : "vertical (degenerate projection)"});
@@ -166,8 +168,8 @@ Certificate certify(const SpaceTimeMeshData& mesh, const CertifyOptions& options
   }
   // The coverage theorem assumes checks 1-3 (docs/certificate.md): coverage holds only with
   // them, so that the report never says "covered exactly once" of a mesh that fails them.
-  if (out.coverage_ok && (out.zero_volume > 0 || out.nonconforming_faces > 0 ||
-                          out.winding_faces > 0)) {
+  if (out.coverage_ok &&
+      (out.zero_volume > 0 || out.nonconforming_faces > 0 || out.winding_faces > 0)) {
     out.coverage_ok = false;
   }
   if (out.simplices == 0) {

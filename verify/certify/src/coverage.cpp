@@ -444,60 +444,66 @@ class CoverageCheck {
         return key != o.key ? key < o.key : simplex < o.simplex;
       }
     };
+    // Records grouped by the smallest vertex of their key (lowest_vertex_lists): vertex by
+    // vertex, in increasing order, the same sequence as one sort of all records.
+    const VertexLists lists =
+        lowest_vertex_lists(work_.simplices, N, work_.vertex_count(), 3, &orientation);
     std::vector<Record> records;
-    const long simplices = work_.simplex_count();
-    records.reserve(static_cast<std::size_t>(simplices) * D * (D + 1) / 2);
-    for (long s = 0; s < simplices; ++s) {
-      if (orientation[s] == 0) continue;
-      const int* ids = work_.simplices.data() + s * (D + 1);
-      for (int i = 0; i <= D; ++i) {
-        for (int j = i + 1; j <= D; ++j) {
-          // The permutation (rest in id order, i, j) of the simplex's local order.
-          std::array<int, D + 1> perm{};
-          int k = 0;
-          for (int l = 0; l <= D; ++l) {
-            if (l != i && l != j) perm[k++] = l;
+    std::vector<int> rays;
+    for (long v = 0; v < work_.vertex_count(); ++v) {
+      records.clear();
+      for (long at = lists.begin[v]; at < lists.begin[v + 1]; ++at) {
+        const long s = lists.simplex[at];
+        const int* ids = work_.simplices.data() + s * (D + 1);
+        for (int i = 0; i <= D; ++i) {
+          for (int j = i + 1; j <= D; ++j) {
+            // The permutation (rest in id order, i, j) of the simplex's local order.
+            std::array<int, D + 1> perm{};
+            int k = 0;
+            for (int l = 0; l <= D; ++l) {
+              if (l != i && l != j) perm[k++] = l;
+            }
+            for (int a = 1; a < k; ++a) {  // insertion sort by id: at most three entries
+              for (int b = a; b > 0 && ids[perm[b]] < ids[perm[b - 1]]; --b)
+                std::swap(perm[b], perm[b - 1]);
+            }
+            if (ids[perm[0]] != v) continue;  // this face's records are under another vertex
+            perm[k] = i;
+            perm[k + 1] = j;
+            int inversions = 0;
+            for (int a = 0; a <= D; ++a) {
+              for (int b = a + 1; b <= D; ++b) inversions += perm[a] > perm[b] ? 1 : 0;
+            }
+            const int sign = orientation[s] * (inversions % 2 == 0 ? 1 : -1);
+            Record r;
+            r.key = {-1, -1, -1, -1};
+            for (int l = 0; l < k; ++l) r.key[l] = ids[perm[l]];
+            r.simplex = static_cast<int>(s);
+            r.p = sign > 0 ? ids[i] : ids[j];
+            r.q = sign > 0 ? ids[j] : ids[i];
+            records.push_back(r);
           }
-          for (int a = 1; a < k; ++a) {  // insertion sort by id: at most three entries
-            for (int b = a; b > 0 && ids[perm[b]] < ids[perm[b - 1]]; --b)
-              std::swap(perm[b], perm[b - 1]);
-          }
-          perm[k] = i;
-          perm[k + 1] = j;
-          int inversions = 0;
-          for (int a = 0; a <= D; ++a) {
-            for (int b = a + 1; b <= D; ++b) inversions += perm[a] > perm[b] ? 1 : 0;
-          }
-          const int sign = orientation[s] * (inversions % 2 == 0 ? 1 : -1);
-          Record r;
-          r.key = {-1, -1, -1, -1};
-          for (int l = 0; l < k; ++l) r.key[l] = ids[perm[l]];
-          r.simplex = static_cast<int>(s);
-          r.p = sign > 0 ? ids[i] : ids[j];
-          r.q = sign > 0 ? ids[j] : ids[i];
-          records.push_back(r);
         }
       }
-    }
-    std::sort(records.begin(), records.end());
-    std::vector<int> rays;
-    for (std::size_t b = 0; b < records.size();) {
-      std::size_t e = b + 1;
-      while (e < records.size() && records[e].key == records[b].key) ++e;
-      // Interior iff every face E + ray lies in exactly two simplices of the group.
-      rays.clear();
-      for (std::size_t r = b; r < e; ++r) {
-        rays.push_back(records[r].p);
-        rays.push_back(records[r].q);
+      std::sort(records.begin(), records.end());
+      for (std::size_t b = 0; b < records.size();) {
+        std::size_t e = b + 1;
+        while (e < records.size() && records[e].key == records[b].key) ++e;
+        // Interior iff every face E + ray lies in exactly two simplices of the group.
+        rays.clear();
+        for (std::size_t r = b; r < e; ++r) {
+          rays.push_back(records[r].p);
+          rays.push_back(records[r].q);
+        }
+        std::sort(rays.begin(), rays.end());
+        bool interior = true;
+        for (std::size_t r = 0; r < rays.size() && interior; r += 2) {
+          interior = r + 1 < rays.size() && rays[r] == rays[r + 1] &&
+                     (r + 2 >= rays.size() || rays[r + 2] != rays[r]);
+        }
+        if (interior) wind(records, b, e);
+        b = e;
       }
-      std::sort(rays.begin(), rays.end());
-      bool interior = true;
-      for (std::size_t r = 0; r < rays.size() && interior; r += 2) {
-        interior = r + 1 < rays.size() && rays[r] == rays[r + 1] &&
-                   (r + 2 >= rays.size() || rays[r + 2] != rays[r]);
-      }
-      if (interior) wind(records, b, e);
-      b = e;
     }
   }
 

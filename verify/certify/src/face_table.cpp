@@ -1,9 +1,16 @@
 // The face table: every simplex lists its n + 2 faces (n + 1 vertex ids each) as sorted
 // tuples; sorting the (key, simplex, local index) records puts copies of a face next to each
 // other, and one scan counts them. No hash map, no per-face allocation.
+//
+// A face's key starts with its smallest vertex, so the faces are gathered vertex by vertex:
+// each simplex is listed under the two smallest of its vertices (the only ones that start
+// one of its faces), and the records of one vertex are sorted on their own. Visiting the
+// vertices in increasing order yields exactly the order of one global sort, with a few dozen
+// records in flight instead of (n + 2) per simplex.
 
 #include <algorithm>
 #include <cstdint>
+#include <numeric>
 
 #include "internal.hpp"
 
@@ -35,56 +42,113 @@ FaceRecord pack(const FaceKey& key, int simplex, int local) {
   return {word(key[0], key[1]), word(key[2], key[3]), simplex, local};
 }
 
+// The simplex's (vertex id, local index) pairs in increasing order; false when it names a
+// vertex twice (welding can do that): it has no n-faces, and its zero volume is already a
+// violation.
+bool sorted_corners(const int* ids, int width, std::array<std::pair<int, int>, 5>& sorted) {
+  for (int i = 0; i < width; ++i) sorted[i] = {ids[i], i};
+  for (int i = 1; i < width; ++i) {  // insertion sort: at most five entries
+    for (int j = i; j > 0 && sorted[j] < sorted[j - 1]; --j) std::swap(sorted[j], sorted[j - 1]);
+  }
+  for (int i = 1; i < width; ++i) {
+    if (sorted[i].first == sorted[i - 1].first) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
-FaceTable build_face_table(const std::vector<int>& simplices, int n, const CertifyOptions& options,
-                           Certificate& out) {
+VertexLists lowest_vertex_lists(const std::vector<int>& simplices, int n, long vertex_count,
+                                int depth, const std::vector<signed char>* orientation) {
   const int width = n + 2;
   const long count = static_cast<long>(simplices.size()) / width;
-  std::vector<FaceRecord> records;
-  records.reserve(simplices.size());
+  VertexLists lists;
+  lists.begin.assign(static_cast<std::size_t>(vertex_count) + 1, 0);
+  std::array<std::pair<int, int>, 5> sorted{};
+  const auto listed = [&](long s) {
+    return (!orientation || (*orientation)[s] != 0) &&
+           sorted_corners(simplices.data() + s * width, width, sorted);
+  };
   for (long s = 0; s < count; ++s) {
-    std::array<std::pair<int, int>, 5> sorted{};  // (vertex id, local index)
-    for (int i = 0; i < width; ++i) sorted[i] = {simplices[s * width + i], i};
-    for (int i = 1; i < width; ++i) {  // insertion sort: at most five entries
-      for (int j = i; j > 0 && sorted[j] < sorted[j - 1]; --j) std::swap(sorted[j], sorted[j - 1]);
-    }
-    bool repeated = false;
-    for (int i = 1; i < width; ++i) repeated = repeated || sorted[i].first == sorted[i - 1].first;
-    // A simplex naming a vertex twice (welding can do that) has no n-faces; its zero
-    // volume is already a violation.
-    if (repeated) continue;
-    for (int skip = 0; skip < width; ++skip) {
-      FaceKey key{-1, -1, -1, -1};
-      for (int i = 0, j = 0; i < width; ++i) {
-        if (i != skip) key[j++] = sorted[i].first;
-      }
-      records.push_back(pack(key, static_cast<int>(s), sorted[skip].second));
-    }
+    if (!listed(s)) continue;
+    for (int i = 0; i < depth; ++i) ++lists.begin[static_cast<std::size_t>(sorted[i].first) + 1];
   }
-  std::sort(records.begin(), records.end());
+  std::partial_sum(lists.begin.begin(), lists.begin.end(), lists.begin.begin());
+  lists.simplex.resize(static_cast<std::size_t>(lists.begin.back()));
+  std::vector<long> fill(lists.begin.begin(), lists.begin.end() - 1);
+  for (long s = 0; s < count; ++s) {
+    if (!listed(s)) continue;
+    for (int i = 0; i < depth; ++i) lists.simplex[fill[sorted[i].first]++] = static_cast<int>(s);
+  }
+  return lists;
+}
+
+FaceKey FaceTable::key(std::size_t f) const {
+  const int width = n + 2;
+  const int* ids = simplices->data() + static_cast<std::size_t>(interior[f].simplex[0]) * width;
+  FaceKey key{-1, -1, -1, -1};
+  for (int i = 0, j = 0; i < width; ++i) {
+    if (i != interior[f].local[0]) key[j++] = ids[i];
+  }
+  for (int i = 1; i <= n; ++i) {  // insertion sort: at most four entries
+    for (int j = i; j > 0 && key[j] < key[j - 1]; --j) std::swap(key[j], key[j - 1]);
+  }
+  return key;
+}
+
+FaceTable build_face_table(const std::vector<int>& simplices, int n, long vertex_count,
+                           const CertifyOptions& options, Certificate& out) {
+  const int width = n + 2;
+  const long count = static_cast<long>(simplices.size()) / width;
+  // Each simplex under its smallest vertex (the faces that keep it) and its second smallest
+  // (the face without the smallest).
+  const VertexLists lists = lowest_vertex_lists(simplices, n, vertex_count, 2, nullptr);
+  std::array<std::pair<int, int>, 5> sorted{};
 
   FaceTable table;
-  for (std::size_t begin = 0; begin < records.size();) {
-    std::size_t end = begin + 1;
-    while (end < records.size() && records[end].same_face(records[begin])) ++end;
-    const FaceRecord& a = records[begin];
-    if (end - begin == 1) {
-      ++table.boundary;
-      table.boundary_faces.push_back({a.key(), a.simplex, a.local});
-    } else if (end - begin == 2) {
-      const FaceRecord& b = records[begin + 1];
-      table.interior.push_back({a.key(), {a.simplex, b.simplex}, {a.local, b.local}});
-    } else {
-      ++out.nonconforming_faces;
-      if (out.nonconforming_faces <= options.max_reported) {
-        const FaceKey key = a.key();
-        out.violations.push_back({"non-conforming", a.simplex, records[begin + 1].simplex,
-                                  std::vector<long>(key.begin(), key.begin() + n + 1),
-                                  "face in " + std::to_string(end - begin) + " simplices"});
+  table.simplices = &simplices;
+  table.n = n;
+  table.interior.reserve(static_cast<std::size_t>(count) * width / 2);
+  std::vector<FaceRecord> records;
+  for (long v = 0; v < vertex_count; ++v) {
+    records.clear();
+    for (long i = lists.begin[v]; i < lists.begin[v + 1]; ++i) {
+      const int s = lists.simplex[i];
+      sorted_corners(simplices.data() + static_cast<long>(s) * width, width, sorted);
+      // The face without sorted[skip] starts with v iff its smallest remaining vertex is v.
+      for (int skip = 0; skip < width; ++skip) {
+        if (sorted[skip == 0 ? 1 : 0].first != v) continue;
+        FaceKey key{-1, -1, -1, -1};
+        for (int k = 0, j = 0; k < width; ++k) {
+          if (k != skip) key[j++] = sorted[k].first;
+        }
+        records.push_back(pack(key, s, sorted[skip].second));
       }
     }
-    begin = end;
+    std::sort(records.begin(), records.end());
+    for (std::size_t b = 0; b < records.size();) {
+      std::size_t e = b + 1;
+      while (e < records.size() && records[e].same_face(records[b])) ++e;
+      const FaceRecord& a = records[b];
+      if (e - b == 1) {
+        ++table.boundary;
+        table.boundary_faces.push_back({a.key(), a.simplex, a.local});
+      } else if (e - b == 2) {
+        const FaceRecord& c = records[b + 1];
+        table.interior.push_back(
+            {{a.simplex, c.simplex},
+             {static_cast<unsigned char>(a.local), static_cast<unsigned char>(c.local)}});
+      } else {
+        ++out.nonconforming_faces;
+        if (out.nonconforming_faces <= options.max_reported) {
+          const FaceKey key = a.key();
+          out.violations.push_back({"non-conforming", a.simplex, records[b + 1].simplex,
+                                    std::vector<long>(key.begin(), key.begin() + n + 1),
+                                    "face in " + std::to_string(e - b) + " simplices"});
+        }
+      }
+      b = e;
+    }
   }
   out.boundary_faces = table.boundary;
   out.interior_faces = static_cast<long>(table.interior.size());

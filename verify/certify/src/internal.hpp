@@ -34,13 +34,27 @@ struct Work {
   }
 };
 
-// A face (N + 1 vertex ids, sorted ascending; unused entries -1) shared by exactly two
-// simplices; local[i] is the index in simplex[i] of the vertex opposite the face.
+// A face (N + 1 vertex ids, sorted ascending; unused entries -1).
 using FaceKey = std::array<int, 4>;
+
+// Simplices listed under some of their vertices (CSR: the list of v is
+// simplex[begin[v] .. begin[v + 1]), in increasing simplex order).
+struct VertexLists {
+  std::vector<long> begin;
+  std::vector<int> simplex;
+};
+// Every simplex with n + 2 distinct vertices (and, when `orientation` is given, a non-zero
+// one) under its `depth` smallest vertex ids: the vertices that can start the sorted key of
+// one of its faces of n + 2 - depth vertices.
+VertexLists lowest_vertex_lists(const std::vector<int>& simplices, int n, long vertex_count,
+                                int depth, const std::vector<signed char>* orientation);
+
+// A face shared by exactly two simplices; local[i] is the index in simplex[i] of the vertex
+// opposite the face. The key is not stored (it is the simplex's other vertices, sorted):
+// 12 bytes per face keep the table within the certifier's memory budget.
 struct SharedFace {
-  FaceKey key;
   std::array<int, 2> simplex;
-  std::array<int, 2> local;
+  std::array<unsigned char, 2> local;
 };
 
 // A face in one simplex only: on the slab's boundary, or a crack (coverage.cpp decides).
@@ -51,9 +65,12 @@ struct BoundaryFace {
 };
 
 struct FaceTable {
-  std::vector<SharedFace> interior;  // faces in exactly two simplices
+  std::vector<SharedFace> interior;  // faces in exactly two simplices, in key order
   std::vector<BoundaryFace> boundary_faces;
-  long boundary = 0;  // faces in one simplex
+  long boundary = 0;                            // faces in one simplex
+  const std::vector<int>* simplices = nullptr;  // the mesh the faces index
+  int n = 0;
+  FaceKey key(std::size_t f) const;  // interior face f's sorted vertex ids
 };
 
 // What is decided about one interior face.
@@ -103,10 +120,11 @@ void check_coverage(const Work<Input>& work, const FaceTable& table,
                     const std::vector<signed char>& orientation, const CertifyOptions& options,
                     Certificate& out);
 
-// Faces as sorted vertex-id tuples: sort and scan. Faces in more than two simplices are
-// non-conforming violations here; simplices listing a vertex twice (welded) are skipped.
-FaceTable build_face_table(const std::vector<int>& simplices, int n, const CertifyOptions& options,
-                           Certificate& out);
+// Faces as sorted vertex-id tuples, gathered around their smallest vertex: sort and scan.
+// Faces in more than two simplices are non-conforming violations here; simplices listing a
+// vertex twice (welded) are skipped. The table keeps a pointer to `simplices`.
+FaceTable build_face_table(const std::vector<int>& simplices, int n, long vertex_count,
+                           const CertifyOptions& options, Certificate& out);
 
 // Conformity and causality of every interior face.
 template <int N, class Input>

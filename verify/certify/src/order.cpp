@@ -97,7 +97,7 @@ void order_groups(const std::vector<long>& root, const FaceTable& table,
       const SharedFace& face = table.interior[e.face];
       const int below = decisions[e.face].below;
       std::vector<long> vertices;
-      for (const int v : face.key) {
+      for (const int v : table.key(e.face)) {
         if (v >= 0) vertices.push_back(v);
       }
       out.violations.push_back({"cycle", face.simplex[below], face.simplex[1 - below], vertices,
