@@ -104,6 +104,7 @@ std::vector<ExactCone> resolve_cones(const SpaceTimeMeshData& mesh, const Certif
   const std::size_t vertices = mesh.vertex_count();
   const int n = mesh.space_dimension;
   std::vector<ExactCone> cones;
+  bool uniform_from_file = false;  // one cone standing for every vertex's equal one
   if (!options.cones.empty()) {
     if (options.cones.size() != 1 && options.cones.size() != vertices) {
       throw InputError(mesh.file, 0,
@@ -117,8 +118,18 @@ std::vector<ExactCone> resolve_cones(const SpaceTimeMeshData& mesh, const Certif
         (mesh.metrics && mesh.metrics->size() != packed * vertices)) {
       throw InputError(mesh.file, 0, "the per-vertex slopes or metrics do not match the vertices");
     }
-    cones.resize(vertices);
-    for (std::size_t v = 0; v < vertices; ++v) {
+    // The same cone at every vertex (a constant slope written per vertex) is kept once:
+    // 8 exact numbers per vertex would cost more than the whole face table. The decisions
+    // read work.cone(v), the same cone either way.
+    bool uniform = vertices > 0;
+    for (std::size_t v = 1; v < vertices && uniform; ++v) {
+      uniform = (*mesh.slopes)[v] == (*mesh.slopes)[0];
+      for (std::size_t i = 0; i < packed && uniform && mesh.metrics; ++i)
+        uniform = (*mesh.metrics)[v * packed + i] == (*mesh.metrics)[i];
+    }
+    uniform_from_file = uniform && vertices > 1;
+    cones.resize(uniform ? 1 : vertices);
+    for (std::size_t v = 0; v < cones.size(); ++v) {
       cones[v].slope = (*mesh.slopes)[v];
       if (mesh.metrics) {
         cones[v].isotropic = false;
@@ -132,7 +143,8 @@ std::vector<ExactCone> resolve_cones(const SpaceTimeMeshData& mesh, const Certif
                      "per-vertex slopes");
   }
   for (std::size_t v = 0; v < cones.size(); ++v) {
-    const bool per_vertex = cones.size() == vertices && vertices > 1;
+    // A uniform cone that fails fails first at vertex 0, as the per-vertex check would.
+    const bool per_vertex = (cones.size() == vertices && vertices > 1) || uniform_from_file;
     const long line = per_vertex && v < mesh.vertex_lines.size() ? mesh.vertex_lines[v] : 0;
     if (cones[v].slope.sign() <= 0 || cones[v].speed.sign() <= 0) {
       throw InputError(mesh.file, line,
