@@ -8,6 +8,7 @@ packages=(
   libboost-dev libgmp-dev
   libgtest-dev libgmock-dev librapidcheck-dev libbenchmark-dev
   libopenmesh-dev libcli11-dev nlohmann-json3-dev
+  libtbb-dev  # oneTBB: tents certify on every core (serial without it)
   libcgal-dev  # test-only: meshes_cgal_tests checks the A15 template (never linked into tents)
   clang libclang-rt-14-dev
   coq

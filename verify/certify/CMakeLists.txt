@@ -16,6 +16,16 @@ add_library(tents_certify STATIC
 )
 target_include_directories(tents_certify PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(tents_certify PUBLIC tents_number tents_predicates tents_mesh_data)
+# oneTBB (Debian libtbb-dev) spreads the per-face and per-vertex decisions over the cores;
+# without it the same loops run serially, with the same verdict and report.
+find_package(TBB CONFIG QUIET)
+if(TBB_FOUND)
+  target_link_libraries(tents_certify PRIVATE TBB::tbb)
+  target_compile_definitions(tents_certify PRIVATE TENTS_CERTIFY_TBB)
+  message(STATUS "certify: parallel with oneTBB ${TBB_VERSION}")
+else()
+  message(STATUS "certify: oneTBB not found, serial")
+endif()
 
 if(TENTS_BUILD_TESTS)
   add_executable(certify_tests

@@ -18,6 +18,7 @@
 #include "cone_test.hpp"
 #include "instantiate.hpp"
 #include "internal.hpp"
+#include "parallel.hpp"
 #include "tents/predicates/orientation.hpp"
 
 namespace tents::verify::detail {
@@ -48,6 +49,43 @@ bool has_vertical_edge(const ConeFace<N, Input>& face) {
   return false;
 }
 
+// One face's decision and its ratio bounds (lo = hi = infinity for a vertical face).
+template <int N, class Input>
+FaceDecision decide_face(const Work<Input>& work, const FaceTable& table, const Lipschitz* l,
+                         std::size_t f, RatioBounds& bounds) {
+  constexpr int D = N + 1;
+  constexpr double infinity = std::numeric_limits<double>::infinity();
+  const SharedFace& face = table.interior[f];
+  FaceDecision decision;
+  const ConeFace<N, Input> cone_input = cone_face<N>(work, table.key(f));
+  SimplexPoints<D, Input> points;
+  for (int i = 0; i <= N; ++i) points[i] = cone_input.points[i];
+  std::array<int, 2> side{};
+  for (int k = 0; k < 2; ++k) {
+    const int opposite =
+        work.simplices[static_cast<std::size_t>(face.simplex[k]) * (N + 2) + face.local[k]];
+    for (int j = 0; j < D; ++j) points[D][j] = work.coordinate(opposite, j);
+    side[k] = orientation_sign<D>(points);
+  }
+  decision.conforming = side[0] * side[1] < 0;
+  bounds = {infinity, infinity};
+  if (has_vertical_edge<N>(cone_input)) return decision;  // not causal (no direction needed)
+  const ConeTest test = test_face<N>(cone_input, l);
+  decision.causal = test.causal;
+  if (test.vertical) return decision;
+  bounds = test.ratio;
+  if (decision.causal && decision.conforming) {
+    // side(f_0 + e_t) is the sign of n_t (cone_test.hpp): side 0 is above, or side 1.
+    decision.below = side[0] == test.up ? 1 : 0;
+  }
+  return decision;
+}
+
+// The estimate a face keeps unless it is compared for the largest ratio.
+double estimate(const RatioBounds& b) {
+  return std::isfinite(b.lo) ? b.lo + (b.hi - b.lo) / 2 : b.lo;
+}
+
 // The report's largest ratio, rounded correctly, without an exact square root on every face.
 // Every face has rigorous bounds lo <= ratio <= hi from its filter (or rational) stage. A
 // face whose hi is below the largest lo cannot hold the maximum, so it keeps its estimate.
@@ -57,77 +95,82 @@ bool has_vertical_edge(const ConeFace<N, Input>& face) {
 template <int N, class Input>
 void round_largest_ratios(const Work<Input>& work, const FaceTable& table,
                           const Lipschitz* lipschitz, const std::vector<RatioBounds>& bounds,
-                          std::vector<FaceDecision>& decisions) {
+                          FaceDecisions& decisions) {
   double threshold = -1.0;
-  for (std::size_t f = 0; f < decisions.size(); ++f) {
-    if (std::isfinite(decisions[f].ratio)) threshold = std::max(threshold, bounds[f].lo);
+  for (const RatioBounds& b : bounds) {
+    if (std::isfinite(b.lo)) threshold = std::max(threshold, b.lo);
   }
   std::vector<std::size_t> candidates;
-  for (std::size_t f = 0; f < decisions.size(); ++f) {
-    if (std::isfinite(decisions[f].ratio) && bounds[f].hi >= threshold) candidates.push_back(f);
+  for (std::size_t f = 0; f < bounds.size(); ++f) {
+    if (std::isfinite(bounds[f].lo) && bounds[f].hi >= threshold) candidates.push_back(f);
   }
   std::sort(candidates.begin(), candidates.end(),
             [&](std::size_t a, std::size_t b) { return bounds[a].hi > bounds[b].hi; });
   double best = -1.0;  // none yet
   for (const std::size_t f : candidates) {
     if (best >= bounds[f].hi) break;
-    FaceDecision& d = decisions[f];
-    if (best >= 1.0 && d.causal) {  // a causal face's ratio is at most 1
-      d.ratio = std::min(d.ratio, best);
+    double ratio = estimate(bounds[f]);
+    if (best >= 1.0 && decisions.face[f].causal) {  // a causal face's ratio is at most 1
+      decisions.refined.emplace_back(f, std::min(ratio, best));
       continue;
     }
     const ConeFace<N, Input> face = cone_face<N>(work, table.key(f));
     if (best >= 0.0 && compare_ratio<N>(face, lipschitz, best) <= 0) {
-      d.ratio = std::min(d.ratio, best);
+      decisions.refined.emplace_back(f, std::min(ratio, best));
       continue;
     }
-    d.ratio = rounded_ratio<N>(face, lipschitz, bounds[f]);
-    best = std::max(best, d.ratio);
+    ratio = rounded_ratio<N>(face, lipschitz, bounds[f]);
+    decisions.refined.emplace_back(f, ratio);
+    best = std::max(best, ratio);
   }
+  std::sort(decisions.refined.begin(), decisions.refined.end());
+  // Faces not compared have hi < threshold <= best: the largest is among the compared ones.
+  decisions.largest_ratio = 0.0;
+  for (const auto& [f, ratio] : decisions.refined)
+    decisions.largest_ratio = std::max(decisions.largest_ratio, ratio);
+}
+
+std::optional<Lipschitz> lipschitz_of(const std::optional<Rational>& constant) {
+  return constant ? std::optional<Lipschitz>(Lipschitz(*constant)) : std::nullopt;
 }
 
 }  // namespace
 
 template <int N, class Input>
-std::vector<FaceDecision> decide_faces(const Work<Input>& work, const FaceTable& table) {
-  constexpr int D = N + 1;
-  const std::optional<Lipschitz> lipschitz =
-      work.lipschitz ? std::optional<Lipschitz>(Lipschitz(*work.lipschitz)) : std::nullopt;
+FaceDecisions decide_faces(const Work<Input>& work, const FaceTable& table) {
+  const std::optional<Lipschitz> lipschitz = lipschitz_of(work.lipschitz);
   const Lipschitz* l = lipschitz ? &*lipschitz : nullptr;
-  std::vector<FaceDecision> decisions(table.interior.size());
+  FaceDecisions decisions;
+  decisions.face.resize(table.interior.size());
   std::vector<RatioBounds> bounds(table.interior.size());
-  for (std::size_t f = 0; f < table.interior.size(); ++f) {
-    const SharedFace& face = table.interior[f];
-    FaceDecision& decision = decisions[f];
-    const ConeFace<N, Input> cone_input = cone_face<N>(work, table.key(f));
-    SimplexPoints<D, Input> points;
-    for (int i = 0; i <= N; ++i) points[i] = cone_input.points[i];
-    std::array<int, 2> side{};
-    for (int k = 0; k < 2; ++k) {
-      const int opposite =
-          work.simplices[static_cast<std::size_t>(face.simplex[k]) * (N + 2) + face.local[k]];
-      for (int j = 0; j < D; ++j) points[D][j] = work.coordinate(opposite, j);
-      side[k] = orientation_sign<D>(points);
-    }
-    decision.conforming = side[0] * side[1] < 0;
-    decision.ratio = std::numeric_limits<double>::infinity();
-    if (has_vertical_edge<N>(cone_input)) continue;  // not causal (and no direction is needed)
-    const ConeTest test = test_face<N>(cone_input, l);
-    decision.causal = test.causal;
-    if (test.vertical) continue;
-    bounds[f] = test.ratio;
-    decision.ratio = test.ratio.lo + (test.ratio.hi - test.ratio.lo) / 2;  // refined below
-    if (decision.causal && decision.conforming) {
-      // side(f_0 + e_t) is the sign of n_t (cone_test.hpp): side 0 is above, or side 1.
-      decision.below = side[0] == test.up ? 1 : 0;
-    }
-  }
+  parallel_chunks(table.interior.size(), [&](std::size_t begin, std::size_t end) {
+    for (std::size_t f = begin; f < end; ++f)
+      decisions.face[f] = decide_face<N>(work, table, l, f, bounds[f]);
+  });
   round_largest_ratios<N>(work, table, l, bounds, decisions);
   return decisions;
 }
 
-#define TENTS_INSTANTIATE(N, T) \
-  template std::vector<FaceDecision> decide_faces<N, T>(const Work<T>&, const FaceTable&);
+template <int N, class Input>
+double face_ratio(const Work<Input>& work, const FaceTable& table, const FaceDecisions& decisions,
+                  std::size_t f) {
+  const auto it = std::lower_bound(
+      decisions.refined.begin(), decisions.refined.end(), f,
+      [](const std::pair<std::size_t, double>& r, std::size_t g) { return r.first < g; });
+  if (it != decisions.refined.end() && it->first == f) return it->second;
+  // Decided again for a message: not counted again in the report's statistics.
+  const FilterStats counted = filter_stats();
+  const std::optional<Lipschitz> lipschitz = lipschitz_of(work.lipschitz);
+  RatioBounds bounds;
+  decide_face<N>(work, table, lipschitz ? &*lipschitz : nullptr, f, bounds);
+  filter_stats() = counted;
+  return estimate(bounds);
+}
+
+#define TENTS_INSTANTIATE(N, T)                                                            \
+  template FaceDecisions decide_faces<N, T>(const Work<T>&, const FaceTable&);             \
+  template double face_ratio<N, T>(const Work<T>&, const FaceTable&, const FaceDecisions&, \
+                                   std::size_t);
 TENTS_FOR_EACH_DIMENSION_AND_INPUT(TENTS_INSTANTIATE)
 #undef TENTS_INSTANTIATE
 

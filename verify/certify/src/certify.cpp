@@ -7,6 +7,7 @@
 #include <charconv>
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "internal.hpp"
 #include "tents/number/error.hpp"
@@ -72,7 +73,8 @@ void decide(const Work<Input>& work, const CertifyOptions& options, Certificate&
   const FaceTable table = build_face_table(work.simplices, N, work.vertex_count(), options, out);
   check_coverage<N>(work, table, orientation, options, out);  // 6, cracks, winding
   out.nonconforming_faces += out.cracked_faces;
-  const std::vector<FaceDecision> decisions = decide_faces<N>(work, table);  // 2 and 3
+  const FaceDecisions decided = decide_faces<N>(work, table);  // 2 and 3
+  const std::vector<FaceDecision>& decisions = decided.face;
   for (std::size_t f = 0; f < decisions.size(); ++f) {
     const FaceDecision& d = decisions[f];
     const SharedFace& face = table.interior[f];
@@ -86,12 +88,11 @@ void decide(const Work<Input>& work, const CertifyOptions& options, Certificate&
       }
     }
     ++(d.causal ? out.causal_faces : out.noncausal_faces);
-    // Tent poles are vertical (ratio infinite): the figure is about faces that miss the cone.
-    if (std::isfinite(d.ratio))
-      out.largest_slope_ratio = std::max(out.largest_slope_ratio, d.ratio);
   }
-  const std::vector<long> root = group_simplices(work.simplex_count(), table, decisions, out);  // 4
-  order_groups(root, table, decisions, options, out);                                           // 5
+  // Tent poles are vertical (ratio infinite): the figure is about faces that miss the cone.
+  out.largest_slope_ratio = std::max(out.largest_slope_ratio, decided.largest_ratio);
+  std::vector<long> root = group_simplices(work.simplex_count(), table, decisions, out);  // 4
+  order_groups(std::move(root), table, decisions, options, out);                          // 5
   // The non-causal faces that built the largest group: what to fix when k is too large.
   // (Otherwise they are the normal tent poles and are not listed.)
   const bool too_large = options.max_group && out.k > *options.max_group;
@@ -100,11 +101,11 @@ void decide(const Work<Input>& work, const CertifyOptions& options, Certificate&
     if (decisions[f].causal || out.group_of[face.simplex[0]] != out.largest_group) continue;
     if (reported(out, "non-causal") >= options.max_reported) break;
     const FaceKey key = table.key(f);
+    const double ratio = face_ratio<N>(work, table, decided, f);
     out.violations.push_back({"non-causal", face.simplex[0], face.simplex[1],
                               std::vector<long>(key.begin(), key.begin() + N + 1),
-                              std::isfinite(decisions[f].ratio)
-                                  ? "slope ratio " + shortest(decisions[f].ratio)
-                                  : "vertical (degenerate projection)"});
+                              std::isfinite(ratio) ? "slope ratio " + shortest(ratio)
+                                                   : "vertical (degenerate projection)"});
   }
 }
 

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "tents/number/rational.hpp"
@@ -73,20 +74,27 @@ struct FaceTable {
   FaceKey key(std::size_t f) const;  // interior face f's sorted vertex ids
 };
 
-// What is decided about one interior face.
+// What is decided about one interior face (3 bytes: one per face is kept).
 struct FaceDecision {
   bool conforming = false;  // the opposite vertices lie strictly on opposite sides
   bool causal = false;
-  int below = -1;  // 0 or 1: the side whose simplex lies below the face
-  // Face slope / cone bound, the largest over the face's vertices (cone_test.hpp); rounded
-  // correctly wherever it can be the largest of the mesh, within its bounds elsewhere.
-  double ratio = 0.0;
+  signed char below = -1;  // 0 or 1: the side whose simplex lies below the face
+};
+
+// Every interior face's decision, and the face slope / cone bound ratios (the largest over
+// a face's vertices, cone_test.hpp) that the report needs: the largest over the non-vertical
+// faces, rounded correctly, and those of the faces compared for it (others are recomputed
+// on demand by face_ratio).
+struct FaceDecisions {
+  std::vector<FaceDecision> face;
+  double largest_ratio = 0.0;                           // 0 when every face is vertical
+  std::vector<std::pair<std::size_t, double>> refined;  // by face index
 };
 
 // An edge of the group graph: from the group below a causal face to the group above it.
 struct GroupEdge {
-  long from = 0;
-  long to = 0;
+  int from = 0;  // group ids fit: they are simplex ids
+  int to = 0;
   long face = 0;  // index in FaceTable::interior, a witness for messages
 };
 
@@ -128,14 +136,18 @@ FaceTable build_face_table(const std::vector<int>& simplices, int n, long vertex
 
 // Conformity and causality of every interior face.
 template <int N, class Input>
-std::vector<FaceDecision> decide_faces(const Work<Input>& work, const FaceTable& table);
+FaceDecisions decide_faces(const Work<Input>& work, const FaceTable& table);
+// Face f's ratio as decide_faces rounded it (infinite for a vertical face).
+template <int N, class Input>
+double face_ratio(const Work<Input>& work, const FaceTable& table, const FaceDecisions& decisions,
+                  std::size_t f);
 
 // Union-find over non-causal faces: root per simplex and the group count / largest size.
 std::vector<long> group_simplices(long simplex_count, const FaceTable& table,
                                   const std::vector<FaceDecision>& decisions, Certificate& out);
 
 // The group graph, Kahn's algorithm, levels, renumbering in solve order, cycle report.
-void order_groups(const std::vector<long>& root, const FaceTable& table,
+void order_groups(std::vector<long> root, const FaceTable& table,
                   const std::vector<FaceDecision>& decisions, const CertifyOptions& options,
                   Certificate& out);
 

@@ -12,30 +12,44 @@
 
 namespace tents::verify::detail {
 
-void order_groups(const std::vector<long>& root, const FaceTable& table,
+void order_groups(std::vector<long> root, const FaceTable& table,
                   const std::vector<FaceDecision>& decisions, const CertifyOptions& options,
                   Certificate& out) {
   const long simplices = static_cast<long>(root.size());
   // Dense group ids in order of their smallest simplex.
-  std::vector<long> dense(root.size(), -1), group(root.size()), smallest, size;
-  for (long s = 0; s < simplices; ++s) {
-    if (dense[root[s]] < 0) {
-      dense[root[s]] = static_cast<long>(smallest.size());
-      smallest.push_back(s);
-      size.push_back(0);
+  // (ints: there are at most as many groups as simplices, whose ids are ints.)
+  std::vector<int> group(root.size());
+  std::vector<long> smallest, size;
+  {
+    std::vector<int> dense(root.size(), -1);
+    for (long s = 0; s < simplices; ++s) {
+      if (dense[root[s]] < 0) {
+        dense[root[s]] = static_cast<int>(smallest.size());
+        smallest.push_back(s);
+        size.push_back(0);
+      }
+      group[s] = dense[root[s]];
+      ++size[group[s]];
     }
-    group[s] = dense[root[s]];
-    ++size[group[s]];
   }
+  root = std::vector<long>();  // freed before the edges, the largest array here
   const long groups = static_cast<long>(smallest.size());
 
-  std::vector<GroupEdge> edges;
-  for (std::size_t f = 0; f < decisions.size(); ++f) {
+  // Counted first, so that the edges take their exact size (the largest array here).
+  const auto crossing = [&](std::size_t f, int& from, int& to) {
     const FaceDecision& d = decisions[f];
-    if (!d.causal || d.below < 0) continue;
-    const long from = group[table.interior[f].simplex[d.below]];
-    const long to = group[table.interior[f].simplex[1 - d.below]];
-    if (from != to) edges.push_back({from, to, static_cast<long>(f)});
+    if (!d.causal || d.below < 0) return false;
+    from = group[table.interior[f].simplex[d.below]];
+    to = group[table.interior[f].simplex[1 - d.below]];
+    return from != to;
+  };
+  std::size_t count = 0;
+  int from = 0, to = 0;
+  for (std::size_t f = 0; f < decisions.size(); ++f) count += crossing(f, from, to) ? 1 : 0;
+  std::vector<GroupEdge> edges;
+  edges.reserve(count);
+  for (std::size_t f = 0; f < decisions.size(); ++f) {
+    if (crossing(f, from, to)) edges.push_back({from, to, static_cast<long>(f)});
   }
   std::sort(edges.begin(), edges.end(), [](const GroupEdge& a, const GroupEdge& b) {
     return a.from != b.from ? a.from < b.from : a.to != b.to ? a.to < b.to : a.face < b.face;
@@ -116,8 +130,8 @@ void order_groups(const std::vector<long>& root, const FaceTable& table,
   std::sort(rank.begin(), rank.end(), [&](long a, long b) { return key(a) < key(b); });
   std::vector<long> renamed(groups);
   for (long i = 0; i < groups; ++i) renamed[rank[i]] = i;
-  out.group_of.resize(root.size());
-  out.level_of.resize(root.size());
+  out.group_of.resize(group.size());
+  out.level_of.resize(group.size());
   for (long s = 0; s < simplices; ++s) {
     out.group_of[s] = renamed[group[s]];
     out.level_of[s] = done[group[s]] ? level[group[s]] : -1;

@@ -1,0 +1,44 @@
+#pragma once
+// Independent per-item decisions on every core oneTBB offers (built with TBB), or in one
+// loop. Each item's decision depends on that item alone and its result goes to its own
+// slot, so the outcome is the same as the serial loop's whatever the schedule.
+
+#include <atomic>
+#include <cstddef>
+
+#include "tents/number/sign.hpp"
+
+#ifdef TENTS_CERTIFY_TBB
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#endif
+
+namespace tents::verify::detail {
+
+// body(begin, end) over chunks of [0, count). The filter statistics (thread-local) that the
+// chunks add on any thread are moved to the calling thread's, so that the report counts
+// the same decisions as a serial run.
+template <class Body>
+void parallel_chunks(std::size_t count, const Body& body) {
+#ifdef TENTS_CERTIFY_TBB
+  std::atomic<unsigned long long> filter{0}, exact{0}, rational{0};
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 1024),
+                    [&](const tbb::blocked_range<std::size_t>& range) {
+                      const FilterStats before = filter_stats();
+                      body(range.begin(), range.end());
+                      FilterStats& after = filter_stats();
+                      filter += after.decided_by_filter - before.decided_by_filter;
+                      exact += after.needed_exact - before.needed_exact;
+                      rational += after.needed_rational - before.needed_rational;
+                      after = before;
+                    });
+  FilterStats& mine = filter_stats();
+  mine.decided_by_filter += filter;
+  mine.needed_exact += exact;
+  mine.needed_rational += rational;
+#else
+  body(std::size_t{0}, count);
+#endif
+}
+
+}  // namespace tents::verify::detail
