@@ -6,11 +6,13 @@
 #include <algorithm>
 #include <functional>
 #include <map>
+#include <mutex>
 #include <numeric>
 #include <string>
 
 #include "instantiate.hpp"
 #include "internal.hpp"
+#include "parallel.hpp"
 #include "tents/number/error.hpp"
 #include "tents/predicates/simplex_overlap.hpp"
 
@@ -448,67 +450,96 @@ class CoverageCheck {
     // vertex, in increasing order, the same sequence as one sort of all records.
     const VertexLists lists =
         lowest_vertex_lists(work_.simplices, N, work_.vertex_count(), 3, &orientation);
-    std::vector<Record> records;
-    std::vector<int> rays;
-    for (long v = 0; v < work_.vertex_count(); ++v) {
-      records.clear();
-      for (long at = lists.begin[v]; at < lists.begin[v + 1]; ++at) {
-        const long s = lists.simplex[at];
-        const int* ids = work_.simplices.data() + s * (D + 1);
-        for (int i = 0; i <= D; ++i) {
-          for (int j = i + 1; j <= D; ++j) {
-            // The permutation (rest in id order, i, j) of the simplex's local order.
-            std::array<int, D + 1> perm{};
-            int k = 0;
-            for (int l = 0; l <= D; ++l) {
-              if (l != i && l != j) perm[k++] = l;
+    // Vertices in parallel chunks; the faces not wound once are reported afterwards in key
+    // order (the serial order), so the report does not depend on the schedule.
+    struct Failure {
+      FaceKey key;
+      int simplex;
+      long sheets;
+      bool operator<(const Failure& o) const { return key < o.key; }
+    };
+    std::vector<Failure> failures;
+    std::mutex failures_mutex;
+    parallel_chunks(
+        static_cast<std::size_t>(work_.vertex_count()), [&](std::size_t first, std::size_t last) {
+          std::vector<Record> records;
+          std::vector<int> rays;
+          std::vector<Failure> found;
+          for (long v = static_cast<long>(first); v < static_cast<long>(last); ++v) {
+            records.clear();
+            for (long at = lists.begin[v]; at < lists.begin[v + 1]; ++at) {
+              const long s = lists.simplex[at];
+              const int* ids = work_.simplices.data() + s * (D + 1);
+              for (int i = 0; i <= D; ++i) {
+                for (int j = i + 1; j <= D; ++j) {
+                  // The permutation (rest in id order, i, j) of the simplex's local order.
+                  std::array<int, D + 1> perm{};
+                  int k = 0;
+                  for (int l = 0; l <= D; ++l) {
+                    if (l != i && l != j) perm[k++] = l;
+                  }
+                  for (int a = 1; a < k; ++a) {  // insertion sort by id: at most three entries
+                    for (int b = a; b > 0 && ids[perm[b]] < ids[perm[b - 1]]; --b)
+                      std::swap(perm[b], perm[b - 1]);
+                  }
+                  if (ids[perm[0]] != v) continue;  // this face's records are under another vertex
+                  perm[k] = i;
+                  perm[k + 1] = j;
+                  int inversions = 0;
+                  for (int a = 0; a <= D; ++a) {
+                    for (int b = a + 1; b <= D; ++b) inversions += perm[a] > perm[b] ? 1 : 0;
+                  }
+                  const int sign = orientation[s] * (inversions % 2 == 0 ? 1 : -1);
+                  Record r;
+                  r.key = {-1, -1, -1, -1};
+                  for (int l = 0; l < k; ++l) r.key[l] = ids[perm[l]];
+                  r.simplex = static_cast<int>(s);
+                  r.p = sign > 0 ? ids[i] : ids[j];
+                  r.q = sign > 0 ? ids[j] : ids[i];
+                  records.push_back(r);
+                }
+              }
             }
-            for (int a = 1; a < k; ++a) {  // insertion sort by id: at most three entries
-              for (int b = a; b > 0 && ids[perm[b]] < ids[perm[b - 1]]; --b)
-                std::swap(perm[b], perm[b - 1]);
+            std::sort(records.begin(), records.end());
+            for (std::size_t b = 0; b < records.size();) {
+              std::size_t e = b + 1;
+              while (e < records.size() && records[e].key == records[b].key) ++e;
+              // Interior iff every face E + ray lies in exactly two simplices of the group.
+              rays.clear();
+              for (std::size_t r = b; r < e; ++r) {
+                rays.push_back(records[r].p);
+                rays.push_back(records[r].q);
+              }
+              std::sort(rays.begin(), rays.end());
+              bool interior = true;
+              for (std::size_t r = 0; r < rays.size() && interior; r += 2) {
+                interior = r + 1 < rays.size() && rays[r] == rays[r + 1] &&
+                           (r + 2 >= rays.size() || rays[r + 2] != rays[r]);
+              }
+              if (interior) {
+                const long sheets = wind(records, b, e);
+                if (sheets != 1) found.push_back({records[b].key, records[b].simplex, sheets});
+              }
+              b = e;
             }
-            if (ids[perm[0]] != v) continue;  // this face's records are under another vertex
-            perm[k] = i;
-            perm[k + 1] = j;
-            int inversions = 0;
-            for (int a = 0; a <= D; ++a) {
-              for (int b = a + 1; b <= D; ++b) inversions += perm[a] > perm[b] ? 1 : 0;
-            }
-            const int sign = orientation[s] * (inversions % 2 == 0 ? 1 : -1);
-            Record r;
-            r.key = {-1, -1, -1, -1};
-            for (int l = 0; l < k; ++l) r.key[l] = ids[perm[l]];
-            r.simplex = static_cast<int>(s);
-            r.p = sign > 0 ? ids[i] : ids[j];
-            r.q = sign > 0 ? ids[j] : ids[i];
-            records.push_back(r);
           }
-        }
-      }
-      std::sort(records.begin(), records.end());
-      for (std::size_t b = 0; b < records.size();) {
-        std::size_t e = b + 1;
-        while (e < records.size() && records[e].key == records[b].key) ++e;
-        // Interior iff every face E + ray lies in exactly two simplices of the group.
-        rays.clear();
-        for (std::size_t r = b; r < e; ++r) {
-          rays.push_back(records[r].p);
-          rays.push_back(records[r].q);
-        }
-        std::sort(rays.begin(), rays.end());
-        bool interior = true;
-        for (std::size_t r = 0; r < rays.size() && interior; r += 2) {
-          interior = r + 1 < rays.size() && rays[r] == rays[r + 1] &&
-                     (r + 2 >= rays.size() || rays[r + 2] != rays[r]);
-        }
-        if (interior) wind(records, b, e);
-        b = e;
-      }
+          if (found.empty()) return;
+          const std::lock_guard<std::mutex> lock(failures_mutex);
+          failures.insert(failures.end(), found.begin(), found.end());
+        });
+    std::sort(failures.begin(), failures.end());
+    for (const Failure& f : failures) {
+      ++out_.winding_faces;
+      report("winding", f.simplex, -1, std::vector<long>(f.key.begin(), f.key.begin() + N),
+             "the simplices around this codimension-2 face cover it " + std::to_string(f.sheets) +
+                 " times");
     }
   }
 
+  // The number of sheets of the simplices around the records' face (1 when wound once).
+  // Reads only the mesh: safe on any thread.
   template <class Records>
-  void wind(const Records& records, std::size_t begin, std::size_t end) {
+  long wind(const Records& records, std::size_t begin, std::size_t end) const {
     constexpr int D = N + 1;
     const FaceKey& key = records[begin].key;
     const int a = records[begin].p;
@@ -553,12 +584,7 @@ class CoverageCheck {
       }
       if (cq > 0) ++sheets;
     }
-    if (sheets != 1) {
-      ++out_.winding_faces;
-      report("winding", records[begin].simplex, -1, std::vector<long>(key.begin(), key.begin() + N),
-             "the simplices around this codimension-2 face cover it " + std::to_string(sheets) +
-                 " times");
-    }
+    return sheets;
   }
 
   // The slab's extent: --t0 / --t1, the domain's times for the bottom, or the extreme times.
