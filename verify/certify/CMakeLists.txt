@@ -39,6 +39,7 @@ if(TENTS_BUILD_TESTS)
     tests/attacks_test.cpp
     tests/cones_test.cpp
     tests/causality_formulation_test.cpp
+    tests/scale_test.cpp
     # certify --field is evaluated in the CLI; its tests are with the cones'.
     ${PROJECT_SOURCE_DIR}/cli/field_options.cpp
   )
@@ -49,5 +50,9 @@ if(TENTS_BUILD_TESTS)
     TENTS_CERTIFY_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
   target_link_libraries(certify_tests PRIVATE tents_certify tents_meshes CLI11::CLI11
                                             GTest::gtest_main)
+  if(TBB_FOUND)  # scale_test runs on one and on two threads
+    target_link_libraries(certify_tests PRIVATE TBB::tbb)
+    target_compile_definitions(certify_tests PRIVATE TENTS_CERTIFY_TBB)
+  endif()
   gtest_discover_tests(certify_tests TEST_PREFIX "certify." PROPERTIES LABELS certify)
 endif()
