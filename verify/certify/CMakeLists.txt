@@ -16,6 +16,16 @@ add_library(tents_certify STATIC
 )
 target_include_directories(tents_certify PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(tents_certify PUBLIC tents_number tents_predicates tents_mesh_data)
+# oneTBB (Debian libtbb-dev) spreads the per-face and per-vertex decisions over the cores;
+# without it the same loops run serially, with the same verdict and report.
+find_package(TBB CONFIG QUIET)
+if(TBB_FOUND)
+  target_link_libraries(tents_certify PRIVATE TBB::tbb)
+  target_compile_definitions(tents_certify PRIVATE TENTS_CERTIFY_TBB)
+  message(STATUS "certify: parallel with oneTBB ${TBB_VERSION}")
+else()
+  message(STATUS "certify: oneTBB not found, serial")
+endif()
 
 if(TENTS_BUILD_TESTS)
   add_executable(certify_tests
@@ -29,6 +39,7 @@ if(TENTS_BUILD_TESTS)
     tests/attacks_test.cpp
     tests/cones_test.cpp
     tests/causality_formulation_test.cpp
+    tests/scale_test.cpp
     # certify --field is evaluated in the CLI; its tests are with the cones'.
     ${PROJECT_SOURCE_DIR}/cli/field_options.cpp
   )
@@ -39,5 +50,9 @@ if(TENTS_BUILD_TESTS)
     TENTS_CERTIFY_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
   target_link_libraries(certify_tests PRIVATE tents_certify tents_meshes CLI11::CLI11
                                             GTest::gtest_main)
+  if(TBB_FOUND)  # scale_test runs on one and on two threads
+    target_link_libraries(certify_tests PRIVATE TBB::tbb)
+    target_compile_definitions(certify_tests PRIVATE TENTS_CERTIFY_TBB)
+  endif()
   gtest_discover_tests(certify_tests TEST_PREFIX "certify." PROPERTIES LABELS certify)
 endif()

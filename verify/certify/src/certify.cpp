@@ -7,6 +7,7 @@
 #include <charconv>
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "internal.hpp"
 #include "tents/number/error.hpp"
@@ -69,28 +70,29 @@ template <int N, class Input>
 void decide(const Work<Input>& work, const CertifyOptions& options, Certificate& out) {
   std::vector<signed char> orientation;
   decide_volumes<N>(work, options, out, orientation);  // 1
-  const FaceTable table = build_face_table(work.simplices, N, options, out);
+  const FaceTable table = build_face_table(work.simplices, N, work.vertex_count(), options, out);
   check_coverage<N>(work, table, orientation, options, out);  // 6, cracks, winding
   out.nonconforming_faces += out.cracked_faces;
-  const std::vector<FaceDecision> decisions = decide_faces<N>(work, table);  // 2 and 3
+  const FaceDecisions decided = decide_faces<N>(work, table);  // 2 and 3
+  const std::vector<FaceDecision>& decisions = decided.face;
   for (std::size_t f = 0; f < decisions.size(); ++f) {
     const FaceDecision& d = decisions[f];
     const SharedFace& face = table.interior[f];
     if (!d.conforming) {
+      const FaceKey key = table.key(f);
       ++out.nonconforming_faces;
       if (reported(out, "non-conforming") < options.max_reported) {
         out.violations.push_back({"non-conforming", face.simplex[0], face.simplex[1],
-                                  std::vector<long>(face.key.begin(), face.key.begin() + N + 1),
+                                  std::vector<long>(key.begin(), key.begin() + N + 1),
                                   "the opposite vertices are not strictly on opposite sides"});
       }
     }
     ++(d.causal ? out.causal_faces : out.noncausal_faces);
-    // Tent poles are vertical (ratio infinite): the figure is about faces that miss the cone.
-    if (std::isfinite(d.ratio))
-      out.largest_slope_ratio = std::max(out.largest_slope_ratio, d.ratio);
   }
-  const std::vector<long> root = group_simplices(work.simplex_count(), table, decisions, out);  // 4
-  order_groups(root, table, decisions, options, out);                                           // 5
+  // Tent poles are vertical (ratio infinite): the figure is about faces that miss the cone.
+  out.largest_slope_ratio = std::max(out.largest_slope_ratio, decided.largest_ratio);
+  std::vector<long> root = group_simplices(work.simplex_count(), table, decisions, out);  // 4
+  order_groups(std::move(root), table, decisions, options, out);                          // 5
   // The non-causal faces that built the largest group: what to fix when k is too large.
   // (Otherwise they are the normal tent poles and are not listed.)
   const bool too_large = options.max_group && out.k > *options.max_group;
@@ -98,11 +100,12 @@ void decide(const Work<Input>& work, const CertifyOptions& options, Certificate&
     const SharedFace& face = table.interior[f];
     if (decisions[f].causal || out.group_of[face.simplex[0]] != out.largest_group) continue;
     if (reported(out, "non-causal") >= options.max_reported) break;
+    const FaceKey key = table.key(f);
+    const double ratio = face_ratio<N>(work, table, decided, f);
     out.violations.push_back({"non-causal", face.simplex[0], face.simplex[1],
-                              std::vector<long>(face.key.begin(), face.key.begin() + N + 1),
-                              std::isfinite(decisions[f].ratio)
-                                  ? "slope ratio " + shortest(decisions[f].ratio)
-                                  : "vertical (degenerate projection)"});
+                              std::vector<long>(key.begin(), key.begin() + N + 1),
+                              std::isfinite(ratio) ? "slope ratio " + shortest(ratio)
+                                                   : "vertical (degenerate projection)"});
   }
 }
 
@@ -166,8 +169,8 @@ Certificate certify(const SpaceTimeMeshData& mesh, const CertifyOptions& options
   }
   // The coverage theorem assumes checks 1-3 (docs/certificate.md): coverage holds only with
   // them, so that the report never says "covered exactly once" of a mesh that fails them.
-  if (out.coverage_ok && (out.zero_volume > 0 || out.nonconforming_faces > 0 ||
-                          out.winding_faces > 0)) {
+  if (out.coverage_ok &&
+      (out.zero_volume > 0 || out.nonconforming_faces > 0 || out.winding_faces > 0)) {
     out.coverage_ok = false;
   }
   if (out.simplices == 0) {

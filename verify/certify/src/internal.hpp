@@ -6,6 +6,7 @@
 
 #include <array>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "tents/number/rational.hpp"
@@ -34,13 +35,27 @@ struct Work {
   }
 };
 
-// A face (N + 1 vertex ids, sorted ascending; unused entries -1) shared by exactly two
-// simplices; local[i] is the index in simplex[i] of the vertex opposite the face.
+// A face (N + 1 vertex ids, sorted ascending; unused entries -1).
 using FaceKey = std::array<int, 4>;
+
+// Simplices listed under some of their vertices (CSR: the list of v is
+// simplex[begin[v] .. begin[v + 1]), in increasing simplex order).
+struct VertexLists {
+  std::vector<long> begin;
+  std::vector<int> simplex;
+};
+// Every simplex with n + 2 distinct vertices (and, when `orientation` is given, a non-zero
+// one) under its `depth` smallest vertex ids: the vertices that can start the sorted key of
+// one of its faces of n + 2 - depth vertices.
+VertexLists lowest_vertex_lists(const std::vector<int>& simplices, int n, long vertex_count,
+                                int depth, const std::vector<signed char>* orientation);
+
+// A face shared by exactly two simplices; local[i] is the index in simplex[i] of the vertex
+// opposite the face. The key is not stored (it is the simplex's other vertices, sorted):
+// 12 bytes per face keep the table within the certifier's memory budget.
 struct SharedFace {
-  FaceKey key;
   std::array<int, 2> simplex;
-  std::array<int, 2> local;
+  std::array<unsigned char, 2> local;
 };
 
 // A face in one simplex only: on the slab's boundary, or a crack (coverage.cpp decides).
@@ -51,25 +66,35 @@ struct BoundaryFace {
 };
 
 struct FaceTable {
-  std::vector<SharedFace> interior;  // faces in exactly two simplices
+  std::vector<SharedFace> interior;  // faces in exactly two simplices, in key order
   std::vector<BoundaryFace> boundary_faces;
-  long boundary = 0;  // faces in one simplex
+  long boundary = 0;                            // faces in one simplex
+  const std::vector<int>* simplices = nullptr;  // the mesh the faces index
+  int n = 0;
+  FaceKey key(std::size_t f) const;  // interior face f's sorted vertex ids
 };
 
-// What is decided about one interior face.
+// What is decided about one interior face (3 bytes: one per face is kept).
 struct FaceDecision {
   bool conforming = false;  // the opposite vertices lie strictly on opposite sides
   bool causal = false;
-  int below = -1;  // 0 or 1: the side whose simplex lies below the face
-  // Face slope / cone bound, the largest over the face's vertices (cone_test.hpp); rounded
-  // correctly wherever it can be the largest of the mesh, within its bounds elsewhere.
-  double ratio = 0.0;
+  signed char below = -1;  // 0 or 1: the side whose simplex lies below the face
+};
+
+// Every interior face's decision, and the face slope / cone bound ratios (the largest over
+// a face's vertices, cone_test.hpp) that the report needs: the largest over the non-vertical
+// faces, rounded correctly, and those of the faces compared for it (others are recomputed
+// on demand by face_ratio).
+struct FaceDecisions {
+  std::vector<FaceDecision> face;
+  double largest_ratio = 0.0;                           // 0 when every face is vertical
+  std::vector<std::pair<std::size_t, double>> refined;  // by face index
 };
 
 // An edge of the group graph: from the group below a causal face to the group above it.
 struct GroupEdge {
-  long from = 0;
-  long to = 0;
+  int from = 0;  // group ids fit: they are simplex ids
+  int to = 0;
   long face = 0;  // index in FaceTable::interior, a witness for messages
 };
 
@@ -103,21 +128,26 @@ void check_coverage(const Work<Input>& work, const FaceTable& table,
                     const std::vector<signed char>& orientation, const CertifyOptions& options,
                     Certificate& out);
 
-// Faces as sorted vertex-id tuples: sort and scan. Faces in more than two simplices are
-// non-conforming violations here; simplices listing a vertex twice (welded) are skipped.
-FaceTable build_face_table(const std::vector<int>& simplices, int n, const CertifyOptions& options,
-                           Certificate& out);
+// Faces as sorted vertex-id tuples, gathered around their smallest vertex: sort and scan.
+// Faces in more than two simplices are non-conforming violations here; simplices listing a
+// vertex twice (welded) are skipped. The table keeps a pointer to `simplices`.
+FaceTable build_face_table(const std::vector<int>& simplices, int n, long vertex_count,
+                           const CertifyOptions& options, Certificate& out);
 
 // Conformity and causality of every interior face.
 template <int N, class Input>
-std::vector<FaceDecision> decide_faces(const Work<Input>& work, const FaceTable& table);
+FaceDecisions decide_faces(const Work<Input>& work, const FaceTable& table);
+// Face f's ratio as decide_faces rounded it (infinite for a vertical face).
+template <int N, class Input>
+double face_ratio(const Work<Input>& work, const FaceTable& table, const FaceDecisions& decisions,
+                  std::size_t f);
 
 // Union-find over non-causal faces: root per simplex and the group count / largest size.
 std::vector<long> group_simplices(long simplex_count, const FaceTable& table,
                                   const std::vector<FaceDecision>& decisions, Certificate& out);
 
 // The group graph, Kahn's algorithm, levels, renumbering in solve order, cycle report.
-void order_groups(const std::vector<long>& root, const FaceTable& table,
+void order_groups(std::vector<long> root, const FaceTable& table,
                   const std::vector<FaceDecision>& decisions, const CertifyOptions& options,
                   Certificate& out);
 
