@@ -109,7 +109,7 @@ void order_groups(std::vector<long> root, const FaceTable& table,
          ++it) {
       const GroupEdge& e = edges[*it];
       const SharedFace& face = table.interior[e.face];
-      const int below = decisions[e.face].below;
+      const int below = decisions[e.face].below == 1 ? 1 : 0;  // 0 or 1 on a cycle edge
       std::vector<long> vertices;
       for (const int v : table.key(e.face)) {
         if (v >= 0) vertices.push_back(v);
