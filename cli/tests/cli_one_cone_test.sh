@@ -8,6 +8,7 @@
 # and where the kernel can hold the cone exactly, the stored cones are that cone.
 # Usage: cli_one_cone_test.sh TENTS_BINARY MESH_DIR
 set -u
+export TENTS_TESTS_DIR=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 tents=$1
 data=$2
 work=$(mktemp -d)
@@ -52,24 +53,10 @@ printf '%s\n' $slopes >"$work/decimal.slopes"
 # line per vertex (.stm, .msh and .vtu as tents writes them).
 stored_cones() {  # FILE
   /usr/bin/python3 - "$1" <<'PY'
-import re, sys
+import os, re, sys
 from fractions import Fraction
-import base64, struct
-def num(x):
-    # tents writes C99 hex floats where a short decimal is not exact.
-    return Fraction(float.fromhex(x)) if "x" in x.lower() else Fraction(x)
-def vtu_rows(text, name):
-    m = re.search(r'<DataArray([^>]*)Name="%s"([^>]*)>(.*?)</DataArray>' % name, text, re.S)
-    if m is None:
-        return None
-    attrs = m.group(1) + m.group(2)
-    if 'format="binary"' in attrs:  # base64 of a UInt64 byte count, then the values
-        raw = base64.b64decode("".join(m.group(3).split()))[8:]
-        c = re.search(r'NumberOfComponents="(\d+)"', attrs)
-        comps = int(c.group(1)) if c else 1
-        vals = struct.unpack("<%d%s" % (len(raw) // 8, "d" if "Float64" in attrs else "q"), raw)
-        return [[Fraction(v) for v in vals[i:i + comps]] for i in range(0, len(vals), comps)]
-    return [[num(x) for x in l.split()] for l in m.group(3).split("\n") if l.strip()]
+sys.path.insert(0, os.environ["TENTS_TESTS_DIR"])
+from tents_numbers import num, vtu_rows
 path = sys.argv[1]
 text = open(path).read()
 lines = text.splitlines()
@@ -178,8 +165,10 @@ three_ways slope-1e-300 "$interval" 3e-300 "stm vtu" --slope 1e-300
 "$tents" pitch "$interval" --until 1 --slope-file "$work/decimal.slopes" -o "$work/order.stm" \
   --quiet || fail "slope-file: pitch"
 /usr/bin/python3 - "$interval" "$work/order.stm" "$work/spacetime.slopes" $slopes <<'PY'
-import sys
+import os, sys
 from fractions import Fraction
+sys.path.insert(0, os.environ["TENTS_TESTS_DIR"])
+from tents_numbers import num
 space, spacetime, out, slopes = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4:]
 def block(path, name):
     lines = open(path).read().splitlines()
@@ -189,8 +178,6 @@ def block(path, name):
             return lines[i + 1:i + 1 + int(w[1])]
 # The kernel's space coordinates: the doubles nearest the file's decimals.
 below = {Fraction(float(l.split()[0])): slopes[i] for i, l in enumerate(block(space, "vertices"))}
-def num(x):
-    return Fraction(float.fromhex(x)) if "x" in x.lower() else Fraction(x)
 open(out, "w").write("".join(below[num(l.split()[0])] + "\n"
                              for l in block(spacetime, "vertices")))
 PY

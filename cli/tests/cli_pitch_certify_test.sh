@@ -7,6 +7,7 @@
 # is on for every format, and outputs written through a symbolic link keep the link.
 # Usage: cli_pitch_certify_test.sh TENTS_BINARY MESH_DIR
 set -u
+export TENTS_TESTS_DIR=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 tents=$1
 data=$2
 work=$(mktemp -d)
@@ -68,24 +69,10 @@ PY
 # is one), exactly, for .stm, .msh and .vtu as tents writes them.
 stored_cones() {  # FILE -> one line per vertex: "SLOPE_FRACTION [METRIC_FRACTIONS...]"
   /usr/bin/python3 - "$1" <<'PY'
-import re, sys
+import os, re, sys
 from fractions import Fraction
-import base64, struct
-def num(x):
-    # tents writes C99 hex floats where a short decimal is not exact.
-    return Fraction(float.fromhex(x)) if "x" in x.lower() else Fraction(x)
-def vtu_rows(text, name):
-    m = re.search(r'<DataArray([^>]*)Name="%s"([^>]*)>(.*?)</DataArray>' % name, text, re.S)
-    if m is None:
-        return None
-    attrs = m.group(1) + m.group(2)
-    if 'format="binary"' in attrs:  # base64 of a UInt64 byte count, then the values
-        raw = base64.b64decode("".join(m.group(3).split()))[8:]
-        c = re.search(r'NumberOfComponents="(\d+)"', attrs)
-        comps = int(c.group(1)) if c else 1
-        vals = struct.unpack("<%d%s" % (len(raw) // 8, "d" if "Float64" in attrs else "q"), raw)
-        return [[Fraction(v) for v in vals[i:i + comps]] for i in range(0, len(vals), comps)]
-    return [[num(x) for x in l.split()] for l in m.group(3).split("\n") if l.strip()]
+sys.path.insert(0, os.environ["TENTS_TESTS_DIR"])
+from tents_numbers import num, vtu_rows
 path = sys.argv[1]
 text = open(path).read()
 def section(lines, start, count, skip_tag):
