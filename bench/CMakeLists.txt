@@ -8,3 +8,11 @@ add_executable(bench_space_mesh bench_space_mesh.cpp)
 target_link_libraries(bench_space_mesh PRIVATE tents_kernel tents_support benchmark::benchmark)
 add_executable(bench_modes bench_modes.cpp)
 target_link_libraries(bench_modes PRIVATE tents_kernel tents_support benchmark::benchmark)
+# Cost per tent from 10^3 to 10^6 vertices (issue 14); not a test. The A15 family needs the
+# meshes layer (absent from the kernel-only build).
+add_executable(bench_scaling bench_scaling.cpp)
+target_link_libraries(bench_scaling PRIVATE tents_kernel tents_support benchmark::benchmark)
+if(TARGET tents_meshes)
+  target_link_libraries(bench_scaling PRIVATE tents_meshes)
+  target_compile_definitions(bench_scaling PRIVATE TENTS_BENCH_HAVE_A15=1)
+endif()
