@@ -14,6 +14,9 @@
 
 #include <benchmark/benchmark.h>
 #include <time.h>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 
 #include <algorithm>
 #include <array>
@@ -135,7 +138,7 @@ const std::vector<Family>& families() {
   return all;
 }
 
-// The kernel's peak resident memory since the last reset, in bytes (Linux: VmHWM, reset by
+// The process's peak resident memory since the last reset, in bytes (Linux: VmHWM, reset by
 // writing 5 to clear_refs); 0 where that is not available.
 void reset_peak_memory() {
   std::ofstream("/proc/self/clear_refs") << "5";
@@ -161,13 +164,19 @@ double thread_cpu_seconds() {
 }
 
 // Google Benchmark calls a case several times (to find the iteration count): the mesh is
-// built once per case and kept until the next case.
+// built once per case and kept until the next case. The peak memory is reset when the
+// previous case's mesh is gone and its memory handed back, so it counts this case alone.
 const SpaceMesh& cached_mesh(const Family& family, long vertices) {
   static std::string key;
   static std::unique_ptr<SpaceMesh> mesh;
   const std::string want = std::string(family.name) + "/" + std::to_string(vertices);
   if (key != want) {
     mesh.reset();
+    key.clear();
+#ifdef __GLIBC__
+    malloc_trim(0);
+#endif
+    reset_peak_memory();
     mesh = std::make_unique<SpaceMesh>(
         SpaceMesh::build(family.make(vertices), MeshOptions{family.mode == ProgressMode::paper}));
     key = want;
@@ -176,7 +185,6 @@ const SpaceMesh& cached_mesh(const Family& family, long vertices) {
 }
 
 void run(benchmark::State& state, const Family& family) {
-  reset_peak_memory();
   const SpaceMesh& mesh = cached_mesh(family, state.range(0));
   const auto field = constant_slope_field(1.0);
   PitchOptions options;
