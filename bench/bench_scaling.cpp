@@ -8,9 +8,11 @@
 // Run: build/release/bench/bench_scaling --benchmark_counters_tabular=true
 // The benchmark argument is the target vertex count (the mesh has about that many):
 //   --benchmark_filter='/1D_interval/'   one family;  --benchmark_filter='/10000$'  one size.
-// The 10^6-vertex cases take seconds to minutes and up to gigabytes each, so they are
-// registered only when asked for: name them in the filter (their names start with
-// ScalingLarge/, e.g. --benchmark_filter=ScalingLarge/2D) or set TENTS_BENCH_LARGE=1.
+// The default run (10^3 to 10^5 vertices; 3D Kuhn to 10^4) takes about 30 s of CPU time.
+// The larger cases take 3 to 75 s of CPU each and up to 1.7 GB (A15 at 10^6), so they are
+// registered only when asked for, run once each: put "Large" in the filter (their names
+// start with ScalingLarge/, e.g. --benchmark_filter=ScalingLarge/2D) or set
+// TENTS_BENCH_LARGE=1.
 
 #include <benchmark/benchmark.h>
 #include <time.h>
@@ -120,7 +122,8 @@ const std::vector<Family>& families() {
        }},
       {"2D_right_grid_box", ProgressMode::box, 1.5, 100000, 1000000,
        [](long v) { return kuhn_grid(2, side_for(v, 2)); }},
-      // Box mode in 3D costs about 60 us per tent here: 10^6 vertices would take minutes.
+      // Box mode in 3D costs about 100 us of CPU per tent here: 10^6 vertices (4 M tents)
+      // would take some 8 minutes, so this family stops at 10^5.
       {"3D_kuhn_box", ProgressMode::box, 1.5, 10000, 100000,
        [](long v) { return kuhn_grid(3, side_for(v, 3)); }},
 #ifdef TENTS_BENCH_HAVE_A15
