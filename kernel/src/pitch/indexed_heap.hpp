@@ -1,6 +1,8 @@
 #pragma once
 // A binary min-heap over vertex ids with one entry per vertex and changeable keys: memory
-// is O(vertices), whatever the number of tents (no stale entries pile up).
+// is O(vertices), whatever the number of tents (no stale entries pile up). Each entry holds
+// its key, so that a sift compares neighbouring memory instead of reading a key per vertex
+// from all over the mesh.
 
 #include <utility>
 #include <vector>
@@ -9,16 +11,16 @@ namespace tents {
 
 class IndexedHeap {
  public:
-  explicit IndexedHeap(int size) : position_(size, -1), key_(size, 0.0) {}
+  explicit IndexedHeap(int size) : position_(size, -1) {}
   bool empty() const { return heap_.empty(); }
-  int top() const { return heap_.front(); }
+  int top() const { return heap_.front().vertex; }
   bool contains(int v) const { return position_[v] >= 0; }
   void set(int v, double key) {
     if (position_[v] < 0) {
       position_[v] = static_cast<int>(heap_.size());
-      heap_.push_back(v);
+      heap_.push_back({key, v});
     }
-    key_[v] = key;
+    heap_[position_[v]].key = key;
     sift_up(position_[v]);
     sift_down(position_[v]);
   }
@@ -35,13 +37,17 @@ class IndexedHeap {
   }
 
  private:
-  bool less(int a, int b) const {  // ties by vertex id, for reproducible meshes
-    return key_[a] < key_[b] || (key_[a] == key_[b] && a < b);
+  struct Entry {
+    double key;
+    int vertex;
+  };
+  static bool less(const Entry& a, const Entry& b) {  // ties by vertex id, for reproducible meshes
+    return a.key < b.key || (a.key == b.key && a.vertex < b.vertex);
   }
   void swap_at(int i, int j) {
     std::swap(heap_[i], heap_[j]);
-    position_[heap_[i]] = i;
-    position_[heap_[j]] = j;
+    position_[heap_[i].vertex] = i;
+    position_[heap_[j].vertex] = j;
   }
   void sift_up(int i) {
     while (i > 0 && less(heap_[i], heap_[(i - 1) / 2])) {
@@ -61,9 +67,8 @@ class IndexedHeap {
       i = best;
     }
   }
-  std::vector<int> heap_;
+  std::vector<Entry> heap_;
   std::vector<int> position_;
-  std::vector<double> key_;
 };
 
 }  // namespace tents

@@ -76,6 +76,7 @@ class PitcherImpl final : public Pitcher {
         sink_(sink),
         time_(times.begin(), times.end()),
         cone_(cones.begin(), cones.end()),
+        guess_cone_(cone_.size()),
         vertex_id_(mesh.vertex_count(), -1),
         last_tent_(mesh.vertex_count(), -1),
         last_level_(mesh.vertex_count(), -1),
@@ -83,6 +84,7 @@ class PitcherImpl final : public Pitcher {
         waiting_(mesh.vertex_count()) {
     precompute_gradients();
     check_initial_front();
+    for (std::size_t v = 0; v < cone_.size(); ++v) guess_cone_[v] = guess_cone(cone_[v]);
     if (!rule_cones.empty() && rule_cones.size() != cone_.size()) {
       throw std::invalid_argument("make_pitcher: " + std::to_string(rule_cones.size()) +
                                   " rule cones for " + std::to_string(cone_.size()) +
@@ -230,6 +232,7 @@ class PitcherImpl final : public Pitcher {
     ++front_version_;
     time_[p] = tent.apex;
     cone_[p] = apex_cone;
+    guess_cone_[p] = guess_cone(apex_cone);
     vertex_id_[p] = top;
     last_tent_[p] = view.id;
     last_level_[p] = level;
@@ -405,6 +408,9 @@ class PitcherImpl final : public Pitcher {
   // The intersection over the star and the cones of the per-face causal windows (a
   // construction): [highest low end, lowest high end]; high = -inf when a window is empty.
   ApexWindow guess_window(int p, std::span<const Cone> extra) const {
+    std::array<GuessCone, kMaxExtraCones> extra_frames{};
+    const std::size_t extras = std::min(extra.size(), extra_frames.size());
+    for (std::size_t i = 0; i < extras; ++i) extra_frames[i] = guess_cone(extra[i]);
     ApexWindow best{-HUGE_VAL, HUGE_VAL};
     for (int element : mesh_.star(p)) {
       const auto ids = mesh_.simplex(element);
@@ -412,17 +418,29 @@ class PitcherImpl final : public Pitcher {
       const auto gradient = scaled_front_gradient(element, p);
       const auto& a = gradient.a;
       const auto& b = gradient.b;
-      auto consider = [&](const Cone& c) {
-        const ApexWindow w =
-            guess_apex_window<Dim>(time_[p], std::span<const double, Dim>(a),
-                                   std::span<const double, Dim>(b), space_exponent_[element], c);
+      auto consider = [&](const Cone& c, const GuessCone& frame) {
+        const ApexWindow w = guess_apex_window<Dim>(time_[p], std::span<const double, Dim>(a),
+                                                    std::span<const double, Dim>(b),
+                                                    space_exponent_[element], c, frame);
         best.high = std::isnan(w.high) ? -HUGE_VAL : std::min(best.high, w.high);
         if (!std::isnan(w.low)) best.low = std::max(best.low, w.low);
       };
+      // A cone met before on this face gives the same window again: each is taken once.
+      std::array<const Cone*, Dim + 1 + kMaxExtraCones> seen{};
+      int count = 0;
+      auto once = [&](const Cone& c, const GuessCone& frame) {
+        for (int i = 0; i < count; ++i) {
+          if (same_cone(*seen[i], c)) return;
+        }
+        if (count < static_cast<int>(seen.size())) seen[count++] = &c;
+        consider(c, frame);
+      };
       for (int v : ids) {
-        if (v != p) consider(cone_[v]);
+        if (v != p) once(cone_[v], guess_cone_[v]);
       }
-      for (const Cone& c : extra) consider(c);
+      for (std::size_t i = 0; i < extra.size(); ++i) {
+        once(extra[i], i < extras ? extra_frames[i] : guess_cone(extra[i]));
+      }
     }
     return best;
   }
@@ -598,6 +616,7 @@ class PitcherImpl final : public Pitcher {
   TentSink& sink_;
   std::vector<double> time_;
   std::vector<Cone> cone_;
+  std::vector<GuessCone> guess_cone_;  // guess_cone(cone_[v]), kept with cone_
   std::vector<long> vertex_id_;
   std::vector<long> last_tent_;
   std::vector<long> last_level_;
