@@ -81,7 +81,8 @@ class PitcherImpl final : public Pitcher {
         last_tent_(mesh.vertex_count(), -1),
         last_level_(mesh.vertex_count(), -1),
         heap_(mesh.vertex_count()),
-        waiting_(mesh.vertex_count()) {
+        waiting_(mesh.vertex_count()),
+        faces_(static_cast<std::size_t>(mesh.largest_star())) {
     precompute_gradients();
     check_initial_front();
     for (std::size_t v = 0; v < cone_.size(); ++v) guess_cone_[v] = guess_cone(cone_[v]);
@@ -368,27 +369,74 @@ class PitcherImpl final : public Pitcher {
   // Every new face (e, (x_p, t)) of the tent at p is causal at the cones of e's vertices and
   // at the extra (apex) cones. Exact.
   bool all_faces_causal(int p, double t, std::span<const Cone> extra) const {
-    for (int element : mesh_.star(p)) {
-      FaceCoordinates<Dim, double> face{};
-      std::array<Cone, Dim + 1 + kMaxExtraCones> cones{};
-      int count = 0;
-      const auto ids = mesh_.simplex(element);
-      for (int i = 0; i <= Dim; ++i) {
-        const int v = ids[i];
-        for (int j = 0; j < Dim; ++j) face.space[i][j] = mesh_.point(v)[j];
-        if (v == p) {
-          face.time[i] = t;
-        } else {
-          face.time[i] = time_[v];
-          add_distinct(cones, count, cone_[v]);
+    return prepare_faces(p, extra).all_causal(t);
+  }
+
+  // The faces of p's star with everything but the apex time filled in, for the probes of one
+  // apex search: the points and the distinct cones are gathered once per search, not once per
+  // probe, into buffers sized for the largest star (no allocation per tent).
+  struct PreparedFace {
+    FaceCoordinates<Dim, double> face;
+    std::array<Cone, Dim + 1 + kMaxExtraCones> cones;
+    int count = 0;  // distinct cones; -1 when they do not fit (add_distinct throws on use)
+    int apex_slot = 0;
+    std::span<const int> ids;
+  };
+  class PreparedStar {
+   public:
+    PreparedStar(const PitcherImpl& pitcher, int p, std::span<const Cone> extra,
+                 std::span<PreparedFace> faces)
+        : pitcher_(pitcher), p_(p), extra_(extra), faces_(faces) {}
+    bool all_causal(double t) const {
+      for (PreparedFace& f : faces_) {
+        if (f.count < 0) pitcher_.gather_cones(f, p_, extra_);  // throws std::length_error
+        f.face.time[f.apex_slot] = t;
+        if (!Decide::template causal<Dim>(f.face, std::span<const Cone>(f.cones.data(), f.count))) {
+          return false;
         }
       }
-      for (const Cone& c : extra) add_distinct(cones, count, c);
-      if (!Decide::template causal<Dim>(face, std::span<const Cone>(cones.data(), count))) {
-        return false;
+      return true;
+    }
+
+   private:
+    const PitcherImpl& pitcher_;
+    int p_;
+    std::span<const Cone> extra_;
+    std::span<PreparedFace> faces_;
+  };
+
+  PreparedStar prepare_faces(int p, std::span<const Cone> extra) const {
+    const auto star = mesh_.star(p);
+    for (std::size_t k = 0; k < star.size(); ++k) {
+      PreparedFace& f = faces_[k];
+      const auto ids = mesh_.simplex(star[k]);
+      for (int i = 0; i <= Dim; ++i) {
+        const int v = ids[i];
+        for (int j = 0; j < Dim; ++j) f.face.space[i][j] = mesh_.point(v)[j];
+        if (v == p) {
+          f.apex_slot = i;
+        } else {
+          f.face.time[i] = time_[v];
+        }
+      }
+      f.ids = ids;
+      try {
+        gather_cones(f, p, extra);
+      } catch (const std::length_error&) {
+        f.count = -1;  // thrown again if the search gets to this face, as it used to be
       }
     }
-    return true;
+    return PreparedStar(*this, p, extra, std::span<PreparedFace>(faces_.data(), star.size()));
+  }
+
+  // The distinct cones of the face's vertices other than p, then the extra cones.
+  void gather_cones(PreparedFace& f, int p, std::span<const Cone> extra) const {
+    int count = 0;
+    for (int v : f.ids) {
+      if (v != p) add_distinct(f.cones, count, cone_[v]);
+    }
+    for (const Cone& c : extra) add_distinct(f.cones, count, c);
+    f.count = count;
   }
 
   // True when, on every face of the tent, the cone equals the cone of one of e's vertices:
@@ -454,7 +502,8 @@ class PitcherImpl final : public Pitcher {
   // a guess that is not finite is not used).
   std::optional<double> highest_apex(int p, double floor, double ceiling,
                                      std::span<const Cone> extra) const {
-    return largest_true_double([&](double t) { return all_faces_causal(p, t, extra); }, floor,
+    const PreparedStar faces = prepare_faces(p, extra);
+    return largest_true_double([&](double t) { return faces.all_causal(t); }, floor,
                                std::min(ceiling, options_.end_time), guess_window(p, extra).high);
   }
 
@@ -631,6 +680,7 @@ class PitcherImpl final : public Pitcher {
   PitchStats stats_;
   std::vector<long> dependencies_;
   std::vector<long> simplices_;
+  mutable std::vector<PreparedFace> faces_;  // prepare_faces' buffers, one per star element
 };
 
 }  // namespace
