@@ -12,6 +12,7 @@ add_executable(kernel_tests
   progress_rules_test.cpp
   ngstents_rules_test.cpp
   double_reference_pitcher_test.cpp
+  pitcher_speed_test.cpp
 )
 # The pitch layer's internal headers (the apex search, the distinct cones of a face) are
 # tested on their own.
