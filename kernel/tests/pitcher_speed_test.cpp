@@ -144,6 +144,20 @@ TEST(PitcherSpeed, GuessWindowIsTheLdexpWindow) {
     }
   }
   EXPECT_GT(finite, 20000);  // not only empty windows
+  // Entries that are not finite (the isotropic shortcut must not take them).
+  const double inf = HUGE_VAL;
+  for (const std::array<double, 2>& a :
+       {std::array<double, 2>{inf, 0.5}, std::array<double, 2>{0.25, -inf},
+        std::array<double, 2>{NAN, 0.0}}) {
+    const std::array<double, 2> b{0.0, 1.0};
+    for (const Cone& cone : cones) {
+      const ApexWindow fast = guess_apex_window<2>(0.5, std::span<const double, 2>(a),
+                                                   std::span<const double, 2>(b), 0, cone);
+      const ApexWindow reference = reference_window(0.5, a, b, 0, cone);
+      EXPECT_TRUE(same_double(fast.low, reference.low));
+      EXPECT_TRUE(same_double(fast.high, reference.high));
+    }
+  }
 }
 
 // Entries that carry their keys: the heap still yields the least key first, ties by vertex.
