@@ -63,7 +63,7 @@ FaceDecision decide_face(const Work<Input>& work, const FaceTable& table, const 
   std::array<int, 2> side{};
   for (int k = 0; k < 2; ++k) {
     const int opposite =
-        work.simplices[static_cast<std::size_t>(face.simplex[k]) * (N + 2) + face.local[k]];
+        work.simplices()[static_cast<std::size_t>(face.simplex[k]) * (N + 2) + face.local[k]];
     for (int j = 0; j < D; ++j) points[D][j] = work.coordinate(opposite, j);
     side[k] = orientation_sign<D>(points);
   }

@@ -70,7 +70,7 @@ template <int N, class Input>
 void decide(const Work<Input>& work, const CertifyOptions& options, Certificate& out) {
   std::vector<signed char> orientation;
   decide_volumes<N>(work, options, out, orientation);  // 1
-  const FaceTable table = build_face_table(work.simplices, N, work.vertex_count(), options, out);
+  const FaceTable table = build_face_table(work.simplices(), N, work.vertex_count(), options, out);
   check_coverage<N>(work, table, orientation, options, out);  // 6, cracks, winding
   out.nonconforming_faces += out.cracked_faces;
   const FaceDecisions decided = decide_faces<N>(work, table);  // 2 and 3

@@ -449,7 +449,7 @@ class CoverageCheck {
     // Records grouped by the smallest vertex of their key (lowest_vertex_lists): vertex by
     // vertex, in increasing order, the same sequence as one sort of all records.
     const VertexLists lists =
-        lowest_vertex_lists(work_.simplices, N, work_.vertex_count(), 3, &orientation);
+        lowest_vertex_lists(work_.simplices(), N, work_.vertex_count(), 3, &orientation);
     // Vertices in parallel chunks; the faces not wound once are reported afterwards in key
     // order (the serial order), so the report does not depend on the schedule.
     struct Failure {
@@ -469,7 +469,7 @@ class CoverageCheck {
             records.clear();
             for (long at = lists.begin[v]; at < lists.begin[v + 1]; ++at) {
               const long s = lists.simplex[at];
-              const int* ids = work_.simplices.data() + s * (D + 1);
+              const int* ids = work_.simplices().data() + s * (D + 1);
               for (int i = 0; i <= D; ++i) {
                 for (int j = i + 1; j <= D; ++j) {
                   // The permutation (rest in id order, i, j) of the simplex's local order.
@@ -590,7 +590,7 @@ class CoverageCheck {
   // The slab's extent: --t0 / --t1, the domain's times for the bottom, or the extreme times.
   void slab_bounds() {
     bool first = true;
-    for (const int v : work_.simplices) {
+    for (const int v : work_.simplices()) {
       const Input& t = work_.coordinate(v, N);
       if (first || t < lo_) lo_ = t;
       if (first || hi_ < t) hi_ = t;
@@ -698,7 +698,7 @@ class CoverageCheck {
   }
 
   int opposite(const BoundaryFace& f) const {
-    return work_.simplices[static_cast<std::size_t>(f.simplex) * (N + 2) + f.local];
+    return work_.simplices()[static_cast<std::size_t>(f.simplex) * (N + 2) + f.local];
   }
 
   // +1 when the face's simplex lies above the face (larger t on the vertical), -1 below, 0
@@ -724,7 +724,7 @@ class CoverageCheck {
     const long simplices = work_.simplex_count();
     std::vector<unsigned char> outside(simplices, 0);
     for (long s = 0; s < simplices; ++s) {
-      const int* ids = work_.simplices.data() + s * (N + 2);
+      const int* ids = work_.simplices().data() + s * (N + 2);
       for (int i = 0; i < N + 2; ++i) {
         const Input& t = work_.coordinate(ids[i], N);
         if (t < lo_ || hi_ < t) {

@@ -18,9 +18,13 @@ namespace tents::verify::detail {
 // The mesh as the certifier decides on it: numbers of one type, cones resolved, welded.
 template <class Input>
 struct Work {
-  int n = 0;                            // space dimension
-  std::vector<Input> coordinates;       // (n + 1) per vertex, time last
-  std::vector<int> simplices;           // (n + 2) per simplex
+  int n = 0;                       // space dimension
+  std::vector<Input> coordinates;  // (n + 1) per vertex, time last
+  // (n + 2) ids per simplex: the input's own list (a copy would cost 4 (n + 2) bytes per
+  // simplex), or `welded` when welding merged vertices and so renamed some ids (chosen on
+  // each call, not by a pointer into this struct, so that moving a Work stays safe).
+  const std::vector<int>* input_simplices = nullptr;
+  std::vector<int> welded;
   std::vector<BasicCone<Input>> cones;  // one for every vertex, or one per vertex
   // Cones (cone_test.hpp, prepare.cpp, weld.cpp): the mesh the numbers came from (file
   // name and vertex lines for messages), and --lipschitz.
@@ -28,7 +32,8 @@ struct Work {
   std::optional<Rational> lipschitz;
 
   long vertex_count() const { return static_cast<long>(coordinates.size()) / (n + 1); }
-  long simplex_count() const { return static_cast<long>(simplices.size()) / (n + 2); }
+  const std::vector<int>& simplices() const { return welded.empty() ? *input_simplices : welded; }
+  long simplex_count() const { return static_cast<long>(simplices().size()) / (n + 2); }
   const Input& coordinate(int vertex, int j) const { return coordinates[vertex * (n + 1) + j]; }
   const BasicCone<Input>& cone(int vertex) const {
     return cones.size() == 1 ? cones[0] : cones[vertex];

@@ -188,7 +188,7 @@ Work<double> prepare_doubles(const SpaceTimeMeshData& mesh, const std::vector<Ex
   work.n = mesh.space_dimension;
   work.source = &mesh;
   work.lipschitz = std::exchange(pending_lipschitz, std::nullopt);
-  work.simplices = mesh.simplices;
+  work.input_simplices = &mesh.simplices;
   work.coordinates.reserve(mesh.coordinates.size());
   for (const Rational& x : mesh.coordinates) work.coordinates.push_back(to_double(x));
   work.cones.reserve(cones.size());
@@ -206,7 +206,7 @@ Work<Rational> prepare_exact(const SpaceTimeMeshData& mesh, const std::vector<Ex
   work.n = mesh.space_dimension;
   work.source = &mesh;
   work.lipschitz = std::exchange(pending_lipschitz, std::nullopt);
-  work.simplices = mesh.simplices;
+  work.input_simplices = &mesh.simplices;
   work.coordinates = mesh.coordinates;
   work.cones = cones;
   return work;

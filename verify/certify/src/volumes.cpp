@@ -109,7 +109,7 @@ void decide_volumes(const Work<Input>& work, const CertifyOptions& options, Cert
   const long simplices = work.simplex_count();
   orientation.assign(static_cast<std::size_t>(simplices), 0);
   for (long s = 0; s < simplices; ++s) {
-    const int* ids = work.simplices.data() + s * (N + 2);
+    const int* ids = work.simplices().data() + s * (N + 2);
     Exact det = determinants(ids);
     orientation[s] = static_cast<signed char>(det.sign());
     if (det.sign() < 0) det = -det;

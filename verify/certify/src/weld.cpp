@@ -99,7 +99,9 @@ long weld(Work<Input>& work) {
     if (same) check_cones(work, representative[order[i]], order[i]);
     merged += same ? 1 : 0;
   }
-  for (int& v : work.simplices) v = representative[v];
+  if (merged == 0) return 0;  // every id stands: the input's list serves as it is
+  work.welded = work.simplices();
+  for (int& v : work.welded) v = representative[v];
   return merged;
 }
 
