@@ -15,14 +15,14 @@
 
 namespace tents::verify::detail {
 
-// body(begin, end) over chunks of [0, count). The filter statistics (thread-local) that the
-// chunks add on any thread are moved to the calling thread's, so that the report counts
-// the same decisions as a serial run.
+// body(begin, end) over chunks of [0, count), each of at least `grain` items (but the last). The
+// filter statistics (thread-local) that the chunks add on any thread are moved to the calling
+// thread's, so that the report counts the same decisions as a serial run.
 template <class Body>
-void parallel_chunks(std::size_t count, const Body& body) {
+void parallel_chunks(std::size_t count, const Body& body, std::size_t grain = 1024) {
 #ifdef TENTS_CERTIFY_TBB
   std::atomic<unsigned long long> filter{0}, exact{0}, rational{0};
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 1024),
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, grain),
                     [&](const tbb::blocked_range<std::size_t>& range) {
                       const FilterStats before = filter_stats();
                       body(range.begin(), range.end());
@@ -37,6 +37,7 @@ void parallel_chunks(std::size_t count, const Body& body) {
   mine.needed_exact += exact;
   mine.needed_rational += rational;
 #else
+  (void)grain;
   body(std::size_t{0}, count);
 #endif
 }
