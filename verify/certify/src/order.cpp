@@ -122,6 +122,12 @@ void order_groups(std::vector<long> root, const FaceTable& table,
     }
   }
 
+  // The edges are done with: freed before the per-simplex output, so that the two (the
+  // largest arrays here) are never held at once.
+  edges = std::vector<GroupEdge>();
+  first = std::vector<long>();
+  indegree = std::vector<long>();
+
   // Solve order: by level, then by smallest simplex; unordered groups (cycle) last.
   constexpr long kUnordered = std::numeric_limits<long>::max();
   std::vector<long> rank(groups);
