@@ -97,10 +97,10 @@ struct FaceDecisions {
 };
 
 // An edge of the group graph: from the group below a causal face to the group above it.
+// (8 bytes: the witness face for messages is looked up again only on a cycle.)
 struct GroupEdge {
   int from = 0;  // group ids fit: they are simplex ids
   int to = 0;
-  long face = 0;  // index in FaceTable::interior, a witness for messages
 };
 
 // Rounds every exact number to its nearest double (--numbers double), or keeps them.

@@ -49,10 +49,10 @@ void order_groups(std::vector<long> root, const FaceTable& table,
   std::vector<GroupEdge> edges;
   edges.reserve(count);
   for (std::size_t f = 0; f < decisions.size(); ++f) {
-    if (crossing(f, from, to)) edges.push_back({from, to, static_cast<long>(f)});
+    if (crossing(f, from, to)) edges.push_back({from, to});
   }
   std::sort(edges.begin(), edges.end(), [](const GroupEdge& a, const GroupEdge& b) {
-    return a.from != b.from ? a.from < b.from : a.to != b.to ? a.to < b.to : a.face < b.face;
+    return a.from != b.from ? a.from < b.from : a.to < b.to;
   });
   edges.erase(std::unique(edges.begin(), edges.end(),
                           [](const GroupEdge& a, const GroupEdge& b) {
@@ -108,10 +108,13 @@ void order_groups(std::vector<long> root, const FaceTable& table,
     for (auto it = cycle.rbegin(); it != cycle.rend() && it - cycle.rbegin() < options.max_reported;
          ++it) {
       const GroupEdge& e = edges[*it];
-      const SharedFace& face = table.interior[e.face];
-      const int below = decisions[e.face].below == 1 ? 1 : 0;  // 0 or 1 on a cycle edge
+      // The witness: the first face that crosses from e.from to e.to (rare: cycles only).
+      std::size_t witness = 0;
+      while (!crossing(witness, from, to) || from != e.from || to != e.to) ++witness;
+      const SharedFace& face = table.interior[witness];
+      const int below = decisions[witness].below == 1 ? 1 : 0;  // 0 or 1 on a cycle edge
       std::vector<long> vertices;
-      for (const int v : table.key(e.face)) {
+      for (const int v : table.key(witness)) {
         if (v >= 0) vertices.push_back(v);
       }
       out.violations.push_back({"cycle", face.simplex[below], face.simplex[1 - below], vertices,
