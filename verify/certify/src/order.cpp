@@ -142,8 +142,8 @@ void order_groups(std::vector<long> root, const FaceTable& table,
   out.group_of.resize(group.size());
   out.level_of.resize(group.size());
   for (long s = 0; s < simplices; ++s) {
-    out.group_of[s] = renamed[group[s]];
-    out.level_of[s] = done[group[s]] ? level[group[s]] : -1;
+    out.group_of[s] = static_cast<int>(renamed[group[s]]);
+    out.level_of[s] = done[group[s]] ? static_cast<int>(level[group[s]]) : -1;
   }
   out.largest_group = -1;
   for (long g = 0; g < groups; ++g) {

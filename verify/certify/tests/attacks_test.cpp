@@ -243,8 +243,8 @@ TEST(Attacks, MixedOrientationStillCertified) {
   EXPECT_EQ(c.total_volume, Rational(2));
   EXPECT_EQ(c.k, 2);
   EXPECT_EQ(c.levels, 2);
-  EXPECT_EQ(c.group_of, (std::vector<long>{0, 0, 1, 2}));
-  EXPECT_EQ(c.level_of, (std::vector<long>{0, 0, 1, 1}));
+  EXPECT_EQ(c.group_of, (std::vector<int>{0, 0, 1, 2}));
+  EXPECT_EQ(c.level_of, (std::vector<int>{0, 0, 1, 1}));
 }
 
 // 5 in 2D x TIME: the prism with tetrahedron 1 reversed (checked mixed here).
@@ -260,7 +260,7 @@ TEST(Attacks, MixedOrientationStillCertifiedTwoDimensions) {
   EXPECT_EQ(c.nonconforming_faces, 0);
   EXPECT_EQ(c.causal_faces, 2);
   EXPECT_EQ(c.levels, 3);
-  EXPECT_EQ(c.level_of, (std::vector<long>{0, 1, 2}));
+  EXPECT_EQ(c.level_of, (std::vector<int>{0, 1, 2}));
   EXPECT_EQ(c.total_volume, Rational(1, 8));
 }
 
@@ -282,9 +282,9 @@ TEST(Attacks, TimeReversedReversesTheOrder) {
   EXPECT_EQ(c.levels, forward.levels);
   EXPECT_EQ(c.total_volume, forward.total_volume);
   EXPECT_EQ(c.slab_height, Rational(1));
-  EXPECT_EQ(forward.level_of, (std::vector<long>{0, 0, 1, 1}));
-  EXPECT_EQ(c.level_of, (std::vector<long>{1, 1, 0, 0}));
-  EXPECT_EQ(c.group_of, (std::vector<long>{2, 2, 0, 1}));
+  EXPECT_EQ(forward.level_of, (std::vector<int>{0, 0, 1, 1}));
+  EXPECT_EQ(c.level_of, (std::vector<int>{1, 1, 0, 0}));
+  EXPECT_EQ(c.group_of, (std::vector<int>{2, 2, 0, 1}));
 }
 
 // 6 in 2D x TIME: the prism's chain 0 below 1 below 2 becomes 2 below 1 below 0; and the
@@ -293,7 +293,7 @@ TEST(Attacks, TimeReversedTwoDimensionsAndCycle) {
   const Certificate c = certify(time_reversed(prism()), wave_speed_one());
   EXPECT_TRUE(c.certified);
   EXPECT_EQ(c.levels, 3);
-  EXPECT_EQ(c.level_of, (std::vector<long>{2, 1, 0}));
+  EXPECT_EQ(c.level_of, (std::vector<int>{2, 1, 0}));
   EXPECT_EQ(c.total_volume, Rational(1, 8));
 
   const SpaceTimeMeshData cyclic = make_mesh(1,
@@ -342,7 +342,7 @@ TEST(Attacks, ApexTenToTheMinusFortyAboveAndBelowTheCone) {
   EXPECT_EQ(down.noncausal_faces, 1);  // the pole
   EXPECT_EQ(down.k, 2);
   EXPECT_EQ(down.levels, 2);
-  EXPECT_EQ(down.level_of, (std::vector<long>{0, 0, 1, 1}));
+  EXPECT_EQ(down.level_of, (std::vector<int>{0, 0, 1, 1}));
   EXPECT_EQ(down.largest_slope_ratio, 1.0);
 }
 
@@ -419,8 +419,8 @@ TEST(Attacks, ScaledCappedSlabKeepsItsVerdict) {
     EXPECT_EQ(c.groups, 3);
     EXPECT_EQ(c.k, 2);
     EXPECT_EQ(c.levels, 2);
-    EXPECT_EQ(c.group_of, (std::vector<long>{0, 0, 1, 2}));
-    EXPECT_EQ(c.level_of, (std::vector<long>{0, 0, 1, 1}));
+    EXPECT_EQ(c.group_of, (std::vector<int>{0, 0, 1, 2}));
+    EXPECT_EQ(c.level_of, (std::vector<int>{0, 0, 1, 1}));
     EXPECT_EQ(c.slab_height, scale.s);
     EXPECT_EQ(c.total_volume, Rational(2) * scale.s * scale.s);
     EXPECT_EQ(c.volume_ok, true);
@@ -439,7 +439,7 @@ TEST(Attacks, ScaledPrismKeepsItsVerdictTwoDimensions) {
     EXPECT_TRUE(c.certified);
     EXPECT_EQ(c.causal_faces, 2);
     EXPECT_EQ(c.levels, 3);
-    EXPECT_EQ(c.level_of, (std::vector<long>{0, 1, 2}));
+    EXPECT_EQ(c.level_of, (std::vector<int>{0, 1, 2}));
     EXPECT_EQ(c.total_volume, Rational(1, 8) * s * s * s);
   }
 }
@@ -504,7 +504,7 @@ TEST(Attacks, OneUlpOffTheConeAtExtremeExponentsTwoDimensions) {
     EXPECT_EQ(on.nonconforming_faces, 0);
     EXPECT_EQ(on.causal_faces, 1);
     EXPECT_EQ(on.levels, 2);
-    EXPECT_EQ(on.level_of, (std::vector<long>{0, 1}));
+    EXPECT_EQ(on.level_of, (std::vector<int>{0, 1}));
     EXPECT_TRUE(on.certified);
     const Certificate off = run(std::nextafter(4 * s, std::numeric_limits<double>::infinity()));
     EXPECT_EQ(off.arithmetic, "filtered doubles");

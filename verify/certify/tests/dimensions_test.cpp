@@ -56,7 +56,7 @@ TEST(Dimensions, OneDirectionPerCausalFaceInTwoDimensions) {
   EXPECT_EQ(c.causal_faces, 2);  // gradients of length sqrt(2)/4 and 1/4
   EXPECT_EQ(c.k, 1);
   EXPECT_EQ(c.levels, 3);  // 0 below 1 below 2
-  EXPECT_EQ(c.level_of, (std::vector<long>{0, 1, 2}));
+  EXPECT_EQ(c.level_of, (std::vector<int>{0, 1, 2}));
   EXPECT_EQ(c.total_volume, Rational(1, 8));  // the prism: 1/2 x 1/4
 }
 

@@ -141,7 +141,7 @@ TEST(Mutation, CausalityCycleBetweenGroups) {
     EXPECT_EQ(v.other_simplex, above);
     EXPECT_EQ(v.vertices, face);
   }
-  EXPECT_EQ(c.level_of, (std::vector<long>{-1, -1, -1, -1}));
+  EXPECT_EQ(c.level_of, (std::vector<int>{-1, -1, -1, -1}));
 }
 
 }  // namespace

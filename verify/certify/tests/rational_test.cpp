@@ -27,7 +27,7 @@ TEST(RationalInput, SlopeOneThirdExactlyOnTheConeIsCausal) {
   EXPECT_EQ(c.causal_faces, 1);
   EXPECT_EQ(c.k, 1);
   EXPECT_EQ(c.levels, 2);
-  EXPECT_EQ(c.level_of, (std::vector<long>{0, 1}));
+  EXPECT_EQ(c.level_of, (std::vector<int>{0, 1}));
   EXPECT_TRUE(c.certified);
   EXPECT_EQ(c.total_volume, Rational(2, 3));  // 1/6 + 1/2
 }

@@ -32,8 +32,8 @@ TEST(TentMesh, TwoTentsCertifyWithKTwo) {
   EXPECT_EQ(c.smallest_volume, Rational(1, 2));
   EXPECT_EQ(c.slab_height, Rational(2));
   EXPECT_EQ(c.largest_slope_ratio, 1.0);  // face 0-3 lies exactly on the cone
-  EXPECT_EQ(c.group_of, (std::vector<long>{0, 0, 1}));
-  EXPECT_EQ(c.level_of, (std::vector<long>{0, 0, 1}));
+  EXPECT_EQ(c.group_of, (std::vector<int>{0, 0, 1}));
+  EXPECT_EQ(c.level_of, (std::vector<int>{0, 0, 1}));
   EXPECT_EQ(c.largest_group, 0);
   EXPECT_GT(c.filter_decisions, 0u);
   // Face 0-3 has margin exactly 0: the filter cannot certify a zero that came out of
@@ -54,8 +54,8 @@ TEST(TentMesh, CappedSlabCoversTheDomain) {
   EXPECT_EQ(c.groups, 3);
   EXPECT_EQ(c.levels, 2);
   // Solve order: tent 1 first, then the tents at x = 0 and x = 2 (by smallest simplex).
-  EXPECT_EQ(c.group_of, (std::vector<long>{0, 0, 1, 2}));
-  EXPECT_EQ(c.level_of, (std::vector<long>{0, 0, 1, 1}));
+  EXPECT_EQ(c.group_of, (std::vector<int>{0, 0, 1, 2}));
+  EXPECT_EQ(c.level_of, (std::vector<int>{0, 0, 1, 1}));
   EXPECT_TRUE(c.violations.empty());
 }
 

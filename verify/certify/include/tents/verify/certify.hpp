@@ -108,8 +108,10 @@ struct Certificate {
   long open_boundary_faces = 0;  // boundary faces on none of them: holes, cracks
   long outside_domain = 0;       // simplices not inside the region
 
-  std::vector<long> group_of;  // per simplex, groups numbered 0.. in solve order
-  std::vector<long> level_of;  // per simplex, the level of its group (-1: on or after a cycle)
+  // ints, as simplex ids are (there are no more groups or levels than simplices): 4 bytes
+  // per simplex each, held at the certifier's peak.
+  std::vector<int> group_of;  // per simplex, groups numbered 0.. in solve order
+  std::vector<int> level_of;  // per simplex, the level of its group (-1: on or after a cycle)
   std::vector<Violation> violations;
 
   unsigned long long filter_decisions = 0;  // predicate calls decided by the filter
