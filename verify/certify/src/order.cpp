@@ -49,10 +49,10 @@ void order_groups(std::vector<long> root, const FaceTable& table,
   std::vector<GroupEdge> edges;
   edges.reserve(count);
   for (std::size_t f = 0; f < decisions.size(); ++f) {
-    if (crossing(f, from, to)) edges.push_back({from, to, static_cast<long>(f)});
+    if (crossing(f, from, to)) edges.push_back({from, to});
   }
   std::sort(edges.begin(), edges.end(), [](const GroupEdge& a, const GroupEdge& b) {
-    return a.from != b.from ? a.from < b.from : a.to != b.to ? a.to < b.to : a.face < b.face;
+    return a.from != b.from ? a.from < b.from : a.to < b.to;
   });
   edges.erase(std::unique(edges.begin(), edges.end(),
                           [](const GroupEdge& a, const GroupEdge& b) {
@@ -108,10 +108,13 @@ void order_groups(std::vector<long> root, const FaceTable& table,
     for (auto it = cycle.rbegin(); it != cycle.rend() && it - cycle.rbegin() < options.max_reported;
          ++it) {
       const GroupEdge& e = edges[*it];
-      const SharedFace& face = table.interior[e.face];
-      const int below = decisions[e.face].below == 1 ? 1 : 0;  // 0 or 1 on a cycle edge
+      // The witness: the first face that crosses from e.from to e.to (rare: cycles only).
+      std::size_t witness = 0;
+      while (!crossing(witness, from, to) || from != e.from || to != e.to) ++witness;
+      const SharedFace& face = table.interior[witness];
+      const int below = decisions[witness].below == 1 ? 1 : 0;  // 0 or 1 on a cycle edge
       std::vector<long> vertices;
-      for (const int v : table.key(e.face)) {
+      for (const int v : table.key(witness)) {
         if (v >= 0) vertices.push_back(v);
       }
       out.violations.push_back({"cycle", face.simplex[below], face.simplex[1 - below], vertices,
@@ -121,6 +124,12 @@ void order_groups(std::vector<long> root, const FaceTable& table,
                                     std::to_string(cycle.size()) + " groups"});
     }
   }
+
+  // The edges are done with: freed before the per-simplex output, so that the two (the
+  // largest arrays here) are never held at once.
+  edges = std::vector<GroupEdge>();
+  first = std::vector<long>();
+  indegree = std::vector<long>();
 
   // Solve order: by level, then by smallest simplex; unordered groups (cycle) last.
   constexpr long kUnordered = std::numeric_limits<long>::max();
@@ -133,8 +142,8 @@ void order_groups(std::vector<long> root, const FaceTable& table,
   out.group_of.resize(group.size());
   out.level_of.resize(group.size());
   for (long s = 0; s < simplices; ++s) {
-    out.group_of[s] = renamed[group[s]];
-    out.level_of[s] = done[group[s]] ? level[group[s]] : -1;
+    out.group_of[s] = static_cast<int>(renamed[group[s]]);
+    out.level_of[s] = done[group[s]] ? static_cast<int>(level[group[s]]) : -1;
   }
   out.largest_group = -1;
   for (long g = 0; g < groups; ++g) {
