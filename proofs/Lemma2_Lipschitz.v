@@ -90,7 +90,7 @@
    Premises are Section hypotheses: the paper's (Lipschitz, alpha >= alpha0
    > 0, Delta, legal base Def. 6) and the modelling ones named there
    (causal front, the slab end T, time-independence in (1), (2)).
-   No Admitted / Axiom; only the standard library's reals. *)
+   Every proof is closed; only the standard library's reals are assumed. *)
 
 Require Import Reals Lra Psatz List.
 Require Import Tents.ApexFormula Tents.Lemma1_Validity Tents.Lemma2_ConeSatisfaction.
