@@ -52,3 +52,6 @@ if(TENTS_BUILD_TESTS)
                    "Delaunay triangulation) is not built; install libcgal-dev")
   endif()
 endif()
+
+# The paper cases (issue 16): meshes/cases/CMakeLists.txt.
+add_subdirectory(cases)

@@ -129,6 +129,27 @@ def read_tents(path):
     return out
 
 
+def gradient_terms(face):
+    """(N, M) with |g|^2 = N / M, integers, for a face whose coordinates are Fractions of
+    doubles (power-of-two denominators: scaled to integers, the gradient does not change),
+    or None when its space projection is degenerate."""
+    scale = max(c.denominator for p in face for c in p)
+    rows = [[c.numerator * (scale // c.denominator) for c in p] for p in face]
+    n = len(face) - 1
+    d = [[rows[i][k] - rows[0][k] for k in range(n)] for i in range(1, n + 1)]
+    b = [rows[i][n] - rows[0][n] for i in range(1, n + 1)]
+    if n == 1:
+        return (b[0] * b[0], d[0][0] * d[0][0]) if d[0][0] else None
+    if n == 2:
+        det = d[0][0] * d[1][1] - d[0][1] * d[1][0]
+        if det == 0:
+            return None
+        g0 = b[0] * d[1][1] - b[1] * d[0][1]
+        g1 = d[0][0] * b[1] - d[1][0] * b[0]
+        return (g0 * g0 + g1 * g1, det * det)
+    raise ValueError("faces_at_cone is measured for n = 1, 2 only")
+
+
 def gradient_norm2(face):
     """|g|^2 of the affine time function on the face (rows (x..., t) as Fractions), or None
     when its space projection is degenerate."""
@@ -179,12 +200,12 @@ def main():
         return any(g2 > float(slopes[v]) ** 2 * (1 - 1e-6) for v in face_ids)
 
     def causal(face_pts, face_ids):
-        g2 = gradient_norm2(face_pts)
-        if g2 is None:
+        terms = gradient_terms(face_pts)
+        if terms is None:
             return False, False
-        ok = all(g2 <= slopes[v] ** 2 for v in face_ids)
-        on = any(g2 == slopes[v] ** 2 for v in face_ids)
-        return ok, on
+        num, den = terms
+        cmp = [num * slopes[v].denominator ** 2 - slopes[v].numerator ** 2 * den for v in face_ids]
+        return all(c <= 0 for c in cmp), any(c == 0 for c in cmp)
 
     outer, tight, on_cone, tight_faces = 0, 0, 0, set()
     n_at = {}

@@ -1,0 +1,19 @@
+# Issue 16: the paper cases (docs/paper-cases.md), each built, pitched and certified by
+# scripts/paper_case.sh, one test per case (label cases); the *-gmsh ones need gmsh.
+if(TENTS_BUILD_TESTS)
+  find_program(GMSH gmsh)
+  file(GLOB PAPER_CASES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.case)
+  foreach(case_file ${PAPER_CASES})
+    get_filename_component(case ${case_file} NAME_WE)
+    if(case MATCHES "-gmsh$" AND NOT GMSH)
+      continue()
+    endif()
+    add_test(NAME cases.${case}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/paper_cases_test.sh
+                     $<TARGET_FILE:tents> "${GMSH}" ${case})
+    set_tests_properties(cases.${case} PROPERTIES LABELS cases TIMEOUT 300)
+  endforeach()
+  if(NOT GMSH)
+    message(STATUS "gmsh not found: the cases.*-gmsh tests are skipped")
+  endif()
+endif()
