@@ -34,7 +34,7 @@ struct PitchArguments {
   std::string output;
   std::string start = "0";
   bool start_given = false;  // --start on the command line (a times section excludes it)
-  std::string heuristic = "lowest-apex";
+  std::string heuristic;     // empty: default_heuristic(the mesh's dimension)
   std::string mode = "auto";
   std::string erickson_eps = "0.5";
   std::string report;
@@ -217,7 +217,9 @@ int run_pitch(const PitchArguments& args) {
   }
   ProgressMode mode = ProgressMode::paper;
   const SpaceMesh mesh = build_space_mesh(data, args.mode, args.allow_non_acute, &mode);
-  const auto heuristic = heuristic_from_name(args.heuristic);
+  const auto heuristic = args.heuristic.empty()
+                             ? std::optional<Heuristic>(default_heuristic(mesh.dimension()))
+                             : heuristic_from_name(args.heuristic);
   if (!heuristic) {
     throw InputError("--heuristic", 0,
                      "unknown heuristic '" + args.heuristic +
@@ -425,7 +427,8 @@ void add_pitch_command(CLI::App& app, int* exit_code) {
       "Start time of a flat initial front (default 0; not with a mesh that has a times section)");
   args->field.add_to(*pitch, true);
   pitch->add_option("--heuristic", args->heuristic,
-                    "Base choice: lowest-apex (default), face-angle, max-volume, lowest-node");
+                    "Base choice: face-angle (default in 1D and 2D), lowest-apex (default in 3D), "
+                    "max-volume, lowest-node");
   pitch
       ->add_option("--mode", args->mode,
                    "Progress rule: auto (paper on acute meshes, box otherwise), paper, box, "

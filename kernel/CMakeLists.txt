@@ -42,6 +42,7 @@ target_link_libraries(tents_field PUBLIC tents_predicates tents_number)
 
 add_library(tents_pitch STATIC
   src/pitch/pitcher.cpp
+  src/pitch/default_heuristic.cpp
   src/pitch/pitch_slab.cpp
   src/pitch/apex_for_own_cone.cpp
   src/pitch/progress_mode.cpp

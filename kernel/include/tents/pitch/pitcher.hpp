@@ -33,6 +33,11 @@ enum class Heuristic {
 
 std::optional<Heuristic> heuristic_from_name(const std::string& name);
 const char* heuristic_name(Heuristic heuristic);
+// The measured best base choice for space dimension n (fewest tents to T): face-angle in 1D
+// and 2D, lowest-apex in 3D (kernel/src/pitch/default_heuristic.cpp gives the numbers).
+// PitchOptions keeps lowest_apex as its member default; `tents pitch` without --heuristic
+// uses this.
+Heuristic default_heuristic(int dimension);
 
 struct PitchOptions {
   double end_time = 1.0;  // T: apexes are capped here
