@@ -17,3 +17,10 @@ if(TENTS_BUILD_TESTS)
     message(STATUS "gmsh not found: the cases.*-gmsh tests are skipped")
   endif()
 endif()
+if(TENTS_BUILD_TESTS)
+  # The default heuristic per dimension, Section 5's 1D count, the split's k from a zigzag
+  # start.
+  add_test(NAME cases.section5_1d
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/section5_1d_test.sh $<TARGET_FILE:tents>)
+  set_tests_properties(cases.section5_1d PROPERTIES LABELS cases TIMEOUT 300)
+endif()
