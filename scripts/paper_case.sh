@@ -42,6 +42,7 @@ gmsh=${GMSH:-$(command -v gmsh || true)}
 mkdir -p "$out"
 out=$(cd "$out" && pwd)
 
+# shellcheck disable=SC2034  # used by the .case files
 CASE_GENERATE="/usr/bin/python3 $cases_dir/generate.py"
 case_gmsh() {  # DIMENSION GEO OUT.msh (Gmsh keeps its option files in $HOME: point it here)
   if [ -z "$gmsh" ]; then

@@ -10,8 +10,8 @@ Subcommands:
       h = 1/N exactly; G > 1: graded, the right end G times coarser than the left).
       --slope-file writes one slope per vertex, S0 at x = 0 to S1 at x = 1 linearly (a
       non-uniform cone, Lipschitz |S1 - S0|), as p/q read exactly.
-      --zigzag D adds a times section: odd vertices at time D x (their spacing), even ones
-      at 0 (a non-flat initial front, causal for D < the slope).
+      --zigzag D adds a times section: odd vertices at D times their shorter edge (rounded
+      down), even ones at 0 (a non-flat initial front, causal for D below every slope).
   holes COLUMNS ROWS OUT.sm [--spacing H] [--hole I,J,R]...
       A parallelogram patch of the equilateral lattice (acute: every angle 60 degrees up to
       rounding) with hexagonal holes: the lattice triangles within lattice distance R of
@@ -143,7 +143,6 @@ def check_stars(points, tris):
 
 
 def check_acute(points, tris):
-    worst = Fraction(0)
     for t in tris:
         p = [tuple(Fraction(c) for c in points[v]) for v in t]
         for k in range(3):
