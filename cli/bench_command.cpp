@@ -46,6 +46,7 @@ struct BenchPitchArguments {
 struct BenchCertifyArguments {
   std::string mesh;
   int repeat = 1;
+  int threads = 0;  // 0: every core
   std::string json;
 };
 
@@ -348,6 +349,7 @@ int run_bench_certify(const BenchCertifyArguments& args) {
   const double read_seconds = seconds_since(started);
   verify::CertifyOptions options;  // `tents certify FILE`'s defaults: the file's cones
   options.weld = true;
+  options.threads = args.threads;
   BestTime certify_time;
   verify::Certificate certificate;
   for (int r = 0; r < args.repeat; ++r) {
@@ -366,6 +368,11 @@ int run_bench_certify(const BenchCertifyArguments& args) {
   report["simplices_per_second"] =
       best > 0 ? static_cast<double>(certificate.simplices) / best : 0.0;
   report["peak_bytes"] = peak_bytes();
+  report["threads"] = args.threads;
+  nlohmann::ordered_json stages = nlohmann::ordered_json::object();
+  for (const auto& stage : certificate.stages)
+    stages[stage.name] = {{"seconds", stage.seconds}, {"cpu_seconds", stage.cpu_seconds}};
+  report["stages"] = stages;  // of the last run
   std::ostream& out = table_stream(args.json);
   const auto line = [&out](const char* key, const std::string& value) {
     out << std::left << std::setw(22) << key << value << "\n";
@@ -382,6 +389,10 @@ int run_bench_certify(const BenchCertifyArguments& args) {
   line("cpu_seconds", number(certify_time.cpu) + " (process CPU)");
   line("simplices_per_second", number(report["simplices_per_second"].get<double>()));
   line("peak_bytes", std::to_string(peak_bytes()) + " (the process peak)");
+  for (const auto& stage : certificate.stages) {
+    line(("  " + stage.name).c_str(),
+         number(stage.seconds) + " s (CPU " + number(stage.cpu_seconds) + " s)");
+  }
   write_json(args.json, report);
   return certificate.certified ? kSuccess : kNotCompleted;
 }
@@ -441,11 +452,15 @@ void add_bench_command(CLI::App& app, int* exit_code) {
       ->check(CLI::Range(1, 1000000))
       ->capture_default_str();
   certify->add_option("--json", c->json, "Write the numbers as JSON (- for stdout)");
+  certify->add_option("--threads", c->threads, "Threads for the certifier (0: every core)")
+      ->check(CLI::Range(0, 1024))
+      ->capture_default_str();
   certify->footer(
       "Keys: certified, vertices, simplices, repeat, read_seconds (reading the file),\n"
       "seconds (certify alone, best of --repeat), cpu_seconds (its best process CPU time,\n"
       "all threads), simplices_per_second, peak_bytes (the PROCESS's peak resident memory,\n"
-      "getrusage ru_maxrss: the mesh as read included).\n"
+      "getrusage ru_maxrss: the mesh as read included), threads, stages (each stage's\n"
+      "seconds and cpu_seconds, in the last run).\n"
       "Exit 1 when the file does not certify.\n"
       "Examples:\n"
       "  tents bench certify slab.stm\n"

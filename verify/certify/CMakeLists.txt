@@ -3,6 +3,7 @@
 # independently of the code that built it.
 add_library(tents_certify STATIC
   src/prepare.cpp
+  src/fixed_point.cpp
   src/weld.cpp
   src/volumes.cpp
   src/face_table.cpp

@@ -16,6 +16,7 @@
 #include <optional>
 
 #include "cone_test.hpp"
+#include "fast_orientation.hpp"
 #include "instantiate.hpp"
 #include "internal.hpp"
 #include "parallel.hpp"
@@ -57,15 +58,14 @@ FaceDecision decide_face(const Work<Input>& work, const FaceTable& table, const 
   constexpr double infinity = std::numeric_limits<double>::infinity();
   const SharedFace& face = table.interior[f];
   FaceDecision decision;
-  const ConeFace<N, Input> cone_input = cone_face<N>(work, table.key(f));
-  SimplexPoints<D, Input> points;
-  for (int i = 0; i <= N; ++i) points[i] = cone_input.points[i];
+  const FaceKey key = table.key(f);
+  const ConeFace<N, Input> cone_input = cone_face<N>(work, key);
+  std::array<int, D + 1> ids{};
+  for (int i = 0; i <= N; ++i) ids[i] = key[i];
   std::array<int, 2> side{};
   for (int k = 0; k < 2; ++k) {
-    const int opposite =
-        work.simplices()[static_cast<std::size_t>(face.simplex[k]) * (N + 2) + face.local[k]];
-    for (int j = 0; j < D; ++j) points[D][j] = work.coordinate(opposite, j);
-    side[k] = orientation_sign<D>(points);
+    ids[D] = work.simplices()[static_cast<std::size_t>(face.simplex[k]) * (N + 2) + face.local[k]];
+    side[k] = orientation_by_ids<D>(work, ids);
   }
   decision.conforming = side[0] * side[1] < 0;
   bounds = {infinity, infinity};

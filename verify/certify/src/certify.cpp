@@ -3,11 +3,19 @@
 
 #include "tents/verify/certify.hpp"
 
+#include <time.h>
+
 #include <algorithm>
 #include <charconv>
+#include <chrono>
 #include <cmath>
+#include <optional>
 #include <string>
 #include <utility>
+
+#ifdef TENTS_CERTIFY_TBB
+#include <tbb/global_control.h>
+#endif
 
 #include "internal.hpp"
 #include "tents/number/error.hpp"
@@ -22,6 +30,30 @@ std::string shortest(double x) {
   char buffer[32];
   return std::string(buffer, std::to_chars(buffer, buffer + sizeof buffer, x).ptr);
 }
+
+double process_cpu_seconds() {
+  timespec now{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
+
+// Appends the time since the last mark to out.stages under `name`.
+class StageClock {
+ public:
+  explicit StageClock(Certificate& out) : out_(out) {}
+  void mark(const char* name) {
+    const auto now = std::chrono::steady_clock::now();
+    const double cpu = process_cpu_seconds();
+    out_.stages.push_back({name, std::chrono::duration<double>(now - wall_).count(), cpu - cpu_});
+    wall_ = now;
+    cpu_ = cpu;
+  }
+
+ private:
+  Certificate& out_;
+  std::chrono::steady_clock::time_point wall_ = std::chrono::steady_clock::now();
+  double cpu_ = process_cpu_seconds();
+};
 
 long reported(const Certificate& out, const std::string& kind) {
   return std::count_if(out.violations.begin(), out.violations.end(),
@@ -67,13 +99,18 @@ bool domain_is_doubles(const CertifyOptions& options) {
 }
 
 template <int N, class Input>
-void decide(const Work<Input>& work, const CertifyOptions& options, Certificate& out) {
+void decide(const Work<Input>& work, const CertifyOptions& options, Certificate& out,
+            StageClock& clock) {
   std::vector<signed char> orientation;
   decide_volumes<N>(work, options, out, orientation);  // 1
+  clock.mark("volumes");
   const FaceTable table = build_face_table(work.simplices(), N, work.vertex_count(), options, out);
+  clock.mark("face_table");
   check_coverage<N>(work, table, orientation, options, out);  // 6, cracks, winding
+  clock.mark("coverage");
   out.nonconforming_faces += out.cracked_faces;
   const FaceDecisions decided = decide_faces<N>(work, table);  // 2 and 3
+  clock.mark("faces");
   const std::vector<FaceDecision>& decisions = decided.face;
   for (std::size_t f = 0; f < decisions.size(); ++f) {
     const FaceDecision& d = decisions[f];
@@ -92,7 +129,9 @@ void decide(const Work<Input>& work, const CertifyOptions& options, Certificate&
   // Tent poles are vertical (ratio infinite): the figure is about faces that miss the cone.
   out.largest_slope_ratio = std::max(out.largest_slope_ratio, decided.largest_ratio);
   std::vector<long> root = group_simplices(work.simplex_count(), table, decisions, out);  // 4
-  order_groups(std::move(root), table, decisions, options, out);                          // 5
+  clock.mark("groups");
+  order_groups(std::move(root), table, decisions, options, out);  // 5
+  clock.mark("order");
   // The non-causal faces that built the largest group: what to fix when k is too large.
   // (Otherwise they are the normal tent poles and are not listed.)
   const bool too_large = options.max_group && out.k > *options.max_group;
@@ -110,21 +149,30 @@ void decide(const Work<Input>& work, const CertifyOptions& options, Certificate&
 }
 
 template <class Input>
-void run(Work<Input>& work, const CertifyOptions& options, Certificate& out) {
+void run(Work<Input>& work, const CertifyOptions& options, Certificate& out, StageClock& clock) {
   if (options.weld) out.welded_points = weld(work);
+  clock.mark("weld");
   switch (work.n) {
     case 1:
-      return decide<1>(work, options, out);
+      return decide<1>(work, options, out, clock);
     case 2:
-      return decide<2>(work, options, out);
+      return decide<2>(work, options, out, clock);
     default:
-      return decide<3>(work, options, out);
+      return decide<3>(work, options, out, clock);
   }
 }
 
 }  // namespace
 
 Certificate certify(const SpaceTimeMeshData& mesh, const CertifyOptions& options) {
+#ifdef TENTS_CERTIFY_TBB
+  std::optional<tbb::global_control> threads;
+  if (options.threads > 0)
+    threads.emplace(tbb::global_control::max_allowed_parallelism,
+                    static_cast<std::size_t>(options.threads));
+#endif
+  Certificate out;
+  StageClock clock(out);
   check_shape(mesh);
   if (options.domain && options.domain_volume) {
     throw InputError("--domain", 0, "give --domain or --domain-volume, not both");
@@ -136,7 +184,6 @@ Certificate certify(const SpaceTimeMeshData& mesh, const CertifyOptions& options
     throw InputError("--t0", 0, "--t0 / --t1 describe the slab for --domain or --domain-volume");
   }
   const std::vector<ExactCone> cones = resolve_cones(mesh, options);
-  Certificate out;
   out.vertices = static_cast<long>(mesh.vertex_count());
   out.simplices = static_cast<long>(mesh.simplex_count());
   out.max_group = options.max_group;
@@ -149,11 +196,13 @@ Certificate certify(const SpaceTimeMeshData& mesh, const CertifyOptions& options
       (all_exact_doubles(mesh, cones) && domain_is_doubles(options))) {
     out.arithmetic = "filtered doubles";
     Work<double> work = prepare_doubles(mesh, cones);
-    run(work, options, out);
+    clock.mark("prepare");
+    run(work, options, out, clock);
   } else {
     out.arithmetic = "rationals";
     Work<Rational> work = prepare_exact(mesh, cones);
-    run(work, options, out);
+    clock.mark("prepare");
+    run(work, options, out, clock);
   }
   const FilterStats& after = filter_stats();
   out.filter_decisions = after.decided_by_filter - before.decided_by_filter;

@@ -4,12 +4,14 @@
 // its argument; the comments here say which step each check is.
 
 #include <algorithm>
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <mutex>
 #include <numeric>
 #include <string>
 
+#include "fast_orientation.hpp"
 #include "instantiate.hpp"
 #include "internal.hpp"
 #include "parallel.hpp"
@@ -440,11 +442,15 @@ class CoverageCheck {
   void check_winding(const std::vector<signed char>& orientation) {
     constexpr int D = N + 1;
     struct Record {
+      // The key packed into two words (as the face table's), so that sorting compares
+      // integers: the same order as the key's (ids >= 0; unused entries -1, in every key).
+      std::uint64_t high, low;
       FaceKey key;
       int simplex, p, q;  // rays ordered so that orient(E, p, q) > 0
       bool operator<(const Record& o) const {
-        return key != o.key ? key < o.key : simplex < o.simplex;
+        return high != o.high ? high < o.high : low != o.low ? low < o.low : simplex < o.simplex;
       }
+      bool same_key(const Record& o) const { return high == o.high && low == o.low; }
     };
     // Records grouped by the smallest vertex of their key (lowest_vertex_lists): vertex by
     // vertex, in increasing order, the same sequence as one sort of all records.
@@ -493,6 +499,12 @@ class CoverageCheck {
                   Record r;
                   r.key = {-1, -1, -1, -1};
                   for (int l = 0; l < k; ++l) r.key[l] = ids[perm[l]];
+                  const auto word = [](int x, int y) {
+                    return (std::uint64_t{static_cast<std::uint32_t>(x)} << 32) |
+                           static_cast<std::uint32_t>(y);
+                  };
+                  r.high = word(r.key[0], r.key[1]);
+                  r.low = word(r.key[2], r.key[3]);
                   r.simplex = static_cast<int>(s);
                   r.p = sign > 0 ? ids[i] : ids[j];
                   r.q = sign > 0 ? ids[j] : ids[i];
@@ -503,7 +515,7 @@ class CoverageCheck {
             std::sort(records.begin(), records.end());
             for (std::size_t b = 0; b < records.size();) {
               std::size_t e = b + 1;
-              while (e < records.size() && records[e].key == records[b].key) ++e;
+              while (e < records.size() && records[e].same_key(records[b])) ++e;
               // Interior iff every face E + ray lies in exactly two simplices of the group.
               rays.clear();
               for (std::size_t r = b; r < e; ++r) {
@@ -543,23 +555,20 @@ class CoverageCheck {
     constexpr int D = N + 1;
     const FaceKey& key = records[begin].key;
     const int a = records[begin].p;
-    SimplexPoints<D, Input> probe;
-    for (int i = 0; i < N; ++i) {
-      for (int j = 0; j < D; ++j) probe[i][j] = work_.coordinate(key[i], j);
-    }
+    std::array<int, D + 1> ids{};
+    for (int i = 0; i < N; ++i) ids[i] = key[i];
     const auto orient = [&](int x, int y) {
-      for (int j = 0; j < D; ++j) {
-        probe[N][j] = work_.coordinate(x, j);
-        probe[N + 1][j] = work_.coordinate(y, j);
-      }
+      ids[N] = x;
+      ids[N + 1] = y;
       // Points sharing one coordinate exactly (a flat front or top, a vertical plane) give a
       // zero column: zero without arithmetic, where the filter could only fall back to exact.
       for (int j = 0; j < D; ++j) {
         bool shared = true;
-        for (int i = 1; i <= D && shared; ++i) shared = probe[i][j] == probe[0][j];
+        for (int i = 1; i <= D && shared; ++i)
+          shared = work_.coordinate(ids[i], j) == work_.coordinate(ids[0], j);
         if (shared) return 0;
       }
-      return orientation_sign<D>(probe);
+      return orientation_by_ids<D>(work_, ids);
     };
     long sheets = 0;
     for (std::size_t r = begin; r < end; ++r) {

@@ -5,6 +5,7 @@
 // otherwise). Each .cpp instantiates its templates for the six combinations.
 
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -26,6 +27,10 @@ struct Work {
   const std::vector<int>* input_simplices = nullptr;
   std::vector<int> welded;
   std::vector<BasicCone<Input>> cones;  // one for every vertex, or one per vertex
+  // The double path: the coordinates as integers x * 2^fixed_exponent (fixed_point.hpp),
+  // empty when they do not fit (or on the rational path).
+  std::vector<std::int64_t> fixed;
+  long fixed_exponent = 0;
   // Cones (cone_test.hpp, prepare.cpp, weld.cpp): the mesh the numbers came from (file
   // name and vertex lines for messages), and --lipschitz.
   const SpaceTimeMeshData* source = nullptr;

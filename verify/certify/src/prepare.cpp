@@ -7,6 +7,7 @@
 #include <string>
 #include <utility>
 
+#include "fixed_point.hpp"
 #include "internal.hpp"
 #include "tents/number/error.hpp"
 
@@ -198,6 +199,9 @@ Work<double> prepare_doubles(const SpaceTimeMeshData& mesh, const std::vector<Ex
     if (!std::isfinite(x))
       throw InputError(mesh.file, 0, "a coordinate is beyond the double range");
   }
+  work.fixed_exponent = fixed_point_exponent(work.coordinates);
+  if (auto fixed = small_fixed_point(work.coordinates, work.fixed_exponent))
+    work.fixed = std::move(*fixed);
   return work;
 }
 

@@ -12,6 +12,7 @@
 #include <optional>
 #include <type_traits>
 
+#include "fixed_point.hpp"
 #include "instantiate.hpp"
 #include "internal.hpp"
 #include "parallel.hpp"
@@ -28,20 +29,6 @@ struct FixedPoint {
   long exponent = 0;
   std::vector<Integer> values;
 };
-
-// E: the largest number of fraction bits of any coordinate (at least 0).
-long fixed_point_exponent(const std::vector<double>& coordinates) {
-  long exponent = 0;
-  for (const double x : coordinates) {
-    if (x == 0.0) continue;
-    int e = 0;
-    const auto mantissa = static_cast<std::int64_t>(std::ldexp(std::frexp(x, &e), 53));
-    long fraction_bits = 53 - e;
-    for (std::int64_t m = mantissa; m % 2 == 0; m /= 2) --fraction_bits;
-    exponent = std::max(exponent, fraction_bits);
-  }
-  return exponent;
-}
 
 FixedPoint to_fixed_point(const std::vector<double>& coordinates) {
   FixedPoint out;
@@ -106,53 +93,10 @@ struct ExactDeterminants {
   Exact operator()(const int* ids) { return simplex_determinant<D>(*coordinates, ids, rows); }
 };
 
-// The fast exact path (doubles in): coordinates as 64-bit fixed-point integers x * 2^E and
-// determinants in WideInteger, with no allocation, on every core. It applies when every
-// |x| * 2^E < 2^61. Then each entry p_i - p_0 of a simplex's matrix has |entry| < 2^62, and
-// |det| <= D! * (2^62)^D <= 24 * 2^248 < 2^253 for D <= 4: inside WideInteger<4>'s range
-// [-2^255, 2^255), so the modular arithmetic gives the exact determinant (wide_integer.hpp).
-// The total of at most 2^31 of them (simplex ids are int) is below 2^284: WideInteger<5>.
-// The determinant is exact, so its sign is the orientation without a filter.
-std::optional<std::vector<std::int64_t>> small_fixed_point(const std::vector<double>& coordinates,
-                                                           long exponent) {
-  if (exponent > 1100) return std::nullopt;
-  for (const double x : coordinates) {
-    int e = 0;
-    std::frexp(x, &e);  // |x| < 2^e
-    if (x != 0.0 && e + exponent > 61) return std::nullopt;
-  }
-  std::vector<std::int64_t> out;
-  out.reserve(coordinates.size());
-  // x * 2^E is an integer (E >= x's fraction bits) of at most 53 significant bits below
-  // 2^61: ldexp is exact and so is the conversion.
-  for (const double x : coordinates)
-    out.push_back(static_cast<std::int64_t>(std::ldexp(x, static_cast<int>(exponent))));
-  return out;
-}
-
-template <int D>
-using IntegerRows = std::array<std::array<std::int64_t, D>, D>;
-
-// Laplace expansion along row `row` over the columns not in `used`.
-template <int D>
-WideInteger<4> wide_minor(const IntegerRows<D>& m, int row, unsigned used) {
-  WideInteger<4> sum;
-  bool plus = true;
-  for (int c = 0; c < D; ++c) {
-    if (used & (1u << c)) continue;
-    const WideInteger<4> term = row == D - 1
-                                    ? WideInteger<4>::from(m[row][c])
-                                    : wide_minor<D>(m, row + 1, used | (1u << c)).times(m[row][c]);
-    if (plus) {
-      sum += term;
-    } else {
-      sum -= term;
-    }
-    plus = !plus;
-  }
-  return sum;
-}
-
+// The fast exact path (doubles in): the fixed-point coordinates (fixed_point.hpp) and
+// determinants in WideInteger, with no allocation, on every core. The total of at most 2^31
+// determinants below 2^253 (simplex ids are int) is below 2^284: WideInteger<5>. The
+// determinant is exact, so its sign is the orientation without a filter.
 // What one chunk of simplices adds up: the smallest and total |det|, the time range.
 struct VolumePart {
   WideInteger<5> total;
@@ -166,10 +110,9 @@ bool fast_volumes(const Work<double>& work, Certificate& out,
   constexpr int D = N + 1;
   const long simplices = work.simplex_count();
   if (simplices == 0) return false;
-  const long exponent = fixed_point_exponent(work.coordinates);
-  const std::optional<std::vector<std::int64_t>> fixed =
-      small_fixed_point(work.coordinates, exponent);
-  if (!fixed) return false;
+  if (work.fixed.empty()) return false;
+  const long exponent = work.fixed_exponent;
+  const std::vector<std::int64_t>* fixed = &work.fixed;
   constexpr long chunk = 1 << 14;
   const long chunks = (simplices + chunk - 1) / chunk;
   std::vector<VolumePart> parts(static_cast<std::size_t>(chunks));
@@ -178,19 +121,13 @@ bool fast_volumes(const Work<double>& work, Certificate& out,
   parallel_chunks(
       static_cast<std::size_t>(chunks),
       [&](std::size_t first_chunk, std::size_t end_chunk) {
-        IntegerRows<D> rows;
         for (std::size_t c = first_chunk; c < end_chunk; ++c) {
           VolumePart& part = parts[c];
           const long begin = static_cast<long>(c) * chunk;
           const long end = std::min(simplices, begin + chunk);
           for (long s = begin; s < end; ++s) {
             const int* ids = ids_of.data() + s * (N + 2);
-            const std::int64_t* p0 = fixed->data() + static_cast<std::size_t>(ids[0]) * D;
-            for (int i = 0; i < D; ++i) {
-              const std::int64_t* p = fixed->data() + static_cast<std::size_t>(ids[i + 1]) * D;
-              for (int j = 0; j < D; ++j) rows[i][j] = p[j] - p0[j];
-            }
-            WideInteger<4> det = wide_minor<D>(rows, 0, 0);
+            WideInteger<4> det = fixed_point_determinant<D>(*fixed, ids);
             orientation[s] = static_cast<signed char>(det.sign());
             if (det.negative()) det = -det;
             if (s == begin || det < part.smallest) part.smallest = det;

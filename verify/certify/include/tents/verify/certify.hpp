@@ -47,6 +47,9 @@ struct CertifyOptions {
   // then decided against min over its vertices of slope / speed, minus L times the face's
   // space diameter (exactly; a face where that is <= 0 is not causal).
   std::optional<Rational> lipschitz;
+  // Threads for the parallel stages (oneTBB builds): 0 = every core. The verdict and the
+  // report are the same for any count.
+  int threads = 0;
 };
 
 struct Violation {
@@ -116,6 +119,15 @@ struct Certificate {
 
   unsigned long long filter_decisions = 0;  // predicate calls decided by the filter
   unsigned long long exact_decisions = 0;   // ... that needed the exact fallback
+
+  // Each stage's wall-clock and process CPU seconds, in order (for `tents bench certify`;
+  // not part of the report, which must not depend on the machine).
+  struct Stage {
+    std::string name;
+    double seconds = 0.0;
+    double cpu_seconds = 0.0;
+  };
+  std::vector<Stage> stages;
 };
 
 // Throws tents::InputError when the cones do not fit the mesh (wrong count, non-positive).
