@@ -31,6 +31,8 @@ ConeFace<N, Input> cone_face(const Work<Input>& work, const FaceKey& key) {
   for (int i = 0; i <= N; ++i) {
     for (int j = 0; j <= N; ++j) face.points[i][j] = work.coordinate(key[i], j);
     face.cones[i] = work.cone(key[i]);
+    if (!work.fixed.empty())
+      face.fixed[i] = work.fixed.data() + static_cast<std::size_t>(key[i]) * (N + 1);
   }
   return face;
 }

@@ -11,6 +11,7 @@
 #include <optional>
 #include <type_traits>
 
+#include "fixed_point.hpp"
 #include "instantiate.hpp"
 #include "tents/number/dyadic.hpp"
 #include "tents/number/sign.hpp"
@@ -245,6 +246,73 @@ std::optional<Verdict> judge(const Quantities<Number, N>& q, const ConeFace<N, I
   }
   if (unsure) return std::nullopt;
   return Verdict{true, *time_sign};
+}
+
+// sign(a 2^ea - b 2^eb) for a, b >= 0 whose shifted values stay below 2^511.
+int compare_scaled(const WideInteger<8>& a, long ea, const WideInteger<8>& b, long eb) {
+  if (a.is_zero() || b.is_zero()) return a.is_zero() ? (b.is_zero() ? 0 : -1) : 1;
+  const long la = a.bit_length() + ea, lb = b.bit_length() + eb;
+  if (la != lb) return la > lb ? 1 : -1;
+  // Equal lengths: the one shifted has the other's length, below 2^511.
+  const WideInteger<8> x = ea > eb ? a.shifted_left(static_cast<int>(ea - eb)) : a;
+  const WideInteger<8> y = eb > ea ? b.shifted_left(static_cast<int>(eb - ea)) : b;
+  return x < y ? -1 : (y < x ? 1 : 0);
+}
+
+// A positive double as m 2^e, m an integer below 2^53.
+void split_double(double x, std::int64_t& m, long& e) {
+  int exponent = 0;
+  m = static_cast<std::int64_t>(std::ldexp(std::frexp(x, &exponent), 53));
+  e = exponent - 53;
+}
+
+// The exact stage without allocation, for isotropic cones without --lipschitz on the
+// fixed-point coordinates: the face's edges are integers below 2^62 (fixed_point.hpp), so
+// its cofactor normal (N x N minors) is below 6 * 2^186 < 2^189 (WideInteger<4>), n_t^2 and
+// |n_x|^2 below 3 * 2^378, and each side of slope^2 n_t^2 >= speed^2 |n_x|^2, with slope and
+// speed written m 2^e (m < 2^53), is an integer below 2^487 times a power of two
+// (WideInteger<8>). Both sides carry the same scale 2^(2 E N), which cancels. nullopt when
+// it does not apply.
+template <int N>
+std::optional<Verdict> judge_fixed(const ConeFace<N, double>& face,
+                                   const Classes<N, double>& classes) {
+  for (int v = 0; v <= N; ++v) {
+    if (face.fixed[v] == nullptr || !face.cones[v].isotropic) return std::nullopt;
+    if (!(face.cones[v].slope > 0) || !(face.cones[v].speed > 0) ||
+        !std::isfinite(face.cones[v].slope) || !std::isfinite(face.cones[v].speed))
+      return std::nullopt;
+  }
+  std::array<std::array<std::int64_t, N + 1>, N> edges;
+  for (int i = 0; i < N; ++i) {
+    for (int j = 0; j <= N; ++j) edges[i][j] = face.fixed[i + 1][j] - face.fixed[0][j];
+  }
+  std::array<WideInteger<4>, N + 1> normal;
+  for (int j = 0; j <= N; ++j) {
+    IntegerRows<N> minor;
+    for (int i = 0; i < N; ++i) {
+      for (int c = 0; c < N; ++c) minor[i][c] = edges[i][c < j ? c : c + 1];
+    }
+    const WideInteger<4> d = wide_minor<N>(minor, 0, 0);
+    normal[j] = (N + j) % 2 == 0 ? d : -d;
+  }
+  const int time_sign = normal[N].sign();
+  if (time_sign == 0) return Verdict{false, 0};
+  const WideInteger<8> nt2 = multiply<8>(normal[N], normal[N]);
+  WideInteger<8> quadratic;
+  for (int j = 0; j < N; ++j) quadratic += multiply<8>(normal[j], normal[j]);
+  for (int v = 0; v <= N; ++v) {
+    if (!classes.distinct[v]) continue;
+    std::int64_t ms = 0, mv = 0;
+    long es = 0, ev = 0;
+    split_double(face.cones[v].slope, ms, es);
+    split_double(face.cones[v].speed, mv, ev);
+    const WideInteger<8> left =
+        multiply<8>(multiply<2>(WideInteger<1>::from(ms), WideInteger<1>::from(ms)), nt2);
+    const WideInteger<8> right =
+        multiply<8>(multiply<2>(WideInteger<1>::from(mv), WideInteger<1>::from(mv)), quadratic);
+    if (compare_scaled(left, 2 * es, right, 2 * ev) < 0) return Verdict{false, time_sign};
+  }
+  return Verdict{true, time_sign};
 }
 
 // sign(ratio - x), or nullopt when the stage is not sure. Needs n_t != 0.
@@ -565,7 +633,8 @@ ConeTest test_face(const ConeFace<N, Input>& face, const Lipschitz* lipschitz) {
     } else {
       ++filter_stats().needed_exact;
       std::optional<Verdict> exact;
-      if (!lipschitz || lipschitz->is_double) {
+      if (!lipschitz) exact = judge_fixed<N>(face, classes);
+      if (!exact && (!lipschitz || lipschitz->is_double)) {
         exact = judge(quantities<Dyadic, N>(face, classes, distances), face, classes, lipschitz);
       }
       if (!exact) {

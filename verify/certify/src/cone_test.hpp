@@ -28,6 +28,7 @@
 // or exactly at once for rational inputs.
 
 #include <array>
+#include <cstdint>
 #include <limits>
 
 #include "tents/number/filtered.hpp"
@@ -40,6 +41,9 @@ template <int N, class Input>
 struct ConeFace {
   std::array<std::array<Input, N + 1>, N + 1> points;  // the N + 1 vertices, time last
   std::array<BasicCone<Input>, N + 1> cones;           // the cone at each vertex
+  // The vertices' fixed-point coordinates (fixed_point.hpp) on the double path, or null:
+  // the exact stage then runs in fixed-width integers where it can.
+  std::array<const std::int64_t*, N + 1> fixed{};
 };
 
 // --lipschitz L in the forms the stages need.

@@ -86,6 +86,24 @@ struct WideInteger {
     return false;
   }
 
+  // The number of bits of a non-negative value (0 for zero).
+  int bit_length() const {
+    for (int i = L - 1; i >= 0; --i) {
+      if (limb[i] != 0) return 64 * i + 64 - __builtin_clzll(limb[i]);
+    }
+    return 0;
+  }
+  // this * 2^bits, modulo 2^(64 L).
+  WideInteger shifted_left(int bits) const {
+    WideInteger out;
+    const int words = bits / 64, rest = bits % 64;
+    for (int i = L - 1; i >= words; --i) {
+      out.limb[i] = limb[i - words] << rest;
+      if (rest != 0 && i - words - 1 >= 0) out.limb[i] |= limb[i - words - 1] >> (64 - rest);
+    }
+    return out;
+  }
+
   Integer to_integer() const {
     const WideInteger magnitude = negative() ? -*this : *this;
     Integer out;
@@ -93,5 +111,24 @@ struct WideInteger {
     return negative() ? Integer(-out) : out;
   }
 };
+
+// a * b modulo 2^(64 M): exact when |a b| < 2^(64 M - 1) (and neither is -2^(64 L - 1)).
+template <int M, int A, int B>
+WideInteger<M> multiply(const WideInteger<A>& a, const WideInteger<B>& b) {
+  const WideInteger<A> x = a.negative() ? -a : a;
+  const WideInteger<B> y = b.negative() ? -b : b;
+  WideInteger<M> out;
+  for (int i = 0; i < A && i < M; ++i) {
+    std::uint64_t carry = 0;
+    for (int j = 0; j < B && i + j < M; ++j) {
+      const UnsignedWord2 p =
+          static_cast<UnsignedWord2>(x.limb[i]) * y.limb[j] + out.limb[i + j] + carry;
+      out.limb[i + j] = static_cast<std::uint64_t>(p);
+      carry = static_cast<std::uint64_t>(p >> 64);
+    }
+    if (i + B < M) out.limb[i + B] = carry;  // not written yet by an earlier row
+  }
+  return a.negative() != b.negative() ? -out : out;
+}
 
 }  // namespace tents::verify::detail
