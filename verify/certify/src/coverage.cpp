@@ -476,32 +476,43 @@ class CoverageCheck {
             for (long at = lists.begin[v]; at < lists.begin[v + 1]; ++at) {
               const long s = lists.simplex[at];
               const int* ids = work_.simplices().data() + s * (D + 1);
-              for (int i = 0; i <= D; ++i) {
-                for (int j = i + 1; j <= D; ++j) {
-                  // The permutation (rest in id order, i, j) of the simplex's local order.
+              // The corners by id (distinct: the simplex has a non-zero volume); v is the
+              // one of rank `rank`, and the faces under v exclude every corner below it.
+              std::array<int, D + 1> by_id{};  // local indices in increasing id order
+              for (int l = 0; l <= D; ++l) {
+                int b = l;
+                for (; b > 0 && ids[by_id[b - 1]] > ids[l]; --b) by_id[b] = by_id[b - 1];
+                by_id[b] = l;
+              }
+              int rank = 0;
+              while (ids[by_id[rank]] != v) ++rank;
+              for (int x = 0; x <= D; ++x) {
+                for (int y = x + 1; y <= D; ++y) {
+                  // Excluding ranks x and y keeps E = the other ranks; it starts with v iff
+                  // its smallest rank is `rank`.
+                  const int smallest = x > 0 ? 0 : (y > 1 ? 1 : 2);
+                  if (smallest != rank) continue;
+                  // The permutation (E in id order, i, j) of the simplex's local order, with
+                  // i < j the excluded corners' local indices.
+                  const int i = std::min(by_id[x], by_id[y]), j = std::max(by_id[x], by_id[y]);
                   std::array<int, D + 1> perm{};
                   int k = 0;
                   for (int l = 0; l <= D; ++l) {
-                    if (l != i && l != j) perm[k++] = l;
+                    if (l != x && l != y) perm[k++] = by_id[l];
                   }
-                  for (int a = 1; a < k; ++a) {  // insertion sort by id: at most three entries
-                    for (int b = a; b > 0 && ids[perm[b]] < ids[perm[b - 1]]; --b)
-                      std::swap(perm[b], perm[b - 1]);
-                  }
-                  if (ids[perm[0]] != v) continue;  // this face's records are under another vertex
                   perm[k] = i;
                   perm[k + 1] = j;
                   int inversions = 0;
-                  for (int a = 0; a <= D; ++a) {
-                    for (int b = a + 1; b <= D; ++b) inversions += perm[a] > perm[b] ? 1 : 0;
+                  for (int c = 0; c <= D; ++c) {
+                    for (int d = c + 1; d <= D; ++d) inversions += perm[c] > perm[d] ? 1 : 0;
                   }
                   const int sign = orientation[s] * (inversions % 2 == 0 ? 1 : -1);
                   Record r;
                   r.key = {-1, -1, -1, -1};
                   for (int l = 0; l < k; ++l) r.key[l] = ids[perm[l]];
-                  const auto word = [](int x, int y) {
-                    return (std::uint64_t{static_cast<std::uint32_t>(x)} << 32) |
-                           static_cast<std::uint32_t>(y);
+                  const auto word = [](int first, int second) {
+                    return (std::uint64_t{static_cast<std::uint32_t>(first)} << 32) |
+                           static_cast<std::uint32_t>(second);
                   };
                   r.high = word(r.key[0], r.key[1]);
                   r.low = word(r.key[2], r.key[3]);
@@ -570,6 +581,17 @@ class CoverageCheck {
       }
       return orientation_by_ids<D>(work_, ids);
     };
+    // Every ray of an interior E lies in two records: its sign against a is computed once.
+    std::array<std::pair<int, int>, 64> known;
+    std::size_t known_count = 0;
+    const auto side = [&](int x) {
+      for (std::size_t i = 0; i < known_count; ++i) {
+        if (known[i].first == x) return known[i].second;
+      }
+      const int c = orient(x, a);
+      if (known_count < known.size()) known[known_count++] = {x, c};
+      return c;
+    };
     long sheets = 0;
     for (std::size_t r = begin; r < end; ++r) {
       const int p = records[r].p, q = records[r].q;
@@ -577,19 +599,19 @@ class CoverageCheck {
       int cp;
       if (p == a) {
         cp = 1;
-      } else if (const int c = orient(p, a); c != 0) {
+      } else if (const int c = side(p); c != 0) {
         cp = c;
       } else {
-        cp = orient(q, a) < 0 ? 1 : -1;  // p along a (same side of q as a) or opposite
+        cp = side(q) < 0 ? 1 : -1;  // p along a (same side of q as a) or opposite
       }
       if (cp <= 0) continue;
       int cq;
       if (q == a) {
         cq = -1;
-      } else if (const int c = orient(q, a); c != 0) {
+      } else if (const int c = side(q); c != 0) {
         cq = -c;
       } else {
-        cq = orient(p, a) > 0 ? -1 : 1;
+        cq = side(p) > 0 ? -1 : 1;
       }
       if (cq > 0) ++sheets;
     }
