@@ -371,7 +371,9 @@ int run_bench_certify(const BenchCertifyArguments& args) {
   report["threads"] = args.threads;
   nlohmann::ordered_json stages = nlohmann::ordered_json::object();
   for (const auto& stage : certificate.stages)
-    stages[stage.name] = {{"seconds", stage.seconds}, {"cpu_seconds", stage.cpu_seconds}};
+    stages[stage.name] = {{"seconds", stage.seconds},
+                          {"cpu_seconds", stage.cpu_seconds},
+                          {"peak_bytes", stage.peak_bytes}};
   report["stages"] = stages;  // of the last run
   std::ostream& out = table_stream(args.json);
   const auto line = [&out](const char* key, const std::string& value) {
@@ -390,8 +392,9 @@ int run_bench_certify(const BenchCertifyArguments& args) {
   line("simplices_per_second", number(report["simplices_per_second"].get<double>()));
   line("peak_bytes", std::to_string(peak_bytes()) + " (the process peak)");
   for (const auto& stage : certificate.stages) {
-    line(("  " + stage.name).c_str(),
-         number(stage.seconds) + " s (CPU " + number(stage.cpu_seconds) + " s)");
+    line(("  " + stage.name).c_str(), number(stage.seconds) + " s (CPU " +
+                                          number(stage.cpu_seconds) + " s, peak " +
+                                          std::to_string(stage.peak_bytes >> 20) + " MiB)");
   }
   write_json(args.json, report);
   return certificate.certified ? kSuccess : kNotCompleted;
@@ -460,7 +463,7 @@ void add_bench_command(CLI::App& app, int* exit_code) {
       "seconds (certify alone, best of --repeat), cpu_seconds (its best process CPU time,\n"
       "all threads), simplices_per_second, peak_bytes (the PROCESS's peak resident memory,\n"
       "getrusage ru_maxrss: the mesh as read included), threads, stages (each stage's\n"
-      "seconds and cpu_seconds, in the last run).\n"
+      "seconds, cpu_seconds and the process peak at its end, in the last run).\n"
       "Exit 1 when the file does not certify.\n"
       "Examples:\n"
       "  tents bench certify slab.stm\n"

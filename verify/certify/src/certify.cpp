@@ -3,6 +3,7 @@
 
 #include "tents/verify/certify.hpp"
 
+#include <sys/resource.h>
 #include <time.h>
 
 #include <algorithm>
@@ -44,7 +45,10 @@ class StageClock {
   void mark(const char* name) {
     const auto now = std::chrono::steady_clock::now();
     const double cpu = process_cpu_seconds();
-    out_.stages.push_back({name, std::chrono::duration<double>(now - wall_).count(), cpu - cpu_});
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);  // ru_maxrss: KiB on Linux
+    out_.stages.push_back({name, std::chrono::duration<double>(now - wall_).count(), cpu - cpu_,
+                           static_cast<long>(usage.ru_maxrss) * 1024});
     wall_ = now;
     cpu_ = cpu;
   }

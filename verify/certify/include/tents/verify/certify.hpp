@@ -126,6 +126,7 @@ struct Certificate {
     std::string name;
     double seconds = 0.0;
     double cpu_seconds = 0.0;
+    long peak_bytes = 0;  // the process's peak resident memory at the stage's end
   };
   std::vector<Stage> stages;
 };
