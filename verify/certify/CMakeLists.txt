@@ -3,6 +3,7 @@
 # independently of the code that built it.
 add_library(tents_certify STATIC
   src/prepare.cpp
+  src/fixed_point.cpp
   src/weld.cpp
   src/volumes.cpp
   src/face_table.cpp
@@ -41,6 +42,7 @@ if(TENTS_BUILD_TESTS)
     tests/causality_formulation_test.cpp
     tests/scale_test.cpp
     tests/volumes_test.cpp
+    tests/fast_paths_test.cpp
     # certify --field is evaluated in the CLI; its tests are with the cones'.
     ${PROJECT_SOURCE_DIR}/cli/field_options.cpp
   )
