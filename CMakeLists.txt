@@ -33,8 +33,9 @@ if(TENTS_SANITIZE)
 endif()
 
 find_package(Boost 1.74 REQUIRED)
-find_library(GMP_LIBRARY gmp REQUIRED)
-find_path(GMP_INCLUDE_DIR gmp.h REQUIRED)
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+find_package(GMP REQUIRED)  # cmake/FindGMP.cmake: GMP::GMP
+include(GNUInstallDirs)  # the install rules beside each library (cmake/TentsPackage.cmake)
 find_package(OpenMesh REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 
@@ -67,4 +68,33 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt AND NOT TENTS_KERNEL_O
 endif()
 if(TENTS_BUILD_TESTS)
   add_subdirectory(proofs)
+endif()
+
+# ---- Use from other projects (issue 15): install rules, CMake package, Python module ----
+# Python and ASan do not mix (the interpreter is not instrumented): the module is for the
+# sanitizer-free builds.
+if(TENTS_SANITIZE)
+  set(TENTS_BUILD_PYTHON_DEFAULT OFF)
+else()
+  set(TENTS_BUILD_PYTHON_DEFAULT ON)
+endif()
+option(TENTS_BUILD_PYTHON "Build the Python module `tents` (needs pybind11 and NumPy)"
+       ${TENTS_BUILD_PYTHON_DEFAULT})
+if(NOT TENTS_KERNEL_ONLY)
+  # The static libraries are linked into the Python module (a shared object) and into the
+  # installed package's users' programs, so they are position independent. Without semantic
+  # interposition GCC keeps inlining across their functions as it does without -fPIC.
+  set(TENTS_STATIC_LIBRARIES tents_number tents_mesh tents_field tents_pitch tents_meshes
+                             tents_certify)
+  set_target_properties(${TENTS_STATIC_LIBRARIES} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    foreach(library IN LISTS TENTS_STATIC_LIBRARIES)
+      target_compile_options(${library} PRIVATE -fno-semantic-interposition)
+    endforeach()
+  endif()
+  include(cmake/TentsPackage.cmake)
+  if(TENTS_BUILD_PYTHON)
+    add_subdirectory(python)
+  endif()
+  add_subdirectory(examples)
 endif()

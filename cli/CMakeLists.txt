@@ -12,6 +12,8 @@ target_compile_definitions(tents PRIVATE TENTS_VERSION="${PROJECT_VERSION}")
 target_link_libraries(tents PRIVATE tents_kernel tents_meshes tents_certify CLI11::CLI11
                                     nlohmann_json::nlohmann_json)
 set_target_properties(tents PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+install(TARGETS tents EXPORT tentsTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+        COMPONENT runtime)
 
 if(TENTS_BUILD_TESTS)
   add_test(NAME cli.errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_errors_test.sh $<TARGET_FILE:tents>)

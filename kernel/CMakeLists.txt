@@ -11,9 +11,10 @@ add_library(tents_number STATIC
   src/number/format.cpp
   src/number/dyadic.cpp
 )
-target_include_directories(tents_number PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_include_directories(tents_number SYSTEM PUBLIC ${Boost_INCLUDE_DIRS} ${GMP_INCLUDE_DIR})
-target_link_libraries(tents_number PUBLIC ${GMP_LIBRARY})
+target_include_directories(tents_number PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                                $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# Imported targets (system headers): what the installed package's users find again.
+target_link_libraries(tents_number PUBLIC Boost::headers GMP::GMP)
 
 # Header-only: the predicates are templates over the number type (their filter statistics
 # live in tents_number).
@@ -59,6 +60,17 @@ target_link_libraries(tents_pitch PUBLIC tents_mesh tents_field tents_predicates
 add_library(tents_kernel INTERFACE)
 target_link_libraries(tents_kernel INTERFACE tents_number tents_predicates tents_mesh_data
                                              tents_mesh tents_field tents_pitch)
+
+# Installed and exported as tents::number, ..., tents::kernel (cmake/TentsPackage.cmake).
+set(TENTS_KERNEL_LIBRARIES tents_number tents_predicates tents_mesh_data tents_mesh tents_field
+                           tents_pitch tents_kernel)
+foreach(library IN LISTS TENTS_KERNEL_LIBRARIES)
+  string(REPLACE "tents_" "" export_name ${library})
+  set_target_properties(${library} PROPERTIES EXPORT_NAME ${export_name})
+  add_library(tents::${export_name} ALIAS ${library})
+endforeach()
+install(TARGETS ${TENTS_KERNEL_LIBRARIES} EXPORT tentsTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT devel)
 
 if(TENTS_BUILD_TESTS)
   add_subdirectory(tests)

@@ -24,8 +24,13 @@ add_library(tents_meshes STATIC
   src/space_writer.cpp
   src/a15_generator.cpp
 )
-target_include_directories(tents_meshes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(tents_meshes PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                                $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(tents_meshes PUBLIC tents_kernel PRIVATE OpenMeshCore)
+set_target_properties(tents_meshes PROPERTIES EXPORT_NAME meshes)
+add_library(tents::meshes ALIAS tents_meshes)
+install(TARGETS tents_meshes EXPORT tentsTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT devel)
 
 if(TENTS_BUILD_TESTS)
   file(GLOB MESHES_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*.cpp)

@@ -14,6 +14,7 @@ packages=(
   coq
   time  # /usr/bin/time: CPU seconds per target in fuzz/campaign.sh
   gmsh  # meshes/geo/*.geo meshed at test time (cli.gmsh_meshes, scripts/compare_modes.sh)
+  pybind11-dev python3-dev python3-numpy python3-meshio python3-pytest  # the Python module
 )
 
 missing=()

@@ -14,8 +14,13 @@ add_library(tents_certify STATIC
   src/report.cpp
   src/certify.cpp
 )
-target_include_directories(tents_certify PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(tents_certify PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                                 $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(tents_certify PUBLIC tents_number tents_predicates tents_mesh_data)
+set_target_properties(tents_certify PROPERTIES EXPORT_NAME certify)
+add_library(tents::certify ALIAS tents_certify)
+install(TARGETS tents_certify EXPORT tentsTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT devel)
 # oneTBB (Debian libtbb-dev) spreads the per-face and per-vertex decisions over the cores;
 # without it the same loops run serially, with the same verdict and report.
 find_package(TBB CONFIG QUIET)
