@@ -72,8 +72,8 @@ endif()
 
 # ---- Use from other projects (issue 15): install rules, CMake package, Python module ----
 # Python and ASan do not mix (the interpreter is not instrumented): the module is for the
-# sanitizer-free builds.
-if(TENTS_SANITIZE)
+# sanitizer-free builds (and not the libFuzzer one, which has no use for it).
+if(TENTS_SANITIZE OR TENTS_BUILD_FUZZ)
   set(TENTS_BUILD_PYTHON_DEFAULT OFF)
 else()
   set(TENTS_BUILD_PYTHON_DEFAULT ON)

@@ -17,6 +17,8 @@ if(TENTS_BUILD_TESTS)
                      -DTENTS_WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package-test
                      -DTENTS_CXX_COMPILER=${CMAKE_CXX_COMPILER}
                      -DTENTS_GENERATOR=${CMAKE_GENERATOR}
+                     "-DTENTS_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}"
+                     "-DTENTS_PYTHON=$<$<TARGET_EXISTS:_tents>:${Python_EXECUTABLE}>"
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/package_test.cmake)
     # cmake --install needs everything the install rules name to be built.
     set_tests_properties(package.consumer PROPERTIES LABELS "package" TIMEOUT 900

@@ -36,7 +36,9 @@ message(STATUS "Python module: tents for ${Python_EXECUTABLE} (${Python_VERSION}
                "pybind11 ${pybind11_VERSION}")
 
 set(TENTS_PYTHON_DIR ${PROJECT_BINARY_DIR}/python)
-pybind11_add_module(_tents MODULE
+# NO_EXTRAS: no link-time optimisation (a long serial link on a shared machine, for code
+# that spends its time in the kernel's static libraries anyway).
+pybind11_add_module(_tents MODULE NO_EXTRAS
   src/module.cpp
   src/space_mesh.cpp
   src/slab.cpp
