@@ -28,7 +28,9 @@ def tents_exe():
 
 @pytest.fixture(scope="session")
 def gmsh():
-    exe = os.environ.get("TENTS_GMSH") or shutil.which("gmsh")
+    exe = os.environ.get("TENTS_GMSH")
+    if not exe or not os.path.exists(exe):  # CMake passes GMSH-NOTFOUND when it has none
+        exe = shutil.which("gmsh")
     if not exe:
         pytest.skip("gmsh not installed (scripts/setup.sh installs it)")
     return exe

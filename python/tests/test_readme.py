@@ -23,7 +23,7 @@ def test_readme_example(source_dir, gmsh, tmp_path):
     assert done.returncode == 0, done.stderr
     out = done.stdout.strip()
     # The square with two holes has measure 7/8: the slab [0, 0.5] has volume 7/16 exactly.
-    assert re.fullmatch(r"\d+ tents, k = \d+ , \d+ levels, volume 7/16 CERTIFIED", out), out
+    assert re.fullmatch(r"\d+ tents, k = \d+, \d+ levels, volume 7/16: CERTIFIED", out), out
     vtu = tmp_path / "demo-out/slab.vtu"
     back = tents.read_spacetime_mesh(vtu)
     assert back.dimension == 2 and len(back.simplices) > 0
