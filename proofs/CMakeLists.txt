@@ -12,3 +12,5 @@ if(COQC)
 else()
   message(STATUS "coqc not found: the Coq proofs in proofs/ are not tested")
 endif()
+# The extracted reference certifier and its differential tests (refcert/README.md).
+add_subdirectory(refcert)
