@@ -230,20 +230,6 @@ Inductive error :=
 
 Inductive coverage_kind := NotAsked | DomainVolume.
 
-Record report := {
-  r_vertices : Z; r_simplices : Z; r_welded : Z;
-  r_zero_volume : Z; r_smallest_volume : Q;
-  r_interior : Z; r_boundary : Z; r_nonconforming : Z; r_cracked : Z; r_winding : Z;
-  r_causal : Z; r_noncausal : Z; r_ratio2 : option Q;
-  r_groups : Z; r_k : Z; r_largest_group : Z; r_k_ok : option bool;
-  r_acyclic : bool; r_levels : Z;
-  r_total_volume : Q; r_slab_height : Q;
-  r_volume_ok : option bool; r_coverage : coverage_kind; r_coverage_ok : option bool;
-  r_t0 : Q; r_t1 : Q;
-  r_bottom : Z; r_top : Z; r_lateral : Z; r_open : Z; r_outside : Z;
-  r_group_of : list Z; r_level_of : list Z;
-  r_certified : bool
-}.
 
 (* ------------------------------------------------------------------------------------- *)
 (** * The mesh as decided on *)
@@ -340,7 +326,7 @@ Definition decide_face (m : mesh) (sm : ZM.t (list Z)) (f : iface) : decision :=
   let conforming := side_a * side_b <? 0 in
   let '(nx, nt) := split_last (normal fp) in
   let cs := map (m_cone m) (f_key f) in
-  let causal := negb (nt =? 0) && forallb (fun c => cone_holds c nx nt) cs in
+  let causal := causal_face cs fp in
   let r2 := if nt =? 0 then None
             else Some (fold_left Qmax (map (fun c => ratio2 c nx nt) cs) 0%Q) in
   (* side(f_0 + e_t) = sign n_t: the simplex on that side lies above the face *)
@@ -377,8 +363,25 @@ Fixpoint propagate (fuel : nat) (joins : list (Z * Z)) (lab : ZM.t Z) : ZM.t Z :
 Definition labels_stable (joins : list (Z * Z)) (lab : ZM.t Z) : bool :=
   forallb (fun ab => label lab (fst ab) =? label lab (snd ab)) joins.
 
+(* Every interior face with its decision; the pairs joined across non-causal faces. *)
+Definition face_decisions (m : mesh) (sm : ZM.t (list Z)) (fs : list iface)
+  : list (iface * decision) := map (fun f => (f, decide_face m sm f)) fs.
+Definition joins_of (fd : list (iface * decision)) : list (Z * Z) :=
+  flat_map (fun p => if d_causal (snd p) then [] else [(f_s0 (fst p), f_s1 (fst p))]) fd.
+Definition group_labels (simplex_count : nat) (joins : list (Z * Z)) : ZM.t Z :=
+  propagate (S simplex_count) joins (ZM.empty Z).
+
 (* ------------------------------------------------------------------------------------- *)
 (** * The group graph, acyclicity and levels (check 7) *)
+
+(* Across every causal conforming face between two groups: the group below -> the group above. *)
+Definition edges_of (lab : ZM.t Z) (fd : list (iface * decision)) : list (Z * Z) :=
+  flat_map (fun p => match d_below (snd p), d_above (snd p) with
+                     | Some b, Some a =>
+                         let gb := label lab b in let ga := label lab a in
+                         if gb =? ga then [] else [(gb, ga)]
+                     | _, _ => []
+                     end) fd.
 
 Definition level (lev : ZM.t Z) (g : Z) : Z := zfind lev g 0.
 
@@ -573,7 +576,25 @@ Definition check_input (inp : input) : option error :=
            end
        end.
 
-Definition certify (inp : input) : error + report :=
+Record report := {
+  r_vertices : Z; r_simplices : Z; r_welded : Z;
+  r_zero_volume : Z; r_smallest_volume : Q;
+  r_interior : Z; r_boundary : Z; r_nonconforming : Z; r_cracked : Z; r_winding : Z;
+  r_causal : Z; r_noncausal : Z; r_ratio2 : option Q;
+  r_groups : Z; r_k : Z; r_largest_group : Z; r_k_ok : option bool;
+  r_acyclic : bool; r_levels : Z;
+  r_total_volume : Q; r_slab_height : Q;
+  r_volume_ok : option bool; r_coverage : coverage_kind; r_coverage_ok : option bool;
+  r_t0 : Q; r_t1 : Q;
+  r_bottom : Z; r_top : Z; r_lateral : Z; r_open : Z; r_outside : Z;
+  r_group_of : list Z; r_level_of : list Z;
+  (* what the proofs speak of: each interior face with its decision, the group label of
+     each simplex (its group's smallest simplex) and each group's level *)
+  r_faces : list (iface * decision); r_labels : ZM.t Z; r_levelmap : ZM.t Z;
+  r_certified : bool
+}.
+
+Definition certify_raw (inp : input) : error + report :=
   match check_input inp with
   | Some e => inl e
   | None =>
@@ -623,33 +644,25 @@ Definition certify (inp : input) : error + report :=
   let lo := option_default (option_map (q_scale l) (opt_t0 inp)) tmin in
   let hi := option_default (option_map (q_scale l) (opt_t1 inp)) tmax in
   (* 5: conformity and causality of interior faces *)
-  let decs := map (decide_face m sm) ifaces in
+  let fd := face_decisions m sm ifaces in
+  let decs := map snd fd in
   let nonconf := multi + cracked + count (fun x => negb (d_conforming x)) decs in
   let causal := count d_causal decs in
   let noncausal := count (fun x => negb (d_causal x)) decs in
   let r2s := flat_map (fun x => match d_ratio2 x with Some r => [r] | None => [] end) decs in
   let ratio := match r2s with [] => None | r :: _ => Some (fold_left Qmax r2s r) end in
   (* 6: groups *)
-  let joins := flat_map (fun fd => let '(f, x) := fd in
-                                   if d_causal x then [] else [(f_s0 f, f_s1 f)])
-                        (combine ifaces decs) in
-  let lab := propagate (S (length ss)) joins (ZM.empty Z) in
+  let joins := joins_of fd in
+  let lab := group_labels (length ss) joins in
+  let groups_ok := labels_stable joins lab in
   let labels := map (fun si => label lab (fst si)) ss in
   let classes := runs Z.eqb (zsort labels) in
   let sizes := map (fun c => (hd 0 c, Z.of_nat (length c))) classes in
   let groups := Z.of_nat (length classes) in
   let k := zmax (map snd sizes) 0 in
   (* 7: the group graph and its levels *)
-  let edges0 := flat_map (fun x => match d_below x, d_above x with
-                                   | Some b, Some a =>
-                                       let gb := label lab b in let ga := label lab a in
-                                       if gb =? ga then [] else [(gb, ga)]
-                                   | _, _ => []
-                                   end) decs in
-  let edges := map (fun r => hd (0, 0) r)
-                   (runs (fun a b => (fst a =? fst b) && (snd a =? snd b))
-                         (sort (fun a b => (fst a <? fst b) || ((fst a =? fst b) && (snd a <=? snd b)))
-                               edges0)) in
+  (* (the same edge may repeat: the relaxation does not mind, and the proofs stay simple) *)
+  let edges := edges_of lab fd in
   let lv := levels_by (S (length classes)) edges (ZM.empty Z) in
   let acyclic := match lv with Some _ => true | None => false end in
   let levm := option_default lv (ZM.empty Z) in
@@ -691,6 +704,7 @@ Definition certify (inp : input) : error + report :=
                     Some (ok && (zero =? 0) && (nonconf =? 0) && (winding =? 0))
                 end in
   let certified := (0 <? ns) && (zero =? 0) && (nonconf =? 0) && (winding =? 0) && acyclic &&
+                   groups_ok &&
                    option_default k_ok true && option_default cov_ok true in
   let pick f := match cov with None => 0 | Some c => f c end in
   inr {| r_vertices := Z.of_nat (length (coords inp)); r_simplices := ns; r_welded := welded;
@@ -711,6 +725,47 @@ Definition certify (inp : input) : error + report :=
          r_open := pick (fun c => let '(_, _, _, x, _, _, _) := c in x);
          r_outside := pick (fun c => let '(_, _, _, _, x, _, _) := c in x);
          r_group_of := group_of; r_level_of := level_of;
+         r_faces := fd; r_labels := lab; r_levelmap := levm;
          r_certified := certified |}
   end
   end.
+
+(* The verdict, read off the report's own figures (docs/certificate.md: CERTIFIED = a
+   non-empty mesh, no zero volume, no non-conforming face, every interior codimension-2
+   face wound once, an acyclic group graph, and k <= K and coverage where asked), and the
+   witness of the order re-checked from the faces, labels and levels the report carries:
+   labels agree across every non-causal face and levels go up along every group edge.
+   RefCertProofs.v proves that levels_by's levels always pass the second check
+   (levels_by_sound) and what the two together mean (certified_solve_order). *)
+Definition verdict (r : report) : bool :=
+  (0 <? r_simplices r) && (r_zero_volume r =? 0) && (r_nonconforming r =? 0) &&
+  (r_winding r =? 0) && r_acyclic r && option_default (r_k_ok r) true &&
+  option_default (r_coverage_ok r) true.
+
+Definition witness_ok (r : report) : bool :=
+  labels_stable (joins_of (r_faces r)) (r_labels r) &&
+  edges_go_up (edges_of (r_labels r) (r_faces r)) (r_levelmap r).
+
+Definition seal (r : report) : report :=
+  {| r_vertices := r_vertices r; r_simplices := r_simplices r; r_welded := r_welded r;
+     r_zero_volume := r_zero_volume r; r_smallest_volume := r_smallest_volume r;
+     r_interior := r_interior r; r_boundary := r_boundary r;
+     r_nonconforming := r_nonconforming r; r_cracked := r_cracked r; r_winding := r_winding r;
+     r_causal := r_causal r; r_noncausal := r_noncausal r; r_ratio2 := r_ratio2 r;
+     r_groups := r_groups r; r_k := r_k r; r_largest_group := r_largest_group r;
+     r_k_ok := r_k_ok r; r_acyclic := r_acyclic r; r_levels := r_levels r;
+     r_total_volume := r_total_volume r; r_slab_height := r_slab_height r;
+     r_volume_ok := r_volume_ok r; r_coverage := r_coverage r;
+     r_coverage_ok := r_coverage_ok r; r_t0 := r_t0 r; r_t1 := r_t1 r;
+     r_bottom := r_bottom r; r_top := r_top r; r_lateral := r_lateral r;
+     r_open := r_open r; r_outside := r_outside r;
+     r_group_of := r_group_of r; r_level_of := r_level_of r;
+     r_faces := r_faces r; r_labels := r_labels r; r_levelmap := r_levelmap r;
+     r_certified := r_certified r && verdict r && witness_ok r |}.
+
+Definition certify (inp : input) : error + report :=
+  match certify_raw inp with
+  | inl e => inl e
+  | inr r => inr (seal r)
+  end.
+
