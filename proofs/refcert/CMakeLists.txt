@@ -21,16 +21,17 @@ endif()
 set(work ${CMAKE_CURRENT_BINARY_DIR}/extraction)
 set(here ${CMAKE_CURRENT_SOURCE_DIR})
 set(refcert ${CMAKE_BINARY_DIR}/bin/tents-refcert)
+file(MAKE_DIRECTORY ${work}/refcert)
 # The .v files are compiled in the build directory, so that the extraction writes its .ml
 # there and not into the source tree.
 add_custom_command(
   OUTPUT ${refcert}
-  COMMAND ${CMAKE_COMMAND} -E make_directory ${work}/refcert ${CMAKE_BINARY_DIR}/bin
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/bin
   COMMAND ${CMAKE_COMMAND} -E copy ${here}/RefCert.v ${here}/Extract.v ${work}/refcert/
   COMMAND ${CMAKE_COMMAND} -E copy ${here}/ocaml/zz.ml ${here}/ocaml/main.ml ${work}/
   COMMAND ${REFCERT_COQC} -q -R . Tents refcert/RefCert.v
   COMMAND ${REFCERT_COQC} -q -R . Tents refcert/Extract.v
-  COMMAND ${REFCERT_OCAMLFIND} ocamlopt -package zarith -linkpkg -w -a -O2 zz.ml
+  COMMAND ${REFCERT_OCAMLFIND} ocamlopt -package zarith -linkpkg -w -a zz.ml
           refcert_extracted.mli refcert_extracted.ml main.ml -o ${refcert}
   WORKING_DIRECTORY ${work}
   DEPENDS ${here}/RefCert.v ${here}/Extract.v ${here}/ocaml/zz.ml ${here}/ocaml/main.ml

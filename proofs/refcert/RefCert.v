@@ -591,6 +591,7 @@ Record report := {
   (* what the proofs speak of: each interior face with its decision, the group label of
      each simplex (its group's smallest simplex) and each group's level *)
   r_faces : list (iface * decision); r_labels : ZM.t Z; r_levelmap : ZM.t Z;
+  r_places : list (bface * place);  (* --domain-volume: each boundary face and its place *)
   r_certified : bool
 }.
 
@@ -686,8 +687,9 @@ Definition certify_raw (inp : input) : error + report :=
         let outside_s := filter (fun si => existsb (fun x => (time m x <? lo) || (hi <? time m x))
                                                    (snd si)) ss in
         let outside_map := zm_of_list (map (fun si => (fst si, true)) outside_s) in
-        let places := map (classify_slab m sm lo hi)
+        let placed := map (fun f => (f, classify_slab m sm lo hi f))
                           (filter (fun f => negb (zfind outside_map (b_s f) false)) bfaces) in
+        let places := map snd placed in
         let nb := count (is_place Bottom) places in
         let nt := count (is_place Top) places in
         let nl := count (is_place Lateral) places in
@@ -696,11 +698,11 @@ Definition certify_raw (inp : input) : error + report :=
         let region := Qmult v (Qdiv (inject_Z (hi - lo)) (inject_Z l)) in
         let vol_ok := Qeq_bool total region in
         let ok := (no =? 0) && (nout =? 0) && (cracked =? 0) && (0 <? ns) && vol_ok && (lo <? hi) in
-        Some (nb, nt, nl, no, nout, vol_ok, ok)
+        Some (nb, nt, nl, no, nout, vol_ok, ok, placed)
     end in
   let cov_ok := match cov with
                 | None => None
-                | Some (_, _, _, _, _, _, ok) =>
+                | Some (_, _, _, _, _, _, ok, _) =>
                     Some (ok && (zero =? 0) && (nonconf =? 0) && (winding =? 0))
                 end in
   let certified := (0 <? ns) && (zero =? 0) && (nonconf =? 0) && (winding =? 0) && acyclic &&
@@ -715,15 +717,16 @@ Definition certify_raw (inp : input) : error + report :=
          r_groups := groups; r_k := k; r_largest_group := largest; r_k_ok := k_ok;
          r_acyclic := acyclic; r_levels := levels;
          r_total_volume := total; r_slab_height := height;
-         r_volume_ok := option_map (fun c => let '(_, _, _, _, _, vo, _) := c in vo) cov;
+         r_volume_ok := option_map (fun c => let '(_, _, _, _, _, vo, _, _) := c in vo) cov;
          r_coverage := match domain_volume inp with None => NotAsked | Some _ => DomainVolume end;
          r_coverage_ok := cov_ok;
          r_t0 := Qdiv (inject_Z lo) (inject_Z l); r_t1 := Qdiv (inject_Z hi) (inject_Z l);
-         r_bottom := pick (fun c => let '(x, _, _, _, _, _, _) := c in x);
-         r_top := pick (fun c => let '(_, x, _, _, _, _, _) := c in x);
-         r_lateral := pick (fun c => let '(_, _, x, _, _, _, _) := c in x);
-         r_open := pick (fun c => let '(_, _, _, x, _, _, _) := c in x);
-         r_outside := pick (fun c => let '(_, _, _, _, x, _, _) := c in x);
+         r_bottom := pick (fun c => let '(x, _, _, _, _, _, _, _) := c in x);
+         r_top := pick (fun c => let '(_, x, _, _, _, _, _, _) := c in x);
+         r_lateral := pick (fun c => let '(_, _, x, _, _, _, _, _) := c in x);
+         r_open := pick (fun c => let '(_, _, _, x, _, _, _, _) := c in x);
+         r_outside := pick (fun c => let '(_, _, _, _, x, _, _, _) := c in x);
+         r_places := match cov with None => [] | Some c => let '(_, _, _, _, _, _, _, x) := c in x end;
          r_group_of := group_of; r_level_of := level_of;
          r_faces := fd; r_labels := lab; r_levelmap := levm;
          r_certified := certified |}
@@ -742,9 +745,22 @@ Definition verdict (r : report) : bool :=
   (r_winding r =? 0) && r_acyclic r && option_default (r_k_ok r) true &&
   option_default (r_coverage_ok r) true.
 
+(* Coverage (--domain-volume), read off the report: every boundary face of a simplex inside
+   the slab on the bottom, the top or vertical (its place), no simplex outside, no crack,
+   the exact volume V (t1 - t0), t0 < t1, and checks 1-4. *)
+Definition coverage_figures_ok (r : report) : bool :=
+  forallb (fun p => negb (is_place Elsewhere (snd p))) (r_places r) &&
+  (r_outside r =? 0) && (r_cracked r =? 0) &&
+  match r_volume_ok r with Some true => true | _ => false end &&
+  negb (Qle_bool (r_t1 r) (r_t0 r)) &&
+  (r_zero_volume r =? 0) && (r_nonconforming r =? 0) && (r_winding r =? 0).
+
 Definition witness_ok (r : report) : bool :=
   labels_stable (joins_of (r_faces r)) (r_labels r) &&
   edges_go_up (edges_of (r_labels r) (r_faces r)) (r_levelmap r).
+
+Definition sealed_coverage (r : report) : option bool :=
+  option_map (fun b => b && coverage_figures_ok r) (r_coverage_ok r).
 
 Definition seal (r : report) : report :=
   {| r_vertices := r_vertices r; r_simplices := r_simplices r; r_welded := r_welded r;
@@ -756,12 +772,15 @@ Definition seal (r : report) : report :=
      r_k_ok := r_k_ok r; r_acyclic := r_acyclic r; r_levels := r_levels r;
      r_total_volume := r_total_volume r; r_slab_height := r_slab_height r;
      r_volume_ok := r_volume_ok r; r_coverage := r_coverage r;
-     r_coverage_ok := r_coverage_ok r; r_t0 := r_t0 r; r_t1 := r_t1 r;
+     r_t0 := r_t0 r; r_t1 := r_t1 r;
      r_bottom := r_bottom r; r_top := r_top r; r_lateral := r_lateral r;
      r_open := r_open r; r_outside := r_outside r;
      r_group_of := r_group_of r; r_level_of := r_level_of r;
      r_faces := r_faces r; r_labels := r_labels r; r_levelmap := r_levelmap r;
-     r_certified := r_certified r && verdict r && witness_ok r |}.
+     r_places := r_places r;
+     r_coverage_ok := sealed_coverage r;
+     r_certified := r_certified r && verdict r && witness_ok r &&
+                    option_default (sealed_coverage r) true |}.
 
 Definition certify (inp : input) : error + report :=
   match certify_raw inp with

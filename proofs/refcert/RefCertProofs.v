@@ -227,7 +227,8 @@ Theorem certified_solve_order : forall inp r,
      level (r_levelmap r) (label (r_labels r) b) < level (r_levelmap r) (label (r_labels r) a)).
 Proof.
   intros inp r H C. destruct (certify_sealed inp r H) as [r0 ->].
-  cbn [seal r_certified] in C. apply andb_true_iff in C as [_ W].
+  cbn [seal r_certified] in C. apply andb_true_iff in C as [C _].
+  apply andb_true_iff in C as [_ W].
   exact (witness_ok_spec (seal r0) W).
 Qed.
 
@@ -238,7 +239,8 @@ Theorem certified_checks : forall inp r,
   r_acyclic r = true /\ r_k_ok r <> Some false /\ r_coverage_ok r <> Some false.
 Proof.
   intros inp r H C. destruct (certify_sealed inp r H) as [r0 ->].
-  cbn [seal r_certified] in C. apply andb_true_iff in C as [C _]. apply andb_true_iff in C as [_ C].
+  cbn [seal r_certified] in C. apply andb_true_iff in C as [C CS].
+  apply andb_true_iff in C as [C _]. apply andb_true_iff in C as [_ C].
   unfold verdict in C. cbn [seal r_simplices r_zero_volume r_nonconforming r_winding r_acyclic
                             r_k_ok r_coverage_ok] in *.
   repeat rewrite andb_true_iff in C.
@@ -246,8 +248,33 @@ Proof.
   apply Z.ltb_lt in C1. apply Z.eqb_eq in C2. apply Z.eqb_eq in C3. apply Z.eqb_eq in C4.
   repeat split; auto.
   - destruct (r_k_ok r0); simpl in C6; [congruence|discriminate].
-  - destruct (r_coverage_ok r0); simpl in C7; [congruence|discriminate].
+  - destruct (sealed_coverage r0); simpl in CS; congruence.
 Qed.
+
+(* Coverage (--domain-volume): what coverage_ok = true says, as far as it reaches here. *)
+Theorem coverage_checks : forall inp r,
+  certify inp = inr r -> r_coverage_ok r = Some true ->
+  (forall p, In p (r_places r) -> snd p = Bottom \/ snd p = Top \/ snd p = Lateral) /\
+  r_outside r = 0 /\ r_cracked r = 0 /\ r_volume_ok r = Some true /\ (r_t0 r < r_t1 r)%Q /\
+  r_zero_volume r = 0 /\ r_nonconforming r = 0 /\ r_winding r = 0.
+Proof.
+  intros inp r H C. destruct (certify_sealed inp r H) as [r0 ->].
+  cbn [seal r_coverage_ok r_places r_outside r_cracked r_volume_ok r_t0 r_t1 r_zero_volume
+       r_nonconforming r_winding] in *. unfold sealed_coverage in C.
+  destruct (r_coverage_ok r0) as [b|]; simpl in C; [|discriminate]. injection C as C.
+  apply andb_true_iff in C as [_ C]. unfold coverage_figures_ok in C.
+  cbn [seal r_places r_outside r_cracked r_volume_ok r_t0 r_t1 r_zero_volume r_nonconforming
+       r_winding] in C.
+  repeat rewrite andb_true_iff in C.
+  destruct C as [[[[[[[C1 C2] C3] C4] C5] C6] C7] C8].
+  rewrite forallb_forall in C1.
+  repeat split; try (apply Z.eqb_eq; assumption).
+  - intros p Hp. specialize (C1 p Hp). destruct (snd p); simpl in C1; auto; discriminate.
+  - destruct (r_volume_ok r0) as [[|]|]; simpl in C4; congruence.
+  - apply negb_true_iff in C5. apply Qnot_le_lt. intro E. apply Qle_bool_iff in E. congruence.
+Qed.
+
+(* The places mean what they say: classify_slab_spec above. *)
 
 (* The first computation of the levels always passes the witness check. *)
 Corollary levels_by_witness : forall fuel lab fd l lev,

@@ -8,7 +8,7 @@ usage: campaign.py SOURCE_DIR OUTDIR MUTATIONS [SEED]
    fuzz/fuzz_certifier.cpp decodes it (1D x TIME, up to 7 points and 6 triangles, integer,
    quarter or third coordinates; one cone as an option, per-vertex slopes, or slopes and
    metrics; welding on or off), and MUTATIONS byte-level mutations of it, decoded the same
-   way. --numbers double (the fuzz input's second flag) is not read: tents-refcert decides
+   way; the unmutated input also with --k 2 --domain-volume 1. --numbers double (the fuzz input's second flag) is not read: tents-refcert decides
    on the exact numbers only.
 2. Every file of the .stm reader's fuzz corpus (fuzz/corpus/native_spacetime) as it is
    (bad input included), with its stored cones and with --slope 1, and MUTATIONS text
@@ -156,6 +156,8 @@ def main():
             with open(path, "w") as f:
                 f.write(content)
             print("::".join([path] + options))
+            if k == 0:  # and with the weaker coverage and a bound on k
+                print("::".join([path] + options + ["--k", "2", "--domain-volume", "1"]))
     corpus = os.path.join(source, "fuzz", "corpus", "native_spacetime")
     for name in sorted(os.listdir(corpus)):
         with open(os.path.join(corpus, name), "rb") as f:
