@@ -27,6 +27,7 @@ Extract Constant Z.mul => "Zz.mul".
 Extract Constant Z.opp => "Zz.neg".
 Extract Constant Z.compare => "(fun a b -> let c = Zz.compare a b in if c < 0 then Lt else if c = 0 then Eq else Gt)".
 Extract Constant Z.eqb => "Zz.equal".
+Extract Constant Z.eq_dec => "Zz.equal".
 Extract Constant Z.leb => "Zz.leq".
 Extract Constant Z.ltb => "Zz.lt".
 Extract Constant Z.sgn => "(fun z -> Zz.of_int (Zz.sign z))".

@@ -395,6 +395,10 @@ Definition relax (edges : list (Z * Z)) (lev : ZM.t Z) : ZM.t Z :=
                         if level l (snd e) <? h then ZM.add (snd e) h l else l)
             edges lev.
 
+(* The groups an edge touches (each once): no path without a repeated group is longer. *)
+Definition graph_nodes (edges : list (Z * Z)) : list Z :=
+  nodup Z.eq_dec (flat_map (fun e => [fst e; snd e]) edges).
+
 (* Some levels once every edge goes up, within `fuel` passes; None (a cycle) otherwise. *)
 Fixpoint levels_by (fuel : nat) (edges : list (Z * Z)) (lev : ZM.t Z) : option (ZM.t Z) :=
   if edges_go_up edges lev then Some lev
@@ -664,7 +668,7 @@ Definition certify_raw (inp : input) : error + report :=
   (* 7: the group graph and its levels *)
   (* (the same edge may repeat: the relaxation does not mind, and the proofs stay simple) *)
   let edges := edges_of lab fd in
-  let lv := levels_by (S (length classes)) edges (ZM.empty Z) in
+  let lv := levels_by (S (length (graph_nodes edges))) edges (ZM.empty Z) in
   let acyclic := match lv with Some _ => true | None => false end in
   let levm := option_default lv (ZM.empty Z) in
   let levels := if acyclic then zmax (map (fun c => level levm (fst c) + 1) sizes) 0 else 0 in
