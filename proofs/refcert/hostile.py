@@ -116,6 +116,17 @@ def cases():
     ray = [cmath.rect(1, math.radians(a)) for a in (0, 144, 288, 72, 216)]
     pts = [[0, 0]] + [[F(round(z.real * 8)), F(round(z.imag * 8))] for z in ray]
     yield "winding-twice", stm(1, pts, [[0, 1 + i, 1 + (i + 1) % 5] for i in range(5)]), [w1, ["--slope", "1/100"]]
+    # The same in 2D x TIME: five tetrahedra around the vertical edge (0,0,0)-(0,0,1), their
+    # outer vertices at 144-degree steps, wound twice around the edge.
+    pts = [[0, 0, 0], [0, 0, 1]] + [[F(round(z.real * 8)), F(round(z.imag * 8)), F(1, 2)] for z in ray]
+    yield "winding-twice-2d", stm(2, pts, [[0, 1, 2 + i, 2 + (i + 1) % 5] for i in range(5)]), [w1]
+    # Two 4-simplices (3D x TIME) on either side of a causal face, and the same with the
+    # upper apex moved below the face (both on one side: not conforming).
+    base = [[0, 0, 0, 0], [1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0]]
+    yield "pair-3d", stm(3, base + [[F(1, 5), F(1, 5), F(1, 5), F(-1, 2)], [F(1, 5), F(1, 5), F(1, 5), F(1, 2)]],
+                         [[0, 1, 2, 3, 4], [0, 1, 2, 3, 5]]), [w1, ["--slope", "1/10"], w1 + ["--k", "1"]]
+    yield "pair-3d-same-side", stm(3, base + [[F(1, 5), F(1, 5), F(1, 5), F(1, 3)], [F(1, 5), F(1, 5), F(1, 5), F(1, 2)]],
+                                   [[0, 1, 2, 3, 4], [0, 1, 2, 3, 5]]), [w1]
     # A vertex with an overlapping extra sheet: a capped slab plus a copy of simplex 0 moved.
     yield "overlap-sheet", stm(1, CAPPED[0] + [[F(1, 2), F(1, 2)]], CAPPED[1] + [[0, 1, 6]]), [w1, w1 + ["--domain-volume", "2"]]
     # A zero-volume simplex (collinear points) and the empty mesh.
