@@ -14,6 +14,7 @@ group graph is acyclic. Exit 0 when every case agrees, 1 otherwise (the differen
 """
 import json
 import os
+import signal
 import subprocess
 import sys
 import tempfile
@@ -107,28 +108,33 @@ def cases(arguments):
             yield parts[0], parts[1:]
 
 
+def stop(signum, frame):
+    raise KeyboardInterrupt
+
+
 def main():
     tents, refcert = sys.argv[1], sys.argv[2]
     quiet = "--quiet" in sys.argv
     arguments = [a for a in sys.argv[3:] if a != "--quiet"]
-    total = agree = 0
-    verdicts = {}
+    counts = {"total": 0, "agree": 0}
+    signal.signal(signal.SIGTERM, stop)  # a stopped campaign still says how far it got
     with tempfile.TemporaryDirectory() as tmp:
-        for mesh, options in cases(arguments):
-            total += 1
-            problems = compare(tents, refcert, mesh, options, tmp)
-            if problems:
-                print("DISAGREE %s %s" % (mesh, " ".join(options)))
-                for p in problems:
-                    print("    " + p)
-            else:
-                agree += 1
-                rc = run(refcert, mesh, options, tmp, "ref")[0] if not quiet else None
+        try:
+            for mesh, options in cases(arguments):
+                counts["total"] += 1
+                problems = compare(tents, refcert, mesh, options, tmp)
+                if problems:
+                    print("DISAGREE %s %s" % (mesh, " ".join(options)), flush=True)
+                    for p in problems:
+                        print("    " + p, flush=True)
+                    continue
+                counts["agree"] += 1
                 if not quiet:
-                    print("agree    %s %s (exit %s)" % (mesh, " ".join(options), rc))
-                    verdicts[rc] = verdicts.get(rc, 0) + 1
-    print("%d of %d cases agree" % (agree, total))
-    return 0 if agree == total else 1
+                    print("agree    %s %s" % (mesh, " ".join(options)))
+        except KeyboardInterrupt:
+            print("interrupted")
+    print("%d of %d cases agree" % (counts["agree"], counts["total"]))
+    return 0 if counts["agree"] == counts["total"] else 1
 
 
 if __name__ == "__main__":

@@ -147,6 +147,12 @@ def cases():
     yield "tent-2d-aniso", stm(2, TENT2D[0], TENT2D[1], slopes=[2] * 6, metrics=[[4, F(-1, 3), 1]] * 6), [[]]
     # Per-vertex slopes that differ: the strictest vertex decides the face.
     yield "capped-slopes", stm(1, CAPPED[0], CAPPED[1], slopes=[1, 1, 1, F(1, 2), 1, 1]), [[], ["--slope", "2"]]
+    # A face steeper than 10^300 (its squared slope ratio beyond the doubles) next to one of
+    # ordinary slope: largest_slope_ratio is capped at the largest double. (The campaign's
+    # one disagreement: tents-refcert's rounding walked down from the largest double one ulp
+    # at a time.) And a ratio below the smallest positive double.
+    yield "ratio-beyond-doubles", stm(1, [[0, 5], [1, 5], [5, "1e300"], [1, 7]], [[0, 1, 2], [2, 1, 3]]), [["--slope", "1"]]
+    yield "ratio-tiny", stm(1, [[0, 0], [1, 0], [1, "1e-400"], [0, 1]], [[0, 1, 2], [0, 2, 3]]), [["--slope", "1"], ["--slope", "1e-300"]]
     # Bad input, both must refuse: NaN, infinity, hex overflow and underflow, zero slope.
     for tag, x in (("nan", "nan"), ("inf", "inf"), ("hex-overflow", "0x1p1024"), ("hex-underflow", "0x1p-1075"),
                    ("hex-bad", "0x1.g"), ("hex-no-exp", "0x1p"), ("exp-large", "1e5001")):

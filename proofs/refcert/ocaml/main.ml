@@ -343,13 +343,22 @@ let exactly_double (x : Q.t) =
 
 (* ---- largest_slope_ratio: sqrt of an exact rational, to the nearest double *)
 
+(* A start within a few ulps of sqrt(p/q), from an integer square root with about 64 bits
+   (Q.to_float would overflow or underflow first: the campaign found a face whose squared
+   ratio, near 10^600, sent the walk below down one ulp at a time from the largest double). *)
+let sqrt_estimate (r : Q.t) : float =
+  let p = r.Q.num and q = r.Q.den in
+  let s = 64 - ((Z.numbits p - Z.numbits q) / 2) in
+  let num = if s >= 0 then Z.shift_left p (2 * s) else p in
+  let den = if s >= 0 then q else Z.shift_left q (-2 * s) in
+  let a = Float.ldexp (Z.to_float (Z.sqrt (Z.div num den))) (-s) in
+  if Float.is_nan a || a > max_float then max_float else a
+
 let sqrt_nearest (r : Q.t) : float =
   if Q.sign r <= 0 then 0.0
   else
     let sq a = Q.mul (Q.of_float a) (Q.of_float a) in
-    let a = ref (sqrt (Q.to_float r)) in
-    if Float.is_integer !a && !a = infinity || Float.is_nan !a then a := max_float;
-    if !a = infinity then a := max_float;
+    let a = ref (sqrt_estimate r) in
     while !a > 0.0 && Q.gt (sq !a) r do a := Float.pred !a done;
     while !a < max_float && Q.leq (sq (Float.succ !a)) r do a := Float.succ !a done;
     if !a >= max_float then max_float
