@@ -121,8 +121,8 @@ def main():
     with tempfile.TemporaryDirectory() as tmp:
         try:
             for mesh, options in cases(arguments):
-                counts["total"] += 1
                 problems = compare(tents, refcert, mesh, options, tmp)
+                counts["total"] += 1
                 if problems:
                     print("DISAGREE %s %s" % (mesh, " ".join(options)), flush=True)
                     for p in problems:
