@@ -13,7 +13,8 @@ make -s -C "$DIR" >/dev/null
 # library's own developments of the reals use (Ratan needs classic).
 ALLOWED='^(ClassicalDedekindReals\.sig_forall_dec|ClassicalDedekindReals\.sig_not_dec|FunctionalExtensionality\.functional_extensionality_dep|Classical_Prop\.classic)$'
 
-MODULES=$(sed -n 's/^\([A-Za-z0-9_]*\)\.v$/\1/p' "$DIR/_CoqProject")
+# Logical names: refcert/RefCert.v is the module Tents.refcert.RefCert.
+MODULES=$(sed -n 's#^\(\([A-Za-z0-9_]*/\)*[A-Za-z0-9_]*\)\.v$#\1#p' "$DIR/_CoqProject" | tr / .)
 TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT INT TERM
 
@@ -89,7 +90,7 @@ if [ -n "$bad" ]; then
 fi
 # Belt and braces for names Print Module does not list (nested modules): the sources
 # themselves, comments (nested, as Coq's) and strings removed.
-if ! /usr/bin/python3 - "$DIR"/*.v <<'PY'
+if ! /usr/bin/python3 - "$DIR"/*.v "$DIR"/refcert/*.v <<'PY'
 import re, sys
 bad = 0
 for path in sys.argv[1:]:
