@@ -90,7 +90,9 @@ if [ -n "$bad" ]; then
 fi
 # Belt and braces for names Print Module does not list (nested modules): the sources
 # themselves, comments (nested, as Coq's) and strings removed.
-if ! /usr/bin/python3 - "$DIR"/*.v "$DIR"/refcert/*.v <<'PY'
+# Every source of _CoqProject (refcert/ too) and every other .v beside them.
+SOURCES=$(cd "$DIR" && ls *.v $(sed -n 's/^\(.*\.v\)$/\1/p' _CoqProject) refcert/Extract.v 2>/dev/null | sort -u)
+if ! (cd "$DIR" && /usr/bin/python3 - $SOURCES) <<'PY'
 import re, sys
 bad = 0
 for path in sys.argv[1:]:
