@@ -31,10 +31,15 @@ struct Filtered {
   Filtered(double v, double e) : value(v), error(e) {}
 };
 
+// Every constant of a bound is proved sound in proofs/gappa (Coq, Flocq, Gappa) under the
+// same name; proofs/gappa/constants.txt lists where, and the test proofs.gappa.constants
+// fails when a value here differs from the proved one or a new constant has no proof.
 namespace filtered_detail {
 inline constexpr double kUnitRoundoff = 0x1p-53;
 inline constexpr double kUnderflow = 0x1p-1074;
 inline constexpr double kInflate = 1.0 + 0x1p-49;
+inline constexpr double kProductUnderflow = 8 * kUnderflow;  // operator*: its 4 products
+inline constexpr double kScaledUnderflow = 0x1p-1072;        // scaled(): 2 roundings
 }  // namespace filtered_detail
 
 inline Filtered operator+(const Filtered& a, const Filtered& b) {
@@ -63,7 +68,7 @@ inline Filtered operator*(const Filtered& a, const Filtered& b) {
   const double v = a.value * b.value;
   const double propagated =
       std::fabs(a.value) * b.error + std::fabs(b.value) * a.error + a.error * b.error;
-  return {v, (propagated + (kUnitRoundoff * std::fabs(v) + 8 * kUnderflow)) * kInflate};
+  return {v, (propagated + (kUnitRoundoff * std::fabs(v) + kProductUnderflow)) * kInflate};
 }
 inline Filtered& operator+=(Filtered& a, const Filtered& b) {
   return a = a + b;
@@ -108,14 +113,17 @@ inline double power_of_two(int k) {
 // NaN, the bound too, and no sign is certain). Below the normal range each of the value and
 // the bound is rounded by at most 2^-1075, so 2^-1074 more bound covers both; it is added
 // with room (2^-1072, then the factor 1 + 2^-49) so that the rounding of that sum and product
-// cannot take it back. A number that is exactly zero stays exactly zero.
+// cannot take it back. A number that is exactly zero stays exactly zero. The tests compare
+// the ROUNDED results with 2^-1022 inclusively: a product just below 2^-1022 can round up
+// onto it (x = 1 - 2^-53, factor 2^-1022 is such a tie), so a result of exactly 2^-1022 may
+// be rounded (proofs/gappa/FilteredScaled.v, scaled_strict_test_unsound).
 inline Filtered scaled(const Filtered& x, double factor) {
   using namespace filtered_detail;
   constexpr double kSmallestNormal = 0x1p-1022;
   Filtered r{x.value * factor, x.error * factor};
-  const bool value_rounded = x.value != 0.0 && std::fabs(r.value) < kSmallestNormal;
-  const bool error_rounded = x.error != 0.0 && r.error < kSmallestNormal;
-  if (value_rounded || error_rounded) r.error = (r.error + 0x1p-1072) * kInflate;
+  const bool value_rounded = x.value != 0.0 && std::fabs(r.value) <= kSmallestNormal;
+  const bool error_rounded = x.error != 0.0 && r.error <= kSmallestNormal;
+  if (value_rounded || error_rounded) r.error = (r.error + kScaledUnderflow) * kInflate;
   if (!std::isfinite(r.value)) r.error = HUGE_VAL;
   return r;
 }
