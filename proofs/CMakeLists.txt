@@ -12,3 +12,5 @@ if(COQC)
 else()
   message(STATUS "coqc not found: the Coq proofs in proofs/ are not tested")
 endif()
+# The floating-point filter's proofs (Flocq, Gappa) and the check of its constants.
+add_subdirectory(gappa)

@@ -12,6 +12,7 @@ packages=(
   libcgal-dev  # test-only: meshes_cgal_tests checks the A15 template (never linked into tents)
   clang libclang-rt-14-dev
   coq
+  gappa libcoq-gappa libcoq-flocq  # proofs/gappa: the filter's bounds, checked by Coq
   time  # /usr/bin/time: CPU seconds per target in fuzz/campaign.sh
   gmsh  # meshes/geo/*.geo meshed at test time (cli.gmsh_meshes, scripts/compare_modes.sh)
 )

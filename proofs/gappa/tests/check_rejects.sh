@@ -1,0 +1,81 @@
+#!/bin/sh
+# check_constants.py must fail, naming the constant, when a C++ filter constant differs from
+# the proved one (either side changed alone), when a header gains a constant without a proof,
+# when a listed proof is not run by the tests, and when a required header is missing; and it
+# must pass on an unchanged copy.
+# Usage: sh proofs/gappa/tests/check_rejects.sh
+set -u
+DIR=$(cd "$(dirname "$0")/.." && pwd)
+ROOT=$(cd "$DIR/../.." && pwd)
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+failures=0
+fail() { echo "FAIL $*"; failures=$((failures + 1)); }
+
+# A copy of what the checker reads: the headers of constants.txt, the proof directory.
+fresh() {
+  rm -rf "$work/root"
+  mkdir -p "$work/root/proofs/gappa" "$work/root/kernel/include/tents/number"
+  cp "$DIR"/*.v "$DIR/_CoqProject" "$DIR/constants.txt" "$DIR/check_constants.py" \
+    "$work/root/proofs/gappa/"
+  for g in "$DIR"/*.g; do [ -f "$g" ] && cp "$g" "$work/root/proofs/gappa/"; done
+  cp "$ROOT/kernel/include/tents/number/filtered.hpp" "$work/root/kernel/include/tents/number/"
+  if [ -f "$ROOT/kernel/include/tents/predicates/filter_constants.hpp" ]; then
+    mkdir -p "$work/root/kernel/include/tents/predicates"
+    cp "$ROOT/kernel/include/tents/predicates/filter_constants.hpp" \
+      "$work/root/kernel/include/tents/predicates/"
+  fi
+}
+check() { /usr/bin/python3 "$work/root/proofs/gappa/check_constants.py" --root "$work/root" "$@" \
+  >"$work/out" 2>&1; }
+hpp="$work/root/kernel/include/tents/number/filtered.hpp"
+
+fresh
+check || fail "rejected the unchanged sources: $(cat "$work/out")"
+
+# The C++ constant changed alone (a larger inflation: 1 + 2^-48).
+fresh
+sed -i 's/kInflate = 1.0 + 0x1p-49;/kInflate = 1.0 + 0x1p-48;/' "$hpp"
+grep -q '0x1p-48' "$hpp" || fail "the test's edit of kInflate did not apply"
+if check; then fail "accepted kInflate = 1 + 2^-48 against the proved 1 + 2^-49"; fi
+grep -q "kInflate" "$work/out" || fail "did not name kInflate: $(cat "$work/out")"
+
+# The same constant written differently but equal is fine (the values are compared).
+fresh
+sed -i 's/kUnitRoundoff = 0x1p-53;/kUnitRoundoff = 1.1102230246251565e-16;/' "$hpp"
+check || fail "rejected an equal decimal spelling of 2^-53: $(cat "$work/out")"
+
+# The proof changed alone.
+fresh
+sed -i 's/Definition kScaledUnderflow : R := bpow radix2 (-1072)./Definition kScaledUnderflow : R := bpow radix2 (-1073)./' \
+  "$work/root/proofs/gappa/FilteredScaled.v"
+if check; then fail "accepted a proof of 2^-1073 for kScaledUnderflow = 2^-1072"; fi
+grep -q "kScaledUnderflow" "$work/out" || fail "did not name kScaledUnderflow: $(cat "$work/out")"
+
+# A derived constant whose C++ expression rounds is compared by the value C++ computes.
+fresh
+sed -i 's/kProductUnderflow = 8 \* kUnderflow;/kProductUnderflow = 8 * kUnderflow \/ 3;/' "$hpp"
+if check; then fail "accepted kProductUnderflow = 8 kUnderflow / 3"; fi
+grep -q "kProductUnderflow" "$work/out" || fail "did not name kProductUnderflow: $(cat "$work/out")"
+
+# A new constant of the filter with no proof.
+fresh
+sed -i 's/^inline constexpr double kUnderflow = 0x1p-1074;/&\ninline constexpr double kNewSlack = 0x1p-60;/' "$hpp"
+if check; then fail "accepted a constant without a proof"; fi
+grep -q "kNewSlack has no proof" "$work/out" || fail "did not name kNewSlack: $(cat "$work/out")"
+
+# A listed proof that the tests do not run.
+fresh
+sed -i '/FilteredScaled.v/d' "$work/root/proofs/gappa/_CoqProject"
+if check; then fail "accepted a proof missing from _CoqProject"; fi
+grep -q "not run by the proof tests" "$work/out" || fail "did not say the proof is not run: $(cat "$work/out")"
+
+# A header the build requires (the semi-static constants) that is missing.
+fresh
+if check --require kernel/include/tents/predicates/no_such_constants.hpp \
+  --scan kernel/include/tents/predicates/no_such_constants.hpp; then
+  fail "accepted a missing required header"
+fi
+
+[ "$failures" -eq 0 ] && echo "check_rejects: ok"
+exit "$failures"
