@@ -10,9 +10,9 @@ For each line NAME HEADER SCRIPT of constants.txt (paths from the repository roo
   `NAME = EXPR;` in a Gappa script, evaluated exactly;
 - the two values are equal, and SCRIPT is one the proof tests run (listed in _CoqProject,
   or a .g file of the directory).
-Every `constexpr double` of a header of the list, and of the headers given with --scan (those
-that must exist are named by --require), must have a line: a new constant without a proof
-fails. Exit 0 when all holds, 1 with one line per problem otherwise.
+Every `constexpr double` of a header of the list, of every header of kernel/include/tents/
+number and predicates (or of the headers given with --scan; those that must exist are named
+by --require), must have a line: a new constant without a proof fails. Exit 0 when all holds, 1 with one line per problem otherwise.
 
 Usage: check_constants.py [--root DIR] [--list FILE] [--scan HEADER]... [--require HEADER]...
 """
@@ -23,8 +23,9 @@ import sys
 from fractions import Fraction
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-DEFAULT_SCAN = ["kernel/include/tents/number/filtered.hpp",
-                "kernel/include/tents/predicates/filter_constants.hpp"]
+# Every header of the number types and predicates: a constexpr double there is a constant of
+# a filter (filtered.hpp, the semi-static ones of predicates/filter_constants.hpp, ...).
+SCAN_DIRS = ["kernel/include/tents/number", "kernel/include/tents/predicates"]
 CPP_DECL = re.compile(r"\bconstexpr\s+double\s+([A-Za-z_]\w*)\s*=\s*([^;]*);")
 COQ_DEF = re.compile(r"\bDefinition\s+([A-Za-z_]\w*)\s*:\s*R\s*:=\s*(.*?)\.(?:\s|$)", re.S)
 GAPPA_DEF = re.compile(r"^\s*([A-Za-z_]\w*)\s*=\s*([^;]*);", re.M)
@@ -217,7 +218,14 @@ def main():
     a = p.parse_args()
     root = a.root
     listing = a.list or os.path.join(root, "proofs", "gappa", "constants.txt")
-    scan = a.scan if a.scan is not None else DEFAULT_SCAN
+    if a.scan is not None:
+        scan = a.scan
+    else:
+        scan = []
+        for d in SCAN_DIRS:
+            full = os.path.join(root, d)
+            if os.path.isdir(full):
+                scan += [os.path.join(d, f) for f in sorted(os.listdir(full)) if f.endswith(".hpp")]
     problems, entries = [], []
     for number, line in enumerate(open(listing, encoding="utf-8"), 1):
         line = line.split("#", 1)[0].split()

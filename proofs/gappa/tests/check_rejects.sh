@@ -77,5 +77,19 @@ if check --require kernel/include/tents/predicates/no_such_constants.hpp \
   fail "accepted a missing required header"
 fi
 
+# A semi-static constant in a new predicates header: unlisted it fails, listed with its
+# proof (Orient2.v proves 2^-48) it passes, with another value it fails.
+fresh
+sc="$work/root/kernel/include/tents/predicates/filter_constants.hpp"
+mkdir -p "$(dirname "$sc")"
+printf '#pragma once\nnamespace tents {\ninline constexpr double kOrient2Scaled = 0x1p-48;\n}\n' >"$sc"
+if check; then fail "accepted an unlisted semi-static constant"; fi
+grep -q "kOrient2Scaled has no proof" "$work/out" || fail "did not name kOrient2Scaled: $(cat "$work/out")"
+echo "kOrient2Scaled kernel/include/tents/predicates/filter_constants.hpp proofs/gappa/Orient2.v" \
+  >>"$work/root/proofs/gappa/constants.txt"
+check || fail "rejected kOrient2Scaled listed with its proof: $(cat "$work/out")"
+sed -i 's/0x1p-48/0x1p-47/' "$sc"
+if check; then fail "accepted kOrient2Scaled = 2^-47 against the proved 2^-48"; fi
+
 [ "$failures" -eq 0 ] && echo "check_rejects: ok"
 exit "$failures"
