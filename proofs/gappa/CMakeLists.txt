@@ -36,7 +36,12 @@ if(tents_gappa_missing STREQUAL "")
   add_test(NAME proofs.gappa.coq COMMAND make -C ${CMAKE_CURRENT_SOURCE_DIR})
   add_test(NAME proofs.gappa.assumptions
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_assumptions.sh)
-  set_tests_properties(proofs.gappa.coq proofs.gappa.assumptions PROPERTIES
+  add_test(NAME proofs.gappa.scripts COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_scripts.sh)
+  # The assumptions check itself: it must reject an Admitted proof and an Axiom.
+  add_test(NAME proofs.gappa.assumptions_reject
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/assumptions_reject.sh)
+  set_tests_properties(proofs.gappa.coq proofs.gappa.assumptions proofs.gappa.scripts
+                       proofs.gappa.assumptions_reject PROPERTIES
                        LABELS proofs RESOURCE_LOCK coq_build TIMEOUT 900
                        ENVIRONMENT "PATH=${tents_gappa_dir}:$ENV{PATH}")
   set_tests_properties(proofs.gappa.assumptions PROPERTIES DEPENDS proofs.gappa.coq)
