@@ -175,7 +175,7 @@ Qed.
    and the bound that of fl(fl(|x| + e) kInflate) scaled by 2^-1022, flagged or not. *)
 Theorem shrink_sound (x e X : R) (by_ : Z) :
   F x -> F e -> 0 <= e -> Rabs (X - x) <= e -> (1022 < by_)%Z ->
-  let m := rnd (rnd (rnd (Rabs x + e) + 0) * kInflate) in
+  let m := rnd (rnd (Rabs x + e) * kInflate) in
   let f := bpow radix2 (-1022) in
   ((m = 0 \/ kSmallestNormal < rnd (m * f)) ->
    Rabs (X * bpow radix2 (- by_) - rnd (0 * f)) <= rnd (m * f)) /\
@@ -185,6 +185,7 @@ Proof.
   assert (Fa : F (Rabs x)) by (apply generic_format_abs; exact Fx).
   assert (Cm := error_term_covers (Rabs x) e 0 Fa Fe (generic_format_0 _ _)
                   (Rabs_pos x) He (Rle_refl 0)).
+  rewrite !Rplus_0_r, (rnd_exact (rnd (Rabs x + e))) in Cm by apply rnd_F.
   fold m in Cm.
   assert (Fm : F m) by apply rnd_F.
   (* X' = X 2^(1022 - by) is within m of 0, and X' 2^-1022 = X 2^-by *)

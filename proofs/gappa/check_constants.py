@@ -173,10 +173,16 @@ def script_constants(path):
             text = strip_comments(open(full, encoding="utf-8").read(), "coq")
             for m in COQ_DEF.finditer(text):
                 exprs.setdefault(m.group(1), (m.group(2), True, full))
+    # The script's own definitions first: two headers may use one name for two constants
+    # (each header's line names the proof that defines its value).
     if path.endswith(".g"):
         text = strip_comments(open(path, encoding="utf-8").read(), "gappa")
         for m in GAPPA_DEF.finditer(text):
             exprs[m.group(1)] = (m.group(2), False, path)
+    elif path.endswith(".v") and os.path.exists(path):
+        text = strip_comments(open(path, encoding="utf-8").read(), "coq")
+        for m in COQ_DEF.finditer(text):
+            exprs[m.group(1)] = (m.group(2), True, path)
     cache = {}
 
     def value(n, stack=()):
