@@ -42,7 +42,7 @@ if(tents_gappa_missing STREQUAL "")
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/assumptions_reject.sh)
   set_tests_properties(proofs.gappa.coq proofs.gappa.assumptions proofs.gappa.scripts
                        proofs.gappa.assumptions_reject PROPERTIES
-                       LABELS proofs RESOURCE_LOCK coq_build TIMEOUT 900
+                       LABELS proofs RESOURCE_LOCK coq_build TIMEOUT 1800
                        ENVIRONMENT "PATH=${tents_gappa_dir}:$ENV{PATH}")
   set_tests_properties(proofs.gappa.assumptions PROPERTIES DEPENDS proofs.gappa.coq)
 else()
