@@ -14,3 +14,5 @@ else()
 endif()
 # The extracted reference certifier and its differential tests (refcert/README.md).
 add_subdirectory(refcert)
+# The floating-point filter's proofs (Flocq, Gappa) and the check of its constants.
+add_subdirectory(gappa)
