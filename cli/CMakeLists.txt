@@ -7,9 +7,10 @@ add_executable(tents
   certify_command.cpp
   generate_command.cpp
   bench_command.cpp
+  render_command.cpp
 )
 target_compile_definitions(tents PRIVATE TENTS_VERSION="${PROJECT_VERSION}")
-target_link_libraries(tents PRIVATE tents_kernel tents_meshes tents_certify CLI11::CLI11
+target_link_libraries(tents PRIVATE tents_kernel tents_meshes tents_certify tents_render CLI11::CLI11
                                     nlohmann_json::nlohmann_json)
 set_target_properties(tents PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
@@ -36,6 +37,10 @@ if(TENTS_BUILD_TESTS)
   add_test(NAME cli.bench COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_bench_test.sh
                                   $<TARGET_FILE:tents> ${PROJECT_SOURCE_DIR}/meshes/data)
   set_tests_properties(cli.bench PROPERTIES LABELS cli)
+  # Issue 16: tents render (SVG checked with check_svg.py; PNG through rsvg-convert).
+  add_test(NAME cli.render COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_render_test.sh
+                                   $<TARGET_FILE:tents> ${PROJECT_SOURCE_DIR}/meshes/data)
+  set_tests_properties(cli.render PROPERTIES LABELS cli)
   # Issue 11: meshes Gmsh makes at test time from meshes/geo/*.geo (Debian package gmsh).
   find_program(GMSH gmsh)
   if(GMSH)

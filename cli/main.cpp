@@ -8,6 +8,7 @@
 #include "exit_codes.hpp"
 #include "generate_command.hpp"
 #include "pitch_command.hpp"
+#include "render_command.hpp"
 #include "run_guarded.hpp"
 #include "tents/meshes/temp_files.hpp"
 #include "version.hpp"
@@ -30,6 +31,7 @@ int run(int argc, char** argv) {
       "  tents certify ngstents-out.vtk --wave-speed 1 --k 12\n"
       "  tents generate a15 --cells 11,11,11 -o block.sm\n"
       "  tents bench pitch lattice.sm --until 0.25 --slope 1 --json bench.json\n"
+      "  tents render slab.stm -o slab.svg\n"
       "\nExit codes: 0 success (CERTIFIED), 1 not completed / NOT CERTIFIED, 2 bad input or "
       "usage, 3 out of memory or internal error.");
   int exit_code = kSuccess;
@@ -37,6 +39,7 @@ int run(int argc, char** argv) {
   add_certify_command(app, &exit_code);
   add_generate_command(app, &exit_code);
   add_bench_command(app, &exit_code);
+  add_render_command(app, &exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
