@@ -87,9 +87,13 @@ class WriterSink final : public TentSink {
   }
 
   void add_tent(const TentView& tent) override {
+    // A tent is one coupled group, or (split) one group per simplex.
     for (std::size_t i = 0; i < tent.simplices.size(); i += tent.simplex_size) {
-      writer_.add_simplex(tent.simplices.subspan(i, tent.simplex_size), tent.id, tent.level);
+      writer_.add_simplex(tent.simplices.subspan(i, tent.simplex_size), tent.id, tent.level,
+                          groups_);
+      if (tent.groups > 1) ++groups_;
     }
+    if (tent.groups == 1) ++groups_;
     const long count = static_cast<long>(tent.simplices.size()) / tent.simplex_size;
     if (tents_ != nullptr) {
       *tents_ << "tent " << tent.id << " base " << tent.base << " bottom "
@@ -115,6 +119,7 @@ class WriterSink final : public TentSink {
   int dimension_;
   Progress& progress_;
   long simplices_written_ = 0;
+  long groups_ = 0;
   double last_top_ = 0.0;
 };
 

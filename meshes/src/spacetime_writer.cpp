@@ -102,13 +102,18 @@ long StreamingWriter::add_vertex(std::span<const double> space_and_time, double 
 }
 
 void StreamingWriter::add_simplex(std::span<const long> vertex_ids, long tent, long level) {
+  add_simplex(vertex_ids, tent, level, tent);
+}
+
+void StreamingWriter::add_simplex(std::span<const long> vertex_ids, long tent, long level,
+                                  long group) {
   require_open("add_simplex");
   if (vertex_ids.size() != static_cast<std::size_t>(space_dimension_) + 2) {
     throw std::invalid_argument("add_simplex: expected " + std::to_string(space_dimension_ + 2) +
                                 " vertex ids");
   }
-  if (tent < 0 || level < 0) {
-    throw std::invalid_argument("add_simplex: tent and level must be non-negative");
+  if (tent < 0 || level < 0 || group < 0) {
+    throw std::invalid_argument("add_simplex: tent, level and group must be non-negative");
   }
   for (const long id : vertex_ids) {
     if (id < 0 || id >= vertex_count_) {
@@ -117,6 +122,7 @@ void StreamingWriter::add_simplex(std::span<const long> vertex_ids, long tent, l
     }
   }
   write_simplex(simplex_count_, vertex_ids, tent, level);
+  write_group(simplex_count_, group);
   ++simplex_count_;
 }
 

@@ -41,6 +41,7 @@ class StreamingWriter : public SpaceTimeWriter {
   long add_vertex(std::span<const double> space_and_time, double slope, double speed,
                   std::span<const double> metric) final;
   void add_simplex(std::span<const long> vertex_ids, long tent, long level) final;
+  void add_simplex(std::span<const long> vertex_ids, long tent, long level, long group) final;
   void finish() final;
   void abort() final;
 
@@ -48,6 +49,8 @@ class StreamingWriter : public SpaceTimeWriter {
   virtual void write_vertex(long id, std::span<const double> space_and_time, double slope,
                             double speed, std::span<const double> metric) = 0;
   virtual void write_simplex(long id, std::span<const long> vertex_ids, long tent, long level) = 0;
+  // The simplex's group, right after write_simplex; formats with no place for it ignore it.
+  virtual void write_group(long /*id*/, long /*group*/) {}
   // Writes the whole file to `out`, copying the parts with append_part.
   virtual void write_file(std::ostream& out) = 0;
 

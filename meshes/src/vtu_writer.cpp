@@ -1,14 +1,20 @@
 // VTK XML unstructured grids for ParaView: points padded to 3 components ((x, t, 0) or
-// (x, y, t)), triangles or tetrahedra, per-point "slope" and per-cell "tent" and "level".
+// (x, y, t)), triangles or tetrahedra, per-point "slope" and per-cell "tent", "level",
+// "group" and "slope_ratio" (for display: see slope_ratio below).
 // Offsets and cell types follow from the counts and are generated at the end. As in Gmsh
 // files, per-point "speed" and "metric" (n(n+1)/2 components) hold the cones a slope alone
 // cannot, written only when some vertex needs them. The arrays are ASCII text or VTK's
 // inline binary (format="binary": base64 of a UInt64 byte count and the little-endian
 // values), both exact.
 
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <ostream>
+#include <vector>
 
 #include "base64.hpp"
 #include "streaming_writer.hpp"
@@ -17,7 +23,57 @@
 namespace tents::detail {
 namespace {
 
-enum Part { kPoints, kConnectivity, kSlopes, kSpeeds, kMetrics, kTents, kLevels };
+enum Part { kPoints, kConnectivity, kSlopes, kSpeeds, kMetrics, kTents, kLevels, kGroups, kRatios };
+
+// What the slope ratio of a cell needs of each vertex, in doubles.
+struct VertexCone {
+  std::array<double, 3> point;   // space coordinates, then the time
+  double bound;                  // slope / speed
+  std::array<double, 3> metric;  // packed M (identity when isotropic)
+};
+
+// The largest slope ratio over the simplex's faces whose space projection is not degenerate
+// (a face of a tent pole, vertical, has none: it is non-causal by definition and left
+// out): over each such face's vertices v, sqrt(g^T M_v g) / (slope_v / speed_v), g the
+// face's time gradient. In doubles: a colour for ParaView, not a decision (the certifier
+// decides causality exactly). 0 when every face is vertical.
+double slope_ratio(int n, std::span<const long> ids, const std::vector<VertexCone>& vertices) {
+  double largest = 0.0;
+  for (int skip = 0; skip < n + 2; ++skip) {
+    std::array<const VertexCone*, 3> face{};
+    int k = 0;
+    for (int i = 0; i < n + 2; ++i) {
+      if (i != skip)
+        face[static_cast<std::size_t>(k++)] =
+            &vertices[static_cast<std::size_t>(ids[static_cast<std::size_t>(i)])];
+    }
+    std::array<double, 2> g{};
+    if (n == 1) {
+      const double dx = face[1]->point[0] - face[0]->point[0];
+      if (dx == 0.0) continue;
+      g[0] = (face[1]->point[1] - face[0]->point[1]) / dx;
+    } else {
+      const double a = face[1]->point[0] - face[0]->point[0],
+                   b = face[1]->point[1] - face[0]->point[1];
+      const double c = face[2]->point[0] - face[0]->point[0],
+                   d = face[2]->point[1] - face[0]->point[1];
+      const double det = a * d - b * c;
+      if (det == 0.0) continue;
+      const double r = face[1]->point[2] - face[0]->point[2],
+                   q = face[2]->point[2] - face[0]->point[2];
+      g = {(d * r - b * q) / det, (a * q - c * r) / det};
+    }
+    for (int i = 0; i <= n; ++i) {
+      const auto& m = face[static_cast<std::size_t>(i)]->metric;
+      const double quadratic =
+          n == 1 ? m[0] * g[0] * g[0]
+                 : m[0] * g[0] * g[0] + 2 * m[1] * g[0] * g[1] + m[2] * g[1] * g[1];
+      largest = std::max(
+          largest, std::sqrt(std::max(quadratic, 0.0)) / face[static_cast<std::size_t>(i)]->bound);
+    }
+  }
+  return std::isfinite(largest) ? largest : std::numeric_limits<double>::max();
+}
 
 std::uint64_t bits_of(double value) {
   std::uint64_t bits = 0;
@@ -28,9 +84,9 @@ std::uint64_t bits_of(double value) {
 class VtuWriter final : public StreamingWriter {
  public:
   VtuWriter(const std::string& path, int space_dimension, NumberStyle style, VtuEncoding encoding)
-      : StreamingWriter(
-            path, space_dimension,
-            {"points", "connectivity", "slopes", "speeds", "metrics", "tents", "levels"}),
+      : StreamingWriter(path, space_dimension,
+                        {"points", "connectivity", "slopes", "speeds", "metrics", "tents", "levels",
+                         "groups", "ratios"}),
         style_(style),
         binary_(encoding == VtuEncoding::base64) {}
 
@@ -53,6 +109,10 @@ class VtuWriter final : public StreamingWriter {
       }
     }
     end_line(kMetrics);
+    VertexCone kept{{0.0, 0.0, 0.0}, slope / speed, {1.0, 0.0, 1.0}};
+    std::copy(space_and_time.begin(), space_and_time.end(), kept.point.begin());
+    std::copy(metric.begin(), metric.end(), kept.metric.begin());
+    cones_.push_back(kept);
     any_speed_ = any_speed_ || cone.speed != 1.0;
     any_metric_ = any_metric_ || !metric.empty();
   }
@@ -65,6 +125,14 @@ class VtuWriter final : public StreamingWriter {
     end_line(kTents);
     integer(level);
     end_line(kLevels);
+    number(slope_ratio(space_dimension(), vertex_ids, cones_));
+    end_line(kRatios);
+  }
+
+  void write_group(long, long group) override {
+    line_.clear();
+    integer(group);
+    end_line(kGroups);
   }
 
   // A value of the current line: text separated by blanks, or 8 little-endian bytes.
@@ -112,6 +180,8 @@ class VtuWriter final : public StreamingWriter {
     out << "</PointData>\n<CellData Scalars=\"tent\">\n";
     array(out, "Int64", "tent", kTents, static_cast<std::uint64_t>(cells));
     array(out, "Int64", "level", kLevels, static_cast<std::uint64_t>(cells));
+    array(out, "Int64", "group", kGroups, static_cast<std::uint64_t>(cells));
+    array(out, "Float64", "slope_ratio", kRatios, static_cast<std::uint64_t>(cells));
     out << "</CellData>\n<Points>\n";
     array(out, "Float64", nullptr, kPoints, 3 * points, 3);
     out << "</Points>\n<Cells>\n";
@@ -202,6 +272,9 @@ class VtuWriter final : public StreamingWriter {
   std::string line_;  // reused: no allocation per number
   bool any_speed_ = false;
   bool any_metric_ = false;
+  // Every vertex, for the slope ratios: 56 bytes a vertex in 2D x TIME, held until the file
+  // is written (ParaView holds far more of the file in memory to show it).
+  std::vector<VertexCone> cones_;
 };
 
 }  // namespace

@@ -45,7 +45,12 @@ class SpaceTimeWriter {
   virtual long add_vertex(std::span<const double> space_and_time, double slope, double speed = 1.0,
                           std::span<const double> metric = {}) = 0;
   // n + 2 vertex ids, positively oriented; the tent it belongs to and that tent's level.
+  // Its coupled group is the tent (a tent is one group unless it is split).
   virtual void add_simplex(std::span<const long> vertex_ids, long tent, long level) = 0;
+  // The same with the simplex's coupled group (the simplices joined across non-causal
+  // faces; the pitcher numbers them in the order it makes them). Only .vtu stores groups;
+  // the other formats drop them.
+  virtual void add_simplex(std::span<const long> vertex_ids, long tent, long level, long group) = 0;
   // Writes the final file. Before finish() the output path is untouched.
   virtual void finish() = 0;
   // Removes temporary files; the output path is left untouched. Called by the destructor if
@@ -61,7 +66,8 @@ class SpaceTimeWriter {
 std::string output_target(const std::string& path);
 
 // Chooses the format from the extension of `path`: .msh (Gmsh 4.1 ASCII, n <= 2), .vtu
-// (VTK XML with tent id and level as cell data, n <= 2), .stm (native, any n).
+// (VTK XML with tent id, level, group and slope ratio as cell data, n <= 2; formats.md),
+// .stm (native, any n).
 // Throws tents::InputError for an unknown extension or a dimension the format cannot hold.
 std::unique_ptr<SpaceTimeWriter> make_spacetime_writer(const std::string& path, int space_dimension,
                                                        const WriterOptions& options = {});
