@@ -100,9 +100,7 @@ class Colouring {
       case ColourBy::tent:
       case ColourBy::group:
         legend.heading(by_ == ColourBy::tent ? "tent id mod 10" : "group id mod 10");
-        for (int i = 0; i < 10; i += 2) {
-          legend.swatch(category_colour(i), std::to_string(i) + ", " + std::to_string(i + 1));
-        }
+        for (int i = 0; i < 10; ++i) legend.swatch(category_colour(i), std::to_string(i));
         break;
     }
   }
@@ -385,7 +383,9 @@ std::string draw_2d(const SlabScene& scene, const PictureOptions& options) {
     legend.heading("edges");
     legend.line_sample({{"stroke", "#555555"}, {"stroke-width", "1"}}, "tetrahedron edge");
     legend.gap(14);
-    draw_scale_bar(svg, legend_left, legend.y() + 8, p.s, x.span(), "in x, y");
+    draw_scale_bar(svg, legend_left, legend.y() + 8, p.s, x.span(), "in x");
+    svg.text({legend_left, legend.y() + 54}, "(y drawn at half length)",
+             {{"font-size", "13"}, {"fill", "#444444"}});
   }
   std::vector<std::string> caption{
       count_text(static_cast<long>(tets), "tetrahedron", "tetrahedra") + ", " +
@@ -393,7 +393,9 @@ std::string draw_2d(const SlabScene& scene, const PictureOptions& options) {
           (stride > 1 ? " (" + std::to_string(order.size()) + " drawn: the tetrahedra of every " +
                             std::to_string(stride) + "th level)"
                       : "") +
-          "; each edge coloured by its lowest level / mean time",
+          (options.colour_by == ColourBy::time
+               ? "; each edge coloured by its mean time"
+               : "; each edge coloured by the lowest level of its tetrahedra"),
       facts_line(scene)};
   draw_caption(svg, kMarginLeft, box.bottom() + 74, caption);
   return svg.finish();
