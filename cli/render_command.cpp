@@ -38,6 +38,7 @@ struct RenderArguments {
   std::string width = "960";
   std::string height = "720";
   std::string max_elements = "20000";
+  std::string fronts = "0";
   std::string title;
   bool space = false;
   bool quiet = false;
@@ -166,6 +167,7 @@ int run_render(const RenderArguments& args) {
   options.height = static_cast<double>(parse_count(args.height, "--height", 300, 8000));
   options.max_elements = parse_count(args.max_elements, "--max-elements", 1, 2000000);
   options.title = args.title;
+  options.fronts = static_cast<int>(parse_count(args.fronts, "--fronts", 0, 1000));
 
   const bool space = args.space || is_space_mesh_file(args.mesh);
   std::string svg;
@@ -222,12 +224,18 @@ void add_render_command(CLI::App& app, int* exit_code) {
                    "At most this many triangles (1D) or edges (2D) drawn: above it, only every "
                    "s-th level (the caption says so); space meshes above it are refused")
       ->capture_default_str();
+  render
+      ->add_option("--fronts", args->fronts,
+                   "2D x TIME: draw K successive fronts (translucent, the last one the slab's "
+                   "top) instead of the tetrahedra's edges; 0: edges")
+      ->capture_default_str();
   render->add_option("--title", args->title, "The picture's title (default: file and mode)");
   render->add_flag("-q,--quiet", args->quiet, "No summary on stderr");
   render->footer(
       "Examples:\n"
       "  tents render slab.stm -o slab.svg\n"
       "  tents render slab.stm --color-by time -o slab.png\n"
+      "  tents render slab2d.stm --fronts 6 -o fronts.svg\n"
       "  tents render slab.msh --wave-speed 2 -o slab.svg\n"
       "  tents render meshes/data/strip-equilateral.sm -o mesh.svg");
   render->callback([args, exit_code] { *exit_code = run_render(*args); });

@@ -79,6 +79,14 @@ print(len(edges))
 PY
 )
 check "$work/two.svg" "count('edges', 'line') == $edges" "$edges > 0" "'oblique' in text()"
+# Fronts: each is a graph over the domain, one triangle per space triangle.
+space_triangles=$(awk '$1 == "simplices" { print $2; exit }' "$data/strip-equilateral.sm")
+"$tents" render "$work/two.stm" --fronts 3 -o "$work/fronts.svg" -q || fail "render --fronts"
+check "$work/fronts.svg" "count('fronts', 'polygon') == 3 * $space_triangles" \
+  "count('edges', 'line') == 0" "'3 fronts' in text()"
+expect_error 2 "--fronts in 1D" "$tents" render "$work/one.stm" --fronts 2 -o "$work/x.svg"
+expect_error 2 "--fronts over --max-elements" "$tents" render "$work/two.stm" --fronts 3 \
+  --max-elements 10 -o "$work/x.svg"
 "$tents" render "$work/two.stm" --color-by time --max-elements 100 -o "$work/two-few.svg" -q || fail "render 2D few"
 check "$work/two-few.svg" "0 < count('edges', 'line') <= 100" "'drawn:' in text()"
 

@@ -14,7 +14,7 @@ trap 'rm -rf "$work"' EXIT
 # 1D x TIME: slope 1/2 on the left, 2 on the right (a smooth layer at x = 0.5).
 "$tents" pitch "$root/meshes/data/interval-10.sm" --until 1 --field layered:0.5,2,0.5,0.2 \
   -o "$work/layered.stm" -q
-"$tents" render "$work/layered.stm" --title "1D x TIME: tents on interval-10, slope 1/2 | 2" \
+"$tents" render "$work/layered.stm" --title "1D x TIME on interval-10: slope 1/2 for x < 0.4, 2 for x > 0.6" \
   -o "$here/slab-1d-layered.svg" -q
 # The same interval with the tents split along their causal diagonal, by group.
 "$tents" pitch "$root/meshes/data/interval-10.sm" --until 1 --slope 1 --split -o "$work/split.stm" -q
@@ -24,6 +24,10 @@ trap 'rm -rf "$work"' EXIT
 "$tents" pitch "$root/meshes/data/strip-equilateral.sm" --until 1 --slope 1 -o "$work/strip.stm" -q
 "$tents" render "$work/strip.stm" --color-by time \
   --title "2D x TIME: tents on the equilateral strip, slope 1" -o "$here/slab-2d-strip.svg" -q
+# The same slab as five successive fronts, by level.
+"$tents" render "$work/strip.stm" --fronts 5 \
+  --title "2D x TIME: five successive fronts on the equilateral strip" \
+  -o "$here/slab-2d-fronts.svg" -q
 # A Gmsh mesh with non-acute triangles (the paper's mode refuses it; --mode box takes it).
 HOME=$work gmsh -2 -format msh41 "$root/meshes/geo/l_shape_graded.geo" -o "$work/l_shape.msh" \
   >"$work/gmsh.log" 2>&1

@@ -1,6 +1,7 @@
 // The 1D x TIME and 2D x TIME pictures (pictures.hpp).
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -295,6 +296,71 @@ void oblique_axes(Svg& svg, const Oblique& p) {
   svg.close_group();
 }
 
+// A triangle of a front: its vertices and the front's level.
+struct FrontTriangle {
+  std::array<int, 3> v;
+  int level;
+};
+
+// The fronts after `levels` (ascending): for each L, the upper boundary of R_L, the
+// tetrahedra of level <= L, with the slab's bottom: the faces of R_L whose other side is
+// not in R_L and that have their tetrahedron below them, and the bottom faces R_L does not
+// cover. Which side is below is read in doubles: it only places a
+// triangle in the picture, it decides nothing.
+std::vector<FrontTriangle> fronts(const SlabScene& scene, const std::vector<int>& levels) {
+  const std::size_t tets = scene.simplices.size() / 4;
+  std::map<std::array<int, 3>, std::array<long, 2>> across;
+  for (std::size_t s = 0; s < tets; ++s) {
+    for (int skip = 0; skip < 4; ++skip) {
+      std::array<int, 3> key{};
+      int k = 0;
+      for (int i = 0; i < 4; ++i) {
+        if (i != skip) key[static_cast<std::size_t>(k++)] = scene.simplices[s * 4 + i];
+      }
+      std::sort(key.begin(), key.end());
+      auto [it, fresh] = across.emplace(key, std::array<long, 2>{static_cast<long>(s), -1});
+      if (!fresh) it->second[1] = static_cast<long>(s);
+    }
+  }
+  const auto at = [&](int v, int axis) {
+    return scene.points[static_cast<std::size_t>(v) * 3 + axis];
+  };
+  const auto in = [&](long s, int level) {
+    return s >= 0 && scene.level[static_cast<std::size_t>(s)] >= 0 &&
+           scene.level[static_cast<std::size_t>(s)] <= level;
+  };
+  std::vector<FrontTriangle> out;
+  for (const int level : levels) {
+    for (const auto& [key, sides] : across) {
+      for (int side = 0; side < 2; ++side) {
+        const long s = sides[static_cast<std::size_t>(side)];
+        const long other = sides[static_cast<std::size_t>(1 - side)];
+        // Below the face: s in R_L; or s above a face on the slab's bottom that no
+        // tetrahedron of R_L covers yet (the front has not moved there).
+        const bool bottom = other < 0 && !in(s, level);
+        if (!bottom && (!in(s, level) || in(other, level))) continue;
+        int opposite = -1;
+        for (int i = 0; i < 4; ++i) {
+          const int v = scene.simplices[static_cast<std::size_t>(s) * 4 + i];
+          if (v != key[0] && v != key[1] && v != key[2]) opposite = v;
+        }
+        const double a = at(key[1], 0) - at(key[0], 0), b = at(key[1], 1) - at(key[0], 1);
+        const double c = at(key[2], 0) - at(key[0], 0), d = at(key[2], 1) - at(key[0], 1);
+        const double det = a * d - b * c;
+        if (det == 0.0 || opposite < 0) continue;  // vertical: a tent pole or the domain's side
+        const double r = at(key[1], 2) - at(key[0], 2), q = at(key[2], 2) - at(key[0], 2);
+        const double gx = (d * r - b * q) / det, gy = (a * q - c * r) / det;
+        const double plane = at(key[0], 2) + gx * (at(opposite, 0) - at(key[0], 0)) +
+                             gy * (at(opposite, 1) - at(key[0], 1));
+        if (bottom ? at(opposite, 2) > plane : at(opposite, 2) < plane) {
+          out.push_back({key, level});
+        }
+      }
+    }
+  }
+  return out;
+}
+
 std::string draw_2d(const SlabScene& scene, const PictureOptions& options) {
   const Colouring colouring(scene, options.colour_by);
   const double width = options.width;
@@ -360,6 +426,54 @@ std::string draw_2d(const SlabScene& scene, const PictureOptions& options) {
                   {"stroke-dasharray", "3 3"}});
   svg.polygon({p(x.lo, y.lo, t.lo), p(x.hi, y.lo, t.lo), p(x.hi, y.hi, t.lo), p(x.lo, y.hi, t.lo)});
   svg.close_group();
+  std::vector<int> front_levels;
+  std::vector<FrontTriangle> front_triangles;
+  if (options.fronts > 0) {
+    const int last = colouring.max_level();
+    for (int k = 1; k <= options.fronts; ++k) {
+      const int level = static_cast<int>((static_cast<long>(k) * (last + 1) + options.fronts - 1) /
+                                         options.fronts) -
+                        1;
+      if (front_levels.empty() || level > front_levels.back()) front_levels.push_back(level);
+    }
+    front_triangles = fronts(scene, front_levels);
+    if (static_cast<long>(front_triangles.size()) > options.max_elements) {
+      throw InputError(scene.name, 0,
+                       "--fronts " + std::to_string(options.fronts) + " draws " +
+                           std::to_string(front_triangles.size()) +
+                           " triangles, more than --max-elements " +
+                           std::to_string(options.max_elements) + ": ask for fewer fronts");
+    }
+    // Lower fronts first, and within a front the far triangles first.
+    std::stable_sort(front_triangles.begin(), front_triangles.end(),
+                     [&](const FrontTriangle& e, const FrontTriangle& f) {
+                       if (e.level != f.level) return e.level < f.level;
+                       const auto depth = [&](const FrontTriangle& g) {
+                         return coordinate_of(g.v[0], 1) + coordinate_of(g.v[1], 1) +
+                                coordinate_of(g.v[2], 1);
+                       };
+                       return depth(e) > depth(f);
+                     });
+    order.clear();
+  }
+  svg.open_group({{"id", "fronts"},
+                  {"stroke", "#333333"},
+                  {"stroke-width", "0.5"},
+                  {"stroke-opacity", "0.6"},
+                  {"fill-opacity", "0.55"},
+                  {"stroke-linejoin", "round"}});
+  for (const FrontTriangle& f : front_triangles) {
+    std::vector<Point2> corners;
+    double mean_time = 0.0;
+    for (const int v : f.v) {
+      corners.push_back(p(coordinate_of(v, 0), coordinate_of(v, 1), coordinate_of(v, 2)));
+      mean_time += coordinate_of(v, 2) / 3;
+    }
+    svg.polygon(corners,
+                {{"fill", options.colour_by == ColourBy::time ? colouring.of_time(mean_time)
+                                                              : colouring.of_level(f.level)}});
+  }
+  svg.close_group();
   svg.open_group({{"id", "edges"},
                   {"stroke-width", order.size() > 4000 ? "0.5" : "0.9"},
                   {"stroke-linecap", "round"}});
@@ -380,22 +494,37 @@ std::string draw_2d(const SlabScene& scene, const PictureOptions& options) {
     Legend legend(svg, legend_left, kMarginTop);
     colouring.legend(legend);
     legend.gap(10);
-    legend.heading("edges");
-    legend.line_sample({{"stroke", "#555555"}, {"stroke-width", "1"}}, "tetrahedron edge");
+    if (options.fronts > 0) {
+      legend.heading("fronts");
+      legend.swatch(colouring.of_level(front_levels.back()), "after level L");
+    } else {
+      legend.heading("edges");
+      legend.line_sample({{"stroke", "#555555"}, {"stroke-width", "1"}}, "tetrahedron edge");
+    }
     legend.gap(14);
     draw_scale_bar(svg, legend_left, legend.y() + 8, p.s, x.span(), "in x");
     svg.text({legend_left, legend.y() + 54}, "(y drawn at half length)",
              {{"font-size", "13"}, {"fill", "#444444"}});
   }
+  std::string fronts_text;
+  for (const int level : front_levels) {
+    fronts_text += (fronts_text.empty() ? "" : ", ") + std::to_string(level);
+  }
   std::vector<std::string> caption{
-      count_text(static_cast<long>(tets), "tetrahedron", "tetrahedra") + ", " +
-          count_text(static_cast<long>(edges.size()), "edge", "edges") +
-          (stride > 1 ? " (" + std::to_string(order.size()) + " drawn: the tetrahedra of every " +
-                            std::to_string(stride) + "th level)"
-                      : "") +
-          (options.colour_by == ColourBy::time
-               ? "; each edge coloured by its mean time"
-               : "; each edge coloured by the lowest level of its tetrahedra"),
+      options.fronts > 0
+          ? count_text(static_cast<long>(tets), "tetrahedron", "tetrahedra") + "; " +
+                count_text(static_cast<long>(front_levels.size()), "front", "fronts") +
+                ", after levels " + fronts_text + " (" +
+                count_text(static_cast<long>(front_triangles.size()), "triangle", "triangles") + ")"
+          : count_text(static_cast<long>(tets), "tetrahedron", "tetrahedra") + ", " +
+                count_text(static_cast<long>(edges.size()), "edge", "edges") +
+                (stride > 1
+                     ? " (" + std::to_string(order.size()) + " drawn: the tetrahedra of every " +
+                           std::to_string(stride) + "th level)"
+                     : "") +
+                (options.colour_by == ColourBy::time
+                     ? "; each edge coloured by its mean time"
+                     : "; each edge coloured by the lowest level of its tetrahedra"),
       facts_line(scene)};
   draw_caption(svg, kMarginLeft, box.bottom() + 74, caption);
   return svg.finish();
@@ -410,6 +539,10 @@ std::string draw_slab(const SlabScene& scene, const PictureOptions& options) {
                        "--color-by tent or group draws 1D slabs only (an edge of a 2D slab lies "
                        "in many tents); use level or time");
     }
+  }
+  if (scene.n == 1 && options.fronts > 0) {
+    throw InputError(scene.name, 0,
+                     "--fronts draws 2D x TIME slabs (a 1D slab shows its fronts as they are)");
   }
   if (scene.n == 1) return draw_1d(scene, options);
   if (scene.n == 2) return draw_2d(scene, options);

@@ -8,7 +8,7 @@
 //  - 2D x TIME: an oblique projection (x, y, t) -> screen of the tetrahedra's edges, each
 //    coloured by the first (lowest) level or the mean time of the tetrahedra that have it;
 //    above `max_elements` edges only the tetrahedra of every s-th level are drawn, and the
-//    caption says so;
+//    caption says so; or (`fronts`) successive fronts as translucent triangles;
 //  - a space mesh (1D or 2D), its non-acute elements filled in orange.
 
 #include <string>
@@ -24,6 +24,9 @@ struct PictureOptions {
   ColourBy colour_by = ColourBy::level;
   std::string title;          // empty: one made from the file name
   long max_elements = 20000;  // polygons (1D) or edges (2D) drawn at most
+  // 2D x TIME: 0 draws the tetrahedra's edges; K > 0 draws K successive fronts instead (the
+  // upper boundary of the tetrahedra of levels <= L, for K levels L up to the last).
+  int fronts = 0;
 };
 
 struct SlabScene {
