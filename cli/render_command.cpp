@@ -183,6 +183,12 @@ int run_render(const RenderArguments& args) {
                        "render draws 1D x TIME and 2D x TIME slabs, not " +
                            std::to_string(data.space_dimension) + "D x TIME");
     }
+    if (!args.field.given() && !data.slopes) {
+      // A triangle .msh is a 1D slab or a 2D space mesh; the file cannot say which.
+      throw InputError(args.mesh, 0,
+                       "no cone field for the slab: give --wave-speed, --slope, --slope-file or "
+                       "--field, or pass --space to draw it as a space mesh");
+    }
     verify::CertifyOptions certify_options;
     certify_options.cones = certify_cones(args.field, data);
     const verify::Certificate certificate = verify::certify(data, certify_options);

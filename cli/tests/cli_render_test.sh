@@ -136,6 +136,8 @@ expect_error 2 "tent colours in 2D" "$tents" render "$work/two.stm" --color-by t
 expect_error 2 "bad --width" "$tents" render "$work/one.stm" --width 12 -o "$work/x.svg"
 expect_error 2 "no directory" "$tents" render "$work/one.stm" -o "$work/no/such/x.svg"
 expect_error 2 "space mesh too large" "$tents" render "$work/mixed.sm" --max-elements 2 -o "$work/x.svg"
+expect_error 2 "a space .msh without --space" "$tents" render "$data/strip-equilateral.msh" -o "$work/x.svg"
+grep -q -- '--space' "$work/err.txt" && pass || fail "the error suggests --space"
 expect_error 2 "field for a space mesh" "$tents" render "$work/mixed.sm" --slope 1 -o "$work/x.svg"
 "$tents" pitch "$data/icosahedron-star.sm" --until 0.2 --slope 1 -o "$work/three.stm" -q --mode box || fail "pitch 3D"
 expect_error 2 "3D x TIME" "$tents" render "$work/three.stm" -o "$work/x.svg"
