@@ -58,7 +58,8 @@ done
 check "$work/split.svg" "count('noncausal', 'line') == $(noncausal_of "$work/split.stm")"
 # Too many triangles for --max-elements: every s-th level only, and the caption says so.
 "$tents" render "$work/one.stm" --max-elements 40 -o "$work/few.svg" -q || fail "render --max-elements"
-check "$work/few.svg" "0 < count('simplices', 'polygon') <= 40" "'drawn: every' in text()"
+check "$work/few.svg" "0 < count('simplices', 'polygon') <= 40" "'drawn: every' in text()" \
+  "0 < count('noncausal', 'line') < $noncausal"
 # A .msh slab with the field given on the command line, as certify takes it.
 "$tents" pitch "$data/interval-10.sm" --until 0.5 --wave-speed 2 -o "$work/one.msh" -q || fail "pitch .msh"
 "$tents" render "$work/one.msh" --wave-speed 2 -o "$work/msh.svg" -q || fail "render .msh"

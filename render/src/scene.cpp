@@ -47,22 +47,23 @@ std::vector<int> weld(const SpaceTimeMeshData& mesh) {
   return id;
 }
 
-// The interior edges of a 1D x TIME mesh that are not causal at the cones of both ends.
-std::vector<int> noncausal_edges(const SpaceTimeMeshData& mesh,
-                                 const std::vector<ExactCone>& cones) {
+// The interior edges of a 1D x TIME mesh that are not causal at the cones of both ends,
+// into scene->noncausal_faces and noncausal_simplex.
+void noncausal_edges(const SpaceTimeMeshData& mesh, const std::vector<ExactCone>& cones,
+                     SlabScene* scene) {
   const std::vector<int> id = weld(mesh);
-  std::map<std::pair<int, int>, int> uses;
+  std::map<std::pair<int, int>, std::pair<int, long>> uses;  // count, a simplex
   for (std::size_t s = 0; s * 3 < mesh.simplices.size(); ++s) {
     for (int i = 0; i < 3; ++i) {
       int a = id[static_cast<std::size_t>(mesh.simplices[s * 3 + i])];
       int b = id[static_cast<std::size_t>(mesh.simplices[s * 3 + (i + 1) % 3])];
       if (a > b) std::swap(a, b);
-      ++uses[{a, b}];
+      auto& use = uses.try_emplace({a, b}, 0, static_cast<long>(s)).first->second;
+      ++use.first;
     }
   }
-  std::vector<int> out;
-  for (const auto& [edge, count] : uses) {
-    if (count != 2) continue;  // a boundary edge, or a non-conforming one the certifier reports
+  for (const auto& [edge, use] : uses) {
+    if (use.first != 2) continue;  // a boundary edge, or a non-conforming one the certifier reports
     const auto [a, b] = edge;
     FaceCoordinates<1, Rational> face;
     face.space = {{{mesh.coordinates[static_cast<std::size_t>(a) * 2]},
@@ -72,11 +73,11 @@ std::vector<int> noncausal_edges(const SpaceTimeMeshData& mesh,
     const std::array<ExactCone, 2> face_cones{cones[static_cast<std::size_t>(a)],
                                               cones[static_cast<std::size_t>(b)]};
     if (!face_is_causal<1, Rational, Rational>(face, std::span<const ExactCone>(face_cones))) {
-      out.push_back(a);
-      out.push_back(b);
+      scene->noncausal_faces.push_back(a);
+      scene->noncausal_faces.push_back(b);
+      scene->noncausal_simplex.push_back(use.second);
     }
   }
-  return out;
 }
 
 }  // namespace
@@ -98,7 +99,7 @@ SlabScene slab_scene(const SpaceTimeMeshData& mesh, const verify::CertifyOptions
   scene.certified = certificate.certified;
   scene.noncausal_count = certificate.noncausal_faces;
   if (scene.n == 1) {
-    scene.noncausal_faces = noncausal_edges(mesh, vertex_cones(mesh, options));
+    noncausal_edges(mesh, vertex_cones(mesh, options), &scene);
     scene.noncausal_known = true;
   }
   return scene;

@@ -197,6 +197,11 @@ std::string draw_1d(const SlabScene& scene, const PictureOptions& options) {
                     {"stroke-dasharray", "6 4"},
                     {"stroke-linecap", "round"}});
     for (std::size_t f = 0; f + 1 < scene.noncausal_faces.size(); f += 2) {
+      // Thinned by levels: an edge goes with the triangle it was found in.
+      if (f / 2 < scene.noncausal_simplex.size() &&
+          !drawn(static_cast<std::size_t>(scene.noncausal_simplex[f / 2]))) {
+        continue;
+      }
       const auto a = static_cast<std::size_t>(scene.noncausal_faces[f]);
       const auto b = static_cast<std::size_t>(scene.noncausal_faces[f + 1]);
       svg.line(map(scene.points[a * 2], scene.points[a * 2 + 1]),

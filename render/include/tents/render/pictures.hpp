@@ -40,6 +40,7 @@ struct SlabScene {
   // Interior faces that are not causal, (n + 1) vertex ids each (welded ids as in
   // `simplices`); computed for 1D only.
   std::vector<int> noncausal_faces;
+  std::vector<long> noncausal_simplex;  // per face, a simplex that has it
   bool noncausal_known = false;
   long noncausal_count = 0;  // the certifier's count of non-causal interior faces
   long levels = 0, groups = 0, k = 0;
