@@ -1,5 +1,6 @@
 add_executable(kernel_tests
   number_test.cpp
+  double_word_test.cpp
   predicates_test.cpp
   space_mesh_test.cpp
   space_mesh_embedding_test.cpp

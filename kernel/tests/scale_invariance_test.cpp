@@ -74,9 +74,10 @@ void expect_same_tents(const Run& reference, const Run& run, int time_exponent,
   }
   EXPECT_EQ(run.sink.simplices, reference.sink.simplices) << what;
   EXPECT_GE(decided_share(run.filter), 0.9 * decided_share(reference.filter))
-      << what << ": " << run.filter.decided_by_filter << " decided, " << run.filter.needed_exact
-      << " exact (at scale 1: " << reference.filter.decided_by_filter << ", "
-      << reference.filter.needed_exact << ")";
+      << what << ": " << run.filter.decided_by_filter << " decided ("
+      << run.filter.decided_by_double_word << " by the second filter), " << run.filter.needed_exact
+      << " exact (at scale 1: " << reference.filter.decided_by_filter << " ("
+      << reference.filter.decided_by_double_word << "), " << reference.filter.needed_exact << ")";
 }
 
 void expect_scale_invariant(const SpaceMeshData& data, double until, const std::string& name) {

@@ -15,6 +15,7 @@
 #include "tents/pitch/apex_guess.hpp"
 #include "tents/pitch/double_decision_pitcher.hpp"
 #include "tents/predicates/acute.hpp"
+#include "tents/predicates/apex_face.hpp"
 #include "tents/predicates/causal_face.hpp"
 #include "tents/predicates/orientation.hpp"
 
@@ -48,11 +49,15 @@ constexpr int kMaxExtraCones = 2;
 
 // The pitcher's causality decisions: exact (every pitch), or plain double for `tents bench`
 // alone (make_double_decision_pitcher), to measure what exactness costs in the same code.
+// Face<Dim> decides the probes of one apex search, with what depends on space alone
+// prepared once: the same structure for both, so that the benchmark compares decisions.
 struct ExactDecisions {
   template <int Dim>
   static bool causal(const FaceCoordinates<Dim, double>& face, std::span<const Cone> cones) {
     return face_is_causal<Dim, double, double>(face, cones);
   }
+  template <int Dim>
+  using Face = ApexFace<Dim>;
 };
 struct DoubleDecisions {
   template <int Dim>
@@ -64,6 +69,43 @@ struct DoubleDecisions {
     }
     return true;
   }
+  // The same doubles as causal() (face_gradient's formulas), det and adj(Dm) kept.
+  template <int Dim>
+  class Face {
+   public:
+    void prepare(const FaceCoordinates<Dim, double>& face, int slot) {
+      face_ = face;
+      slot_ = slot;
+      Matrix<double, Dim> rows{};
+      for (int i = 0; i < Dim; ++i) {
+        for (int j = 0; j < Dim; ++j) rows[i][j] = face.space[i + 1][j] - face.space[0][j];
+      }
+      det_ = determinant<double, Dim>(rows);
+      adj_ = adjugate<double, Dim>(rows);
+    }
+    bool causal(double t, std::span<const Cone> cones) {
+      face_.time[slot_] = t;
+      if (det_ == 0.0) return false;
+      FaceGradient<double, Dim> g{det_, {}};
+      std::array<double, Dim> rise{};
+      for (int i = 0; i < Dim; ++i) rise[i] = face_.time[i + 1] - face_.time[0];
+      for (int i = 0; i < Dim; ++i) {
+        double sum = adj_[i][0] * rise[0];
+        for (int j = 1; j < Dim; ++j) sum += adj_[i][j] * rise[j];
+        g.w[i] = sum;
+      }
+      for (const Cone& cone : cones) {
+        if (cone_margin(g, cone) < 0.0) return false;
+      }
+      return true;
+    }
+
+   private:
+    FaceCoordinates<Dim, double> face_{};
+    int slot_ = 0;
+    double det_ = 0.0;
+    Matrix<double, Dim> adj_{};
+  };
 };
 
 template <int Dim, class Decide = ExactDecisions>
@@ -376,7 +418,8 @@ class PitcherImpl final : public Pitcher {
   // apex search: the points and the distinct cones are gathered once per search, not once per
   // probe, into buffers sized for the largest star (no allocation per tent).
   struct PreparedFace {
-    FaceCoordinates<Dim, double> face;
+    FaceCoordinates<Dim, double> face;  // the apex's time aside: `apex` sets it per probe
+    typename Decide::template Face<Dim> apex;
     std::array<Cone, Dim + 1 + kMaxExtraCones> cones;
     int count = 0;  // distinct cones; -1 when they do not fit (add_distinct throws on use)
     int apex_slot = 0;
@@ -390,10 +433,7 @@ class PitcherImpl final : public Pitcher {
     bool all_causal(double t) const {
       for (PreparedFace& f : faces_) {
         if (f.count < 0) pitcher_.gather_cones(f, p_, extra_);  // throws std::length_error
-        f.face.time[f.apex_slot] = t;
-        if (!Decide::template causal<Dim>(f.face, std::span<const Cone>(f.cones.data(), f.count))) {
-          return false;
-        }
+        if (!f.apex.causal(t, std::span<const Cone>(f.cones.data(), f.count))) return false;
       }
       return true;
     }
@@ -420,6 +460,7 @@ class PitcherImpl final : public Pitcher {
         }
       }
       f.ids = ids;
+      f.apex.prepare(f.face, f.apex_slot);
       try {
         gather_cones(f, p, extra);
       } catch (const std::length_error&) {

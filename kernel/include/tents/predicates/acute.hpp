@@ -69,13 +69,10 @@ int dihedral_cosine_sign(const SimplexPoints<Dim, Input>& p, int i, int j) {
         rows ? certain_sign(gradient_dot<Filtered, Dim>(
                    barycentric_gradients_from_rows<Filtered, Dim>(*rows), i, j))
              : std::optional<int>{};
-    if (quick) {
-      ++filter_stats().decided_by_filter;
-      return -*quick;
-    }
-    ++filter_stats().needed_exact;
+    return -decide_sign<Input>(quick, formula);
+  } else {
+    return -decide_sign<Input>(formula);
   }
-  return -decide_sign_exactly<Input>(formula);
 }
 
 // True iff the simplex is non-degenerate and every dihedral angle is strictly acute.

@@ -78,15 +78,22 @@ Number cone_margin(const FaceGradient<Number, Dim>& gradient, const BasicCone<Sc
 
 namespace causal_face_detail {
 
+inline double approximate(const Filtered& x) {
+  return x.value;
+}
+inline double approximate(const DoubleWord& x) {
+  return x.hi;
+}
+
 // The certain sign of slope^2 det'^2 2^(2 shift) - speed^2 w'^T M w' (see below), or nullopt.
-template <int Dim>
-std::optional<int> scaled_margin_sign(const Filtered& det, const std::array<Filtered, Dim>& w,
+template <class Number, int Dim>
+std::optional<int> scaled_margin_sign(const Number& det, const std::array<Number, Dim>& w,
                                       long shift, const Cone& cone) {
   if (!(std::isfinite(cone.slope) && std::isfinite(cone.speed)) || cone.slope == 0.0 ||
       cone.speed == 0.0) {
     return std::nullopt;  // never a valid cone: left to the exact stages
   }
-  Filtered quadratic = w[0] * w[0];
+  Number quadratic = w[0] * w[0];
   long metric_exponent = 0;
   if (cone.isotropic) {
     for (int i = 1; i < Dim; ++i) quadratic += w[i] * w[i];
@@ -97,25 +104,25 @@ std::optional<int> scaled_margin_sign(const Filtered& det, const std::array<Filt
       if (!std::isfinite(cone.metric[k])) return std::nullopt;
       largest = std::max(largest, std::fabs(cone.metric[k]));
     }
-    std::array<Filtered, kEntries> m{};
+    std::array<Number, kEntries> m{};
     if (largest != 0.0) {
       const int em = scale_exponent(largest);
       metric_exponent = em;
-      for (int k = 0; k < kEntries; ++k) m[k] = scaled(Filtered(cone.metric[k]), power_of_two(-em));
+      for (int k = 0; k < kEntries; ++k) m[k] = scaled(Number(cone.metric[k]), power_of_two(-em));
     }
     quadratic = quadratic * m[0];
     for (int j = 1; j < Dim; ++j) {
       quadratic += w[j] * w[j] * m[packed_index(j, j)];
       for (int i = 0; i < j; ++i) {
-        const Filtered cross = w[i] * w[j] * m[packed_index(i, j)];
+        const Number cross = w[i] * w[j] * m[packed_index(i, j)];
         quadratic += cross + cross;
       }
     }
   }
   const PowerOfTwoSplit slope = split_power_of_two(cone.slope);
   const PowerOfTwoSplit speed = split_power_of_two(cone.speed);
-  const Filtered root = Filtered(slope.mantissa) * det;
-  const Filtered speed_mantissa(speed.mantissa);
+  const Number root = Number(slope.mantissa) * det;
+  const Number speed_mantissa(speed.mantissa);
   return certain_sign_of_difference(root * root, 2L * slope.exponent + 2L * shift,
                                     speed_mantissa * speed_mantissa * quadratic,
                                     2L * speed.exponent + metric_exponent);
@@ -146,7 +153,8 @@ bool moderate(int ks, int kt, const Cones& cones) {
 
 }  // namespace causal_face_detail
 
-// The filter of face_is_causal on double inputs: the certain answer, or nullopt. It works
+// The filter of face_is_causal on double inputs (Number = Filtered; DoubleWord for the
+// second stage, the same argument with its own bounds): the certain answer, or nullopt. It works
 // at any scale because the margin is homogeneous. Only differences enter (translation is
 // free), and with the space differences scaled by 2^-ks and the time differences by 2^-kt
 // (exact powers of two bringing the largest of each to [1, 2)), det = det' 2^(Dim ks) and
@@ -160,23 +168,24 @@ bool moderate(int ks, int kt, const Cones& cones) {
 // and the cone. Soundness: the differences are rounded once (Filtered's subtraction bounds
 // that), the scalings are exact but below the normal range (scaled() bounds that), and the
 // rest is Filtered arithmetic; so each certain sign is the sign of the exact margin.
-template <int Dim>
-std::optional<bool> face_causality_by_filter(const FaceCoordinates<Dim, double>& face,
-                                             std::span<const Cone> cones) {
-  Matrix<Filtered, Dim> rows{};
-  std::array<Filtered, Dim> rise{};
+template <class Number, int Dim>
+std::optional<bool> face_causality_by_bound(const FaceCoordinates<Dim, double>& face,
+                                            std::span<const Cone> cones) {
+  using causal_face_detail::approximate;
+  Matrix<Number, Dim> rows{};
+  std::array<Number, Dim> rise{};
   double largest_space = 0.0;
   double largest_time = 0.0;
   bool finite = true;
   for (int i = 0; i < Dim; ++i) {
     for (int j = 0; j < Dim; ++j) {
-      rows[i][j] = Filtered(face.space[i + 1][j]) - Filtered(face.space[0][j]);
-      finite = finite && std::isfinite(rows[i][j].value);
-      largest_space = std::max(largest_space, std::fabs(rows[i][j].value));
+      rows[i][j] = Number(face.space[i + 1][j]) - Number(face.space[0][j]);
+      finite = finite && std::isfinite(approximate(rows[i][j]));
+      largest_space = std::max(largest_space, std::fabs(approximate(rows[i][j])));
     }
-    rise[i] = Filtered(face.time[i + 1]) - Filtered(face.time[0]);
-    finite = finite && std::isfinite(rise[i].value);
-    largest_time = std::max(largest_time, std::fabs(rise[i].value));
+    rise[i] = Number(face.time[i + 1]) - Number(face.time[0]);
+    finite = finite && std::isfinite(approximate(rise[i]));
+    largest_time = std::max(largest_time, std::fabs(approximate(rise[i])));
   }
   // A NaN or infinite input (or a difference that overflows) goes to the exact stages, which
   // decide overflow correctly and reject NaN and infinity (std::domain_error) instead of
@@ -187,7 +196,7 @@ std::optional<bool> face_causality_by_filter(const FaceCoordinates<Dim, double>&
   const int kt = largest_time == 0.0 ? 0 : scale_exponent(largest_time);
   if (causal_face_detail::moderate(ks, kt, cones)) {
     // Near 1 nothing can overflow or underflow: the unscaled margin, which costs less.
-    const FaceGradient<Filtered, Dim> quick = face_gradient<Filtered, Dim>(face);
+    const FaceGradient<Number, Dim> quick = face_gradient<Number, Dim>(face);
     const std::optional<int> det_sign = certain_sign(quick.det);
     if (!det_sign) return std::nullopt;
     if (*det_sign == 0) return false;
@@ -206,16 +215,16 @@ std::optional<bool> face_causality_by_filter(const FaceCoordinates<Dim, double>&
   const double space_factor = power_of_two(-ks);
   const double time_factor = power_of_two(-kt);
   for (auto& row : rows) {
-    for (Filtered& x : row) x = scaled(x, space_factor);
+    for (Number& x : row) x = scaled(x, space_factor);
   }
-  for (Filtered& r : rise) r = scaled(r, time_factor);
+  for (Number& r : rise) r = scaled(r, time_factor);
 
-  const Filtered det = determinant<Filtered, Dim>(rows);
+  const Number det = determinant<Number, Dim>(rows);
   const std::optional<int> det_sign = certain_sign(det);
   if (!det_sign) return std::nullopt;
   if (*det_sign == 0) return false;
-  const Matrix<Filtered, Dim> adj = adjugate<Filtered, Dim>(rows);
-  std::array<Filtered, Dim> w{};
+  const Matrix<Number, Dim> adj = adjugate<Number, Dim>(rows);
+  std::array<Number, Dim> w{};
   for (int i = 0; i < Dim; ++i) {
     w[i] = adj[i][0] * rise[0];
     for (int j = 1; j < Dim; ++j) w[i] += adj[i][j] * rise[j];
@@ -223,7 +232,8 @@ std::optional<bool> face_causality_by_filter(const FaceCoordinates<Dim, double>&
 
   bool uncertain = false;
   for (const Cone& cone : cones) {
-    const std::optional<int> s = causal_face_detail::scaled_margin_sign<Dim>(det, w, ks - kt, cone);
+    const std::optional<int> s =
+        causal_face_detail::scaled_margin_sign<Number, Dim>(det, w, ks - kt, cone);
     if (!s) {
       uncertain = true;
     } else if (*s < 0) {
@@ -234,43 +244,90 @@ std::optional<bool> face_causality_by_filter(const FaceCoordinates<Dim, double>&
   return true;
 }
 
+template <int Dim>
+std::optional<bool> face_causality_by_filter(const FaceCoordinates<Dim, double>& face,
+                                             std::span<const Cone> cones) {
+  return face_causality_by_bound<Filtered, Dim>(face, cones);
+}
+
+// The second stage of face_is_causal on double inputs: the same evaluation in double-word
+// arithmetic with its running error bound (double_word.hpp), whose differences of inputs are
+// exact. It decides the probes next to a root of the margin, a last-bit distance from it,
+// which are out of the filter's reach.
+template <int Dim>
+std::optional<bool> face_causality_by_double_word(const FaceCoordinates<Dim, double>& face,
+                                                  std::span<const Cone> cones) {
+  return face_causality_by_bound<DoubleWord, Dim>(face, cones);
+}
+
+namespace causal_face_detail {
+
+// The face's causality from a gradient in a number type whose signs may be unsure: the
+// certain answer, or nullopt. A certain negative margin at any cone decides alone.
+template <class Number, int Dim, class Cones>
+std::optional<bool> causality_from_gradient(const FaceGradient<Number, Dim>& gradient,
+                                            const Cones& cones) {
+  const std::optional<int> det_sign = certain_sign(gradient.det);
+  if (!det_sign) return std::nullopt;
+  if (*det_sign == 0) return false;
+  bool unsure = false;
+  for (const auto& cone : cones) {
+    const std::optional<int> s = certain_sign(cone_margin(gradient, cone));
+    if (!s) {
+      unsure = true;
+    } else if (*s < 0) {
+      return false;
+    }
+  }
+  if (unsure) return std::nullopt;
+  return true;
+}
+
+}  // namespace causal_face_detail
+
+// The Dyadic stage: exact unless a number outgrows Dyadic's limbs (then nullopt). A NaN or
+// infinite input is an overflowed Dyadic: w is checked too, so that a degenerate projection
+// does not decide a face whose times are not finite (Rational rejects those).
+template <int Dim>
+std::optional<bool> face_causality_by_dyadic(const FaceCoordinates<Dim, double>& face,
+                                             std::span<const Cone> cones) {
+  const FaceGradient<Dyadic, Dim> gradient = face_gradient<Dyadic, Dim>(face);
+  bool overflow = gradient.det.overflow();
+  for (const Dyadic& wi : gradient.w) overflow = overflow || wi.overflow();
+  if (overflow) return std::nullopt;
+  return causal_face_detail::causality_from_gradient(gradient, cones);
+}
+
 // True iff the face is causal at every cone in `cones` (and its projection is not
-// degenerate). Filter first; a face whose filter is unsure is redone exactly once.
+// degenerate), through the decision ladder (decide.hpp) for double inputs.
 // NaN or infinite coordinates throw std::domain_error; they are never decided.
 template <int Dim, class Input, class Scalar>
 bool face_is_causal(const FaceCoordinates<Dim, Input>& face,
                     std::span<const BasicCone<Scalar>> cones) {
+  auto exactly = [&] {
+    const FaceGradient<Rational, Dim> exact = face_gradient<Rational, Dim>(face);
+    if (exact.det.is_zero()) return false;
+    for (const auto& cone : cones) {
+      if (exact_sign(cone_margin(exact, cone)) < 0) return false;
+    }
+    return true;
+  };
   if constexpr (std::is_same_v<Input, double> && std::is_same_v<Scalar, double>) {
-    const std::optional<bool> quick = face_causality_by_filter<Dim>(face, cones);
-    if (quick) {
-      ++filter_stats().decided_by_filter;
-      return *quick;
-    }
-    ++filter_stats().needed_exact;
-    const FaceGradient<Dyadic, Dim> dyadic = face_gradient<Dyadic, Dim>(face);
-    bool overflow = dyadic.det.overflow();
-    for (const Dyadic& wi : dyadic.w) overflow = overflow || wi.overflow();
-    if (!overflow) {
-      if (dyadic.det.sign() == 0) return false;
-      bool causal = true;
-      for (const auto& cone : cones) {
-        const Dyadic margin = cone_margin(dyadic, cone);
-        if (margin.overflow()) {
-          overflow = true;
-          break;
-        }
-        if (margin.sign() < 0) causal = false;
+    return decide_signs<bool>([&](auto tag) -> std::optional<bool> {
+      using Number = typename decltype(tag)::type;
+      if constexpr (std::is_same_v<Number, Filtered>) {
+        return face_causality_by_filter<Dim>(face, cones);
+      } else if constexpr (std::is_same_v<Number, DoubleWord>) {
+        return face_causality_by_double_word<Dim>(face, cones);
+      } else if constexpr (std::is_same_v<Number, Dyadic>) {
+        return face_causality_by_dyadic<Dim>(face, cones);
+      } else {
+        return exactly();
       }
-      if (!overflow) return causal;
-    }
-    ++filter_stats().needed_rational;
+    });
+  } else {
+    return exactly();
   }
-  const FaceGradient<Rational, Dim> exact = face_gradient<Rational, Dim>(face);
-  if (exact.det.is_zero()) return false;
-  for (const auto& cone : cones) {
-    if (exact_sign(cone_margin(exact, cone)) < 0) return false;
-  }
-  return true;
 }
 
 }  // namespace tents

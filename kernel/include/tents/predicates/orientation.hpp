@@ -70,15 +70,11 @@ int orientation_sign(const SimplexPoints<Dim, Input>& p) {
   };
   if constexpr (std::is_same_v<Input, double>) {
     const auto rows = scaled_difference_rows<Dim>(p, true);
-    const std::optional<int> quick =
-        rows ? certain_sign(determinant<Filtered, Dim>(*rows)) : std::optional<int>{};
-    if (quick) {
-      ++filter_stats().decided_by_filter;
-      return *quick;
-    }
-    ++filter_stats().needed_exact;
+    return decide_sign<Input>(
+        rows ? certain_sign(determinant<Filtered, Dim>(*rows)) : std::optional<int>{}, formula);
+  } else {
+    return decide_sign<Input>(formula);
   }
-  return decide_sign_exactly<Input>(formula);
 }
 
 }  // namespace tents
