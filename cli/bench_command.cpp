@@ -274,6 +274,9 @@ int run_bench_pitch(const BenchPitchArguments& args) {
   report["decisions_per_tent"] = tents > 0 ? decisions / static_cast<double>(tents) : 0.0;
   report["exact_share"] =
       decisions > 0 ? static_cast<double>(filter.needed_exact) / decisions : 0.0;
+  // Of the decisions, those of the second filter (double-word, before any exact stage).
+  report["double_word_share"] =
+      decisions > 0 ? static_cast<double>(filter.decided_by_double_word) / decisions : 0.0;
   report["double_completed"] = plain.completed;
   report["double_tents"] = plain.tents;
   report["double_seconds"] = double_time.wall;
@@ -314,6 +317,7 @@ int run_bench_pitch(const BenchPitchArguments& args) {
   line("ns_per_tent", number(report["ns_per_tent"]));
   line("decisions_per_tent", number(report["decisions_per_tent"]));
   line("exact_share", number(report["exact_share"]));
+  line("double_word_share", number(report["double_word_share"]));
   line("double_tents", std::to_string(plain.tents) + " (the kernel's Pitcher, double decisions)");
   line("double_seconds", number(report["double_seconds"]));
   line("double_ns_per_tent", number(report["double_ns_per_tent"]));
@@ -414,7 +418,8 @@ void add_bench_command(CLI::App& app, int* exit_code) {
       "Keys: tents, simplices, seconds (pitch_slab, exact; best of --repeat; cpu_seconds:\n"
       "the best CPU time of the process, what counts on a busy machine), ns_per_tent,\n"
       "tents_per_second, decisions (predicate decisions), decisions_per_tent, exact_share\n"
-      "(the share of decisions that reached an exact stage);\n"
+      "(the share of decisions that reached an exact stage), double_word_share (the share\n"
+      "decided by the second, double-word filter);\n"
       "double_tents, double_seconds, double_ns_per_tent, exact_over_double: the kernel's own\n"
       "Pitcher with every causality decision in plain double (make_double_decision_pitcher:\n"
       "the number policy is a template parameter of the Pitcher, used only here), driven by\n"
