@@ -24,13 +24,11 @@ class ApexFace {
     face_ = face;
     slot_ = slot;
     Matrix<Filtered, Dim> rows{};
-    Matrix<DoubleWord, Dim> exact_rows{};
     double largest = 0.0;
     bool finite = true;
     for (int i = 0; i < Dim; ++i) {
       for (int j = 0; j < Dim; ++j) {
         rows[i][j] = Filtered(face.space[i + 1][j]) - Filtered(face.space[0][j]);
-        exact_rows[i][j] = DoubleWord(face.space[i + 1][j]) - DoubleWord(face.space[0][j]);
         finite = finite && std::isfinite(rows[i][j].value);
         largest = std::max(largest, std::fabs(rows[i][j].value));
       }
@@ -42,8 +40,7 @@ class ApexFace {
     if (!moderate_space_) return;
     det_ = determinant<Filtered, Dim>(rows);
     adj_ = adjugate<Filtered, Dim>(rows);
-    exact_det_ = determinant<DoubleWord, Dim>(exact_rows);
-    exact_adj_ = adjugate<DoubleWord, Dim>(exact_rows);
+    exact_ready_ = false;  // the double-word parts when a probe first needs them (profiled)
   }
 
   // True iff the face with its apex at time t is causal at every cone (exact).
@@ -59,6 +56,7 @@ class ApexFace {
       if constexpr (std::is_same_v<Number, Filtered>) {
         return causal_face_detail::causality_from_gradient(gradient(det_, adj_), cones);
       } else if constexpr (std::is_same_v<Number, DoubleWord>) {
+        if (!exact_ready_) prepare_double_word();
         return causal_face_detail::causality_from_gradient(gradient(exact_det_, exact_adj_), cones);
       } else if constexpr (std::is_same_v<Number, Dyadic>) {
         return face_causality_by_dyadic<Dim>(face_, cones);
@@ -94,6 +92,18 @@ class ApexFace {
     return true;
   }
 
+  void prepare_double_word() {
+    Matrix<DoubleWord, Dim> rows{};
+    for (int i = 0; i < Dim; ++i) {
+      for (int j = 0; j < Dim; ++j) {
+        rows[i][j] = DoubleWord(face_.space[i + 1][j]) - DoubleWord(face_.space[0][j]);
+      }
+    }
+    exact_det_ = determinant<DoubleWord, Dim>(rows);
+    exact_adj_ = adjugate<DoubleWord, Dim>(rows);
+    exact_ready_ = true;
+  }
+
   // det(Dm) and w = adj(Dm) b, b_i = t_(i+1) - t_0 with the apex's time in place.
   template <class Number>
   FaceGradient<Number, Dim> gradient(const Number& det, const Matrix<Number, Dim>& adj) const {
@@ -112,6 +122,7 @@ class ApexFace {
   FaceCoordinates<Dim, double> face_{};
   int slot_ = 0;
   bool moderate_space_ = false;
+  bool exact_ready_ = false;
   Filtered det_;
   Matrix<Filtered, Dim> adj_{};
   DoubleWord exact_det_;
