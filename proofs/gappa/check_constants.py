@@ -22,6 +22,9 @@ import re
 import sys
 from fractions import Fraction
 
+# A constant listed with this instead of a script has no proof yet: it is named in the
+# output on every run (and in proofs/gappa/README.md), never silently accepted.
+UNPROVED = "UNPROVED"
 HERE = os.path.dirname(os.path.abspath(__file__))
 # Every header of the number types and predicates: a constexpr double there is a constant of
 # a filter (filtered.hpp, the semi-static ones of predicates/filter_constants.hpp, ...).
@@ -232,7 +235,7 @@ def main():
             full = os.path.join(root, d)
             if os.path.isdir(full):
                 scan += [os.path.join(d, f) for f in sorted(os.listdir(full)) if f.endswith(".hpp")]
-    problems, entries = [], []
+    problems, entries, unproved = [], [], []
     for number, line in enumerate(open(listing, encoding="utf-8"), 1):
         line = line.split("#", 1)[0].split()
         if not line:
@@ -255,6 +258,9 @@ def main():
             problems.append("%s: %s defines no constexpr double %s" % (where, header, name))
             continue
         cpp, cline, err = headers[hpath][name]
+        if script == UNPROVED:
+            unproved.append("%s:%d: %s" % (header, cline, name))
+            continue
         if cpp is None:
             problems.append("%s:%d: cannot evaluate %s: %s" % (header, cline, name, err))
             continue
@@ -294,8 +300,12 @@ def main():
                                 % (header, cline, name, os.path.relpath(listing, root)))
     for problem in problems:
         print("check_constants: " + problem)
+    for u in unproved:
+        print("check_constants: NOT PROVED (listed as %s in %s): %s"
+              % (UNPROVED, os.path.relpath(listing, root), u))
     if not problems:
-        print("check_constants: %d constants, each equal to its proved value" % len(entries))
+        print("check_constants: %d constants, %d equal to their proved values, %d not proved yet"
+              % (len(entries), len(entries) - len(unproved), len(unproved)))
     return 1 if problems else 0
 
 

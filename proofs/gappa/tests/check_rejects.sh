@@ -19,7 +19,9 @@ fresh() {
   cp "$DIR"/*.v "$DIR/_CoqProject" "$DIR/constants.txt" "$DIR/check_constants.py" \
     "$work/root/proofs/gappa/"
   for g in "$DIR"/*.g; do [ -f "$g" ] && cp "$g" "$work/root/proofs/gappa/"; done
-  cp "$ROOT/kernel/include/tents/number/filtered.hpp" "$work/root/kernel/include/tents/number/"
+  for h in $(sed 's/#.*//' "$DIR/constants.txt" | awk 'NF == 3 && $2 ~ /number\// { print $2 }' | sort -u); do
+    cp "$ROOT/$h" "$work/root/$h"
+  done
   if [ -f "$ROOT/kernel/include/tents/predicates/filter_constants.hpp" ]; then
     mkdir -p "$work/root/kernel/include/tents/predicates"
     cp "$ROOT/kernel/include/tents/predicates/filter_constants.hpp" \
@@ -32,6 +34,10 @@ hpp="$work/root/kernel/include/tents/number/filtered.hpp"
 
 fresh
 check || fail "rejected the unchanged sources: $(cat "$work/out")"
+# A constant listed as UNPROVED passes but is named on every run.
+if grep -q ' UNPROVED' "$DIR/constants.txt"; then
+  grep -q 'NOT PROVED' "$work/out" || fail "did not name the unproved constants: $(cat "$work/out")"
+fi
 
 # The C++ constant changed alone (a larger inflation: 1 + 2^-48).
 fresh
