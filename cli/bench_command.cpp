@@ -2,6 +2,7 @@
 
 #include "bench_command.hpp"
 
+#include <stdlib.h>
 #include <sys/resource.h>
 #include <time.h>
 
@@ -39,6 +40,7 @@ struct BenchPitchArguments {
   std::string heuristic = "lowest-node";
   std::string mode = "auto";
   int repeat = 3;
+  int threads = 1;
   std::string json;
   FieldOptions field;
 };
@@ -198,19 +200,35 @@ int run_bench_pitch(const BenchPitchArguments& args) {
   if (args.mode == "auto" && mode == ProgressMode::paper && !isotropic) mode = ProgressMode::box;
   options.mode = mode;
 
+  // --threads N != 1: the same slab on N threads (the round schedule), each run right after
+  // a serial one, so that both see the machine's load alike.
+  const bool parallel = args.threads != 1;
+  ParallelOptions parallel_options;
+  parallel_options.threads = args.threads;
   BestTime exact_time;
+  BestTime parallel_time;
   SlabResult result;
+  SlabResult parallel_result;
   FilterStats filter;
+  const auto stuck = [&](const SlabResult& slab) {
+    std::cerr << "error: " << args.mesh << ": the front got stuck before t = " << args.until
+              << " in " << progress_mode_name(mode) << " mode at " << describe_stuck_bases(slab)
+              << "\n";
+    return kNotCompleted;
+  };
   for (int r = 0; r < args.repeat; ++r) {
     CountingSink sink;
     filter_stats() = {};
     exact_time.time([&] { result = pitch_slab(mesh, *field, times, start, options, sink); });
     filter = filter_stats();
-    if (!result.completed) {
-      std::cerr << "error: " << args.mesh << ": the front got stuck before t = " << args.until
-                << " in " << progress_mode_name(mode) << " mode at " << describe_stuck_bases(result)
-                << "\n";
-      return kNotCompleted;
+    if (!result.completed) return stuck(result);
+    if (parallel) {
+      CountingSink parallel_sink;
+      parallel_time.time([&] {
+        parallel_result =
+            pitch_slab(mesh, *field, times, start, options, parallel_sink, parallel_options);
+      });
+      if (!parallel_result.completed) return stuck(parallel_result);
     }
   }
   const long tents = result.stats.tents;
@@ -256,6 +274,8 @@ int run_bench_pitch(const BenchPitchArguments& args) {
   nlohmann::ordered_json report;
   report["mesh"] = args.mesh;
   report["dimension"] = mesh.dimension();
+  double load[1] = {0.0};
+  report["load_average"] = getloadavg(load, 1) == 1 ? nlohmann::ordered_json(load[0]) : nullptr;
   int active = 0;
   for (int v = 0; v < mesh.vertex_count(); ++v) active += mesh.active(v) ? 1 : 0;
   report["space_vertices"] = active;
@@ -282,6 +302,39 @@ int run_bench_pitch(const BenchPitchArguments& args) {
   report["exact_over_double"] = ratio(ns_per_tent(double_time.wall, plain.tents));
   report["exact_over_double_cpu"] = cpu_ratio(double_time.cpu, plain.tents);
   if (!plain.error.empty()) report["double_error"] = plain.error;
+  report["threads"] = parallel ? parallel_result.rounds.threads : 1;
+  if (parallel) {
+    const RoundStats& rounds = parallel_result.rounds;
+    const PitchStats& ps = parallel_result.stats;
+    report["parallel_seconds"] = parallel_time.wall;
+    report["parallel_cpu_seconds"] = parallel_time.cpu;
+    report["speedup"] = parallel_time.wall > 0 ? best / parallel_time.wall : 0.0;
+    // The round schedule pitches the serial run's tents (parallel_pitch.hpp): the counts agree.
+    report["parallel_same_counts"] =
+        ps.tents == result.stats.tents && ps.simplices == result.stats.simplices &&
+        ps.largest_group == result.stats.largest_group && ps.levels == result.stats.levels &&
+        parallel_result.set_aside == result.set_aside;
+    report["rounds"] = rounds.rounds ? nlohmann::ordered_json(rounds.round_count) : nullptr;
+    report["round_tents"] = rounds.round_tents;
+    report["largest_round"] = rounds.largest_round;
+    report["mean_round"] = rounds.round_count > 0 ? static_cast<double>(rounds.round_tents) /
+                                                        static_cast<double>(rounds.round_count)
+                                                  : 0.0;
+    report["parallel_rounds"] = rounds.parallel_rounds;
+    report["serial_steps"] = rounds.serial_steps;
+    report["round_speedup_bound"] =
+        rounds.round_span > 0
+            ? static_cast<double>(rounds.round_tents) / static_cast<double>(rounds.round_span)
+            : 0.0;
+    if (!rounds.serial_reason.empty()) report["serial_reason"] = rounds.serial_reason;
+  } else {
+    for (const char* key :
+         {"parallel_seconds", "parallel_cpu_seconds", "speedup", "parallel_same_counts", "rounds",
+          "round_tents", "largest_round", "mean_round", "parallel_rounds", "serial_steps",
+          "round_speedup_bound"}) {
+      report[key] = nullptr;
+    }
+  }
   if (reference_time) {
     report["reference_completed"] = reference.completed;
     report["reference_tents"] = reference.tents;
@@ -330,6 +383,21 @@ int run_bench_pitch(const BenchPitchArguments& args) {
                                    ? number(report["exact_over_reference"])
                                    : number(report["exact_over_reference"]) + " (CPU time: " +
                                          number(report["exact_over_reference_cpu"]) + ")");
+  if (parallel) {
+    line("threads", std::to_string(parallel_result.rounds.threads) +
+                        (parallel_result.rounds.rounds
+                             ? " (rounds)"
+                             : " (serial: " + parallel_result.rounds.serial_reason + ")"));
+    line("parallel_seconds",
+         number(report["parallel_seconds"]) + " (best of " + std::to_string(args.repeat) + ")");
+    line("speedup", number(report["speedup"]) + " (seconds / parallel_seconds)");
+    line("rounds", report["rounds"].is_null()
+                       ? std::string("-")
+                       : std::to_string(parallel_result.rounds.round_count) + " (mean " +
+                             number(report["mean_round"]) + " tents, largest " +
+                             std::to_string(parallel_result.rounds.largest_round) + ")");
+    line("round_speedup_bound", number(report["round_speedup_bound"]));
+  }
   write_json(args.json, report);
   return kSuccess;
 }
@@ -409,6 +477,12 @@ void add_bench_command(CLI::App& app, int* exit_code) {
   pitch->add_option("--repeat", p->repeat, "Runs of each pitcher; the best time counts")
       ->check(CLI::Range(1, 1000000))
       ->capture_default_str();
+  pitch
+      ->add_option("--threads", p->threads,
+                   "Also pitch on N threads (the round schedule) and time it against one; 0: "
+                   "every core")
+      ->check(CLI::Range(0, 1024))
+      ->capture_default_str();
   pitch->add_option("--json", p->json, "Write the numbers as JSON (- for stdout)");
   pitch->footer(
       "Keys: tents, simplices, seconds (pitch_slab, exact; best of --repeat; cpu_seconds:\n"
@@ -426,9 +500,20 @@ void add_bench_command(CLI::App& app, int* exit_code) {
       "double_cpu_seconds and reference_cpu_seconds likewise. Ratios are per tent (ns per\n"
       "tent, exact / the other; *_cpu: in CPU time). Neither double pitcher's tents are\n"
       "confirmed: they are yardsticks, never output.\n"
+      "threads (1 unless --threads), and with --threads N != 1: parallel_seconds and\n"
+      "parallel_cpu_seconds (pitch_slab on N threads, the round schedule of\n"
+      "tents/pitch/parallel_pitch.hpp: the serial run's tents in round order; each parallel run\n"
+      "follows a serial one), speedup (seconds / parallel_seconds), parallel_same_counts\n"
+      "(tents, simplices, k, levels and set-asides equal the serial run's), rounds,\n"
+      "round_tents, largest_round, mean_round, parallel_rounds (split over threads),\n"
+      "serial_steps (no base ready), round_speedup_bound (round_tents over the sum of\n"
+      "ceil(round / N): the best the rounds allow at equal tent costs), serial_reason (when\n"
+      "the heuristic or mode keeps the serial loop); null without --threads. load_average: the\n"
+      "machine's 1-minute load when the report was made.\n"
       "Examples:\n"
       "  tents bench pitch meshes/data/strip-equilateral.sm --until 1 --slope 1\n"
       "  tents bench pitch lattice-129.sm --until 0.25 --slope 1 --repeat 5 --json bench.json\n"
+      "  tents bench pitch lattice-129.sm --until 0.25 --slope 1 --threads 2\n"
       "  tents bench pitch meshes/data/interval-10.sm --until 2 --wave-speed 2 --json -");
   pitch->callback([p, exit_code] { *exit_code = run_bench_pitch(*p); });
 

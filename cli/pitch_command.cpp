@@ -45,6 +45,7 @@ struct PitchArguments {
   bool quiet = false;
   std::string numbers;  // empty: the format's default
   std::string vtu_encoding = "base64";
+  int threads = 1;
   FieldOptions field;
 };
 
@@ -290,7 +291,9 @@ int run_pitch(const PitchArguments& args) {
   Progress progress(args.quiet);
   WriterSink sink(*writer, tents_output.stream(), mesh.dimension(), progress);
   filter_stats() = {};
-  const SlabResult result = pitch_slab(mesh, *field, times, start, options, sink);
+  ParallelOptions parallel;
+  parallel.threads = args.threads;
+  const SlabResult result = pitch_slab(mesh, *field, times, start, options, sink, parallel);
   progress.clear();
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
@@ -355,6 +358,10 @@ int run_pitch(const PitchArguments& args) {
   report["tents_per_vertex_per_unit_time"] = vertex_time > 0 ? s.tents / vertex_time : 0.0;
   report["filter_decisions"] = filter.decided_by_filter;
   report["exact_fallbacks"] = filter.needed_exact;
+  report["threads"] = result.rounds.threads;
+  report["rounds"] = result.rounds.rounds ? nlohmann::ordered_json(result.rounds.round_count)
+                                          : nlohmann::ordered_json(nullptr);
+  if (!result.rounds.serial_reason.empty()) report["serial_reason"] = result.rounds.serial_reason;
   report["wall_seconds"] = seconds;
   report["tents_per_second"] = seconds > 0 ? s.tents / seconds : 0.0;
 
@@ -398,6 +405,10 @@ int run_pitch(const PitchArguments& args) {
   if (!args.report.empty()) {
     *report_output.stream() << report.dump(2) << "\n";
     report_output.commit();
+  }
+  if (!args.quiet && !result.rounds.serial_reason.empty()) {
+    std::cerr << "note: --threads " << args.threads
+              << ": pitched serially: " << result.rounds.serial_reason << "\n";
   }
   if (!args.quiet) {
     std::cerr << "pitched " << s.tents << " tents (" << s.simplices
@@ -453,6 +464,13 @@ void add_pitch_command(CLI::App& app, int* exit_code) {
   pitch
       ->add_option("--vtu-encoding", args->vtu_encoding,
                    ".vtu arrays: base64 (VTK inline binary, exact) or ascii")
+      ->capture_default_str();
+  pitch
+      ->add_option("--threads", args->threads,
+                   "1: the serial loop; N > 1: bases whose stars do not overlap pitched at once "
+                   "on N threads (lowest-node; paper, box, hybrid, erickson modes), the serial "
+                   "run's tents in round order; 0: every core")
+      ->check(CLI::Range(0, 1024))
       ->capture_default_str();
   pitch->add_flag("-q,--quiet", args->quiet, "No summary or progress on stderr");
   pitch->footer(

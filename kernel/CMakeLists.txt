@@ -52,8 +52,21 @@ add_library(tents_pitch STATIC
   src/pitch/ngstents_rules.cpp
   src/pitch/ngstents_vol_rule.cpp
   src/pitch/double_reference_pitcher.cpp
+  src/pitch/parallel_pitch.cpp
 )
 target_link_libraries(tents_pitch PUBLIC tents_mesh tents_field tents_predicates tents_number)
+# oneTBB (Debian libtbb-dev) runs the round schedule's tents on several threads
+# (tents/pitch/parallel_pitch.hpp); without it the same rounds run on one thread, with the
+# same output.
+find_package(TBB CONFIG QUIET)
+if(TBB_FOUND)
+  target_link_libraries(tents_pitch PRIVATE TBB::tbb)
+  set_source_files_properties(src/pitch/parallel_pitch.cpp PROPERTIES
+                              COMPILE_DEFINITIONS TENTS_PITCH_TBB)
+  message(STATUS "pitch: rounds on several threads with oneTBB ${TBB_VERSION}")
+else()
+  message(STATUS "pitch: oneTBB not found, rounds on one thread")
+endif()
 
 # The whole kernel, for the programs, tests and readers that use all of it.
 add_library(tents_kernel INTERFACE)

@@ -7,6 +7,7 @@
 
 #include "apex_for_own_cone.hpp"
 #include "distinct_cones.hpp"
+#include "parallel_rounds.hpp"
 #include "tents/number/error.hpp"
 
 namespace tents {
@@ -14,6 +15,13 @@ namespace tents {
 SlabResult pitch_slab(const SpaceMesh& mesh, const ConeField& field,
                       std::span<const double> initial_times, double start_time,
                       const PitchOptions& options, TentSink& sink) {
+  return pitch_slab(mesh, field, initial_times, start_time, options, sink, ParallelOptions{});
+}
+
+SlabResult pitch_slab(const SpaceMesh& mesh, const ConeField& field,
+                      std::span<const double> initial_times, double start_time,
+                      const PitchOptions& options, TentSink& sink,
+                      const ParallelOptions& parallel) {
   const int nv = mesh.vertex_count();
   // Before any time is read: the field is evaluated at times[v] for every vertex.
   if (!initial_times.empty() && initial_times.size() != static_cast<std::size_t>(nv)) {
@@ -64,8 +72,21 @@ SlabResult pitch_slab(const SpaceMesh& mesh, const ConeField& field,
       }
     }
   }
-  auto pitcher = make_pitcher(mesh, times, cones, options, sink, rule_cones);
+  auto pitcher = make_round_pitcher(mesh, times, cones, options, sink, rule_cones);
   SlabResult result;
+  if (parallel.threads != 1 && !pitcher->rounds_match_serial()) {
+    result.rounds.serial_reason =
+        options.heuristic != Heuristic::lowest_node
+            ? std::string("the ") + heuristic_name(options.heuristic) +
+                  " heuristic's keys are not local (only lowest-node pitches in rounds)"
+            : std::string("the ") + progress_mode_name(options.mode) +
+                  " mode lets a base wait on a global condition (only paper, box, hybrid and "
+                  "erickson pitch in rounds)";
+  }
+  if (parallel.threads != 1 && pitcher->rounds_match_serial()) {
+    pitch_in_rounds(*pitcher, mesh, field, resolve_thread_count(parallel.threads),
+                    parallel.min_parallel_round, result);
+  }
   while (auto proposed = pitcher->propose()) {
     // The cone at the apex is known only once the apex is: the tent must be causal at it.
     const OwnConeApex found = apex_for_own_cone(*pitcher, mesh, field, *proposed);

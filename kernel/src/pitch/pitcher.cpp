@@ -9,6 +9,7 @@
 #include "distinct_cones.hpp"
 #include "indexed_heap.hpp"
 #include "largest_true_double.hpp"
+#include "parallel_pitcher.hpp"
 #include "progress_rule.hpp"
 #include "tents/mesh/dimension.hpp"
 #include "tents/number/error.hpp"
@@ -67,7 +68,7 @@ struct DoubleDecisions {
 };
 
 template <int Dim, class Decide = ExactDecisions>
-class PitcherImpl final : public Pitcher {
+class PitcherImpl final : public RoundPitcher {
  public:
   PitcherImpl(const SpaceMesh& mesh, std::span<const double> times, std::span<const Cone> cones,
               const PitchOptions& options, TentSink& sink, std::span<const Cone> rule_cones)
@@ -106,24 +107,59 @@ class PitcherImpl final : public Pitcher {
     while (!heap_.empty() || !waiting_.empty()) {
       IndexedHeap& from = heap_.empty() ? waiting_ : heap_;
       const int p = from.top();
-      TentProposal tent;
-      tent.base = p;
-      tent.bottom = time_[p];
-      if (!legal(p)) {
-        from.remove(p);
-        continue;
-      }
-      const std::optional<double> apex = highest_apex(p, time_[p], rule_ceiling(p), {});
-      if (!apex || *apex <= time_[p]) {
-        from.remove(p);  // stuck for now; a neighbour's tent may free it (refresh)
-        continue;
-      }
-      tent.apex = *apex;
-      tent.capped = tent.apex == options_.end_time;
-      remember(tent.base, tent.apex, nullptr);
-      return tent;
+      if (auto tent = propose_at(p)) return tent;
+      from.remove(p);  // stuck for now; a neighbour's tent may free it (refresh)
     }
     return std::nullopt;
+  }
+
+  std::optional<TentProposal> propose_at(int p) override {
+    if (!legal(p)) return std::nullopt;
+    const std::optional<double> apex = highest_apex(p, time_[p], rule_ceiling(p), {});
+    if (!apex || *apex <= time_[p]) return std::nullopt;
+    TentProposal tent;
+    tent.base = p;
+    tent.bottom = time_[p];
+    tent.apex = *apex;
+    tent.capped = tent.apex == options_.end_time;
+    remember(tent.base, tent.apex, nullptr);
+    return tent;
+  }
+
+  bool candidate(int v) const override { return heap_.contains(v) || waiting_.contains(v); }
+  int lowest_candidate() const override {
+    if (!heap_.empty()) return heap_.top();
+    return waiting_.empty() ? -1 : waiting_.top();
+  }
+
+  std::unique_ptr<RoundPitcher> worker_copy() const override {
+    return std::make_unique<PitcherImpl>(*this);
+  }
+
+  void follow(int base, double apex, const Cone& cone) override {
+    ++front_version_;
+    time_[base] = apex;
+    cone_[base] = cone;
+    guess_cone_[base] = guess_cone(cone);
+  }
+
+  // parallel_pitch.hpp: the serial loop takes the lowest candidate by (time, id), and a
+  // candidate below all its neighbours keeps its tent whatever is pitched elsewhere, as long
+  // as its tent depends on its star alone: the element-reach rules' ceilings read the star's
+  // times only and make no base wait; ngstents' readiness and the other keys are global.
+  bool rounds_match_serial() const override {
+    if (options_.heuristic != Heuristic::lowest_node) return false;
+    switch (options_.mode) {
+      case ProgressMode::paper:
+      case ProgressMode::box:
+      case ProgressMode::hybrid:
+      case ProgressMode::erickson:
+        return true;
+      case ProgressMode::ngstents_edge:
+      case ProgressMode::ngstents_vol:
+        return false;
+    }
+    return false;
   }
 
   bool satisfies(const TentProposal& tent, const Cone& apex_cone) const override {
@@ -162,11 +198,28 @@ class PitcherImpl final : public Pitcher {
   }
 
   void commit(const TentProposal& tent, const Cone& apex_cone) override {
-    const int p = tent.base;
-    if (p < 0 || tent.bottom != time_[p] || !(tent.apex > tent.bottom) ||
-        tent.apex > options_.end_time || !satisfies(tent, apex_cone)) {
+    check_fresh(tent);
+    if (!satisfies(tent, apex_cone)) {
       throw std::logic_error("commit: the tent is stale or not causal at its apex cone");
     }
+    record(tent, apex_cone);
+  }
+
+  void commit_confirmed(const TentProposal& tent, const Cone& apex_cone) override {
+    check_fresh(tent);
+    record(tent, apex_cone);
+  }
+
+  void check_fresh(const TentProposal& tent) const {
+    const int p = tent.base;
+    if (p < 0 || p >= mesh_.vertex_count() || tent.bottom != time_[p] ||
+        !(tent.apex > tent.bottom) || tent.apex > options_.end_time) {
+      throw std::logic_error("commit: the tent is stale or not causal at its apex cone");
+    }
+  }
+
+  void record(const TentProposal& tent, const Cone& apex_cone) {
+    const int p = tent.base;
     if (rule_ && tent.apex < rule_ceiling(p)) ++stats_.below_rule_ceiling;
     const auto star = mesh_.star(p);
     const long top = sink_.add_vertex(mesh_.point(p), tent.apex, apex_cone);
@@ -675,7 +728,8 @@ class PitcherImpl final : public Pitcher {
   int volume_exponent_ = 0;
   IndexedHeap heap_;
   IndexedHeap waiting_;  // legal bases the rule says are not ready yet
-  std::unique_ptr<ProgressRule> rule_;
+  // Shared by worker copies (worker_copy): a rule is read-only once made.
+  std::shared_ptr<const ProgressRule> rule_;
   std::optional<double> tent_bound_;
   PitchStats stats_;
   std::vector<long> dependencies_;
@@ -689,10 +743,18 @@ std::unique_ptr<Pitcher> make_pitcher(const SpaceMesh& mesh, std::span<const dou
                                       std::span<const Cone> initial_cones,
                                       const PitchOptions& options, TentSink& sink,
                                       std::span<const Cone> rule_cones) {
+  return make_round_pitcher(mesh, initial_times, initial_cones, options, sink, rule_cones);
+}
+
+std::unique_ptr<RoundPitcher> make_round_pitcher(const SpaceMesh& mesh,
+                                                 std::span<const double> initial_times,
+                                                 std::span<const Cone> initial_cones,
+                                                 const PitchOptions& options, TentSink& sink,
+                                                 std::span<const Cone> rule_cones) {
   if (!std::isfinite(options.end_time)) {
     throw InputError(mesh.file(), 0, "the slab end time must be finite");
   }
-  return with_dimension(mesh.dimension(), [&](auto d) -> std::unique_ptr<Pitcher> {
+  return with_dimension(mesh.dimension(), [&](auto d) -> std::unique_ptr<RoundPitcher> {
     constexpr int Dim = decltype(d)::value;
     return std::make_unique<PitcherImpl<Dim>>(mesh, initial_times, initial_cones, options, sink,
                                               rule_cones);

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "tents/field/cone_field.hpp"
+#include "tents/pitch/parallel_pitch.hpp"
 #include "tents/pitch/pitcher.hpp"
 
 namespace tents {
@@ -54,6 +55,8 @@ struct SlabResult {
     double causality_allows = 0.0;
   };
   std::vector<StuckBase> stuck_details;
+  // How the slab was scheduled: the serial loop, or rounds on several threads.
+  RoundStats rounds;
 };
 
 // initial_times: one per vertex, or empty for a flat front at start_time. Throws InputError
@@ -63,6 +66,12 @@ struct SlabResult {
 SlabResult pitch_slab(const SpaceMesh& mesh, const ConeField& field,
                       std::span<const double> initial_times, double start_time,
                       const PitchOptions& options, TentSink& sink);
+// The same with parallel.threads != 1: the round schedule of parallel_pitch.hpp (the serial
+// run's tents in another order) when the heuristic and the rule allow it, the serial loop
+// otherwise (result.rounds says which). The sink is called from the calling thread only.
+SlabResult pitch_slab(const SpaceMesh& mesh, const ConeField& field,
+                      std::span<const double> initial_times, double start_time,
+                      const PitchOptions& options, TentSink& sink, const ParallelOptions& parallel);
 
 // "base 3", "bases 3, 7 and 12" or "bases 3, 7, ... (40 in all)": the stuck bases for a
 // message ("vertex V" when none was recorded).
