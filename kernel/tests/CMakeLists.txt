@@ -13,6 +13,7 @@ add_executable(kernel_tests
   ngstents_rules_test.cpp
   double_reference_pitcher_test.cpp
   pitcher_speed_test.cpp
+  parallel_pitch_test.cpp
 )
 # The pitch layer's internal headers (the apex search, the distinct cones of a face) are
 # tested on their own.
