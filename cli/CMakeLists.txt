@@ -36,6 +36,11 @@ if(TENTS_BUILD_TESTS)
   add_test(NAME cli.bench COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_bench_test.sh
                                   $<TARGET_FILE:tents> ${PROJECT_SOURCE_DIR}/meshes/data)
   set_tests_properties(cli.bench PROPERTIES LABELS cli)
+  # Issue 14: pitch --threads 2 gives the serial run's tents (canonical form), certified.
+  add_test(NAME cli.parallel_pitch COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_parallel_pitch_test.sh
+                                           $<TARGET_FILE:tents> ${PROJECT_SOURCE_DIR}/meshes/data
+                                           ${PROJECT_SOURCE_DIR}/meshes/generate_lattice.py)
+  set_tests_properties(cli.parallel_pitch PROPERTIES LABELS cli)
   # Issue 11: meshes Gmsh makes at test time from meshes/geo/*.geo (Debian package gmsh).
   find_program(GMSH gmsh)
   if(GMSH)

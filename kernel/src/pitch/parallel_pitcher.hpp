@@ -7,6 +7,7 @@
 #include <optional>
 #include <span>
 
+#include "indexed_heap.hpp"
 #include "tents/mesh/space_mesh.hpp"
 #include "tents/pitch/pitcher.hpp"
 #include "tents/predicates/cone.hpp"
@@ -18,6 +19,11 @@ class RoundPitcher : public Pitcher {
   // v waits in the candidates' heap: a legal base that was neither found stuck nor set aside
   // since its neighbourhood last changed. propose() always takes the lowest candidate.
   virtual bool candidate(int v) const = 0;
+  // The candidates' heap (rounds_match_serial(): there is no other) and the front's times,
+  // for the round driver's readiness checks without a call per vertex; both live as long
+  // as the pitcher and change only in commit and set_aside.
+  virtual const IndexedHeap& candidates() const = 0;
+  virtual std::span<const double> front_times() const = 0;
   // The candidate propose() looks at first, or -1 when there is none.
   virtual int lowest_candidate() const = 0;
   // What propose() makes of `base` when it is the heap's top, without touching the heap:

@@ -127,6 +127,8 @@ class PitcherImpl final : public RoundPitcher {
   }
 
   bool candidate(int v) const override { return heap_.contains(v) || waiting_.contains(v); }
+  const IndexedHeap& candidates() const override { return heap_; }
+  std::span<const double> front_times() const override { return time_; }
   int lowest_candidate() const override {
     if (!heap_.empty()) return heap_.top();
     return waiting_.empty() ? -1 : waiting_.top();
