@@ -192,7 +192,6 @@ class Rounds {
     outcomes_.resize(m);
     RoundStats& stats = result_.rounds;
     ++stats.round_count;
-    stats.round_tents += static_cast<long>(m);
     stats.largest_round = std::max(stats.largest_round, static_cast<long>(m));
     if (split) {
       ++stats.parallel_rounds;
@@ -204,6 +203,7 @@ class Rounds {
         pitch_base(pitcher_, mesh_, field_, ready_[i], outcomes_[i]);
       for (std::size_t i = 0; i < m; ++i) record(i);
     }
+    stats.round_tents += static_cast<long>(touched_.size());
     finish_round();
   }
 

@@ -27,11 +27,19 @@
 // tents), and stops at the same final front. Two ready bases' stars share no element: the
 // tents of a round are built concurrently on copies of the front, each reading its star.
 //
-// The round schedule: every ready base is pitched (on up to `threads` threads), then the
-// round's tents are committed in increasing base id, and the bases whose star they touched
-// are checked for readiness. When no candidate is ready (a lower neighbour was set aside or
-// found stuck: time-dependent or anisotropic fields), one serial step takes the lowest
-// candidate, exactly as pitch_slab does.
+// The round schedule: the ready bases of a round are handed out in increasing id to the
+// calling thread, which pitches on the pitcher itself, and to threads - 1 helpers, each on
+// its own copy of the front (times, cones, per-simplex constructions and the search's
+// scratch: threads - 1 copies of the pitcher's memory), brought up to date with the tents
+// committed since its last round. The calling thread records each outcome (commit, or drop
+// as stuck or set aside, as pitch_slab's loop does) as soon as it and every outcome before
+// it are known, so recording overlaps pitching; a recorded tent changes no star of another
+// base of its round. Once the round is recorded, the bases whose readiness it may have
+// changed are checked: those of its tents and their neighbours, the neighbours of those
+// neighbours now out of the candidates, and the neighbours of the bases it dropped. When no
+// candidate is ready (a lower neighbour was set aside or found stuck with a lower neighbour of its
+// own: time-dependent or anisotropic fields), one serial step takes the lowest candidate, exactly
+// as pitch_slab does. The sink is called from the calling thread only, in the order above.
 //
 // What differs from the serial output: only the order. Tent ids, space-time vertex ids and
 // the order of the simplices follow the rounds; the set of tents (as bottom, top, base,
@@ -66,7 +74,7 @@ struct RoundStats {
   std::string serial_reason;  // why the serial loop ran although threads != 1
   long round_count = 0;
   long round_tents = 0;      // tents pitched in rounds (the rest in serial steps)
-  long largest_round = 0;    // ready bases in the largest round
+  long largest_round = 0;    // ready bases in the largest round (stuck ones included)
   long parallel_rounds = 0;  // rounds split over more than one thread
   long serial_steps = 0;     // steps taken as the serial loop does (no base ready)
   // Sum over the rounds of ceil(bases / threads) for the rounds split over threads and of
