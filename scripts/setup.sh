@@ -17,6 +17,7 @@ packages=(
   time  # /usr/bin/time: CPU seconds per target in fuzz/campaign.sh
   gmsh  # meshes/geo/*.geo meshed at test time (cli.gmsh_meshes, scripts/compare_modes.sh)
   pybind11-dev python3-dev python3-numpy python3-meshio python3-pytest  # the Python module
+  librsvg2-bin  # rsvg-convert: tents render --png (cli.render checks the PNG)
 )
 
 missing=()
