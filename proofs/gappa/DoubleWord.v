@@ -73,7 +73,7 @@ Proof.
   apply D. right. exact H.
 Qed.
 
-(* ---- The sum (operator+) ---- *)
+(* ---- The sum, operator+ ---- *)
 
 Lemma kTiny_value : kTiny = 16384 * kUnderflow.
 Proof.
@@ -174,4 +174,134 @@ Proof.
     lra.
   - lra.
   - lra.
+Qed.
+
+(* ---- The product, operator* in two_product's range ---- *)
+
+(* The computed bound of the product covers its exact parts. The arguments are the magnitudes
+   |c1|, |c2|, |c|, |e|, |ah|, |al|, |bh|, |bl| and the input bounds. *)
+Lemma product_bound_covers (k1 k2 k ke pah pal pbh pbl ea eb : R) :
+  F k1 -> F k2 -> F k -> F ke -> F pah -> F pal -> F pbh -> F pbl -> F ea -> F eb ->
+  0 <= k1 -> 0 <= k2 -> 0 <= k -> 0 <= ke -> 0 <= pah -> 0 <= pal -> 0 <= pbh -> 0 <= pbl ->
+  0 <= ea -> 0 <= eb ->
+  kUnitRoundoff * (k1 + k2 + k + ke) + kUnderflow + pal * pbl + (pah + pal) * eb
+    + ea * (pbh + pbl) + ea * eb
+  <= rnd (rnd (rnd (rnd (kUnitRoundoff * rnd (rnd (rnd (k1 + k2) + k) + ke)) + rnd (pal * pbl))
+                + rnd (rnd (rnd (rnd (rnd (pah + pal) * eb) + rnd (ea * rnd (pbh + pbl)))
+                            + rnd (ea * eb)) + kTiny)) * kInflate).
+Proof.
+  intros Fk1 Fk2 Fk Fke Fah Fal Fbh Fbl Fea Feb H1 H2 H3 H4 H5 H6 H7 H8 Ha Hb.
+  assert (Hu := u_value); assert (He := eta_pos); assert (Ht := kTiny_value);
+    assert (Hk := kInflate_dw_value).
+  assert (Hu0 : 0 < kUnitRoundoff) by (rewrite Hu; lra).
+  set (r1 := rnd (k1 + k2)); set (r2 := rnd (r1 + k)); set (r3 := rnd (r2 + ke));
+    set (rd := rnd (kUnitRoundoff * r3)); set (dr := rnd (pal * pbl));
+    set (pa := rnd (pah + pal)); set (q1 := rnd (pa * eb)); set (pb := rnd (pbh + pbl));
+    set (q2 := rnd (ea * pb)); set (q3 := rnd (q1 + q2)); set (q4 := rnd (ea * eb));
+    set (pr := rnd (q3 + q4)); set (g1 := rnd (rd + dr)); set (g2 := rnd (pr + kTiny));
+    set (g3 := rnd (g1 + g2)); set (E := rnd (g3 * kInflate)).
+  assert (L1 := rnd_sum_lower k1 k2 Fk1 Fk2 ltac:(lra)); fold r1 in L1.
+  assert (r10 : 0 <= r1) by (apply rnd_nonneg; lra).
+  assert (L2 := rnd_sum_lower r1 k (rnd_F _) Fk ltac:(lra)); fold r2 in L2.
+  assert (r20 : 0 <= r2) by (apply rnd_nonneg; lra).
+  assert (L3 := rnd_sum_lower r2 ke (rnd_F _) Fke ltac:(lra)); fold r3 in L3.
+  assert (r30 : 0 <= r3) by (apply rnd_nonneg; lra).
+  assert (L4 := rnd_lower (kUnitRoundoff * r3) ltac:(nra)); fold rd in L4.
+  assert (rd0 : 0 <= rd) by (apply rnd_nonneg; nra).
+  assert (L5 := rnd_lower (pal * pbl) ltac:(nra)); fold dr in L5.
+  assert (dr0 : 0 <= dr) by (apply rnd_nonneg; nra).
+  assert (L6 := rnd_sum_lower pah pal Fah Fal ltac:(lra)); fold pa in L6.
+  assert (pa0 : 0 <= pa) by (apply rnd_nonneg; lra).
+  assert (M6 : (pah + pal) * eb <= ((1 + kUnitRoundoff) * pa) * eb)
+    by (apply Rmult_le_compat_r; lra).
+  assert (L7 := rnd_lower (pa * eb) ltac:(nra)); fold q1 in L7.
+  assert (q10 : 0 <= q1) by (apply rnd_nonneg; nra).
+  assert (L8 := rnd_sum_lower pbh pbl Fbh Fbl ltac:(lra)); fold pb in L8.
+  assert (pb0 : 0 <= pb) by (apply rnd_nonneg; lra).
+  assert (M8 : ea * (pbh + pbl) <= ea * ((1 + kUnitRoundoff) * pb))
+    by (apply Rmult_le_compat_l; lra).
+  assert (L9 := rnd_lower (ea * pb) ltac:(nra)); fold q2 in L9.
+  assert (q20 : 0 <= q2) by (apply rnd_nonneg; nra).
+  assert (L10 := rnd_sum_lower q1 q2 (rnd_F _) (rnd_F _) ltac:(lra)); fold q3 in L10.
+  assert (q30 : 0 <= q3) by (apply rnd_nonneg; lra).
+  assert (L11 := rnd_lower (ea * eb) ltac:(nra)); fold q4 in L11.
+  assert (q40 : 0 <= q4) by (apply rnd_nonneg; nra).
+  assert (L12 := rnd_sum_lower q3 q4 (rnd_F _) (rnd_F _) ltac:(lra)); fold pr in L12.
+  assert (pr0 : 0 <= pr) by (apply rnd_nonneg; lra).
+  assert (L13 := rnd_sum_lower rd dr (rnd_F _) (rnd_F _) ltac:(lra)); fold g1 in L13.
+  assert (g10 : 0 <= g1) by (apply rnd_nonneg; lra).
+  assert (L14 := rnd_sum_lower pr kTiny (rnd_F _) F_kTiny ltac:(rewrite Ht; lra)); fold g2 in L14.
+  assert (g2T : kTiny <= g2) by (apply rnd_ge_F; [exact F_kTiny | lra]).
+  assert (L15 := rnd_sum_lower g1 g2 (rnd_F _) (rnd_F _) ltac:(rewrite Ht in g2T; lra));
+    fold g3 in L15.
+  assert (g3T : g2 <= g3) by (apply rnd_ge_F; [apply rnd_F | lra]).
+  assert (L16 := rnd_lower (g3 * kInflate) ltac:(rewrite Hk, Ht in *; nra)); fold E in L16.
+  rewrite Hk in L16. rewrite Ht in L14, g2T. rewrite Hu in *. lra.
+Qed.
+
+(* The C++ bound of operator* in range:
+   ((rounding + dropped) + (propagated + kTiny)) * kInflate. *)
+Definition dw_product_bound (ah al ea bh bl eb c1 c2 c e : R) : R :=
+  let rounding :=
+    rnd (kUnitRoundoff * rnd (rnd (rnd (Rabs c1 + Rabs c2) + Rabs c) + Rabs e)) in
+  let dropped := rnd (Rabs al * Rabs bl) in
+  let propagated := rnd (rnd (rnd (rnd (Rabs ah + Rabs al) * eb)
+                              + rnd (ea * rnd (Rabs bh + Rabs bl))) + rnd (ea * eb)) in
+  rnd (rnd (rnd (rounding + dropped) + rnd (propagated + kTiny)) * kInflate).
+
+Lemma abs_prod_le (x y X Y : R) : Rabs x <= X -> Rabs y <= Y -> Rabs (x * y) <= X * Y.
+Proof.
+  intros Hx Hy; rewrite Rabs_mult.
+  apply Rmult_le_compat; try apply Rabs_pos; assumption.
+Qed.
+
+Theorem dw_product_sound (ah al ea bh bl eb A B : R) :
+  F ah -> F al -> F ea -> F bh -> F bl -> F eb -> 0 <= ea -> 0 <= eb ->
+  Rabs (A - (ah + al)) <= ea -> Rabs (B - (bh + bl)) <= eb ->
+  bpow radix2 (-900) <= Rabs (rnd (ah * bh)) ->
+  let p := rnd (ah * bh) in let t := dekker_lo ah bh in
+  let c1 := rnd (ah * bl) in let c2 := rnd (al * bh) in
+  let c := rnd (c1 + c2) in let e := rnd (t + c) in
+  Rabs (A * B - (rnd (p + e) + two_sum_lo p e))
+    <= dw_product_bound ah al ea bh bl eb c1 c2 c e.
+Proof.
+  intros Fah Fal Fea Fbh Fbl Feb Ha Hb HA HB Hrange p t c1 c2 c e.
+  assert (Fp : F p) by apply rnd_F; assert (Ft : F t) by (unfold t, dekker_lo; apply rnd_F).
+  assert (Fc1 : F c1) by apply rnd_F; assert (Fc2 : F c2) by apply rnd_F.
+  assert (Fc : F c) by apply rnd_F; assert (Fe : F e) by apply rnd_F.
+  rewrite (two_sum_exact p e Fp Fe).
+  assert (Hr : bpow radix2 (-969) <= Rabs (ah * bh)).
+  { destruct (Rle_lt_dec (bpow radix2 (-969)) (Rabs (ah * bh))) as [h | h]; [exact h | exfalso].
+    assert (Hle : Rabs (rnd (ah * bh)) <= bpow radix2 (-969)).
+    { apply abs_round_le_generic; auto with typeclass_instances; [fmt_bpow | lra]. }
+    assert (bpow radix2 (-969) < bpow radix2 (-900)) by (apply bpow_lt; lia).
+    lra. }
+  assert (D := two_product_exact ah bh Fah Fbh Hr); fold p t in D.
+  assert (Eq : A * B - (p + e)
+     = (ah * bl - c1) + (al * bh - c2) + ((c1 + c2) - c) + ((t + c) - e) + al * bl
+       + (ah + al) * (B - (bh + bl)) + (A - (ah + al)) * (bh + bl)
+       + (A - (ah + al)) * (B - (bh + bl))).
+  { replace p with (ah * bh - t) by lra. ring. }
+  rewrite Eq.
+  assert (E1 := rnd_error (ah * bl)); fold c1 in E1.
+  assert (E2 := rnd_error (al * bh)); fold c2 in E2.
+  assert (E3 := rnd_sum_error c1 c2 Fc1 Fc2); fold c in E3.
+  assert (E4 := rnd_sum_error t c Ft Fc); fold e in E4.
+  rewrite Rabs_minus_sym in E1, E2, E3, E4.
+  assert (E5 : Rabs (al * bl) <= Rabs al * Rabs bl) by (rewrite Rabs_mult; lra).
+  assert (E6 := abs_prod_le (ah + al) (B - (bh + bl)) (Rabs ah + Rabs al) eb
+                  (Rabs_triang ah al) HB).
+  assert (E7 := abs_prod_le (A - (ah + al)) (bh + bl) ea (Rabs bh + Rabs bl)
+                  HA (Rabs_triang bh bl)).
+  assert (E8 := abs_prod_le (A - (ah + al)) (B - (bh + bl)) ea eb HA HB).
+  assert (C := product_bound_covers (Rabs c1) (Rabs c2) (Rabs c) (Rabs e) (Rabs ah) (Rabs al)
+                 (Rabs bh) (Rabs bl) ea eb (F_abs _ Fc1) (F_abs _ Fc2) (F_abs _ Fc) (F_abs _ Fe)
+                 (F_abs _ Fah) (F_abs _ Fal) (F_abs _ Fbh) (F_abs _ Fbl) Fea Feb
+                 (Rabs_pos _) (Rabs_pos _) (Rabs_pos _) (Rabs_pos _) (Rabs_pos _) (Rabs_pos _)
+                 (Rabs_pos _) (Rabs_pos _) Ha Hb).
+  unfold dw_product_bound.
+  apply Rabs_le_inv in E1; apply Rabs_le_inv in E2; apply Rabs_le_inv in E3;
+    apply Rabs_le_inv in E4; apply Rabs_le_inv in E5; apply Rabs_le_inv in E6;
+    apply Rabs_le_inv in E7; apply Rabs_le_inv in E8.
+  apply Rabs_le; split; lra.
 Qed.
