@@ -305,3 +305,86 @@ Proof.
     apply Rabs_le_inv in E7; apply Rabs_le_inv in E8.
   apply Rabs_le; split; lra.
 Qed.
+
+(* ---- operator*, the other branches ---- *)
+
+(* magnitude(x) = (fabs(x.hi) + fabs(x.lo)) + x.error *)
+Definition dw_magnitude (h l err : R) : R := rnd (rnd (Rabs h + Rabs l) + err).
+
+Lemma magnitude_covers (h l err X : R) :
+  F h -> F l -> F err -> 0 <= err -> Rabs (X - (h + l)) <= err ->
+  0 <= dw_magnitude h l err /\ Rabs X <= (1 + kUnitRoundoff) * (1 + kUnitRoundoff) * dw_magnitude h l err.
+Proof.
+  intros Fh Fl Fe He HX; unfold dw_magnitude.
+  assert (Hu := u_value).
+  assert (L1 := rnd_sum_lower (Rabs h) (Rabs l) (F_abs _ Fh) (F_abs _ Fl)
+                  ltac:(assert (Hh := Rabs_pos h); assert (Hl := Rabs_pos l); lra)).
+  set (s := rnd (Rabs h + Rabs l)) in *.
+  assert (s0 : 0 <= s) by (apply rnd_nonneg; assert (Hh := Rabs_pos h); assert (Hl := Rabs_pos l); lra).
+  assert (L2 := rnd_sum_lower s err (rnd_F _) Fe ltac:(lra)).
+  set (m := rnd (s + err)) in *.
+  assert (m0 : 0 <= m) by (apply rnd_nonneg; lra).
+  split; [exact m0 | ].
+  assert (T : Rabs X <= Rabs h + Rabs l + err).
+  { replace X with ((X - (h + l)) + h + l) by ring.
+    eapply Rle_trans; [apply Rabs_triang | ].
+    eapply Rle_trans; [apply Rplus_le_compat_r, Rabs_triang | ].
+    assert (Hh := Rabs_pos h); lra. }
+  rewrite Hu in *; nra.
+Qed.
+
+(* Out of two_product's range: the result is 0 + 0 with the bound
+   (magnitude(a) magnitude(b) + kTiny) kInflate; it holds for any doubles (no range premise). *)
+Theorem dw_product_crude_sound (ah al ea bh bl eb A B : R) :
+  F ah -> F al -> F ea -> F bh -> F bl -> F eb -> 0 <= ea -> 0 <= eb ->
+  Rabs (A - (ah + al)) <= ea -> Rabs (B - (bh + bl)) <= eb ->
+  Rabs (A * B - (0 + 0))
+    <= rnd (rnd (rnd (dw_magnitude ah al ea * dw_magnitude bh bl eb) + kTiny) * kInflate).
+Proof.
+  intros Fah Fal Fea Fbh Fbl Feb Ha Hb HA HB.
+  destruct (magnitude_covers ah al ea A Fah Fal Fea Ha HA) as [ma0 MA].
+  destruct (magnitude_covers bh bl eb B Fbh Fbl Feb Hb HB) as [mb0 MB].
+  set (ma := dw_magnitude ah al ea) in *; set (mb := dw_magnitude bh bl eb) in *.
+  assert (Hu := u_value); assert (He := eta_pos); assert (Ht := kTiny_value);
+    assert (Hk := kInflate_dw_value).
+  set (w := (1 + kUnitRoundoff) * (1 + kUnitRoundoff)) in *.
+  assert (w0 : 0 <= w) by (unfold w; rewrite Hu; lra).
+  assert (P : Rabs (A * B) <= (w * w) * (ma * mb)).
+  { rewrite Rabs_mult.
+    replace ((w * w) * (ma * mb)) with ((w * ma) * (w * mb)) by ring.
+    apply Rmult_le_compat; try apply Rabs_pos; assumption. }
+  assert (L1 := rnd_lower (ma * mb) ltac:(nra)).
+  set (m := rnd (ma * mb)) in *.
+  assert (m0 : 0 <= m) by (apply rnd_nonneg; nra).
+  assert (L2 := rnd_sum_lower m kTiny (rnd_F _) F_kTiny ltac:(rewrite Ht; lra)).
+  set (g := rnd (m + kTiny)) in *.
+  assert (gT : kTiny <= g) by (apply rnd_ge_F; [exact F_kTiny | lra]).
+  assert (L3 := rnd_lower (g * kInflate) ltac:(rewrite Hk, Ht in *; nra)).
+  set (E := rnd (g * kInflate)) in *.
+  replace (A * B - (0 + 0)) with (A * B) by ring.
+  unfold w in P. rewrite Hk in L3. rewrite Ht in L2, gT. rewrite Hu in *. lra.
+Qed.
+
+(* An exactly zero factor (hi = lo = error = 0): the C++ returns an exact 0. *)
+Theorem dw_product_zero (bh bl eb A B : R) :
+  Rabs (A - (0 + 0)) <= 0 -> Rabs (B - (bh + bl)) <= eb -> A * B = 0 + 0.
+Proof.
+  intros HA _.
+  assert (A = 0) by (assert (H0 := Rabs_pos (A - (0 + 0))); apply Rabs_le_inv in HA; lra).
+  subst; ring.
+Qed.
+
+(* operator-: a + (-b), the negation exact. *)
+Theorem dw_difference_sound (ah al ea bh bl eb A B : R) :
+  F ah -> F al -> F ea -> F bh -> F bl -> F eb -> 0 <= ea -> 0 <= eb ->
+  Rabs (A - (ah + al)) <= ea -> Rabs (B - (bh + bl)) <= eb ->
+  let s := rnd (ah + - bh) in let sl := two_sum_lo ah (- bh) in
+  let t := rnd (al + - bl) in let e := rnd (sl + t) in
+  Rabs ((A - B) - (rnd (s + e) + two_sum_lo s e)) <= dw_sum_bound al (- bl) ea eb t e.
+Proof.
+  intros Fah Fal Fea Fbh Fbl Feb Ha Hb HA HB.
+  assert (HnB : Rabs (- B - (- bh + - bl)) <= eb)
+    by (replace (- B - (- bh + - bl)) with (- (B - (bh + bl))) by ring; rewrite Rabs_Ropp; exact HB).
+  exact (dw_sum_sound ah al ea (- bh) (- bl) eb A (- B) Fah Fal Fea
+           (generic_format_opp _ _ _ Fbh) (generic_format_opp _ _ _ Fbl) Feb Ha Hb HA HnB).
+Qed.
