@@ -18,7 +18,21 @@
      |A - (ah + al)| <= ea, |B - (bh + bl)| <= eb, the result hi + lo of operator+ (two_sum,
      t = fl(al + bl), e = fl(low + t), two_sum again) satisfies
      |(A + B) - (hi + lo)| <= dw_sum_bound, the C++ bound expression, including its branch on
-     a.lo != 0 || b.lo != 0.
+     a.lo != 0 || b.lo != 0. dw_difference_sound: the same for operator- (a + (-b)).
+   - dw_product_sound: same hypotheses and 2^-900 <= |fl(ah bh)| (the C++ test on |p|; its
+     other range tests are not needed in the model): the result hi + lo of operator*
+     (two_product, c1 = fl(ah bl), c2 = fl(al bh), c = fl(c1 + c2), e = fl(low + c),
+     two_sum) satisfies |A B - (hi + lo)| <= dw_product_bound, the C++ expression
+     ((rounding + dropped) + (propagated + kTiny)) * kInflate.
+   - dw_product_crude_sound: the out-of-range branch, for any doubles: |A B - (0 + 0)| <=
+     fl(fl(fl(magnitude(a) magnitude(b)) + kTiny) kInflate).
+   - dw_product_zero: an exactly zero factor (0, 0, 0) makes the exact product 0.
+   - dw_renormalised: the low part of two_sum(s, e) is at most u |hi|, the invariant
+     certain_sign relies on; dw_certain_sign_sound: with |lo| <= u |hi| and
+     |X - (hi + lo)| <= err < fl(|hi| / 2), X has the sign of hi (the exact zero answer is
+     immediate: hi = lo = err = 0 forces X = 0).
+   Not proved here: scaled() and certain_sign_of_difference of double_word.hpp (hence
+   kSmallestNormal stays UNPROVED in constants.txt); no overflow range theorem.
 
    Verdict: holds as stated, in the model (no overflow; the C++ sends infinities and NaN to
    "no sign certain", not modelled). Flocq's Dekker theorem needs only |a b| >= 2^-969 in this
@@ -387,4 +401,94 @@ Proof.
     by (replace (- B - (- bh + - bl)) with (- (B - (bh + bl))) by ring; rewrite Rabs_Ropp; exact HB).
   exact (dw_sum_sound ah al ea (- bh) (- bl) eb A (- B) Fah Fal Fea
            (generic_format_opp _ _ _ Fbh) (generic_format_opp _ _ _ Fbl) Feb Ha Hb HA HnB).
+Qed.
+
+(* ---- certain_sign ---- *)
+
+(* After operator+ and operator* (both end with two_sum): |lo| <= u |hi|. *)
+Theorem dw_renormalised (s e : R) :
+  F s -> F e -> Rabs (two_sum_lo s e) <= kUnitRoundoff * Rabs (rnd (s + e)).
+Proof.
+  intros Fs Fe.
+  assert (X := two_sum_exact s e Fs Fe).
+  replace (two_sum_lo s e) with (- (rnd (s + e) - (s + e))) by lra.
+  rewrite Rabs_Ropp; apply rnd_sum_error; assumption.
+Qed.
+
+Lemma F_small_zero (x : R) : F x -> Rabs x < bpow radix2 (-1074) -> x = 0.
+Proof.
+  intros Fx Hx.
+  destruct (Req_dec x 0) as [Z | Nz]; [exact Z | exfalso].
+  assert (Fa := F_abs x Fx).
+  assert (P : 0 < Rabs x) by (apply Rabs_pos_lt; exact Nz).
+  assert (G := generic_format_ge_bpow radix2 binary64 (-1074)
+                 ltac:(intros k; unfold FLT_exp; lia) (Rabs x) P Fa).
+  lra.
+Qed.
+
+(* certain_sign: 0.5 |hi| > error gives the sign of hi, when |lo| <= u |hi|. *)
+Theorem dw_certain_sign_sound (hi lo err X : R) :
+  F hi -> F lo -> Rabs lo <= kUnitRoundoff * Rabs hi -> Rabs (X - (hi + lo)) <= err ->
+  err < rnd (/2 * Rabs hi) -> (0 < hi -> 0 < X) /\ (hi < 0 -> X < 0).
+Proof.
+  intros Fhi Flo Hlo HX Hs.
+  assert (Hu := u_value).
+  assert (Key : Rabs (X - hi) < Rabs hi).
+  { assert (T : Rabs (X - hi) <= Rabs lo + err).
+    { replace (X - hi) with (lo + (X - (hi + lo))) by ring.
+      eapply Rle_trans; [apply Rabs_triang | lra]. }
+    destruct (Rle_lt_dec (bpow radix2 (-1021)) (Rabs hi)) as [Big | Small].
+    - (* halving is exact *)
+      assert (Ex : rnd (/2 * Rabs hi) = /2 * Rabs hi).
+      { apply rnd_exact.
+        replace (/2 * Rabs hi) with (Rabs hi * bpow radix2 (-1)) by (simpl; lra).
+        apply scale_exact; [apply F_abs, Fhi | ].
+        rewrite Rabs_pos_eq by (assert (H0 := Rabs_pos hi); simpl; lra).
+        replace (-1022)%Z with (-1021 + -1)%Z by reflexivity.
+        rewrite bpow_plus; apply Rmult_le_compat_r; [apply bpow_ge_0 | exact Big]. }
+      rewrite Ex in Hs.
+      assert (0 < Rabs hi) by (generalize (bpow_gt_0 radix2 (-1021)); lra).
+      rewrite Hu in Hlo; lra.
+    - (* subnormal hi: lo is 0, and fl(|hi| / 2) <= |hi| *)
+      assert (L0 : lo = 0).
+      { apply F_small_zero; [exact Flo | ].
+        assert (bpow radix2 (-1021) = bpow radix2 53 * bpow radix2 (-1074))
+          by (rewrite <- bpow_plus; f_equal).
+        assert (bpow radix2 53 = 9007199254740992) by reflexivity.
+        generalize (bpow_gt_0 radix2 (-1074)); rewrite Hu in Hlo; nra. }
+      assert (M : rnd (/2 * Rabs hi) <= Rabs hi).
+      { rewrite <- (rnd_exact (Rabs hi)) at 2 by (apply F_abs, Fhi).
+        apply rnd_monotone; assert (H0 := Rabs_pos hi); lra. }
+      rewrite L0, Rabs_R0 in T; lra. }
+  split; intros Hh.
+  - rewrite (Rabs_pos_eq hi) in Key by lra.
+    apply Rabs_def2 in Key; lra.
+  - rewrite (Rabs_left hi) in Key by lra.
+    apply Rabs_def2 in Key; lra.
+Qed.
+
+(* The hypotheses are satisfiable: 1 * 1 as double words, in two_product's range. *)
+Example dw_product_sound_instance :
+  Rabs (1 * 1 - (rnd (rnd (1 * 1) + rnd (dekker_lo 1 1 + rnd (rnd (1 * 0) + rnd (0 * 1))))
+                 + two_sum_lo (rnd (1 * 1)) (rnd (dekker_lo 1 1 + rnd (rnd (1 * 0) + rnd (0 * 1))))))
+    <= dw_product_bound 1 0 0 1 0 0 (rnd (1 * 0)) (rnd (0 * 1)) (rnd (rnd (1 * 0) + rnd (0 * 1)))
+         (rnd (dekker_lo 1 1 + rnd (rnd (1 * 0) + rnd (0 * 1)))).
+Proof.
+  assert (F1 : F 1) by (replace 1 with (bpow radix2 0) by reflexivity; fmt_bpow).
+  assert (F0 : F 0) by apply generic_format_0.
+  apply (dw_product_sound 1 0 0 1 0 0 1 1 F1 F0 F0 F1 F0 F0 (Rle_refl 0) (Rle_refl 0));
+    try (rewrite Rplus_0_r, Rminus_diag_eq, Rabs_R0 by reflexivity; apply Rle_refl).
+  rewrite Rmult_1_r, rnd_exact, Rabs_R1 by exact F1.
+  apply (bpow_le radix2 (-900) 0); lia.
+Qed.
+
+(* certain_sign on 1 + 0 with bound 0 answers +1, and the theorem gives 0 < X. *)
+Example dw_certain_sign_instance : (0 < 1 -> 0 < 1) /\ (1 < 0 -> 1 < 0).
+Proof.
+  assert (F1 : F 1) by (replace 1 with (bpow radix2 0) by reflexivity; fmt_bpow).
+  apply (dw_certain_sign_sound 1 0 0 1 F1 (generic_format_0 _ _)).
+  - rewrite Rabs_R0; apply Rmult_le_pos; [apply bpow_ge_0 | apply Rabs_pos].
+  - rewrite Rplus_0_r, Rminus_diag_eq, Rabs_R0 by reflexivity; apply Rle_refl.
+  - rewrite Rabs_R1, rnd_exact; [lra | ].
+    replace (/2 * 1) with (bpow radix2 (-1)) by (simpl; lra); fmt_bpow.
 Qed.
