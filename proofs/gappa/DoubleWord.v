@@ -31,8 +31,16 @@
      certain_sign relies on; dw_certain_sign_sound: with |lo| <= u |hi| and
      |X - (hi + lo)| <= err < fl(|hi| / 2), X has the sign of hi (the exact zero answer is
      immediate: hi = lo = err = 0 forces X = 0).
-   Not proved here: scaled() and certain_sign_of_difference of double_word.hpp (hence
-   kSmallestNormal stays UNPROVED in constants.txt); no overflow range theorem.
+   - dw_scaled_strict_test_unsound: SOUNDNESS GAP in double_word.hpp's scaled(): its tests
+     `fabs(r.hi) < kSmallestNormal`, `fabs(r.lo) < kSmallestNormal` are strict, the bug
+     FilteredScaled.v found in filtered.hpp (fixed there with `<=`). For x = (1 - 2^-53, 0, 0)
+     and factor 2^-1022 no test fires, the result is (2^-1022, 0, 0) with bound 0, yet the
+     exact x 2^-1022 is 2^-1075 away. certain_sign_of_difference(DoubleWord(0x1p-1022), 0,
+     DoubleWord(1 - 0x1p-53), -1022) then computes 2^-1022 - 2^-1022 = 0 with bound 0 and
+     answers 0, the exact sign being +1 (argued, not formalised beyond scaled()).
+   Not proved here: scaled() and certain_sign_of_difference of double_word.hpp (unsound as
+   written, see above; kSmallestNormal stays UNPROVED in constants.txt); no overflow range
+   theorem.
 
    Verdict: holds as stated, in the model (no overflow; the C++ sends infinities and NaN to
    "no sign certain", not modelled). Flocq's Dekker theorem needs only |a b| >= 2^-969 in this
@@ -41,6 +49,7 @@
 
 From Coq Require Import Reals Lra Psatz.
 From Flocq Require Import Core Pff.Pff2Flocq.
+From Gappa Require Import Gappa_tactic.
 From TentsGappa Require Import Binary64 FilteredSum.
 Open Scope R_scope.
 
@@ -491,4 +500,37 @@ Proof.
   - rewrite Rplus_0_r, Rminus_diag_eq, Rabs_R0 by reflexivity; apply Rle_refl.
   - rewrite Rabs_R1, rnd_exact; [lra | ].
     replace (/2 * 1) with (bpow radix2 (-1)) by (simpl; lra); fmt_bpow.
+Qed.
+
+(* scaled(): the strict tests miss the tie that rounds up onto 2^-1022 (see the header). *)
+Theorem dw_scaled_strict_test_unsound :
+  let hi := 1 - bpow radix2 (-53) in let lo := 0 in let err := 0 in
+  let f := bpow radix2 (-1022) in
+  F hi /\ hi <> 0 /\ ~ (Rabs (rnd (hi * f)) < bpow radix2 (-1022)) /\
+  rnd (lo * f) = 0 /\ rnd (err * f) = 0 /\
+  Rabs ((hi + lo) * f - (rnd (hi * f) + rnd (lo * f))) = kUnderflow / 2 /\
+  rnd (err * f) < Rabs ((hi + lo) * f - (rnd (hi * f) + rnd (lo * f))).
+Proof.
+  intros hi lo err f.
+  assert (R : rnd (hi * f) = bpow radix2 (-1022)) by (unfold hi, f; gappa).
+  assert (Hx : F hi) by (unfold hi; gappa).
+  assert (Hu : bpow radix2 (-53) = / 9007199254740992) by (simpl bpow; f_equal).
+  assert (Eta := eta_pos).
+  assert (Z : rnd (0 * f) = 0) by (rewrite Rmult_0_l; apply rnd_exact, generic_format_0).
+  assert (D : Rabs ((hi + lo) * f - (rnd (hi * f) + rnd (lo * f))) = kUnderflow / 2).
+  { unfold lo; rewrite Z, R, Rplus_0_r, Rplus_0_r; unfold hi, f.
+    replace ((1 - bpow radix2 (-53)) * bpow radix2 (-1022) - bpow radix2 (-1022))
+      with (- (bpow radix2 (-53) * bpow radix2 (-1022))) by ring.
+    rewrite Rabs_Ropp, <- bpow_plus, Rabs_pos_eq by apply bpow_ge_0.
+    unfold kUnderflow; replace (-1074)%Z with (1 + (-53 + -1022))%Z by reflexivity.
+    rewrite (bpow_plus radix2 1); simpl (bpow radix2 1); simpl (IZR (Zaux.radix_val radix2)).
+    lra. }
+  repeat split.
+  - exact Hx.
+  - unfold hi; rewrite Hu; lra.
+  - rewrite R; rewrite Rabs_pos_eq by apply bpow_ge_0; lra.
+  - exact Z.
+  - exact Z.
+  - exact D.
+  - unfold err; rewrite Z, D; lra.
 Qed.
