@@ -43,6 +43,19 @@ double random_double(std::mt19937_64& rng, int lo, int hi) {
   return std::ldexp(m, exponent(rng));
 }
 
+// Regression (found by proofs/gappa/DoubleWord.v): (1 - 2^-53) 2^-1022 rounds by a tie onto
+// 2^-1022, and scaled() took that result for exact, so the difference below came out 0.
+TEST(DoubleWord, SignOfDifferenceAcrossTheSmallestNormalTie) {
+  const std::optional<int> s =
+      certain_sign_of_difference(DoubleWord(0x1p-1022), 0, DoubleWord(1.0 - 0x1p-53), -1022);
+  EXPECT_NE(s, std::optional<int>(0));
+  EXPECT_NE(s, std::optional<int>(-1));
+  const std::optional<int> t =
+      certain_sign_of_difference(DoubleWord(1.0 - 0x1p-53), -1022, DoubleWord(0x1p-1022), 0);
+  EXPECT_NE(t, std::optional<int>(0));
+  EXPECT_NE(t, std::optional<int>(1));
+}
+
 TEST(DoubleWord, BoundHoldsForSumsAndProductsAtEveryScale) {
   std::mt19937_64 rng(14);
   const std::array<std::array<int, 2>, 5> ranges{

@@ -173,9 +173,11 @@ inline DoubleWord scaled(const DoubleWord& x, double factor) {
   using namespace double_word_detail;
   constexpr double kSmallestNormal = 0x1p-1022;
   DoubleWord r{x.hi * factor, x.lo * factor, x.error * factor};
-  const bool rounded = (x.hi != 0.0 && std::fabs(r.hi) < kSmallestNormal) ||
-                       (x.lo != 0.0 && std::fabs(r.lo) < kSmallestNormal) ||
-                       (x.error != 0.0 && r.error < kSmallestNormal);
+  // <=, not <: a product just below 2^-1022 can round (a tie, to even) onto 2^-1022
+  // itself (proofs/gappa/DoubleWord.v, dw_scaled_strict_test_unsound).
+  const bool rounded = (x.hi != 0.0 && std::fabs(r.hi) <= kSmallestNormal) ||
+                       (x.lo != 0.0 && std::fabs(r.lo) <= kSmallestNormal) ||
+                       (x.error != 0.0 && r.error <= kSmallestNormal);
   if (rounded) r = {r.hi, 0.0, ((r.error + std::fabs(r.lo)) + 0x1p-1072) * kInflate};
   if (!std::isfinite(r.hi) || !std::isfinite(r.lo)) r.error = HUGE_VAL;
   return r;
