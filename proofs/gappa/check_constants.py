@@ -11,7 +11,7 @@ For each line NAME HEADER SCRIPT of constants.txt (paths from the repository roo
 - the two values are equal, and SCRIPT is one the proof tests run (listed in _CoqProject,
   or a .g file of the directory).
 Every `constexpr double` of a header of the list, of every header of kernel/include/tents/
-number and predicates (or of the headers given with --scan; those that must exist are named
+number and predicates and of SCAN_FILES (or of the headers given with --scan; those that must exist are named
 by --require), must have a line: a new constant without a proof fails. Exit 0 when all holds, 1 with one line per problem otherwise.
 
 Usage: check_constants.py [--root DIR] [--list FILE] [--scan HEADER]... [--require HEADER]...
@@ -29,6 +29,8 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 # Every header of the number types and predicates: a constexpr double there is a constant of
 # a filter (filtered.hpp, the semi-static ones of predicates/filter_constants.hpp, ...).
 SCAN_DIRS = ["kernel/include/tents/number", "kernel/include/tents/predicates"]
+# Headers outside those directories that hold a filter constant (scanned the same way).
+SCAN_FILES = ["verify/certify/src/fast_orientation.hpp"]
 CPP_DECL = re.compile(r"\bconstexpr\s+double\s+([A-Za-z_]\w*)\s*=\s*([^;]*);")
 COQ_DEF = re.compile(r"\bDefinition\s+([A-Za-z_]\w*)\s*:\s*R\s*:=\s*(.*?)\.(?:\s|$)", re.S)
 GAPPA_DEF = re.compile(r"^\s*([A-Za-z_]\w*)\s*=\s*([^;]*);", re.M)
@@ -235,6 +237,7 @@ def main():
             full = os.path.join(root, d)
             if os.path.isdir(full):
                 scan += [os.path.join(d, f) for f in sorted(os.listdir(full)) if f.endswith(".hpp")]
+        scan += SCAN_FILES
     problems, entries, unproved = [], [], []
     for number, line in enumerate(open(listing, encoding="utf-8"), 1):
         line = line.split("#", 1)[0].split()

@@ -19,7 +19,8 @@ fresh() {
   cp "$DIR"/*.v "$DIR/_CoqProject" "$DIR/constants.txt" "$DIR/check_constants.py" \
     "$work/root/proofs/gappa/"
   for g in "$DIR"/*.g; do [ -f "$g" ] && cp "$g" "$work/root/proofs/gappa/"; done
-  for h in $(sed 's/#.*//' "$DIR/constants.txt" | awk 'NF == 3 && $2 ~ /number\// { print $2 }' | sort -u); do
+  for h in $(sed 's/#.*//' "$DIR/constants.txt" | awk 'NF == 3 { print $2 }' | sort -u); do
+    mkdir -p "$(dirname "$work/root/$h")"
     cp "$ROOT/$h" "$work/root/$h"
   done
   if [ -f "$ROOT/kernel/include/tents/predicates/filter_constants.hpp" ]; then

@@ -13,7 +13,8 @@
 // That needs no overflow and no underflow: every non-zero |â| in [2^-240, 2^240] keeps
 // products of up to four entries, sums of up to 24 of them and 2^-49 P^ normal. Then
 // |det^| > 2^-49 P^ (16 u P^, an exact scaling) fixes the sign, and P^ = 0 means every
-// monomial has a zero entry (â = 0 iff a = 0): det = 0 exactly.
+// monomial has a zero entry (â = 0 iff a = 0): det = 0 exactly. Proved for D = 2, 3 in
+// proofs/gappa/CertifyOrientation.v (certify_orientation{2,3}_error, _sign).
 
 #include <array>
 #include <cmath>
@@ -28,6 +29,10 @@
 #include "tents/predicates/orientation.hpp"
 
 namespace tents::verify::detail {
+
+// The filter's relative bound 2^-49 = 16 u on |det^ - det| / P^ (see above; listed in
+// proofs/gappa/constants.txt, the value proved in proofs/gappa/CertifyOrientation.v).
+inline constexpr double kOrientationFilterBound = 0x1p-49;
 
 // The determinant and permanent of the D x D rows, minor of the rows from `row` over the
 // columns not in `used`, in doubles.
@@ -69,7 +74,7 @@ std::optional<int> filtered_orientation(const std::vector<double>& coordinates, 
   double det = 0.0, perm = 0.0;
   double_minor<D>(rows, 0, 0, det, perm);
   if (perm == 0.0) return 0;
-  const double bound = perm * 0x1p-49;
+  const double bound = perm * kOrientationFilterBound;
   if (det > bound) return 1;
   if (det < -bound) return -1;
   return std::nullopt;
