@@ -1,5 +1,6 @@
 (* The certifier's semi-static orientation filter: filtered_orientation<D> of
-   verify/certify/src/fast_orientation.hpp, for D = 2 and D = 3.
+   verify/certify/src/fast_orientation.hpp, for D = 2, 3 and 4 (all the D it admits but
+   the trivial D = 1).
 
    The C++ claim: with entries a_ij = fl(p_(i+1),j - p_0,j) of doubles p, every non-zero
    |a_ij| in [2^-240, 2^240], and det^, perm^ computed in doubles by the recursive expansion
@@ -9,19 +10,21 @@
    differences p_(i+1),j - p_0,j. Hence |det^| > 2^-49 perm^ gives the sign of det and
    perm^ = 0 gives det = 0.
 
-   Coq statement: det2/perm2, det3/perm3 below are double_minor<2>, double_minor<3>
+   Coq statement: det2/perm2, det3/perm3, det4/perm4 below are double_minor<2>, <3>, <4>
    operation by operation (every rnd is one rounded double operation of the C++, in its
    order, including the exact ones 0 + d and 1 * x); the theorems
-   - certify_orientation2_error, certify_orientation3_error:
+   - certify_orientation2_error, certify_orientation3_error, certify_orientation4_error:
        |det^ - det| <= kOrientationFilterBound * perm^ (kOrientationFilterBound = 2^-49);
-   - certify_orientation2_sign, certify_orientation3_sign: with bound = fl(perm^ 2^-49) as
-     the C++ computes it, det^ > bound -> det > 0, det^ < -bound -> det < 0, and
+   - certify_orientation2_sign, certify_orientation3_sign, certify_orientation4_sign: with
+     bound = fl(perm^ 2^-49) as the C++ computes it, det^ > bound -> det > 0, det^ < -bound -> det < 0, and
      perm^ = 0 -> det = 0 — exactly the three answers filtered_orientation returns.
    The proof does not use Gappa: each entry is within u |a| of the exact difference
    (rnd_sum_error), and an invariant (approx below) is carried through each operation:
    |d| <= p and |d - D| <= alpha p, with p either 0 or at least 2^(-240 m) for a minor of
    order m, so that the underflow term 2^-1075 of every product is below 2^-115 p. The
-   constants reached are alpha = 4.02 u (D = 2) and 8.05 u (D = 3), well under 16 u = 2^-49.
+   constants reached are alpha = 4.02 u (D = 2), 8.05 u (D = 3) and 13.09 u (D = 4), under
+   16 u = 2^-49: about k u for the header's count k = D + (D - 1) + D (D - 1) / 2 = 4, 8, 13
+   rounding factors per monomial; D = 4 has the least room (16 / 13.09).
 
    Verdict: holds as stated, in Flocq's binary64 (gradual underflow, no overflow: the
    model's exponent range is unbounded above). The upper bound 2^240 on |a_ij|, which in
@@ -324,9 +327,11 @@ Definition exd (p : nat -> nat -> R) (i j : nat) : R := p (S i) j - p O j.
    |a| <= 2^240, against overflow, which the model does not have). *)
 Definition in_range (a : R) : Prop := a = 0 \/ bpow radix2 (-240) <= Rabs a.
 
-Definition det2_exact (A : nat -> nat -> R) : R := A 0%nat 0%nat * A 1%nat 1%nat - A 0%nat 1%nat * A 1%nat 0%nat.
+Definition det2_exact (A : nat -> nat -> R) : R :=
+  A 0%nat 0%nat * A 1%nat 1%nat - A 0%nat 1%nat * A 1%nat 0%nat.
 Definition det3_exact (A : nat -> nat -> R) : R :=
-  A 0%nat 0%nat * (A 1%nat 1%nat * A 2%nat 2%nat - A 1%nat 2%nat * A 2%nat 1%nat) - A 0%nat 1%nat * (A 1%nat 0%nat * A 2%nat 2%nat - A 1%nat 2%nat * A 2%nat 0%nat)
+  A 0%nat 0%nat * (A 1%nat 1%nat * A 2%nat 2%nat - A 1%nat 2%nat * A 2%nat 1%nat)
+  - A 0%nat 1%nat * (A 1%nat 0%nat * A 2%nat 2%nat - A 1%nat 2%nat * A 2%nat 0%nat)
   + A 0%nat 2%nat * (A 1%nat 0%nat * A 2%nat 1%nat - A 1%nat 1%nat * A 2%nat 0%nat).
 
 Definition det2m (a : nat -> nat -> R) : R := det2 (a 0%nat 0%nat) (a 0%nat 1%nat) (a 1%nat 0%nat) (a 1%nat 1%nat).
@@ -416,5 +421,116 @@ Theorem certify_orientation3_sign (p : nat -> nat -> R) :
   (perm3m (ent p) = 0 -> det3_exact (exd p) = 0).
 Proof.
   intros HF Hr; apply (approx_sign _ _ _ _ _ (approx3m p HF Hr)); [ | lia].
+  rewrite kOrientationFilterBound_value; num.
+Qed.
+
+(* D = 4: columns 0 (plus), 1 (minus), 2 (plus), 3 (minus) of row 0, each with the 3 x 3
+   minor of rows 1..3 over the other three columns in increasing order. *)
+Definition det4 (a00 a01 a02 a03 a10 a11 a12 a13 a20 a21 a22 a23 a30 a31 a32 a33 : R) : R :=
+  rnd (rnd (rnd (rnd (0 + rnd (det3 a11 a12 a13 a21 a22 a23 a31 a32 a33 * a00))
+                 - rnd (det3 a10 a12 a13 a20 a22 a23 a30 a32 a33 * a01))
+            + rnd (det3 a10 a11 a13 a20 a21 a23 a30 a31 a33 * a02))
+       - rnd (det3 a10 a11 a12 a20 a21 a22 a30 a31 a32 * a03)).
+Definition perm4 (a00 a01 a02 a03 a10 a11 a12 a13 a20 a21 a22 a23 a30 a31 a32 a33 : R) : R :=
+  rnd (rnd (rnd (rnd (0 + rnd (perm3 a11 a12 a13 a21 a22 a23 a31 a32 a33 * Rabs a00))
+                 + rnd (perm3 a10 a12 a13 a20 a22 a23 a30 a32 a33 * Rabs a01))
+            + rnd (perm3 a10 a11 a13 a20 a21 a23 a30 a31 a33 * Rabs a02))
+       + rnd (perm3 a10 a11 a12 a20 a21 a22 a30 a31 a32 * Rabs a03)).
+
+(* The exact 3 x 3 minor in the shape approx3 produces. *)
+Definition shape3 (A00 A01 A02 A10 A11 A12 A20 A21 A22 : R) : R :=
+  (A22 * A11 - A21 * A12) * A00 - (A22 * A10 - A20 * A12) * A01
+  + (A21 * A10 - A20 * A11) * A02.
+
+Lemma approx4 (a00 a01 a02 a03 a10 a11 a12 a13 a20 a21 a22 a23 a30 a31 a32 a33
+               A00 A01 A02 A03 A10 A11 A12 A13 A20 A21 A22 A23 A30 A31 A32 A33 : R) :
+  entry a00 A00 -> entry a01 A01 -> entry a02 A02 -> entry a03 A03 ->
+  entry a10 A10 -> entry a11 A11 -> entry a12 A12 -> entry a13 A13 ->
+  entry a20 A20 -> entry a21 A21 -> entry a22 A22 -> entry a23 A23 ->
+  entry a30 A30 -> entry a31 A31 -> entry a32 A32 -> entry a33 A33 ->
+  approx (det4 a00 a01 a02 a03 a10 a11 a12 a13 a20 a21 a22 a23 a30 a31 a32 a33)
+         (perm4 a00 a01 a02 a03 a10 a11 a12 a13 a20 a21 a22 a23 a30 a31 a32 a33)
+         (shape3 A11 A12 A13 A21 A22 A23 A31 A32 A33 * A00
+          - shape3 A10 A12 A13 A20 A22 A23 A30 A32 A33 * A01
+          + shape3 A10 A11 A13 A20 A21 A23 A30 A31 A33 * A02
+          - shape3 A10 A11 A12 A20 A21 A22 A30 A31 A32 * A03)
+         (1309 / 100 * u) (-960).
+Proof.
+  intros E00 E01 E02 E03 E10 E11 E12 E13 E20 E21 E22 E23 E30 E31 E32 E33; unfold det4, perm4.
+  apply (approx_sub _ _ _ _ _ _ (1208 / 100 * u)); [ | | lia | num | num].
+  - apply (approx_add _ _ _ _ _ _ (1107 / 100 * u)); [ | | lia | num | num].
+    + apply (approx_sub _ _ _ _ _ _ (1006 / 100 * u)); [ | | lia | num | num].
+      * apply approx_first; apply (approx_mul _ _ _ (805 / 100 * u) _ (-720));
+          try (exact E00); try lia; try num.
+        apply approx3; assumption.
+      * apply (approx_mul _ _ _ (805 / 100 * u) _ (-720)); try (exact E01); try lia; try num.
+        apply approx3; assumption.
+    + apply (approx_mul _ _ _ (805 / 100 * u) _ (-720)); try (exact E02); try lia; try num.
+      apply approx3; assumption.
+  - apply (approx_mul _ _ _ (805 / 100 * u) _ (-720)); try (exact E03); try lia; try num.
+    apply approx3; assumption.
+Qed.
+
+(* The exact 4 x 4 determinant, expanded along row 0. *)
+Definition det3e (a b c d e f g h i : R) : R := a * (e * i - f * h) - b * (d * i - f * g) + c * (d * h - e * g).
+Definition det4_exact (A : nat -> nat -> R) : R :=
+  A 0%nat 0%nat * det3e (A 1%nat 1%nat) (A 1%nat 2%nat) (A 1%nat 3%nat) (A 2%nat 1%nat) (A 2%nat 2%nat)
+                        (A 2%nat 3%nat) (A 3%nat 1%nat) (A 3%nat 2%nat) (A 3%nat 3%nat)
+  - A 0%nat 1%nat * det3e (A 1%nat 0%nat) (A 1%nat 2%nat) (A 1%nat 3%nat) (A 2%nat 0%nat) (A 2%nat 2%nat)
+                          (A 2%nat 3%nat) (A 3%nat 0%nat) (A 3%nat 2%nat) (A 3%nat 3%nat)
+  + A 0%nat 2%nat * det3e (A 1%nat 0%nat) (A 1%nat 1%nat) (A 1%nat 3%nat) (A 2%nat 0%nat) (A 2%nat 1%nat)
+                          (A 2%nat 3%nat) (A 3%nat 0%nat) (A 3%nat 1%nat) (A 3%nat 3%nat)
+  - A 0%nat 3%nat * det3e (A 1%nat 0%nat) (A 1%nat 1%nat) (A 1%nat 2%nat) (A 2%nat 0%nat) (A 2%nat 1%nat)
+                          (A 2%nat 2%nat) (A 3%nat 0%nat) (A 3%nat 1%nat) (A 3%nat 2%nat).
+
+Definition det4m (a : nat -> nat -> R) : R :=
+  det4 (a 0%nat 0%nat) (a 0%nat 1%nat) (a 0%nat 2%nat) (a 0%nat 3%nat)
+       (a 1%nat 0%nat) (a 1%nat 1%nat) (a 1%nat 2%nat) (a 1%nat 3%nat)
+       (a 2%nat 0%nat) (a 2%nat 1%nat) (a 2%nat 2%nat) (a 2%nat 3%nat)
+       (a 3%nat 0%nat) (a 3%nat 1%nat) (a 3%nat 2%nat) (a 3%nat 3%nat).
+Definition perm4m (a : nat -> nat -> R) : R :=
+  perm4 (a 0%nat 0%nat) (a 0%nat 1%nat) (a 0%nat 2%nat) (a 0%nat 3%nat)
+        (a 1%nat 0%nat) (a 1%nat 1%nat) (a 1%nat 2%nat) (a 1%nat 3%nat)
+        (a 2%nat 0%nat) (a 2%nat 1%nat) (a 2%nat 2%nat) (a 2%nat 3%nat)
+        (a 3%nat 0%nat) (a 3%nat 1%nat) (a 3%nat 2%nat) (a 3%nat 3%nat).
+
+Lemma approx4m (p : nat -> nat -> R) :
+  (forall i j, F (p i j)) -> (forall i j, (i < 4)%nat -> (j < 4)%nat -> in_range (ent p i j)) ->
+  approx (det4m (ent p)) (perm4m (ent p)) (det4_exact (exd p)) (1309 / 100 * u) (-960).
+Proof.
+  intros HF Hr.
+  assert (E : forall i j, (i < 4)%nat -> (j < 4)%nat -> entry (ent p i j) (exd p i j))
+    by (intros; apply entries; [exact HF | apply Hr; assumption]).
+  assert (H := approx4 _ _ _ _ _ _ _ _ _ _ _ _ _ _ _ _ _ _ _ _ _ _ _ _ _ _ _ _ _ _ _ _
+                 (E 0%nat 0%nat ltac:(lia) ltac:(lia)) (E 0%nat 1%nat ltac:(lia) ltac:(lia))
+                 (E 0%nat 2%nat ltac:(lia) ltac:(lia)) (E 0%nat 3%nat ltac:(lia) ltac:(lia))
+                 (E 1%nat 0%nat ltac:(lia) ltac:(lia)) (E 1%nat 1%nat ltac:(lia) ltac:(lia))
+                 (E 1%nat 2%nat ltac:(lia) ltac:(lia)) (E 1%nat 3%nat ltac:(lia) ltac:(lia))
+                 (E 2%nat 0%nat ltac:(lia) ltac:(lia)) (E 2%nat 1%nat ltac:(lia) ltac:(lia))
+                 (E 2%nat 2%nat ltac:(lia) ltac:(lia)) (E 2%nat 3%nat ltac:(lia) ltac:(lia))
+                 (E 3%nat 0%nat ltac:(lia) ltac:(lia)) (E 3%nat 1%nat ltac:(lia) ltac:(lia))
+                 (E 3%nat 2%nat ltac:(lia) ltac:(lia)) (E 3%nat 3%nat ltac:(lia) ltac:(lia))).
+  unfold det4m, perm4m.
+  set (A := exd p) in *.
+  match type of H with approx _ _ ?X _ _ =>
+    replace (det4_exact A) with X by (unfold det4_exact, det3e, shape3; ring) end.
+  exact H.
+Qed.
+
+Theorem certify_orientation4_error (p : nat -> nat -> R) :
+  (forall i j, F (p i j)) -> (forall i j, (i < 4)%nat -> (j < 4)%nat -> in_range (ent p i j)) ->
+  Rabs (det4m (ent p) - det4_exact (exd p)) <= kOrientationFilterBound * perm4m (ent p).
+Proof.
+  intros HF Hr; apply (approx_bound _ _ _ _ _ (approx4m p HF Hr)).
+  rewrite kOrientationFilterBound_value; num.
+Qed.
+
+Theorem certify_orientation4_sign (p : nat -> nat -> R) :
+  (forall i j, F (p i j)) -> (forall i j, (i < 4)%nat -> (j < 4)%nat -> in_range (ent p i j)) ->
+  (det4m (ent p) > rnd (perm4m (ent p) * kOrientationFilterBound) -> det4_exact (exd p) > 0) /\
+  (det4m (ent p) < - rnd (perm4m (ent p) * kOrientationFilterBound) -> det4_exact (exd p) < 0) /\
+  (perm4m (ent p) = 0 -> det4_exact (exd p) = 0).
+Proof.
+  intros HF Hr; apply (approx_sign _ _ _ _ _ (approx4m p HF Hr)); [ | lia].
   rewrite kOrientationFilterBound_value; num.
 Qed.

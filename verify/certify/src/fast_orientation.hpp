@@ -13,8 +13,8 @@
 // That needs no overflow and no underflow: every non-zero |â| in [2^-240, 2^240] keeps
 // products of up to four entries, sums of up to 24 of them and 2^-49 P^ normal. Then
 // |det^| > 2^-49 P^ (16 u P^, an exact scaling) fixes the sign, and P^ = 0 means every
-// monomial has a zero entry (â = 0 iff a = 0): det = 0 exactly. Proved for D = 2, 3 in
-// proofs/gappa/CertifyOrientation.v (certify_orientation{2,3}_error, _sign).
+// monomial has a zero entry (â = 0 iff a = 0): det = 0 exactly. Proved for D = 2, 3, 4 in
+// proofs/gappa/CertifyOrientation.v (certify_orientation{2,3,4}_error, _sign).
 
 #include <array>
 #include <cmath>
