@@ -98,5 +98,18 @@ check || fail "rejected kOrient2Scaled listed with its proof: $(cat "$work/out")
 sed -i 's/0x1p-48/0x1p-47/' "$sc"
 if check; then fail "accepted kOrient2Scaled = 2^-47 against the proved 2^-48"; fi
 
+# The certifier's orientation filter (verify/certify/src/fast_orientation.hpp, scanned
+# although outside the kernel's headers): a changed bound fails, and so does a new constant.
+fresh
+fo="$work/root/verify/certify/src/fast_orientation.hpp"
+sed -i 's/kOrientationFilterBound = 0x1p-49;/kOrientationFilterBound = 0x1p-48;/' "$fo"
+grep -q 'kOrientationFilterBound = 0x1p-48' "$fo" || fail "the test's edit of kOrientationFilterBound did not apply"
+if check; then fail "accepted kOrientationFilterBound = 2^-48 against the proved 2^-49"; fi
+grep -q "kOrientationFilterBound" "$work/out" || fail "did not name kOrientationFilterBound: $(cat "$work/out")"
+fresh
+sed -i 's/^inline constexpr double kOrientationFilterBound = 0x1p-49;/&\ninline constexpr double kOrientationSlack = 0x1p-60;/' "$fo"
+if check; then fail "accepted an unlisted constant in fast_orientation.hpp"; fi
+grep -q "kOrientationSlack has no proof" "$work/out" || fail "did not name kOrientationSlack: $(cat "$work/out")"
+
 [ "$failures" -eq 0 ] && echo "check_rejects: ok"
 exit "$failures"
