@@ -534,3 +534,44 @@ Proof.
   intros HF Hr; apply (approx_sign _ _ _ _ _ (approx4m p HF Hr)); [ | lia].
   rewrite kOrientationFilterBound_value; num.
 Qed.
+
+(* The hypotheses are satisfiable: the unit simplex p_0 = 0, p_(i+1) = e_i (every entry 0
+   or 1) meets them for every D, and its exact determinant is 1. *)
+Definition unit_simplex (i j : nat) : R := if Nat.eqb i (S j) then 1 else 0.
+
+Example unit_simplex_admitted (D : nat) :
+  (forall i j, F (unit_simplex i j)) /\
+  (forall i j, (i < D)%nat -> (j < D)%nat -> in_range (ent unit_simplex i j)).
+Proof.
+  assert (F1 : F 1) by (change 1 with (bpow radix2 0); fmt_bpow).
+  assert (F0 : F 0) by apply generic_format_0.
+  split.
+  - intros i j; unfold unit_simplex; destruct (Nat.eqb i (S j)); assumption.
+  - intros i j _ _; unfold in_range, ent, unit_simplex; simpl (Nat.eqb 0 (S j)).
+    rewrite Rminus_0_r; destruct (Nat.eqb (S i) (S j)).
+    + right; rewrite rnd_exact by exact F1; rewrite Rabs_R1.
+      change 1 with (bpow radix2 0); apply bpow_le; lia.
+    + left; rewrite rnd_exact by exact F0; reflexivity.
+Qed.
+
+Example unit_simplex_det3 : det3_exact (exd unit_simplex) = 1.
+Proof. unfold det3_exact, exd, unit_simplex; simpl; ring. Qed.
+
+Lemma rnd_1 : rnd 1 = 1.
+Proof. apply rnd_exact; change 1 with (bpow radix2 0); fmt_bpow. Qed.
+
+(* On the unit simplex the filter computes det^ = perm^ = 1 and answers +1 (1 > fl(2^-49)),
+   which certify_orientation3_sign proves to be the sign of the exact determinant. *)
+Example unit_simplex_filter3 :
+  det3m (ent unit_simplex) = 1 /\ perm3m (ent unit_simplex) = 1 /\
+  det3m (ent unit_simplex) > rnd (perm3m (ent unit_simplex) * kOrientationFilterBound).
+Proof.
+  assert (E : det3m (ent unit_simplex) = 1 /\ perm3m (ent unit_simplex) = 1).
+  { unfold det3m, perm3m, det3, perm3, det2, perm2, leafd, leafp, ent, unit_simplex; simpl.
+    repeat rewrite ?Rminus_0_r, ?Rminus_diag_eq, ?Rmult_1_l, ?Rmult_1_r, ?Rmult_0_l, ?Rmult_0_r,
+      ?Rplus_0_l, ?Rplus_0_r, ?Rabs_R0, ?Rabs_R1, ?rnd_0, ?rnd_1 by reflexivity.
+    split; reflexivity. }
+  destruct E as [E1 E2]; rewrite E1, E2, Rmult_1_l; split; [reflexivity | split; [reflexivity | ]].
+  rewrite rnd_exact by (unfold kOrientationFilterBound; fmt_bpow).
+  rewrite kOrientationFilterBound_value; lra.
+Qed.
