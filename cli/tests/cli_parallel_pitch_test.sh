@@ -73,8 +73,9 @@ same 2d-aniso "$data/strip-equilateral.sm" 0.5 --field aniso:1,0.5,0.3
 same 3d "$data/icosahedron-star.sm" 1 --slope 1
 
 # lowest-apex keeps the serial loop: a note, the reason in the report, the serial bytes.
-"$tents" pitch "$data/strip-equilateral.sm" --until 1 --slope 1 -o "$work/apex1.stm" -q
-if "$tents" pitch "$data/strip-equilateral.sm" --until 1 --slope 1 --threads 2 \
+"$tents" pitch "$data/strip-equilateral.sm" --until 1 --slope 1 --heuristic lowest-apex \
+  -o "$work/apex1.stm" -q
+if "$tents" pitch "$data/strip-equilateral.sm" --until 1 --slope 1 --heuristic lowest-apex --threads 2 \
      -o "$work/apex2.stm" --report "$work/apex2.json" 2>"$work/apex2.err"; then pass; else fail "apex exit"; fi
 grep -q "^note: --threads 2: pitched serially" "$work/apex2.err" && pass || fail "no serial note"
 cmp -s "$work/apex1.stm" "$work/apex2.stm" && pass || fail "lowest-apex --threads 2: other output"

@@ -10,6 +10,7 @@
 #include "tents/number/parse.hpp"
 #include "tents/number/rational.hpp"
 #include "tents/pitch/pitch_slab.hpp"
+#include "tents/pitch/pitcher.hpp"
 #include "tents/pitch/progress_mode.hpp"
 
 namespace tents::python {
@@ -64,7 +65,9 @@ ProgressMode choose_mode(const PySpaceMesh& space, const std::string& name, bool
   return ProgressMode::box;
 }
 
-Heuristic choose_heuristic(const std::string& name) {
+// An empty name: the command line's default for the mesh's dimension (default_heuristic).
+Heuristic choose_heuristic(const std::string& name, int dimension) {
+  if (name.empty()) return default_heuristic(dimension);
   const auto heuristic = heuristic_from_name(name);
   if (!heuristic) {
     throw InputError(
@@ -114,7 +117,7 @@ std::shared_ptr<SlabData> pitch(const std::shared_ptr<PySpaceMesh>& space, doubl
   ProgressMode mode = choose_mode(*space, mode_name, allow_non_acute, &reason);
   PitchOptions options;
   options.end_time = until;
-  options.heuristic = choose_heuristic(heuristic);
+  options.heuristic = choose_heuristic(heuristic, mesh.dimension());
   options.erickson_eps = erickson_eps_of(erickson_eps);
   options.split_1d = split;
   if (split && mesh.dimension() != 1) {
@@ -183,7 +186,7 @@ class PyPitcher {
     std::string reason;
     const ProgressMode mode = choose_mode(*space_, mode_name, false, &reason);
     options_.end_time = until;
-    options_.heuristic = choose_heuristic(heuristic);
+    options_.heuristic = choose_heuristic(heuristic, mesh.dimension());
     options_.split_1d = split;
     options_.max_adjustments = max_adjustments;
     options_.mode = mode;
@@ -294,7 +297,7 @@ upper triangle of M by columns ((0,0) (0,1) (1,1) (0,2) (1,2) (2,2)).)")
 
   py::class_<PyPitcher>(m, "Pitcher", R"(Tent by tent (Fig. 5 of Ungor and Sheffer).
 
-Pitcher(mesh, until, cones, start=0.0, mode="auto", heuristic="lowest-apex", split=False,
+Pitcher(mesh, until, cones, start=0.0, mode="auto", heuristic="", split=False,
         max_adjustments=64, rule_cones=None)
   cones: the cone at every vertex on the initial front. Then: propose() a tent from its
   neighbours' cones, work out the cone at its apex, satisfies()/adjust() it, commit() it;
@@ -302,7 +305,7 @@ Pitcher(mesh, until, cones, start=0.0, mode="auto", heuristic="lowest-apex", spl
       .def(py::init<std::shared_ptr<PySpaceMesh>, double, const py::sequence&, double,
                     const std::string&, const std::string&, bool, int, const py::object&>(),
            py::arg("mesh"), py::arg("until"), py::arg("cones"), py::arg("start") = 0.0,
-           py::arg("mode") = "auto", py::arg("heuristic") = "lowest-apex", py::arg("split") = false,
+           py::arg("mode") = "auto", py::arg("heuristic") = "", py::arg("split") = false,
            py::arg("max_adjustments") = 64, py::arg("rule_cones") = py::none(),
            py::keep_alive<1, 2>())
       .def("propose",

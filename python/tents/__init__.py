@@ -88,7 +88,7 @@ def _as_space_mesh(mesh):
 
 
 def pitch(mesh, until, *, start=0.0, slope=None, wave_speed=None, field=None, cone=None,
-          mode="auto", heuristic="lowest-apex", split=False, erickson_eps="0.5",
+          mode="auto", heuristic=None, split=False, erickson_eps="0.5",
           allow_non_acute=False, max_adjustments=64):
     """Pitches tents on `mesh` from t = start (or the mesh's initial front) up to `until`.
 
@@ -99,6 +99,7 @@ def pitch(mesh, until, *, start=0.0, slope=None, wave_speed=None, field=None, co
     exactly what `tents pitch` runs and gives the same tents. Returns a TentSlab.
     """
     mesh = _as_space_mesh(mesh)
+    heuristic = heuristic or ""  # "": tents pitch's default for the dimension
     if cone is not None:
         if slope is not None or wave_speed is not None or field is not None:
             raise InputError("error: cone: give either cone= or a field, not both")
