@@ -31,16 +31,16 @@
      certain_sign relies on; dw_certain_sign_sound: with |lo| <= u |hi| and
      |X - (hi + lo)| <= err < fl(|hi| / 2), X has the sign of hi (the exact zero answer is
      immediate: hi = lo = err = 0 forces X = 0).
-   - dw_scaled_strict_test_unsound: SOUNDNESS GAP in double_word.hpp's scaled(): its tests
-     `fabs(r.hi) < kSmallestNormal`, `fabs(r.lo) < kSmallestNormal` are strict, the bug
+   - dw_scaled_strict_test_unsound: SOUNDNESS GAP in double_word.hpp's former scaled() (now
+     fixed with `<=`, proved in DoubleWordScaled.v, dw_scaled_sound): its tests
+     `fabs(r.hi) < kSmallestNormal`, `fabs(r.lo) < kSmallestNormal` were strict, the bug
      FilteredScaled.v found in filtered.hpp (fixed there with `<=`). For x = (1 - 2^-53, 0, 0)
      and factor 2^-1022 no test fires, the result is (2^-1022, 0, 0) with bound 0, yet the
      exact x 2^-1022 is 2^-1075 away. certain_sign_of_difference(DoubleWord(0x1p-1022), 0,
      DoubleWord(1 - 0x1p-53), -1022) then computes 2^-1022 - 2^-1022 = 0 with bound 0 and
      answers 0, the exact sign being +1 (argued, not formalised beyond scaled()).
-   Not proved here: scaled() and certain_sign_of_difference of double_word.hpp (unsound as
-   written, see above; kSmallestNormal stays UNPROVED in constants.txt); no overflow range
-   theorem.
+   Not proved here: scaled() (see DoubleWordScaled.v, where kSmallestNormal is proved) and
+   certain_sign_of_difference of double_word.hpp; no overflow range theorem.
 
    Verdict: holds as stated, in the model (no overflow; the C++ sends infinities and NaN to
    "no sign certain", not modelled). Flocq's Dekker theorem needs only |a b| >= 2^-969 in this

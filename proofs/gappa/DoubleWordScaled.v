@@ -27,10 +27,14 @@
    r.error = HUGE_VAL` (no sign certain) is not modelled. The theorem holds for every integer
    k, in particular for the normal powers of two k in [-1022, 1023] that callers pass.
 
+   Example dw_scaled_tie_example: x = (1 - 2^-53, 0, 0), k = -1022, the tie that the former
+   strict test missed: the flag fires, the exact error is 2^-1075, the bound is >= 2^-1072.
+
    Verdict: holds as stated (stronger than needed: any k; the flagged bound holds always). *)
 
 From Coq Require Import Reals Lra Psatz.
 From Flocq Require Import Core.
+From Gappa Require Import Gappa_tactic.
 From TentsGappa Require Import Binary64 FilteredSum FilteredScaled DoubleWord.
 Open Scope R_scope.
 
@@ -123,4 +127,41 @@ Proof.
       by ring.
     apply scaled_input; exact HX.
   - intros _. apply dw_scaled_rounded_bound; assumption.
+Qed.
+
+(* The tie of DoubleWord.v's dw_scaled_strict_test_unsound: x = (1 - 2^-53, 0, 0), k = -1022.
+   The `<=` test fires (fl(x 2^-1022) = 2^-1022), and the bound returned, at least 2^-1072,
+   covers the exact error 2^-1075 that the former strict test reported as 0. *)
+Example dw_scaled_tie_example :
+  let hi := 1 - bpow radix2 (-53) in
+  let f := bpow radix2 (-1022) in
+  let B := rnd (rnd (rnd (rnd (0 * f) + Rabs (rnd (0 * f))) + kScaledUnderflow)
+                * DoubleWord.kInflate) in
+  F hi /\ (hi <> 0 /\ Rabs (rnd (hi * f)) <= kSmallestNormal) /\
+  Rabs (hi * f - (rnd (hi * f) + 0)) = kUnderflow / 2 /\
+  Rabs (hi * f - (rnd (hi * f) + 0)) <= B /\ kScaledUnderflow <= B.
+Proof.
+  intros hi f B.
+  destruct (scaled_strict_test_unsound) as [Fh [Nz [_ [_ Err]]]].
+  fold hi f in Fh, Nz, Err.
+  assert (R : rnd (hi * f) = bpow radix2 (-1022)) by (unfold hi, f; gappa).
+  assert (Hk := kInflate_dw_value); assert (Hu := u_value).
+  assert (Fs : F kScaledUnderflow) by (unfold kScaledUnderflow; fmt_bpow).
+  assert (Ps : 0 < kScaledUnderflow) by apply bpow_gt_0.
+  assert (Z0 : rnd (0 * f) = 0) by (rewrite Rmult_0_l; apply rnd_exact, generic_format_0).
+  assert (LB : kScaledUnderflow <= B).
+  { unfold B; rewrite Z0, Rabs_R0, Rplus_0_r, (rnd_exact 0) by apply generic_format_0.
+    rewrite Rplus_0_l, (rnd_exact kScaledUnderflow) by exact Fs.
+    apply rnd_ge_F; [exact Fs | rewrite Hk, Hu; nra]. }
+  assert (Sound := proj2 (dw_scaled_sound hi 0 0 hi (-1022) Fh (generic_format_0 _ _)
+                            (generic_format_0 _ _) (Rle_refl 0)
+                            ltac:(rewrite Rplus_0_r, Rminus_diag_eq, Rabs_R0 by reflexivity; lra))).
+  fold f in Sound.
+  assert (Fl : hi <> 0 /\ Rabs (rnd (hi * f)) <= kSmallestNormal).
+  { split; [exact Nz | rewrite R; unfold kSmallestNormal;
+                       rewrite Rabs_pos_eq by apply bpow_ge_0; lra]. }
+  rewrite Rplus_0_r.
+  split; [exact Fh | split; [exact Fl | split; [exact Err | split; [ | exact LB]]]].
+  rewrite <- (Rplus_0_r (rnd (hi * f))).
+  apply Sound; left; exact Fl.
 Qed.
