@@ -16,7 +16,7 @@
    sort: O(n log n) bookkeeping; determinants by Laplace expansion (dimension <= 4).
 
    Verdict: a computational definition, not a theorem; RefCertProofs.v proves what its
-   outputs mean.  No axiom, no admit. *)
+   outputs mean.  Every proof is closed (checked by check_assumptions.sh). *)
 
 From Coq Require Import ZArith QArith Qminmax List Bool Lia.
 From Coq Require Import FSets.FMapAVL Structures.OrderedTypeEx.
