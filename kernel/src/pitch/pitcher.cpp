@@ -483,25 +483,45 @@ class PitcherImpl final : public RoundPitcher {
   class PreparedStar {
    public:
     PreparedStar(const PitcherImpl& pitcher, int p, std::span<const Cone> extra,
-                 std::span<PreparedFace> faces)
-        : pitcher_(pitcher), p_(p), extra_(extra), faces_(faces) {}
+                 std::span<PreparedFace> faces, bool reorder)
+        : pitcher_(pitcher), p_(p), extra_(extra), faces_(faces), reorder_(reorder) {}
+    // The answer is a conjunction, so the order of the faces changes the cost alone: the face
+    // that failed last (or the one the guess says binds) goes first, and a probe just above
+    // the apex is then refused by one decision instead of by half the star's. Not when a face
+    // may throw (too many cones): which face is reached first then matters.
     bool all_causal(double t) const {
-      for (PreparedFace& f : faces_) {
-        if (f.count < 0) pitcher_.gather_cones(f, p_, extra_);  // throws std::length_error
-        if (!f.apex.causal(t, std::span<const Cone>(f.cones.data(), f.count))) return false;
+      if (reorder_ && !causal_at(first_, t)) return false;
+      for (std::size_t k = 0; k < faces_.size(); ++k) {
+        if (reorder_ && k == first_) continue;
+        if (!causal_at(k, t)) {
+          if (reorder_) first_ = k;
+          return false;
+        }
       }
       return true;
     }
+    void bind_first(std::size_t k) const {
+      if (k < faces_.size()) first_ = k;
+    }
 
    private:
+    bool causal_at(std::size_t k, double t) const {
+      PreparedFace& f = faces_[k];
+      if (f.count < 0) pitcher_.gather_cones(f, p_, extra_);  // throws std::length_error
+      return f.apex.causal(t, std::span<const Cone>(f.cones.data(), f.count));
+    }
+
     const PitcherImpl& pitcher_;
     int p_;
     std::span<const Cone> extra_;
     std::span<PreparedFace> faces_;
+    bool reorder_;
+    mutable std::size_t first_ = 0;
   };
 
   PreparedStar prepare_faces(int p, std::span<const Cone> extra) const {
     const auto star = mesh_.star(p);
+    bool reorder = !star.empty();
     for (std::size_t k = 0; k < star.size(); ++k) {
       PreparedFace& f = faces_[k];
       const auto ids = mesh_.simplex(star[k]);
@@ -520,9 +540,11 @@ class PitcherImpl final : public RoundPitcher {
         gather_cones(f, p, extra);
       } catch (const std::length_error&) {
         f.count = -1;  // thrown again if the search gets to this face, as it used to be
+        reorder = false;
       }
     }
-    return PreparedStar(*this, p, extra, std::span<PreparedFace>(faces_.data(), star.size()));
+    return PreparedStar(*this, p, extra, std::span<PreparedFace>(faces_.data(), star.size()),
+                        reorder);
   }
 
   // The distinct cones of the face's vertices other than p, then the extra cones.
@@ -551,12 +573,16 @@ class PitcherImpl final : public RoundPitcher {
 
   // The intersection over the star and the cones of the per-face causal windows (a
   // construction): [highest low end, lowest high end]; high = -inf when a window is empty.
-  ApexWindow guess_window(int p, std::span<const Cone> extra) const {
+  // *binding, when given, is the position in the star of a face with the lowest high end.
+  ApexWindow guess_window(int p, std::span<const Cone> extra,
+                          std::size_t* binding = nullptr) const {
     std::array<GuessCone, kMaxExtraCones> extra_frames{};
     const std::size_t extras = std::min(extra.size(), extra_frames.size());
     for (std::size_t i = 0; i < extras; ++i) extra_frames[i] = guess_cone(extra[i]);
     ApexWindow best{-HUGE_VAL, HUGE_VAL};
-    for (int element : mesh_.star(p)) {
+    const auto star = mesh_.star(p);
+    for (std::size_t k = 0; k < star.size(); ++k) {
+      const int element = star[k];
       const auto ids = mesh_.simplex(element);
       // Named members, not a structured binding: clang 14 cannot capture bindings in a lambda.
       const auto gradient = scaled_front_gradient(element, p);
@@ -566,7 +592,9 @@ class PitcherImpl final : public RoundPitcher {
         const ApexWindow w = guess_apex_window<Dim>(time_[p], std::span<const double, Dim>(a),
                                                     std::span<const double, Dim>(b),
                                                     space_exponent_[element], c, frame);
-        best.high = std::isnan(w.high) ? -HUGE_VAL : std::min(best.high, w.high);
+        const double high = std::isnan(w.high) ? -HUGE_VAL : w.high;
+        if (binding != nullptr && high < best.high) *binding = k;
+        best.high = std::min(best.high, high);
         if (!std::isnan(w.low)) best.low = std::max(best.low, w.low);
       };
       // A cone met before on this face gives the same window again: each is taken once.
@@ -599,8 +627,11 @@ class PitcherImpl final : public RoundPitcher {
   std::optional<double> highest_apex(int p, double floor, double ceiling,
                                      std::span<const Cone> extra) const {
     const PreparedStar faces = prepare_faces(p, extra);
+    std::size_t binding = 0;
+    const double hint = guess_window(p, extra, &binding).high;
+    faces.bind_first(binding);
     return largest_true_double([&](double t) { return faces.all_causal(t); }, floor,
-                               std::min(ceiling, options_.end_time), guess_window(p, extra).high);
+                               std::min(ceiling, options_.end_time), hint);
   }
 
   // Re-keys vertex v after a change in its neighbourhood. Keys are heuristics, so they come
