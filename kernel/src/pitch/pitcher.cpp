@@ -74,9 +74,10 @@ struct DoubleDecisions {
   template <int Dim>
   class Face {
    public:
-    void prepare(const FaceCoordinates<Dim, double>& face, int slot) {
+    void prepare(const FaceCoordinates<Dim, double>& face, int slot, std::span<const Cone> cones) {
       face_ = face;
       slot_ = slot;
+      cones_ = cones;
       Matrix<double, Dim> rows{};
       for (int i = 0; i < Dim; ++i) {
         for (int j = 0; j < Dim; ++j) rows[i][j] = face.space[i + 1][j] - face.space[0][j];
@@ -84,7 +85,7 @@ struct DoubleDecisions {
       det_ = determinant<double, Dim>(rows);
       adj_ = adjugate<double, Dim>(rows);
     }
-    bool causal(double t, std::span<const Cone> cones) {
+    bool causal(double t) {
       face_.time[slot_] = t;
       if (det_ == 0.0) return false;
       FaceGradient<double, Dim> g{det_, {}};
@@ -95,7 +96,7 @@ struct DoubleDecisions {
         for (int j = 1; j < Dim; ++j) sum += adj_[i][j] * rise[j];
         g.w[i] = sum;
       }
-      for (const Cone& cone : cones) {
+      for (const Cone& cone : cones_) {
         if (cone_margin(g, cone) < 0.0) return false;
       }
       return true;
@@ -104,6 +105,7 @@ struct DoubleDecisions {
    private:
     FaceCoordinates<Dim, double> face_{};
     int slot_ = 0;
+    std::span<const Cone> cones_;
     double det_ = 0.0;
     Matrix<double, Dim> adj_{};
   };
@@ -507,8 +509,11 @@ class PitcherImpl final : public RoundPitcher {
    private:
     bool causal_at(std::size_t k, double t) const {
       PreparedFace& f = faces_[k];
-      if (f.count < 0) pitcher_.gather_cones(f, p_, extra_);  // throws std::length_error
-      return f.apex.causal(t, std::span<const Cone>(f.cones.data(), f.count));
+      if (f.count < 0) {
+        pitcher_.gather_cones(f, p_, extra_);  // throws std::length_error
+        f.apex.prepare(f.face, f.apex_slot, std::span<const Cone>(f.cones.data(), f.count));
+      }
+      return f.apex.causal(t);
     }
 
     const PitcherImpl& pitcher_;
@@ -535,13 +540,14 @@ class PitcherImpl final : public RoundPitcher {
         }
       }
       f.ids = ids;
-      f.apex.prepare(f.face, f.apex_slot);
       try {
         gather_cones(f, p, extra);
       } catch (const std::length_error&) {
         f.count = -1;  // thrown again if the search gets to this face, as it used to be
         reorder = false;
       }
+      f.apex.prepare(f.face, f.apex_slot,
+                     std::span<const Cone>(f.cones.data(), std::max(f.count, 0)));
     }
     return PreparedStar(*this, p, extra, std::span<PreparedFace>(faces_.data(), star.size()),
                         reorder);

@@ -11,6 +11,7 @@
 #include <optional>
 #include <span>
 
+#include "tents/predicates/apex_margin_filter.hpp"
 #include "tents/predicates/causal_face.hpp"
 #include "tents/predicates/decide.hpp"
 
@@ -19,10 +20,13 @@ namespace tents {
 template <int Dim>
 class ApexFace {
  public:
-  // The face with every coordinate but time[slot], the apex's time, which each probe sets.
-  void prepare(const FaceCoordinates<Dim, double>& face, int slot) {
+  // The face with every coordinate but time[slot], the apex's time, which each probe sets,
+  // and the cones every probe decides it at (they must outlive the probes, unchanged).
+  void prepare(const FaceCoordinates<Dim, double>& face, int slot, std::span<const Cone> cones) {
     face_ = face;
     slot_ = slot;
+    cones_ = cones;
+    semi_static_ = false;
     Matrix<Filtered, Dim> rows{};
     double largest = 0.0;
     bool finite = true;
@@ -41,19 +45,32 @@ class ApexFace {
     det_ = determinant<Filtered, Dim>(rows);
     adj_ = adjugate<Filtered, Dim>(rows);
     exact_ready_ = false;  // the double-word parts when a probe first needs them (profiled)
+    moderate_cones_ = moderate_cones(cones);
+    if (moderate_cones_) semi_static_ = filter_.prepare(det_, adj_, cones);
   }
 
-  // True iff the face with its apex at time t is causal at every cone (exact).
-  bool causal(double t, std::span<const Cone> cones) {
+  // True iff the face with its apex at time t is causal at every prepared cone (exact).
+  bool causal(double t) {
+    const std::span<const Cone> cones = cones_;
     face_.time[slot_] = t;
+    if (semi_static_) {
+      // Not NaN, not infinite, no rise beyond 2^64: else nullopt, and the ladder decides.
+      if (const std::optional<bool> quick = filter_.decide(face_.time)) {
+        ++filter_stats().decided_by_filter;
+        return *quick;
+      }
+    }
     bool finite = true;
     for (double time : face_.time) finite = finite && std::isfinite(time);
-    if (!moderate_space_ || !finite || !moderate_cones(cones)) {
+    if (!moderate_space_ || !finite || !moderate_cones_) {
       return face_is_causal<Dim, double, double>(face_, cones);
     }
     return decide_signs<bool>([&](auto tag) -> std::optional<bool> {
       using Number = typename decltype(tag)::type;
       if constexpr (std::is_same_v<Number, Filtered>) {
+        // After the semi-static filter the running-error one decides about 2% of what is
+        // left (129^2 lattice): the probe goes straight on to the double-word stage.
+        if (semi_static_) return std::nullopt;
         return causal_face_detail::causality_from_gradient(gradient(det_, adj_), cones);
       } else if constexpr (std::is_same_v<Number, DoubleWord>) {
         if (!exact_ready_) prepare_double_word();
@@ -121,6 +138,10 @@ class ApexFace {
 
   FaceCoordinates<Dim, double> face_{};
   int slot_ = 0;
+  std::span<const Cone> cones_;
+  ApexMarginFilter<Dim> filter_;
+  bool semi_static_ = false;
+  bool moderate_cones_ = false;
   bool moderate_space_ = false;
   bool exact_ready_ = false;
   Filtered det_;
