@@ -45,7 +45,16 @@ inline constexpr double kUnitRoundoff = 0x1p-53;
 inline constexpr double kBetaInflate = 1.0 + 0x1p-40;  // >= (1 + u)^40, and the 3 roundings of B
 inline constexpr double kBoundFloor = 0x1p-600;        // every underflow (see above)
 inline constexpr double kLargestRise = 0x1p64;         // rho beyond it: the ladder decides
-inline constexpr double kDetFactor = 4.0;              // 4 u L >= gamma_3 / (1 - gamma_3) L
+inline constexpr double kDetFactor = 4.0;
+// g = (n + 1) u for a face of dimension n: at least gamma_n / (1 - gamma_n).
+inline constexpr double kGamma1 = 2 * kUnitRoundoff;
+inline constexpr double kGamma2 = 3 * kUnitRoundoff;
+inline constexpr double kGamma3 = 4 * kUnitRoundoff;
+template <int Dim>
+double gamma_bound() {
+  static_assert(Dim >= 1 && Dim <= 3);
+  return Dim == 1 ? kGamma1 : Dim == 2 ? kGamma2 : kGamma3;
+}  // 4 u L >= gamma_3 / (1 - gamma_3) L
 }  // namespace apex_margin_filter_detail
 
 template <int Dim>
@@ -66,7 +75,7 @@ class ApexMarginFilter {
     for (const Cone& cone : cones) {
       if (!cone.isotropic || !moderate(cone.slope) || !moderate(cone.speed)) return false;
     }
-    constexpr double u = kUnitRoundoff;
+    const double u = kUnitRoundoff;
     double ea = 0.0;
     for (int i = 0; i < Dim; ++i) {
       for (int j = 0; j < Dim; ++j) {
@@ -99,8 +108,8 @@ class ApexMarginFilter {
   // cone taken, or nullopt.
   std::optional<bool> decide(const std::array<double, Dim + 1>& time) const {
     using namespace apex_margin_filter_detail;
-    constexpr double u = kUnitRoundoff;
-    constexpr double g = (Dim + 1) * kUnitRoundoff;
+    const double u = kUnitRoundoff;
+    const double g = gamma_bound<Dim>();
     std::array<double, Dim> r{};
     std::array<double, Dim> abs_r{};
     double rho = 0.0;
