@@ -45,6 +45,9 @@ class ApexFace {
     det_ = determinant<Filtered, Dim>(rows);
     adj_ = adjugate<Filtered, Dim>(rows);
     exact_ready_ = false;  // the double-word parts when a probe first needs them (profiled)
+    expansion_ready_ = false;
+    expansion_pending_ = false;
+    exact_zero_ = {};
     moderate_cones_ = moderate_cones(cones);
     if (moderate_cones_) semi_static_ = filter_.prepare(det_, adj_, cones);
   }
@@ -58,6 +61,15 @@ class ApexFace {
       if (const std::optional<bool> quick = filter_.decide(face_.time)) {
         ++filter_stats().decided_by_filter;
         return *quick;
+      }
+    }
+    if (expansion_pending_ && !expansion_ready_) expand();
+    if (expansion_ready_) {
+      if (const std::optional<bool> near = decide_by_expansion(t)) {
+        FilterStats& stats = filter_stats();
+        ++stats.decided_by_filter;
+        ++stats.decided_by_double_word;
+        return *near;
       }
     }
     bool finite = true;
@@ -74,16 +86,48 @@ class ApexFace {
         return causal_face_detail::causality_from_gradient(gradient(det_, adj_), cones);
       } else if constexpr (std::is_same_v<Number, DoubleWord>) {
         if (!exact_ready_) prepare_double_word();
-        return causal_face_detail::causality_from_gradient(gradient(exact_det_, exact_adj_), cones);
+        const FaceGradient<DoubleWord, Dim> g = gradient(exact_det_, exact_adj_);
+        if (cones.size() > kMaxCones) return causal_face_detail::causality_from_gradient(g, cones);
+        std::array<std::optional<int>, kMaxCones> signs{};
+        for (std::size_t k = 0; k < cones.size(); ++k) {
+          const DoubleWord margin = cone_margin(g, cones[k]);
+          signs[k] = certain_sign(margin);
+          if (semi_static_ && !expansion_ready_) pending_margin_[k] = margin;
+        }
+        // Kept for an expansion around t (expand()), should a later probe need it.
+        if (semi_static_ && !expansion_ready_) {
+          pending_w_ = g.w;
+          expansion_t0_ = t;
+          expansion_pending_ = true;
+        }
+        return causality_from_signs(certain_sign(g.det), signs);
       } else if constexpr (std::is_same_v<Number, Dyadic>) {
-        return face_causality_by_dyadic<Dim>(face_, cones);
+        const FaceGradient<Dyadic, Dim> g = face_gradient<Dyadic, Dim>(face_);
+        bool overflow = g.det.overflow();
+        for (const Dyadic& wi : g.w) overflow = overflow || wi.overflow();
+        if (overflow) return std::nullopt;
+        if (cones.size() > kMaxCones) return causal_face_detail::causality_from_gradient(g, cones);
+        std::array<std::optional<int>, kMaxCones> signs{};
+        for (std::size_t k = 0; k < cones.size(); ++k) {
+          signs[k] = certain_sign(cone_margin(g, cones[k]));
+        }
+        note_exact_zeros(t, signs);
+        return causality_from_signs(certain_sign(g.det), signs);
       } else {
         const FaceGradient<Rational, Dim> exact = face_gradient<Rational, Dim>(face_);
         if (exact.det.is_zero()) return false;
-        for (const Cone& cone : cones) {
-          if (exact_sign(cone_margin(exact, cone)) < 0) return false;
+        if (cones.size() > kMaxCones) {
+          for (const Cone& cone : cones) {
+            if (exact_sign(cone_margin(exact, cone)) < 0) return false;
+          }
+          return true;
         }
-        return true;
+        std::array<std::optional<int>, kMaxCones> signs{};
+        for (std::size_t k = 0; k < cones.size(); ++k) {
+          signs[k] = exact_sign(cone_margin(exact, cones[k]));
+        }
+        note_exact_zeros(t, signs);
+        return causality_from_signs(exact_sign(exact.det), signs).value();
       }
     });
   }
@@ -106,6 +150,97 @@ class ApexFace {
         }
       }
     }
+    return true;
+  }
+
+  static constexpr std::size_t kMaxCones = ApexMarginFilter<Dim>::kMaxCones;
+
+  std::optional<bool> causality_from_signs(
+      std::optional<int> det_sign, const std::array<std::optional<int>, kMaxCones>& signs) const {
+    if (!det_sign) return std::nullopt;
+    if (*det_sign == 0) return false;
+    bool unsure = false;
+    for (std::size_t k = 0; k < cones_.size(); ++k) {
+      if (!signs[k]) {
+        unsure = true;
+      } else if (*signs[k] < 0) {
+        return false;
+      }
+    }
+    if (unsure) return std::nullopt;
+    return true;
+  }
+
+  // The margins next to a root, where the probes of a search gather (the apex and the
+  // doubles above and below it). With tau = t - t0 and w(t) = w(t0) + tau C (C = dw/dt, a
+  // column of adj(Dm) or minus the sum of its columns, exact), the margin at each isotropic
+  // cone is the quadratic P - tau (Q + tau R) with P the margin at t0, Q = 2 v^2 w(t0).C and
+  // R = v^2 |C|^2: exact identities. The coefficients are taken once, in double-word, at the
+  // first probe that reaches that stage (t0); each later probe is one Filtered evaluation of
+  // the quadratic, whose terms are all of the size of the margin itself (tau is a few ulps),
+  // so its bound is some 2^-50 of it and it decides where the filters of the whole margin
+  // cannot. P is exactly zero when an exact stage found it so at t0. Only with the
+  // semi-static filter on: its cones are isotropic and det(Dm)'s sign is certain and not zero,
+  // so the margins decide the face alone.
+  // The second probe to need it builds it, from the first one's w(t0) and margins: most
+  // faces that need the double-word stage need it at one probe of a search only.
+  void expand() {
+    expansion_pending_ = false;
+    for (const Cone& cone : cones_) {
+      if (!cone.isotropic) return;
+    }
+    std::array<DoubleWord, Dim> c{};
+    for (int i = 0; i < Dim; ++i) {
+      if (slot_ == 0) {
+        DoubleWord sum = exact_adj_[i][0];
+        for (int j = 1; j < Dim; ++j) sum += exact_adj_[i][j];
+        c[i] = -sum;
+      } else {
+        c[i] = exact_adj_[i][slot_ - 1];
+      }
+    }
+    DoubleWord dot = pending_w_[0] * c[0];
+    DoubleWord norm = c[0] * c[0];
+    for (int i = 1; i < Dim; ++i) {
+      dot += pending_w_[i] * c[i];
+      norm += c[i] * c[i];
+    }
+    for (std::size_t k = 0; k < cones_.size(); ++k) {
+      const DoubleWord speed(cones_[k].speed);
+      const DoubleWord v2 = speed * speed;
+      const Filtered p = exact_zero_[k] ? Filtered(0.0, 0.0) : as_filtered(pending_margin_[k]);
+      expansion_[k] = {p, as_filtered(v2 * (dot + dot)), as_filtered(v2 * norm)};
+    }
+    expansion_ready_ = true;
+  }
+
+  // A double-word number as a Filtered one: |exact - hi| <= |lo| + error, rounded up.
+  static Filtered as_filtered(const DoubleWord& x) {
+    return Filtered(x.hi, (std::fabs(x.lo) + x.error) * filtered_detail::kInflate);
+  }
+
+  // An exact stage after the double-word one at t0: the margins it found zero are exactly zero.
+  void note_exact_zeros(double t, const std::array<std::optional<int>, kMaxCones>& signs) {
+    if (!expansion_pending_ || t != expansion_t0_) return;
+    for (std::size_t k = 0; k < cones_.size(); ++k) exact_zero_[k] = signs[k] && *signs[k] == 0;
+  }
+
+  std::optional<bool> decide_by_expansion(double t) const {
+    // tau = t - t0 exactly (two_sum's error is zero), else the expansion is not used.
+    const double_word_detail::Pair tau = double_word_detail::two_sum(t, -expansion_t0_);
+    if (!std::isfinite(tau.high) || tau.low != 0.0) return std::nullopt;
+    const Filtered x(tau.high);
+    bool unsure = false;
+    for (std::size_t k = 0; k < cones_.size(); ++k) {
+      const Expansion& e = expansion_[k];
+      const std::optional<int> s = certain_sign(e.p - x * (e.q + x * e.r));
+      if (!s) {
+        unsure = true;
+      } else if (*s < 0) {
+        return false;
+      }
+    }
+    if (unsure) return std::nullopt;
     return true;
   }
 
@@ -148,6 +283,16 @@ class ApexFace {
   Matrix<Filtered, Dim> adj_{};
   DoubleWord exact_det_;
   Matrix<DoubleWord, Dim> exact_adj_{};
+  struct Expansion {
+    Filtered p, q, r;
+  };
+  std::array<Expansion, kMaxCones> expansion_{};
+  std::array<DoubleWord, Dim> pending_w_{};
+  std::array<DoubleWord, kMaxCones> pending_margin_{};
+  std::array<bool, kMaxCones> exact_zero_{};
+  double expansion_t0_ = 0.0;
+  bool expansion_pending_ = false;
+  bool expansion_ready_ = false;
 };
 
 }  // namespace tents
