@@ -3,6 +3,7 @@ add_executable(kernel_tests
   filtered_bounds_test.cpp
   double_word_test.cpp
   apex_margin_filter_test.cpp
+  apex_face_test.cpp
   predicates_test.cpp
   space_mesh_test.cpp
   space_mesh_embedding_test.cpp

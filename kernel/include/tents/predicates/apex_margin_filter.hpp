@@ -23,10 +23,16 @@
 //   |M - M*| <= u |M| + beta0 + u R + V2 ((1 + u) eq + u q),
 // in the absence of underflow. The filter decides when |M| exceeds that bound computed in
 // floating point, times kBetaInflate: every term of the bound is non-negative and takes fewer
-// than 40 roundings, each of which can lose at most a factor (1 + u). kBoundFloor is added to
-// beta0 for the underflows: with every rise at most 2^64 (the probe checks), the space
-// differences, slopes and speeds within 2^+-64 (the face checks), each underflow adds at most
-// 2^-1075 to one rounded product, and the factors that carry it to M stay below 2^400.
+// than 40 roundings, each of which can lose at most a factor (1 + u). (The factors 1 + u and
+// 1 + 2u above round to 1 and 1 + 2^-52 in binary64; kBetaInflate covers that too.) kBoundFloor
+// is added to beta0 for the underflows: with every rise at most 2^64 (the probe checks), the
+// space differences, slopes and speeds within 2^+-64 (the face checks), each underflow adds at
+// most 2^-1075 to one rounded product, and the factors that carry it to M stay below 2^400.
+//
+// Proved in Coq (proofs/gappa/ApexMarginFilter.v, apex_margin{1,2,3}_sound and _sign), operation
+// by operation, for n = 1, 2, 3: the certain signs are exact, under the named hypothesis that
+// four products (A^ r, the eA and size terms of Ei, and S2 (1 + 2u) eD) do not underflow; every
+// other underflow is proved covered by kBoundFloor. The chain takes (1 + u)^22 <= kBetaInflate.
 
 #include <algorithm>
 #include <array>
