@@ -1,4 +1,42 @@
-(* HEADER-PLACEHOLDER *)
+(* The apex margin filter: ApexMarginFilter<Dim> of
+   kernel/include/tents/predicates/apex_margin_filter.hpp, prepare() (per cone: s2, v2, c.l,
+   c.beta0, adj_error_) and decide() (r, abs_r, rise_sum, rise_error, w, size, q, e, spread,
+   eq, gradient_side, big_r, m, bound), transcribed operation by operation in C++'s grouping
+   (every rnd is one rounded double operation, the exact ones 0 + x and 2 * |x| included).
+
+   The C++ claim: for doubles d = det.value, ed = det.error, A^_ij = adj[i][j].value with
+   every adj[i][j].error <= ea (prepare() takes the maximum), reals det, adj with
+   |d - det| <= ed and |A^_ij - adj_ij| <= ea, doubles s (slope), v (speed) and times
+   t_0 .. t_n, m > bound implies s^2 det^2 - v^2 |adj rho|^2 > 0 and -m > bound implies it is
+   < 0, rho_j = t_(j+1) - t_0 exact.
+
+   Proved here (n = 2, Dim = 2):
+   - apex_margin2_sound: |m - (s^2 det^2 - v^2 |adj rho|^2)| <= bound;
+   - apex_margin2_sign: the two answers of decide() (return false on -m > bound, and m > bound
+     for every cone before returning true) are the exact signs;
+   under the named hypothesis no_underflow2: the exact value of every rounded product of the
+   computation (prepare()'s and decide()'s, the bound's included) is 0 or at least 2^-1022 in
+   magnitude. The bounds 2^+-64 on s, v and the rises are not used (nor is any positivity):
+   they serve only the underflow argument of the header, which is not proved here, and
+   kBoundFloor is only added (any non-negative double would do for these theorems).
+
+   The proof is a running error analysis on the computed values (Higham, 3.1), with every
+   rounding of an exact x either |fl(x) - x| <= u |fl(x)| (rel: sums of doubles always,
+   rnd_sum_error; products under the hypothesis) or, for the bound's own terms, x <= (1 + u)
+   fl(x) (a non-negative term computed with k roundings is at least its exact value over
+   (1 + u)^k). The constants reached, with U = 1 + u:
+     |L - s^2 det^2| <= U^5 beta0            (beta0_covers: 3.0 u L + U S2 ed (2|d| + ed)
+                                              against kDetFactor u = 4u and (1 + 2u));
+     |w_i - (adj rho)_i| <= U^5 e_i          (row2: about 3 u size + U ea sum |r| against
+                                              (g + u)(1 + g) size = 4u size);
+     |q - |adj rho|^2| <= U^15 eq            (q2_sound: (2 + u) u q against g q = 3u q);
+     |m - M*| <= U^21 fl-sum of the bound    (cone_sound), and U^22 <= kBetaInflate
+                                              (inflate_covers), the last product's rounding.
+   The slack is large: the chain is 22 factors of (1 + u) deep where 1 + 2^-40 allows
+   about 2^13.
+
+   Overflow is outside the model (Flocq's FLT has no upper exponent); the C++ gives up on
+   non-finite c.l and c.beta0, and an infinite or NaN m or bound fails both comparisons. *)
 
 From Coq Require Import Reals Lra Psatz.
 From Flocq Require Import Core Mult_error.
@@ -450,3 +488,362 @@ Proof.
   change (rnd (rnd (p4 + rnd (u * Rabs (mval s d v q))) * kBetaInflate)) with bd.
   lra.
 Qed.
+
+(* ---------------------------------------------------------------------------------- *)
+(* decide(), the probe's part, common to every dimension. *)
+
+(* r[j] = time[j + 1] - time[0] *)
+Definition rise (t0 t : R) : R := rnd (t - t0).
+(* adj_error_ = (1 + u) * ea (prepare()) *)
+Definition adjerr (ea : R) : R := rnd (rnd (1 + u) * ea).
+
+Lemma rise_error (t0 t : R) : F t0 -> F t -> Rabs (rise t0 t - (t - t0)) <= u * Rabs (rise t0 t).
+Proof. intros; unfold rise; apply rel_diff; assumption. Qed.
+
+Lemma adjerr_ge (ea : R) : F ea -> 0 <= ea -> ea <= adjerr ea.
+Proof.
+  intros; unfold adjerr; apply rnd_mul_ge'; [assumption | assumption | ].
+  apply rnd_ge_1; generalize u_pos; lra.
+Qed.
+
+(* |a r - A P| for |a - A| <= ea and |r - P| <= u |r|. *)
+Lemma exact_term (a r A P ea : R) :
+  Rabs (a - A) <= ea -> Rabs (r - P) <= u * Rabs r ->
+  Rabs (a * r - A * P) <= U * (ea * Rabs r) + u * Rabs (a * r).
+Proof.
+  intros Ha Hr.
+  assert (Hu := u_pos).
+  replace (a * r - A * P) with ((a - A) * r + (a * (r - P) - (a - A) * (r - P))) by ring.
+  eapply Rle_trans; [apply Rabs_triang | ].
+  unfold Rminus at 2; eapply Rle_trans; [apply Rplus_le_compat_l; apply Rabs_triang | ].
+  rewrite Rabs_Ropp, !Rabs_mult.
+  assert (A1 : Rabs (a - A) * Rabs r <= ea * Rabs r) by (apply Rmult_le_compat_r; [apply Rabs_pos | exact Ha]).
+  assert (A2 : Rabs a * Rabs (r - P) <= Rabs a * (u * Rabs r)) by (apply mul_le; [apply Rabs_pos | exact Hr]).
+  assert (A3 : Rabs (a - A) * Rabs (r - P) <= ea * (u * Rabs r))
+    by (apply Rmult_le_compat; [apply Rabs_pos | apply Rabs_pos | exact Ha | exact Hr]).
+  lra.
+Qed.
+
+(* ---------------------------------------------------------------------------------- *)
+(* Dimension 2. *)
+
+(* rise_sum = 0; rise_sum += abs_r[0]; rise_sum += abs_r[1] *)
+Definition rsum2 (r0 r1 : R) : R := rnd (rnd (0 + Rabs r0) + Rabs r1).
+(* rise_error = adj_error_ * rise_sum *)
+Definition rerr2 (ea r0 r1 : R) : R := rnd (adjerr ea * rsum2 r0 r1).
+(* w = adj_[i][0] * r[0]; w += adj_[i][1] * r[1] *)
+Definition w2 (a0 a1 r0 r1 : R) : R := rnd (rnd (a0 * r0) + rnd (a1 * r1)).
+(* size = abs_adj_[i][0] * abs_r[0]; size += abs_adj_[i][1] * abs_r[1] *)
+Definition size2 (a0 a1 r0 r1 : R) : R := rnd (rnd (Rabs a0 * Rabs r0) + rnd (Rabs a1 * Rabs r1)).
+(* (g + u) * (1 + g), g = kGamma2 *)
+Definition cg2 : R := rnd (rnd (kGamma2 + u) * rnd (1 + kGamma2)).
+(* e = (g + u) * (1 + g) * size + rise_error *)
+Definition e2 (a0 a1 r0 r1 re : R) : R := rnd (rnd (cg2 * size2 a0 a1 r0 r1) + re).
+(* q = 0; q += w0 * w0; q += w1 * w1 *)
+Definition q2 (w0 w1 : R) : R := rnd (rnd (0 + rnd (w0 * w0)) + rnd (w1 * w1)).
+(* spread = 0; spread += e0 * (2 * fabs(w0) + e0); spread += e1 * (2 * fabs(w1) + e1) *)
+Definition h (w e : R) : R := rnd (rnd (2 * Rabs w) + e).
+Definition spread2 (w0 w1 e0 e1 : R) : R := rnd (rnd (0 + rnd (e0 * h w0 e0)) + rnd (e1 * h w1 e1)).
+(* eq = g * q + spread *)
+Definition eq2 (w0 w1 e0 e1 : R) : R := rnd (rnd (kGamma2 * q2 w0 w1) + spread2 w0 w1 e0 e1).
+
+Lemma cg2_ge : 4 * u <= cg2.
+Proof.
+  unfold cg2.
+  assert (E : rnd (kGamma2 + u) = 4 * u)
+    by (replace (kGamma2 + u) with (4 * u) by (unfold kGamma2; ring); apply rnd_exact; exact F_4u).
+  rewrite E; apply rnd_mul_ge; [exact F_4u | generalize u_pos; lra | ].
+  apply rnd_ge_1; unfold kGamma2; generalize u_pos; lra.
+Qed.
+
+Lemma row2 (a0 a1 r0 r1 P0 P1 A0 A1 ea re : R) :
+  F a0 -> F a1 -> F r0 -> F r1 -> F re -> 0 <= ea -> 0 <= re ->
+  Rabs (a0 - A0) <= ea -> Rabs (a1 - A1) <= ea ->
+  Rabs (r0 - P0) <= u * Rabs r0 -> Rabs (r1 - P1) <= u * Rabs r1 ->
+  ea * (Rabs r0 + Rabs r1) <= U * U * re ->
+  rel (a0 * r0) -> rel (a1 * r1) -> rel (cg2 * size2 a0 a1 r0 r1) ->
+  Rabs (w2 a0 a1 r0 r1 - (A0 * P0 + A1 * P1)) <= U ^ 5 * e2 a0 a1 r0 r1 re /\
+  Rabs (w2 a0 a1 r0 r1) <= size2 a0 a1 r0 r1.
+Proof.
+  intros Fa0 Fa1 Fr0 Fr1 Fre Hea Hre H0 H1 Hr0 Hr1 Hrs E0 E1 Ec.
+  assert (Hu := u_pos).
+  assert (Hc := cg2_ge).
+  unfold e2, w2, size2 in *.
+  rewrite <- !Rabs_mult, !rnd_abs' in *.
+  set (p0 := rnd (a0 * r0)) in *. set (p1 := rnd (a1 * r1)) in *.
+  set (w := rnd (p0 + p1)).
+  set (sz := rnd (Rabs p0 + Rabs p1)) in *.
+  assert (Fp0 : F p0) by apply rnd_F. assert (Fp1 : F p1) by apply rnd_F.
+  assert (Ew := rnd_sum_error p0 p1 Fp0 Fp1); fold w in Ew.
+  assert (Hws : Rabs w <= sz).
+  { unfold w, sz; rewrite <- rnd_abs'; apply rnd_monotone; apply Rabs_triang. }
+  assert (Hsz : Rabs p0 + Rabs p1 <= U * sz).
+  { apply rnd_sum_lower; [apply generic_format_abs; exact Fp0 | apply generic_format_abs; exact Fp1 | pos]. }
+  assert (Ha0 := rel_abs _ E0); fold p0 in Ha0.
+  assert (Ha1 := rel_abs _ E1); fold p1 in Ha1.
+  unfold rel in E0, E1; fold p0 in E0; fold p1 in E1.
+  assert (X0 := exact_term a0 r0 A0 P0 ea H0 Hr0).
+  assert (X1 := exact_term a1 r1 A1 P1 ea H1 Hr1).
+  split; [ | exact Hws].
+  assert (Herr : Rabs (w - (A0 * P0 + A1 * P1))
+                 <= u * sz + u * (Rabs p0 + Rabs p1) + U * (ea * (Rabs r0 + Rabs r1))
+                    + u * (Rabs (a0 * r0) + Rabs (a1 * r1))).
+  { replace (w - (A0 * P0 + A1 * P1))
+      with ((w - (p0 + p1)) + ((p0 - a0 * r0) + (p1 - a1 * r1)) + ((a0 * r0 - A0 * P0) + (a1 * r1 - A1 * P1)))
+      by ring.
+    eapply Rle_trans; [apply Rabs_triang | ].
+    eapply Rle_trans; [apply Rplus_le_compat; [apply Rabs_triang | apply Rabs_triang] | ].
+    eapply Rle_trans; [apply Rplus_le_compat_r; apply Rplus_le_compat_l; apply Rabs_triang | ].
+    assert (u * Rabs w <= u * sz) by (apply mul_le; assumption).
+    lra. }
+  assert (Hsz0 : 0 <= sz) by (unfold sz; apply rnd_nonneg; pos).
+  assert (Ecs : cg2 * sz <= U * rnd (cg2 * sz)) by (apply rel_up; [pos | exact Ec]).
+  set (cs := rnd (cg2 * sz)) in *.
+  assert (Hcs0 : 0 <= cs) by (unfold cs; apply rnd_nonneg; pos).
+  assert (Ee : cs + re <= U * rnd (cs + re)) by (apply rnd_sum_lower; [apply rnd_F | exact Fre | lra]).
+  set (e := rnd (cs + re)) in *.
+  assert (B1 : u * (Rabs p0 + Rabs p1) <= u * (U * sz)) by (apply mul_le; assumption).
+  assert (B2 : U * (ea * (Rabs r0 + Rabs r1)) <= U * (U * U * re)) by (apply mul_le; [lra | exact Hrs]).
+  assert (B3' : U * (Rabs p0 + Rabs p1) <= U * (U * sz)) by (apply mul_le; [lra | exact Hsz]).
+  assert (B3 : u * (Rabs (a0 * r0) + Rabs (a1 * r1)) <= u * (U * (U * sz)))
+    by (apply mul_le; [exact Hu | lra]).
+  assert (B4 : U ^ 4 * (cs + re) <= U ^ 4 * (U * e)) by (apply mul_le; [apply pow_le; lra | exact Ee]).
+  assert (B5 : U ^ 3 * (cg2 * sz) <= U ^ 3 * (U * cs)) by (apply mul_le; [apply pow_le; lra | exact Ecs]).
+  assert (B6 : U ^ 3 * (4 * u * sz) <= U ^ 3 * (cg2 * sz))
+    by (apply mul_le; [apply pow_le; lra | apply Rmult_le_compat_r; assumption]).
+  assert (Hus : 0 <= u * sz) by pos.
+  assert (B7 : (u * sz) * 1 <= (u * sz) * U ^ 3) by (apply mul_le; [exact Hus | apply Upow_ge_1]).
+  assert (B8 : (u * sz) * U ^ 1 <= (u * sz) * U ^ 3) by (apply mul_le; [exact Hus | apply Upow_mono; lia]).
+  assert (B9 : (u * sz) * U ^ 2 <= (u * sz) * U ^ 3) by (apply mul_le; [exact Hus | apply Upow_mono; lia]).
+  assert (B10 : re * U ^ 3 <= re * U ^ 4) by (apply mul_le; [exact Hre | apply Upow_mono; lia]).
+  simpl pow in *.
+  lra.
+Qed.
+
+Lemma rnd_0_plus (x : R) : rnd (0 + rnd x) = rnd x.
+Proof. rewrite Rplus_0_l; apply rnd_exact, rnd_F. Qed.
+
+(* One term of spread: e (2 |w| + e) <= (1 + u)^2 fl(e fl(2 |w| + e)). *)
+Lemma spread_term (w e : R) :
+  F w -> F e -> 0 <= e -> rel (e * h w e) -> e * (2 * Rabs w + e) <= U * U * rnd (e * h w e) /\ 0 <= rnd (e * h w e).
+Proof.
+  intros Fw Fe He Er.
+  assert (Hu := u_pos).
+  unfold h in *; rewrite (F_two_abs w Fw) in *.
+  assert (Hw := Rabs_pos w).
+  assert (Hh : 2 * Rabs w + e <= U * rnd (2 * Rabs w + e)).
+  { apply rnd_sum_lower; [ | exact Fe | lra].
+    rewrite <- (F_two_abs w Fw); apply rnd_F. }
+  set (hh := rnd (2 * Rabs w + e)) in *.
+  assert (Hh0 : 0 <= hh) by (unfold hh; apply rnd_nonneg; lra).
+  assert (Hx : e * hh <= U * rnd (e * hh)) by (apply rel_up; [pos | exact Er]).
+  assert (A : e * (2 * Rabs w + e) <= e * (U * hh)) by (apply mul_le; assumption).
+  assert (B : U * (e * hh) <= U * (U * rnd (e * hh))) by (apply mul_le; [lra | exact Hx]).
+  split; [lra | apply rnd_nonneg; pos].
+Qed.
+
+Lemma q2_sound (w0 w1 W0 W1 e0 e1 : R) :
+  F w0 -> F w1 -> F e0 -> F e1 -> 0 <= e0 -> 0 <= e1 ->
+  Rabs (w0 - W0) <= U ^ 5 * e0 -> Rabs (w1 - W1) <= U ^ 5 * e1 ->
+  rel (w0 * w0) -> rel (w1 * w1) -> rel (e0 * h w0 e0) -> rel (e1 * h w1 e1) ->
+  rel (kGamma2 * q2 w0 w1) ->
+  Rabs (q2 w0 w1 - (W0 * W0 + W1 * W1)) <= U ^ 15 * eq2 w0 w1 e0 e1.
+Proof.
+  intros Fw0 Fw1 Fe0 Fe1 He0 He1 H0 H1 S0 S1 T0 T1 G.
+  assert (Hu := u_pos).
+  assert (K1 : 1 <= U ^ 5) by apply Upow_ge_1.
+  assert (D0 := sq_diff_K w0 W0 e0 (U ^ 5) K1 He0 H0).
+  assert (D1 := sq_diff_K w1 W1 e1 (U ^ 5) K1 He1 H1).
+  destruct (spread_term w0 e0 Fw0 Fe0 He0 T0) as [X0 X00].
+  destruct (spread_term w1 e1 Fw1 Fe1 He1 T1) as [X1 X10].
+  unfold eq2, spread2, q2 in *; rewrite !rnd_0_plus in *.
+  set (x0 := rnd (e0 * h w0 e0)) in *. set (x1 := rnd (e1 * h w1 e1)) in *.
+  assert (Esp : x0 + x1 <= U * rnd (x0 + x1)) by (apply rnd_sum_lower; [apply rnd_F | apply rnd_F | lra]).
+  set (sp := rnd (x0 + x1)) in *.
+  assert (Hsp0 : 0 <= sp) by (unfold sp; apply rnd_nonneg; lra).
+  assert (Hs0 : 0 <= rnd (w0 * w0)) by (apply rnd_nonneg; pos).
+  assert (Hs1 : 0 <= rnd (w1 * w1)) by (apply rnd_nonneg; pos).
+  unfold rel in S0, S1.
+  rewrite (Rabs_pos_eq (rnd (w0 * w0))) in S0 by exact Hs0.
+  rewrite (Rabs_pos_eq (rnd (w1 * w1))) in S1 by exact Hs1.
+  set (s0 := rnd (w0 * w0)) in *. set (s1 := rnd (w1 * w1)) in *.
+  assert (Eq := rnd_sum_error s0 s1 (rnd_F _) (rnd_F _)).
+  assert (Hq : s0 + s1 <= U * rnd (s0 + s1)) by (apply rnd_sum_lower; [apply rnd_F | apply rnd_F | lra]).
+  set (q := rnd (s0 + s1)) in *.
+  assert (Hq0 : 0 <= q) by (unfold q; apply rnd_nonneg; lra).
+  rewrite (Rabs_pos_eq q) in Eq by exact Hq0.
+  assert (Herr : Rabs (q - (W0 * W0 + W1 * W1))
+                 <= u * q + u * (s0 + s1) + U ^ 5 * U ^ 5 * (e0 * (2 * Rabs w0 + e0))
+                    + U ^ 5 * U ^ 5 * (e1 * (2 * Rabs w1 + e1))).
+  { replace (q - (W0 * W0 + W1 * W1))
+      with ((q - (s0 + s1)) + ((s0 - w0 * w0) + (s1 - w1 * w1)) + ((w0 * w0 - W0 * W0) + (w1 * w1 - W1 * W1)))
+      by ring.
+    eapply Rle_trans; [apply Rabs_triang | ].
+    eapply Rle_trans; [apply Rplus_le_compat; [apply Rabs_triang | apply Rabs_triang] | ].
+    eapply Rle_trans; [apply Rplus_le_compat_r; apply Rplus_le_compat_l; apply Rabs_triang | ].
+    lra. }
+  unfold kGamma2 in *.
+  assert (Eg : 3 * u * q <= U * rnd (3 * u * q)) by (apply rel_up; [pos | exact G]).
+  set (gq := rnd (3 * u * q)) in *.
+  assert (Hgq0 : 0 <= gq) by (unfold gq; apply rnd_nonneg; pos).
+  assert (Ee : gq + sp <= U * rnd (gq + sp)) by (apply rnd_sum_lower; [apply rnd_F | apply rnd_F | lra]).
+  set (qe := rnd (gq + sp)) in *.
+  assert (K10 : 0 <= U ^ 5 * U ^ 5) by (apply Rmult_le_pos; apply pow_le; lra).
+  assert (B1 : U ^ 5 * U ^ 5 * (e0 * (2 * Rabs w0 + e0)) <= U ^ 5 * U ^ 5 * (U * U * x0))
+    by (apply mul_le; assumption).
+  assert (B2 : U ^ 5 * U ^ 5 * (e1 * (2 * Rabs w1 + e1)) <= U ^ 5 * U ^ 5 * (U * U * x1))
+    by (apply mul_le; assumption).
+  assert (B3 : U ^ 12 * (x0 + x1) <= U ^ 12 * (U * sp)) by (apply mul_le; [apply pow_le; lra | exact Esp]).
+  assert (B4 : U ^ 14 * (gq + sp) <= U ^ 14 * (U * qe)) by (apply mul_le; [apply pow_le; lra | exact Ee]).
+  assert (B5 : U ^ 13 * (3 * u * q) <= U ^ 13 * (U * gq)) by (apply mul_le; [apply pow_le; lra | exact Eg]).
+  assert (B6 : u * (s0 + s1) <= u * (U * q)) by (apply mul_le; [lra | exact Hq]).
+  assert (Huq : 0 <= u * q) by pos.
+  assert (B7 : (u * q) * 1 <= (u * q) * U ^ 13) by (apply mul_le; [exact Huq | apply Upow_ge_1]).
+  assert (B8 : (u * q) * U ^ 1 <= (u * q) * U ^ 13) by (apply mul_le; [exact Huq | apply Upow_mono; lia]).
+  assert (B9 : sp * U ^ 13 <= sp * U ^ 14) by (apply mul_le; [exact Hsp0 | apply Upow_mono; lia]).
+  eapply Rle_trans; [exact Herr | ].
+  simpl pow in *.
+  lra.
+Qed.
+
+Lemma eq2_nonneg (w0 w1 e0 e1 : R) :
+  F w0 -> F w1 -> F e0 -> F e1 -> 0 <= e0 -> 0 <= e1 -> 0 <= q2 w0 w1 /\ 0 <= eq2 w0 w1 e0 e1.
+Proof.
+  intros Fw0 Fw1 Fe0 Fe1 He0 He1.
+  assert (Hu := u_pos).
+  assert (Hq : 0 <= q2 w0 w1).
+  { unfold q2; rewrite rnd_0_plus; apply rnd_nonneg.
+    assert (0 <= rnd (w0 * w0)) by (apply rnd_nonneg; pos).
+    assert (0 <= rnd (w1 * w1)) by (apply rnd_nonneg; pos). lra. }
+  split; [exact Hq | ].
+  unfold eq2, spread2, h; rewrite rnd_0_plus; apply rnd_nonneg.
+  assert (0 <= rnd (kGamma2 * q2 w0 w1)) by (apply rnd_nonneg; unfold kGamma2; pos).
+  assert (A : forall w e, 0 <= e -> 0 <= rnd (e * rnd (rnd (2 * Rabs w) + e))).
+  { intros w e He; apply rnd_nonneg, Rmult_le_pos; [exact He | apply rnd_nonneg].
+    assert (0 <= rnd (2 * Rabs w)) by (apply rnd_nonneg; pos). lra. }
+  assert (0 <= rnd (rnd (e0 * rnd (rnd (2 * Rabs w0) + e0)) + rnd (e1 * rnd (rnd (2 * Rabs w1) + e1)))).
+  { apply rnd_nonneg; generalize (A w0 e0 He0) (A w1 e1 He1); lra. }
+  lra.
+Qed.
+
+(* The rise sums and the rise error, for any dimension's last step. *)
+Lemma rerr_covers (ea rs X : R) :
+  F ea -> 0 <= ea -> 0 <= X -> X <= U * rs -> 0 <= rs -> rel (adjerr ea * rs) ->
+  ea * X <= U * U * rnd (adjerr ea * rs) /\ 0 <= rnd (adjerr ea * rs).
+Proof.
+  intros Fea Hea HX HXr Hrs E.
+  assert (Hu := u_pos).
+  assert (Ha := adjerr_ge ea Fea Hea).
+  assert (Hr : adjerr ea * rs <= U * rnd (adjerr ea * rs)) by (apply rel_up; [pos | exact E]).
+  assert (A : ea * X <= ea * (U * rs)) by (apply mul_le; assumption).
+  assert (B : ea * rs <= adjerr ea * rs) by (apply Rmult_le_compat_r; assumption).
+  assert (C : U * (adjerr ea * rs) <= U * (U * rnd (adjerr ea * rs))) by (apply mul_le; [lra | exact Hr]).
+  assert (D : U * (ea * rs) <= U * (adjerr ea * rs)) by (apply mul_le; [lra | exact B]).
+  split; [lra | apply rnd_nonneg; pos].
+Qed.
+
+Section Dim2.
+Variables (s v d ed ea a00 a01 a10 a11 t0 t1 t2 : R).
+Variables (det adj00 adj01 adj10 adj11 : R).
+
+Definition d2_r0 : R := rise t0 t1.
+Definition d2_r1 : R := rise t0 t2.
+Definition d2_re : R := rerr2 ea d2_r0 d2_r1.
+Definition d2_w0 : R := w2 a00 a01 d2_r0 d2_r1.
+Definition d2_w1 : R := w2 a10 a11 d2_r0 d2_r1.
+Definition d2_e0 : R := e2 a00 a01 d2_r0 d2_r1 d2_re.
+Definition d2_e1 : R := e2 a10 a11 d2_r0 d2_r1 d2_re.
+Definition d2_q : R := q2 d2_w0 d2_w1.
+Definition d2_qe : R := eq2 d2_w0 d2_w1 d2_e0 d2_e1.
+(* m and bound of decide<2> for the cone (s, v) prepared with det.value = d, det.error = ed,
+   and every adj[i][j].error <= ea. *)
+Definition margin2 : R := mval s d v d2_q.
+Definition bound2 : R := bound s d ed v d2_q d2_qe.
+
+(* The named hypothesis: no rounded product of the computation underflows. *)
+Definition no_underflow2 : Prop :=
+  normal0 (a00 * d2_r0) /\ normal0 (a01 * d2_r1) /\ normal0 (a10 * d2_r0) /\ normal0 (a11 * d2_r1) /\
+  normal0 (adjerr ea * rsum2 d2_r0 d2_r1) /\
+  normal0 (cg2 * size2 a00 a01 d2_r0 d2_r1) /\ normal0 (cg2 * size2 a10 a11 d2_r0 d2_r1) /\
+  normal0 (d2_w0 * d2_w0) /\ normal0 (d2_w1 * d2_w1) /\
+  normal0 (d2_e0 * h d2_w0 d2_e0) /\ normal0 (d2_e1 * h d2_w1 d2_e1) /\
+  normal0 (kGamma2 * d2_q) /\ no_underflow_cone s d ed v d2_q d2_qe.
+
+(* The exact margin s^2 det^2 - v^2 |adj rho|^2, rho_j = t_(j+1) - t_0. *)
+Definition exact_w20 : R := adj00 * (t1 - t0) + adj01 * (t2 - t0).
+Definition exact_w21 : R := adj10 * (t1 - t0) + adj11 * (t2 - t0).
+Definition exact_margin2 : R :=
+  s * s * (det * det) - v * v * (exact_w20 * exact_w20 + exact_w21 * exact_w21).
+
+Theorem apex_margin2_sound :
+  F s -> F v -> F d -> F ed -> F ea -> F a00 -> F a01 -> F a10 -> F a11 ->
+  F t0 -> F t1 -> F t2 -> 0 <= ed -> 0 <= ea ->
+  Rabs (d - det) <= ed ->
+  Rabs (a00 - adj00) <= ea -> Rabs (a01 - adj01) <= ea ->
+  Rabs (a10 - adj10) <= ea -> Rabs (a11 - adj11) <= ea ->
+  no_underflow2 ->
+  Rabs (margin2 - exact_margin2) <= bound2.
+Proof.
+  intros Fs Fv Fd Fed Fea F00 F01 F10 F11 Ft0 Ft1 Ft2 Hed Hea Hdet H00 H01 H10 H11
+    [N1 [N2 [N3 [N4 [N5 [N6 [N7 [N8 [N9 [N10 [N11 [N12 Nc]]]]]]]]]]]].
+  assert (Hu := u_pos).
+  assert (Fr0 : F d2_r0) by apply rnd_F. assert (Fr1 : F d2_r1) by apply rnd_F.
+  assert (Hr0 := rise_error t0 t1 Ft0 Ft1); fold d2_r0 in Hr0.
+  assert (Hr1 := rise_error t0 t2 Ft0 Ft2); fold d2_r1 in Hr1.
+  (* rise_sum and rise_error *)
+  assert (Hrs : Rabs d2_r0 + Rabs d2_r1 <= U * rsum2 d2_r0 d2_r1).
+  { unfold rsum2; rewrite Rplus_0_l, (rnd_exact (Rabs d2_r0)) by (apply generic_format_abs; exact Fr0).
+    apply rnd_sum_lower; [apply generic_format_abs; exact Fr0 | apply generic_format_abs; exact Fr1 | pos]. }
+  assert (Hrs0 : 0 <= rsum2 d2_r0 d2_r1).
+  { unfold rsum2; apply rnd_nonneg.
+    rewrite Rplus_0_l, (rnd_exact (Rabs d2_r0)) by (apply generic_format_abs; exact Fr0). pos. }
+  destruct (rerr_covers ea (rsum2 d2_r0 d2_r1) (Rabs d2_r0 + Rabs d2_r1) Fea Hea ltac:(pos) Hrs Hrs0
+              (rel_normal0 _ N5)) as [Hre Hre0].
+  change (rnd (adjerr ea * rsum2 d2_r0 d2_r1)) with d2_re in Hre, Hre0.
+  assert (Fre : F d2_re) by apply rnd_F.
+  (* w *)
+  destruct (row2 a00 a01 d2_r0 d2_r1 (t1 - t0) (t2 - t0) adj00 adj01 ea d2_re
+              F00 F01 Fr0 Fr1 Fre Hea Hre0 H00 H01 Hr0 Hr1 Hre
+              (rel_normal0 _ N1) (rel_normal0 _ N2) (rel_normal0 _ N6)) as [W0 _].
+  destruct (row2 a10 a11 d2_r0 d2_r1 (t1 - t0) (t2 - t0) adj10 adj11 ea d2_re
+              F10 F11 Fr0 Fr1 Fre Hea Hre0 H10 H11 Hr0 Hr1 Hre
+              (rel_normal0 _ N3) (rel_normal0 _ N4) (rel_normal0 _ N7)) as [W1 _].
+  fold d2_w0 d2_e0 exact_w20 in W0. fold d2_w1 d2_e1 exact_w21 in W1.
+  assert (He0 : 0 <= d2_e0).
+  { unfold d2_e0, e2; apply rnd_nonneg.
+    assert (0 <= rnd (cg2 * size2 a00 a01 d2_r0 d2_r1)); [ | lra].
+    apply rnd_nonneg, Rmult_le_pos; [generalize cg2_ge; lra | ].
+    unfold size2; apply rnd_nonneg; apply Rplus_le_le_0_compat; apply rnd_nonneg; pos. }
+  assert (He1 : 0 <= d2_e1).
+  { unfold d2_e1, e2; apply rnd_nonneg.
+    assert (0 <= rnd (cg2 * size2 a10 a11 d2_r0 d2_r1)); [ | lra].
+    apply rnd_nonneg, Rmult_le_pos; [generalize cg2_ge; lra | ].
+    unfold size2; apply rnd_nonneg; apply Rplus_le_le_0_compat; apply rnd_nonneg; pos. }
+  assert (Fw0 : F d2_w0) by apply rnd_F. assert (Fw1 : F d2_w1) by apply rnd_F.
+  assert (Fe0 : F d2_e0) by apply rnd_F. assert (Fe1 : F d2_e1) by apply rnd_F.
+  (* q *)
+  assert (HQ := q2_sound d2_w0 d2_w1 exact_w20 exact_w21 d2_e0 d2_e1 Fw0 Fw1 Fe0 Fe1 He0 He1 W0 W1
+                  (rel_normal0 _ N8) (rel_normal0 _ N9) (rel_normal0 _ N10) (rel_normal0 _ N11)
+                  (rel_normal0 _ N12)).
+  fold d2_q d2_qe in HQ.
+  destruct (eq2_nonneg d2_w0 d2_w1 d2_e0 d2_e1 Fw0 Fw1 Fe0 Fe1 He0 He1) as [Hq Hqe].
+  fold d2_q d2_qe in Hq, Hqe.
+  (* the cone *)
+  exact (cone_sound s d ed v d2_q d2_qe det (exact_w20 * exact_w20 + exact_w21 * exact_w21)
+           Fs Fd Fed Fv (rnd_F _) (rnd_F _) Hed Hq Hqe Hdet HQ Nc).
+Qed.
+
+Theorem apex_margin2_sign :
+  F s -> F v -> F d -> F ed -> F ea -> F a00 -> F a01 -> F a10 -> F a11 ->
+  F t0 -> F t1 -> F t2 -> 0 <= ed -> 0 <= ea ->
+  Rabs (d - det) <= ed ->
+  Rabs (a00 - adj00) <= ea -> Rabs (a01 - adj01) <= ea ->
+  Rabs (a10 - adj10) <= ea -> Rabs (a11 - adj11) <= ea ->
+  no_underflow2 ->
+  (margin2 > bound2 -> exact_margin2 > 0) /\ (- margin2 > bound2 -> exact_margin2 < 0).
+Proof.
+  intros. assert (Hs : Rabs (margin2 - exact_margin2) <= bound2) by (apply apex_margin2_sound; assumption).
+  apply Rabs_le_inv in Hs; split; intros; lra.
+Qed.
+
+End Dim2.
