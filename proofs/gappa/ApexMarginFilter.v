@@ -847,3 +847,183 @@ Proof.
 Qed.
 
 End Dim2.
+
+(* ---------------------------------------------------------------------------------- *)
+(* Dimension 1: every loop over j has one step (no sum in w or size). *)
+
+(* rise_sum = 0; rise_sum += abs_r[0] *)
+Definition rsum1 (r0 : R) : R := rnd (0 + Rabs r0).
+Definition rerr1 (ea r0 : R) : R := rnd (adjerr ea * rsum1 r0).
+(* w = adj_[0][0] * r[0]; size = abs_adj_[0][0] * abs_r[0] *)
+Definition w1 (a0 r0 : R) : R := rnd (a0 * r0).
+Definition size1 (a0 r0 : R) : R := rnd (Rabs a0 * Rabs r0).
+Definition cg1 : R := rnd (rnd (kGamma1 + u) * rnd (1 + kGamma1)).
+Definition e1 (a0 r0 re : R) : R := rnd (rnd (cg1 * size1 a0 r0) + re).
+(* q = 0; q += w * w;  spread = 0; spread += e * (2 * fabs(w) + e);  eq = g * q + spread *)
+Definition q1 (w : R) : R := rnd (0 + rnd (w * w)).
+Definition spread1 (w e : R) : R := rnd (0 + rnd (e * h w e)).
+Definition eq1 (w e : R) : R := rnd (rnd (kGamma1 * q1 w) + spread1 w e).
+
+Lemma F_2u : F (2 * u).
+Proof.
+  replace (2 * u) with (bpow radix2 (-52)).
+  - fmt_bpow.
+  - unfold kUnitRoundoff; replace (-52)%Z with (1 + -53)%Z by reflexivity.
+    rewrite bpow_plus, bpow1; ring.
+Qed.
+
+Lemma cg1_ge : 2 * u <= cg1.
+Proof.
+  assert (Hu := u_pos).
+  unfold cg1.
+  assert (A : 2 * u <= rnd (kGamma1 + u)) by (apply rnd_ge_F; [exact F_2u | unfold kGamma1; lra]).
+  eapply Rle_trans; [exact A | ].
+  apply rnd_mul_ge; [apply rnd_F | lra | apply rnd_ge_1; unfold kGamma1; lra].
+Qed.
+
+Lemma row1 (a0 r0 P0 A0 ea re : R) :
+  F a0 -> F r0 -> F re -> 0 <= ea -> 0 <= re ->
+  Rabs (a0 - A0) <= ea -> Rabs (r0 - P0) <= u * Rabs r0 ->
+  ea * Rabs r0 <= U * U * re ->
+  rel (a0 * r0) -> rel (cg1 * size1 a0 r0) ->
+  Rabs (w1 a0 r0 - A0 * P0) <= U ^ 5 * e1 a0 r0 re.
+Proof.
+  intros Fa0 Fr0 Fre Hea Hre H0 Hr0 Hrs E0 Ec.
+  assert (Hu := u_pos).
+  assert (Hc := cg1_ge).
+  unfold e1, w1, size1 in *.
+  rewrite <- !Rabs_mult, !rnd_abs' in *.
+  set (p0 := rnd (a0 * r0)) in *.
+  assert (Ha0 := rel_abs _ E0); fold p0 in Ha0.
+  unfold rel in E0; fold p0 in E0.
+  assert (X0 := exact_term a0 r0 A0 P0 ea H0 Hr0).
+  set (sz := Rabs p0) in *.
+  assert (Herr : Rabs (p0 - A0 * P0) <= u * sz + U * (ea * Rabs r0) + u * Rabs (a0 * r0)).
+  { replace (p0 - A0 * P0) with ((p0 - a0 * r0) + (a0 * r0 - A0 * P0)) by ring.
+    eapply Rle_trans; [apply Rabs_triang | ]. lra. }
+  assert (Hsz0 : 0 <= sz) by (unfold sz; apply Rabs_pos).
+  assert (Ecs : cg1 * sz <= U * rnd (cg1 * sz)) by (apply rel_up; [pos | exact Ec]).
+  set (cs := rnd (cg1 * sz)) in *.
+  assert (Hcs0 : 0 <= cs) by (unfold cs; apply rnd_nonneg; pos).
+  assert (Ee : cs + re <= U * rnd (cs + re)) by (apply rnd_sum_lower; [apply rnd_F | exact Fre | lra]).
+  set (e := rnd (cs + re)) in *.
+  assert (B2 : U * (ea * Rabs r0) <= U * (U * U * re)) by (apply mul_le; [lra | exact Hrs]).
+  assert (B3 : u * Rabs (a0 * r0) <= u * (U * sz)) by (apply mul_le; [exact Hu | lra]).
+  assert (B4 : U ^ 4 * (cs + re) <= U ^ 4 * (U * e)) by (apply mul_le; [apply pow_le; lra | exact Ee]).
+  assert (B5 : U ^ 3 * (cg1 * sz) <= U ^ 3 * (U * cs)) by (apply mul_le; [apply pow_le; lra | exact Ecs]).
+  assert (B6 : U ^ 3 * (2 * u * sz) <= U ^ 3 * (cg1 * sz))
+    by (apply mul_le; [apply pow_le; lra | apply Rmult_le_compat_r; assumption]).
+  assert (Hus : 0 <= u * sz) by pos.
+  assert (B7 : (u * sz) * 1 <= (u * sz) * U ^ 3) by (apply mul_le; [exact Hus | apply Upow_ge_1]).
+  assert (B8 : (u * sz) * U ^ 1 <= (u * sz) * U ^ 3) by (apply mul_le; [exact Hus | apply Upow_mono; lia]).
+  assert (B10 : re * U ^ 3 <= re * U ^ 4) by (apply mul_le; [exact Hre | apply Upow_mono; lia]).
+  simpl pow in *.
+  lra.
+Qed.
+
+Lemma q1_sound (w W e : R) :
+  F w -> F e -> 0 <= e -> Rabs (w - W) <= U ^ 5 * e ->
+  rel (w * w) -> rel (e * h w e) -> rel (kGamma1 * q1 w) ->
+  Rabs (q1 w - W * W) <= U ^ 15 * eq1 w e /\ 0 <= q1 w /\ 0 <= eq1 w e.
+Proof.
+  intros Fw Fe He H0 S0 T0 G.
+  assert (Hu := u_pos).
+  assert (K1 : 1 <= U ^ 5) by apply Upow_ge_1.
+  assert (D0 := sq_diff_K w W e (U ^ 5) K1 He H0).
+  destruct (spread_term w e Fw Fe He T0) as [X0 X00].
+  unfold eq1, spread1, q1 in *; rewrite !rnd_0_plus in *.
+  set (x0 := rnd (e * h w e)) in *.
+  assert (Hs0 : 0 <= rnd (w * w)) by (apply rnd_nonneg; pos).
+  unfold rel in S0.
+  rewrite (Rabs_pos_eq (rnd (w * w))) in S0 by exact Hs0.
+  set (q := rnd (w * w)) in *.
+  assert (Herr : Rabs (q - W * W) <= u * q + U ^ 5 * U ^ 5 * (e * (2 * Rabs w + e))).
+  { replace (q - W * W) with ((q - w * w) + (w * w - W * W)) by ring.
+    eapply Rle_trans; [apply Rabs_triang | ]. lra. }
+  unfold kGamma1 in *.
+  assert (Eg : 2 * u * q <= U * rnd (2 * u * q)) by (apply rel_up; [pos | exact G]).
+  set (gq := rnd (2 * u * q)) in *.
+  assert (Hgq0 : 0 <= gq) by (unfold gq; apply rnd_nonneg; pos).
+  assert (Ee : gq + x0 <= U * rnd (gq + x0)) by (apply rnd_sum_lower; [apply rnd_F | apply rnd_F | lra]).
+  set (qe := rnd (gq + x0)) in *.
+  assert (Hqe0 : 0 <= qe) by (unfold qe; apply rnd_nonneg; lra).
+  split; [ | split; [exact Hs0 | exact Hqe0]].
+  assert (K10 : 0 <= U ^ 5 * U ^ 5) by (apply Rmult_le_pos; apply pow_le; lra).
+  assert (B1 : U ^ 5 * U ^ 5 * (e * (2 * Rabs w + e)) <= U ^ 5 * U ^ 5 * (U * U * x0))
+    by (apply mul_le; assumption).
+  assert (B4 : U ^ 14 * (gq + x0) <= U ^ 14 * (U * qe)) by (apply mul_le; [apply pow_le; lra | exact Ee]).
+  assert (B5 : U ^ 13 * (2 * u * q) <= U ^ 13 * (U * gq)) by (apply mul_le; [apply pow_le; lra | exact Eg]).
+  assert (Huq : 0 <= u * q) by pos.
+  assert (B7 : (u * q) * 1 <= (u * q) * U ^ 13) by (apply mul_le; [exact Huq | apply Upow_ge_1]).
+  assert (B9 : x0 * U ^ 12 <= x0 * U ^ 14) by (apply mul_le; [exact X00 | apply Upow_mono; lia]).
+  eapply Rle_trans; [exact Herr | ].
+  simpl pow in *.
+  lra.
+Qed.
+
+Section Dim1.
+Variables (s v d ed ea a00 t0 t1 : R).
+Variables (det adj00 : R).
+
+Definition d1_r0 : R := rise t0 t1.
+Definition d1_re : R := rerr1 ea d1_r0.
+Definition d1_w0 : R := w1 a00 d1_r0.
+Definition d1_e0 : R := e1 a00 d1_r0 d1_re.
+Definition d1_q : R := q1 d1_w0.
+Definition d1_qe : R := eq1 d1_w0 d1_e0.
+Definition margin1 : R := mval s d v d1_q.
+Definition bound1 : R := bound s d ed v d1_q d1_qe.
+
+Definition no_underflow1 : Prop :=
+  normal0 (a00 * d1_r0) /\ normal0 (adjerr ea * rsum1 d1_r0) /\ normal0 (cg1 * size1 a00 d1_r0) /\
+  normal0 (d1_w0 * d1_w0) /\ normal0 (d1_e0 * h d1_w0 d1_e0) /\ normal0 (kGamma1 * d1_q) /\
+  no_underflow_cone s d ed v d1_q d1_qe.
+
+Definition exact_w10 : R := adj00 * (t1 - t0).
+Definition exact_margin1 : R := s * s * (det * det) - v * v * (exact_w10 * exact_w10).
+
+Theorem apex_margin1_sound :
+  F s -> F v -> F d -> F ed -> F ea -> F a00 -> F t0 -> F t1 -> 0 <= ed -> 0 <= ea ->
+  Rabs (d - det) <= ed -> Rabs (a00 - adj00) <= ea ->
+  no_underflow1 ->
+  Rabs (margin1 - exact_margin1) <= bound1.
+Proof.
+  intros Fs Fv Fd Fed Fea F00 Ft0 Ft1 Hed Hea Hdet H00 [N1 [N2 [N3 [N4 [N5 [N6 Nc]]]]]].
+  assert (Hu := u_pos).
+  assert (Fr0 : F d1_r0) by apply rnd_F.
+  assert (Hr0 := rise_error t0 t1 Ft0 Ft1); fold d1_r0 in Hr0.
+  assert (Ers : rsum1 d1_r0 = Rabs d1_r0).
+  { unfold rsum1; rewrite Rplus_0_l; apply rnd_exact, generic_format_abs; exact Fr0. }
+  assert (Hrs : Rabs d1_r0 <= U * rsum1 d1_r0) by (rewrite Ers; generalize (Rabs_pos d1_r0); nra).
+  assert (Hrs0 : 0 <= rsum1 d1_r0) by (rewrite Ers; apply Rabs_pos).
+  destruct (rerr_covers ea (rsum1 d1_r0) (Rabs d1_r0) Fea Hea (Rabs_pos _) Hrs Hrs0
+              (rel_normal0 _ N2)) as [Hre Hre0].
+  change (rnd (adjerr ea * rsum1 d1_r0)) with d1_re in Hre, Hre0.
+  assert (Fre : F d1_re) by apply rnd_F.
+  assert (W0 := row1 a00 d1_r0 (t1 - t0) adj00 ea d1_re F00 Fr0 Fre Hea Hre0 H00 Hr0 Hre
+                  (rel_normal0 _ N1) (rel_normal0 _ N3)).
+  fold d1_w0 d1_e0 exact_w10 in W0.
+  assert (He0 : 0 <= d1_e0).
+  { unfold d1_e0, e1; apply rnd_nonneg.
+    assert (0 <= rnd (cg1 * size1 a00 d1_r0)); [ | lra].
+    apply rnd_nonneg, Rmult_le_pos; [generalize cg1_ge; lra | ].
+    unfold size1; apply rnd_nonneg; pos. }
+  assert (Fw0 : F d1_w0) by apply rnd_F. assert (Fe0 : F d1_e0) by apply rnd_F.
+  destruct (q1_sound d1_w0 exact_w10 d1_e0 Fw0 Fe0 He0 W0
+              (rel_normal0 _ N4) (rel_normal0 _ N5) (rel_normal0 _ N6)) as [HQ [Hq Hqe]].
+  fold d1_q d1_qe in HQ, Hq, Hqe.
+  exact (cone_sound s d ed v d1_q d1_qe det (exact_w10 * exact_w10)
+           Fs Fd Fed Fv (rnd_F _) (rnd_F _) Hed Hq Hqe Hdet HQ Nc).
+Qed.
+
+Theorem apex_margin1_sign :
+  F s -> F v -> F d -> F ed -> F ea -> F a00 -> F t0 -> F t1 -> 0 <= ed -> 0 <= ea ->
+  Rabs (d - det) <= ed -> Rabs (a00 - adj00) <= ea ->
+  no_underflow1 ->
+  (margin1 > bound1 -> exact_margin1 > 0) /\ (- margin1 > bound1 -> exact_margin1 < 0).
+Proof.
+  intros. assert (Hs : Rabs (margin1 - exact_margin1) <= bound1) by (apply apex_margin1_sound; assumption).
+  apply Rabs_le_inv in Hs; split; intros; lra.
+Qed.
+
+End Dim1.
