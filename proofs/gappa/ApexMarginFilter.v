@@ -10,11 +10,14 @@
    t_0 .. t_n, m > bound implies s^2 det^2 - v^2 |adj rho|^2 > 0 and -m > bound implies it is
    < 0, rho_j = t_(j+1) - t_0 exact.
 
-   Proved here (n = 2, Dim = 2):
-   - apex_margin2_sound: |m - (s^2 det^2 - v^2 |adj rho|^2)| <= bound;
-   - apex_margin2_sign: the two answers of decide() (return false on -m > bound, and m > bound
-     for every cone before returning true) are the exact signs;
-   under the named hypothesis no_underflow2: the exact value of every rounded product of the
+   Proved here, for n = Dim = 1, 2 and 3 (Sections Dim1, Dim2, Dim3):
+   - apex_margin1_sound, apex_margin2_sound, apex_margin3_sound:
+       |m - (s^2 det^2 - v^2 |adj rho|^2)| <= bound, for each cone (s, v);
+   - apex_margin1_sign, apex_margin2_sign, apex_margin3_sign: the two answers of decide()
+     (return false on -m > bound, and m > bound for every cone before returning true) are
+     the exact signs;
+   under the named hypotheses no_underflow1, no_underflow2, no_underflow3 (each with
+   no_underflow_cone): the exact value of every rounded product of the
    computation (prepare()'s and decide()'s, the bound's included) is 0 or at least 2^-1022 in
    magnitude. The bounds 2^+-64 on s, v and the rises are not used (nor is any positivity):
    they serve only the underflow argument of the header, which is not proved here, and
@@ -28,8 +31,10 @@
      |L - s^2 det^2| <= U^5 beta0            (beta0_covers: 3.0 u L + U S2 ed (2|d| + ed)
                                               against kDetFactor u = 4u and (1 + 2u));
      |w_i - (adj rho)_i| <= U^5 e_i          (row2: about 3 u size + U ea sum |r| against
-                                              (g + u)(1 + g) size = 4u size);
-     |q - |adj rho|^2| <= U^15 eq            (q2_sound: (2 + u) u q against g q = 3u q);
+                                              (g + u)(1 + g) size = 4u size; row1, row3
+                                              alike: 2 u and 4 u against 3 u and 5 u);
+     |q - |adj rho|^2| <= U^15 eq            (q2_sound: (2 + u) u q against g q = 3u q;
+                                              q1_sound, q3_sound alike);
      |m - M*| <= U^21 fl-sum of the bound    (cone_sound), and U^22 <= kBetaInflate
                                               (inflate_covers), the last product's rounding.
    The slack is large: the chain is 22 factors of (1 + u) deep where 1 + 2^-40 allows
@@ -1027,3 +1032,352 @@ Proof.
 Qed.
 
 End Dim1.
+
+(* ---------------------------------------------------------------------------------- *)
+(* Dimension 3. *)
+
+Definition rsum3 (r0 r1 r2 : R) : R := rnd (rnd (rnd (0 + Rabs r0) + Rabs r1) + Rabs r2).
+Definition rerr3 (ea r0 r1 r2 : R) : R := rnd (adjerr ea * rsum3 r0 r1 r2).
+(* w = adj_[i][0] * r[0]; w += adj_[i][1] * r[1]; w += adj_[i][2] * r[2]; size alike *)
+Definition w3 (a0 a1 a2 r0 r1 r2 : R) : R :=
+  rnd (rnd (rnd (a0 * r0) + rnd (a1 * r1)) + rnd (a2 * r2)).
+Definition size3 (a0 a1 a2 r0 r1 r2 : R) : R :=
+  rnd (rnd (rnd (Rabs a0 * Rabs r0) + rnd (Rabs a1 * Rabs r1)) + rnd (Rabs a2 * Rabs r2)).
+Definition cg3 : R := rnd (rnd (kGamma3 + u) * rnd (1 + kGamma3)).
+Definition e3 (a0 a1 a2 r0 r1 r2 re : R) : R := rnd (rnd (cg3 * size3 a0 a1 a2 r0 r1 r2) + re).
+Definition q3 (w0 w1 w2 : R) : R :=
+  rnd (rnd (rnd (0 + rnd (w0 * w0)) + rnd (w1 * w1)) + rnd (w2 * w2)).
+Definition spread3 (w0 w1 w2 e0 e1 e2 : R) : R :=
+  rnd (rnd (rnd (0 + rnd (e0 * h w0 e0)) + rnd (e1 * h w1 e1)) + rnd (e2 * h w2 e2)).
+Definition eq3 (w0 w1 w2 e0 e1 e2 : R) : R :=
+  rnd (rnd (kGamma3 * q3 w0 w1 w2) + spread3 w0 w1 w2 e0 e1 e2).
+
+Lemma cg3_ge : 4 * u <= cg3.
+Proof.
+  assert (Hu := u_pos).
+  unfold cg3.
+  assert (A : 4 * u <= rnd (kGamma3 + u)) by (apply rnd_ge_F; [exact F_4u | unfold kGamma3; lra]).
+  eapply Rle_trans; [exact A | ].
+  apply rnd_mul_ge; [apply rnd_F | lra | apply rnd_ge_1; unfold kGamma3; lra].
+Qed.
+
+(* A sum of three non-negative doubles, rounded twice (left to right). *)
+Lemma sum3_lower (x0 x1 x2 : R) :
+  F x0 -> F x1 -> F x2 -> 0 <= x0 -> 0 <= x1 -> 0 <= x2 ->
+  x0 + x1 + x2 <= U * U * rnd (rnd (x0 + x1) + x2) /\ rnd (x0 + x1) <= U * rnd (rnd (x0 + x1) + x2)
+  /\ 0 <= rnd (x0 + x1).
+Proof.
+  intros F0 F1 F2 H0 H1 H2.
+  assert (Hu := u_pos).
+  assert (A : x0 + x1 <= U * rnd (x0 + x1)) by (apply rnd_sum_lower; [exact F0 | exact F1 | lra]).
+  assert (Ht : 0 <= rnd (x0 + x1)) by (apply rnd_nonneg; lra).
+  assert (B : rnd (x0 + x1) + x2 <= U * rnd (rnd (x0 + x1) + x2))
+    by (apply rnd_sum_lower; [apply rnd_F | exact F2 | lra]).
+  assert (C : U * (rnd (x0 + x1) + x2) <= U * (U * rnd (rnd (x0 + x1) + x2))) by (apply mul_le; [lra | exact B]).
+  assert (D : 0 <= u * x2) by pos.
+  split; [lra | split; [lra | exact Ht]].
+Qed.
+
+Lemma triang3 (x y z : R) : Rabs (x + y + z) <= Rabs x + Rabs y + Rabs z.
+Proof.
+  eapply Rle_trans; [apply Rabs_triang | ].
+  assert (T := Rabs_triang x y); lra.
+Qed.
+
+Lemma triang4 (x y z t : R) : Rabs (x + y + z + t) <= Rabs x + Rabs y + Rabs z + Rabs t.
+Proof.
+  eapply Rle_trans; [apply Rabs_triang | ].
+  assert (T := triang3 x y z); lra.
+Qed.
+
+Lemma row3 (a0 a1 a2 r0 r1 r2 P0 P1 P2 A0 A1 A2 ea re : R) :
+  F a0 -> F a1 -> F a2 -> F r0 -> F r1 -> F r2 -> F re -> 0 <= ea -> 0 <= re ->
+  Rabs (a0 - A0) <= ea -> Rabs (a1 - A1) <= ea -> Rabs (a2 - A2) <= ea ->
+  Rabs (r0 - P0) <= u * Rabs r0 -> Rabs (r1 - P1) <= u * Rabs r1 -> Rabs (r2 - P2) <= u * Rabs r2 ->
+  ea * (Rabs r0 + Rabs r1 + Rabs r2) <= U * U * U * re ->
+  rel (a0 * r0) -> rel (a1 * r1) -> rel (a2 * r2) -> rel (cg3 * size3 a0 a1 a2 r0 r1 r2) ->
+  Rabs (w3 a0 a1 a2 r0 r1 r2 - (A0 * P0 + A1 * P1 + A2 * P2)) <= U ^ 5 * e3 a0 a1 a2 r0 r1 r2 re.
+Proof.
+  intros Fa0 Fa1 Fa2 Fr0 Fr1 Fr2 Fre Hea Hre H0 H1 H2 Hr0 Hr1 Hr2 Hrs E0 E1 E2 Ec.
+  assert (Hu := u_pos).
+  assert (Hc := cg3_ge).
+  unfold e3, w3, size3 in *.
+  rewrite <- !Rabs_mult, !rnd_abs' in *.
+  set (p0 := rnd (a0 * r0)) in *. set (p1 := rnd (a1 * r1)) in *. set (p2 := rnd (a2 * r2)) in *.
+  assert (Fp0 : F p0) by apply rnd_F. assert (Fp1 : F p1) by apply rnd_F. assert (Fp2 : F p2) by apply rnd_F.
+  set (t := rnd (p0 + p1)).
+  assert (Et := rnd_sum_error p0 p1 Fp0 Fp1); fold t in Et.
+  set (w := rnd (t + p2)).
+  assert (Ew := rnd_sum_error t p2 (rnd_F _) Fp2); fold w in Ew.
+  destruct (sum3_lower (Rabs p0) (Rabs p1) (Rabs p2)) as [Hsz [Hst Hst0]];
+    try (apply generic_format_abs; assumption); try apply Rabs_pos.
+  set (st := rnd (Rabs p0 + Rabs p1)) in *.
+  set (sz := rnd (st + Rabs p2)) in *.
+  assert (Hts : Rabs t <= st).
+  { unfold t, st; rewrite <- rnd_abs'; apply rnd_monotone; apply Rabs_triang. }
+  assert (Hws : Rabs w <= sz).
+  { unfold w, sz; rewrite <- rnd_abs'; apply rnd_monotone.
+    eapply Rle_trans; [apply Rabs_triang | lra]. }
+  assert (Ha0 := rel_abs _ E0); fold p0 in Ha0.
+  assert (Ha1 := rel_abs _ E1); fold p1 in Ha1.
+  assert (Ha2 := rel_abs _ E2); fold p2 in Ha2.
+  unfold rel in E0, E1, E2; fold p0 in E0; fold p1 in E1; fold p2 in E2.
+  assert (X0 := exact_term a0 r0 A0 P0 ea H0 Hr0).
+  assert (X1 := exact_term a1 r1 A1 P1 ea H1 Hr1).
+  assert (X2 := exact_term a2 r2 A2 P2 ea H2 Hr2).
+  assert (Herr : Rabs (w - (A0 * P0 + A1 * P1 + A2 * P2))
+                 <= u * sz + u * st + u * (Rabs p0 + Rabs p1 + Rabs p2)
+                    + U * (ea * (Rabs r0 + Rabs r1 + Rabs r2))
+                    + u * (Rabs (a0 * r0) + Rabs (a1 * r1) + Rabs (a2 * r2))).
+  { replace (w - (A0 * P0 + A1 * P1 + A2 * P2))
+      with ((w - (t + p2)) + (t - (p0 + p1)) + ((p0 - a0 * r0) + (p1 - a1 * r1) + (p2 - a2 * r2))
+            + ((a0 * r0 - A0 * P0) + (a1 * r1 - A1 * P1) + (a2 * r2 - A2 * P2)))
+      by ring.
+    eapply Rle_trans; [apply triang4 | ].
+    assert (T1 := triang3 (p0 - a0 * r0) (p1 - a1 * r1) (p2 - a2 * r2)).
+    assert (T2 := triang3 (a0 * r0 - A0 * P0) (a1 * r1 - A1 * P1) (a2 * r2 - A2 * P2)).
+    assert (u * Rabs w <= u * sz) by (apply mul_le; assumption).
+    assert (u * Rabs t <= u * st) by (apply mul_le; assumption).
+    lra. }
+  assert (Hsz0 : 0 <= sz) by (generalize (Rabs_pos w); lra).
+  assert (Ecs : cg3 * sz <= U * rnd (cg3 * sz)) by (apply rel_up; [pos | exact Ec]).
+  set (cs := rnd (cg3 * sz)) in *.
+  assert (Hcs0 : 0 <= cs) by (unfold cs; apply rnd_nonneg; pos).
+  assert (Ee : cs + re <= U * rnd (cs + re)) by (apply rnd_sum_lower; [apply rnd_F | exact Fre | lra]).
+  set (e := rnd (cs + re)) in *.
+  assert (Hst' : u * st <= u * (U * sz)) by (apply mul_le; [exact Hu | exact Hst]).
+  assert (B1 : u * (Rabs p0 + Rabs p1 + Rabs p2) <= u * (U * U * sz)) by (apply mul_le; assumption).
+  assert (B2 : U * (ea * (Rabs r0 + Rabs r1 + Rabs r2)) <= U * (U * U * U * re)) by (apply mul_le; [lra | exact Hrs]).
+  assert (B3' : U * (Rabs p0 + Rabs p1 + Rabs p2) <= U * (U * U * sz)) by (apply mul_le; [lra | exact Hsz]).
+  assert (B3 : u * (Rabs (a0 * r0) + Rabs (a1 * r1) + Rabs (a2 * r2)) <= u * (U * (U * U * sz)))
+    by (apply mul_le; [exact Hu | lra]).
+  assert (B4 : U ^ 4 * (cs + re) <= U ^ 4 * (U * e)) by (apply mul_le; [apply pow_le; lra | exact Ee]).
+  assert (B5 : U ^ 3 * (cg3 * sz) <= U ^ 3 * (U * cs)) by (apply mul_le; [apply pow_le; lra | exact Ecs]).
+  assert (B6 : U ^ 3 * (4 * u * sz) <= U ^ 3 * (cg3 * sz))
+    by (apply mul_le; [apply pow_le; lra | apply Rmult_le_compat_r; assumption]).
+  assert (Hus : 0 <= u * sz) by pos.
+  assert (B7 : (u * sz) * 1 <= (u * sz) * U ^ 3) by (apply mul_le; [exact Hus | apply Upow_ge_1]).
+  assert (B8 : (u * sz) * U ^ 1 <= (u * sz) * U ^ 3) by (apply mul_le; [exact Hus | apply Upow_mono; lia]).
+  assert (B9 : (u * sz) * U ^ 2 <= (u * sz) * U ^ 3) by (apply mul_le; [exact Hus | apply Upow_mono; lia]).
+  eapply Rle_trans; [exact Herr | ].
+  simpl pow in *.
+  lra.
+Qed.
+
+Lemma q3_sound (w0 w1 w2 W0 W1 W2 e0 e1 e2 : R) :
+  F w0 -> F w1 -> F w2 -> F e0 -> F e1 -> F e2 -> 0 <= e0 -> 0 <= e1 -> 0 <= e2 ->
+  Rabs (w0 - W0) <= U ^ 5 * e0 -> Rabs (w1 - W1) <= U ^ 5 * e1 -> Rabs (w2 - W2) <= U ^ 5 * e2 ->
+  rel (w0 * w0) -> rel (w1 * w1) -> rel (w2 * w2) ->
+  rel (e0 * h w0 e0) -> rel (e1 * h w1 e1) -> rel (e2 * h w2 e2) ->
+  rel (kGamma3 * q3 w0 w1 w2) ->
+  Rabs (q3 w0 w1 w2 - (W0 * W0 + W1 * W1 + W2 * W2)) <= U ^ 15 * eq3 w0 w1 w2 e0 e1 e2 /\
+  0 <= q3 w0 w1 w2 /\ 0 <= eq3 w0 w1 w2 e0 e1 e2.
+Proof.
+  intros Fw0 Fw1 Fw2 Fe0 Fe1 Fe2 He0 He1 He2 H0 H1 H2 S0 S1 S2 T0 T1 T2 G.
+  assert (Hu := u_pos).
+  assert (K1 : 1 <= U ^ 5) by apply Upow_ge_1.
+  assert (D0 := sq_diff_K w0 W0 e0 (U ^ 5) K1 He0 H0).
+  assert (D1 := sq_diff_K w1 W1 e1 (U ^ 5) K1 He1 H1).
+  assert (D2 := sq_diff_K w2 W2 e2 (U ^ 5) K1 He2 H2).
+  destruct (spread_term w0 e0 Fw0 Fe0 He0 T0) as [X0 X00].
+  destruct (spread_term w1 e1 Fw1 Fe1 He1 T1) as [X1 X10].
+  destruct (spread_term w2 e2 Fw2 Fe2 He2 T2) as [X2 X20].
+  unfold eq3, spread3, q3 in *; rewrite !rnd_0_plus in *.
+  set (x0 := rnd (e0 * h w0 e0)) in *. set (x1 := rnd (e1 * h w1 e1)) in *.
+  set (x2 := rnd (e2 * h w2 e2)) in *.
+  destruct (sum3_lower x0 x1 x2 (rnd_F _) (rnd_F _) (rnd_F _) X00 X10 X20) as [Esp [_ _]].
+  set (sp := rnd (rnd (x0 + x1) + x2)) in *.
+  assert (Hsp0 : 0 <= sp) by (unfold sp; apply rnd_nonneg; apply Rplus_le_le_0_compat; [apply rnd_nonneg | ]; lra).
+  assert (Hs0 : 0 <= rnd (w0 * w0)) by (apply rnd_nonneg; pos).
+  assert (Hs1 : 0 <= rnd (w1 * w1)) by (apply rnd_nonneg; pos).
+  assert (Hs2 : 0 <= rnd (w2 * w2)) by (apply rnd_nonneg; pos).
+  unfold rel in S0, S1, S2.
+  rewrite (Rabs_pos_eq (rnd (w0 * w0))) in S0 by exact Hs0.
+  rewrite (Rabs_pos_eq (rnd (w1 * w1))) in S1 by exact Hs1.
+  rewrite (Rabs_pos_eq (rnd (w2 * w2))) in S2 by exact Hs2.
+  set (s0 := rnd (w0 * w0)) in *. set (s1 := rnd (w1 * w1)) in *. set (s2 := rnd (w2 * w2)) in *.
+  destruct (sum3_lower s0 s1 s2 (rnd_F _) (rnd_F _) (rnd_F _) Hs0 Hs1 Hs2) as [Hq [Htq Ht0]].
+  set (t := rnd (s0 + s1)) in *.
+  set (q := rnd (t + s2)) in *.
+  assert (Et := rnd_sum_error s0 s1 (rnd_F _) (rnd_F _)); fold t in Et.
+  assert (Eq := rnd_sum_error t s2 (rnd_F _) (rnd_F _)); fold q in Eq.
+  assert (Hq0 : 0 <= q) by (unfold q; apply rnd_nonneg; lra).
+  rewrite (Rabs_pos_eq q) in Eq by exact Hq0.
+  rewrite (Rabs_pos_eq t) in Et by exact Ht0.
+  assert (Herr : Rabs (q - (W0 * W0 + W1 * W1 + W2 * W2))
+                 <= u * q + u * t + u * (s0 + s1 + s2)
+                    + U ^ 5 * U ^ 5 * (e0 * (2 * Rabs w0 + e0))
+                    + U ^ 5 * U ^ 5 * (e1 * (2 * Rabs w1 + e1))
+                    + U ^ 5 * U ^ 5 * (e2 * (2 * Rabs w2 + e2))).
+  { replace (q - (W0 * W0 + W1 * W1 + W2 * W2))
+      with ((q - (t + s2)) + (t - (s0 + s1)) + ((s0 - w0 * w0) + (s1 - w1 * w1) + (s2 - w2 * w2))
+            + ((w0 * w0 - W0 * W0) + (w1 * w1 - W1 * W1) + (w2 * w2 - W2 * W2)))
+      by ring.
+    eapply Rle_trans; [apply triang4 | ].
+    assert (T3 := triang3 (s0 - w0 * w0) (s1 - w1 * w1) (s2 - w2 * w2)).
+    assert (T4 := triang3 (w0 * w0 - W0 * W0) (w1 * w1 - W1 * W1) (w2 * w2 - W2 * W2)).
+    lra. }
+  unfold kGamma3 in *.
+  assert (Eg : 4 * u * q <= U * rnd (4 * u * q)) by (apply rel_up; [pos | exact G]).
+  set (gq := rnd (4 * u * q)) in *.
+  assert (Hgq0 : 0 <= gq) by (unfold gq; apply rnd_nonneg; pos).
+  assert (Ee : gq + sp <= U * rnd (gq + sp)) by (apply rnd_sum_lower; [apply rnd_F | apply rnd_F | lra]).
+  set (qe := rnd (gq + sp)) in *.
+  assert (Hqe0 : 0 <= qe) by (unfold qe; apply rnd_nonneg; lra).
+  split; [ | split; [exact Hq0 | exact Hqe0]].
+  assert (K10 : 0 <= U ^ 5 * U ^ 5) by (apply Rmult_le_pos; apply pow_le; lra).
+  assert (B0 : U ^ 5 * U ^ 5 * (e0 * (2 * Rabs w0 + e0)) <= U ^ 5 * U ^ 5 * (U * U * x0))
+    by (apply mul_le; assumption).
+  assert (B1 : U ^ 5 * U ^ 5 * (e1 * (2 * Rabs w1 + e1)) <= U ^ 5 * U ^ 5 * (U * U * x1))
+    by (apply mul_le; assumption).
+  assert (B2 : U ^ 5 * U ^ 5 * (e2 * (2 * Rabs w2 + e2)) <= U ^ 5 * U ^ 5 * (U * U * x2))
+    by (apply mul_le; assumption).
+  assert (B3 : U ^ 12 * (x0 + x1 + x2) <= U ^ 12 * (U * U * sp)) by (apply mul_le; [apply pow_le; lra | exact Esp]).
+  assert (B4 : U ^ 14 * (gq + sp) <= U ^ 14 * (U * qe)) by (apply mul_le; [apply pow_le; lra | exact Ee]).
+  assert (B5 : U ^ 13 * (4 * u * q) <= U ^ 13 * (U * gq)) by (apply mul_le; [apply pow_le; lra | exact Eg]).
+  assert (B6 : u * t <= u * (U * q)) by (apply mul_le; [lra | exact Htq]).
+  assert (B6' : u * (s0 + s1 + s2) <= u * (U * U * q)) by (apply mul_le; [lra | exact Hq]).
+  assert (Huq : 0 <= u * q) by pos.
+  assert (B7 : (u * q) * 1 <= (u * q) * U ^ 13) by (apply mul_le; [exact Huq | apply Upow_ge_1]).
+  assert (B8 : (u * q) * U ^ 1 <= (u * q) * U ^ 13) by (apply mul_le; [exact Huq | apply Upow_mono; lia]).
+  assert (B9 : (u * q) * U ^ 2 <= (u * q) * U ^ 13) by (apply mul_le; [exact Huq | apply Upow_mono; lia]).
+  eapply Rle_trans; [exact Herr | ].
+  simpl pow in *.
+  lra.
+Qed.
+
+Lemma rerr_covers3 (ea rs X : R) :
+  F ea -> 0 <= ea -> 0 <= X -> X <= U * U * rs -> 0 <= rs -> rel (adjerr ea * rs) ->
+  ea * X <= U * U * U * rnd (adjerr ea * rs) /\ 0 <= rnd (adjerr ea * rs).
+Proof.
+  intros Fea Hea HX HXr Hrs E.
+  assert (Hu := u_pos).
+  assert (Ha := adjerr_ge ea Fea Hea).
+  assert (Hr : adjerr ea * rs <= U * rnd (adjerr ea * rs)) by (apply rel_up; [pos | exact E]).
+  assert (A : ea * X <= ea * (U * U * rs)) by (apply mul_le; assumption).
+  assert (B : ea * rs <= adjerr ea * rs) by (apply Rmult_le_compat_r; assumption).
+  assert (C : U * U * (adjerr ea * rs) <= U * U * (U * rnd (adjerr ea * rs))) by (apply mul_le; [pos | exact Hr]).
+  assert (D : U * U * (ea * rs) <= U * U * (adjerr ea * rs)) by (apply mul_le; [pos | exact B]).
+  split; [lra | apply rnd_nonneg; pos].
+Qed.
+
+Section Dim3.
+Variables (s v d ed ea a00 a01 a02 a10 a11 a12 a20 a21 a22 t0 t1 t2 t3 : R).
+Variables (det adj00 adj01 adj02 adj10 adj11 adj12 adj20 adj21 adj22 : R).
+
+Definition d3_r0 : R := rise t0 t1.
+Definition d3_r1 : R := rise t0 t2.
+Definition d3_r2 : R := rise t0 t3.
+Definition d3_re : R := rerr3 ea d3_r0 d3_r1 d3_r2.
+Definition d3_w0 : R := w3 a00 a01 a02 d3_r0 d3_r1 d3_r2.
+Definition d3_w1 : R := w3 a10 a11 a12 d3_r0 d3_r1 d3_r2.
+Definition d3_w2 : R := w3 a20 a21 a22 d3_r0 d3_r1 d3_r2.
+Definition d3_e0 : R := e3 a00 a01 a02 d3_r0 d3_r1 d3_r2 d3_re.
+Definition d3_e1 : R := e3 a10 a11 a12 d3_r0 d3_r1 d3_r2 d3_re.
+Definition d3_e2 : R := e3 a20 a21 a22 d3_r0 d3_r1 d3_r2 d3_re.
+Definition d3_q : R := q3 d3_w0 d3_w1 d3_w2.
+Definition d3_qe : R := eq3 d3_w0 d3_w1 d3_w2 d3_e0 d3_e1 d3_e2.
+Definition margin3 : R := mval s d v d3_q.
+Definition bound3 : R := bound s d ed v d3_q d3_qe.
+
+Definition no_underflow3 : Prop :=
+  normal0 (a00 * d3_r0) /\ normal0 (a01 * d3_r1) /\ normal0 (a02 * d3_r2) /\
+  normal0 (a10 * d3_r0) /\ normal0 (a11 * d3_r1) /\ normal0 (a12 * d3_r2) /\
+  normal0 (a20 * d3_r0) /\ normal0 (a21 * d3_r1) /\ normal0 (a22 * d3_r2) /\
+  normal0 (adjerr ea * rsum3 d3_r0 d3_r1 d3_r2) /\
+  normal0 (cg3 * size3 a00 a01 a02 d3_r0 d3_r1 d3_r2) /\
+  normal0 (cg3 * size3 a10 a11 a12 d3_r0 d3_r1 d3_r2) /\
+  normal0 (cg3 * size3 a20 a21 a22 d3_r0 d3_r1 d3_r2) /\
+  normal0 (d3_w0 * d3_w0) /\ normal0 (d3_w1 * d3_w1) /\ normal0 (d3_w2 * d3_w2) /\
+  normal0 (d3_e0 * h d3_w0 d3_e0) /\ normal0 (d3_e1 * h d3_w1 d3_e1) /\
+  normal0 (d3_e2 * h d3_w2 d3_e2) /\
+  normal0 (kGamma3 * d3_q) /\ no_underflow_cone s d ed v d3_q d3_qe.
+
+Definition exact_w30 : R := adj00 * (t1 - t0) + adj01 * (t2 - t0) + adj02 * (t3 - t0).
+Definition exact_w31 : R := adj10 * (t1 - t0) + adj11 * (t2 - t0) + adj12 * (t3 - t0).
+Definition exact_w32 : R := adj20 * (t1 - t0) + adj21 * (t2 - t0) + adj22 * (t3 - t0).
+Definition exact_margin3 : R :=
+  s * s * (det * det) - v * v * (exact_w30 * exact_w30 + exact_w31 * exact_w31 + exact_w32 * exact_w32).
+
+Lemma e3_nonneg (a0 a1 a2 re : R) : 0 <= re -> 0 <= e3 a0 a1 a2 d3_r0 d3_r1 d3_r2 re.
+Proof.
+  intros Hre; unfold e3; apply rnd_nonneg.
+  assert (0 <= rnd (cg3 * size3 a0 a1 a2 d3_r0 d3_r1 d3_r2)); [ | lra].
+  apply rnd_nonneg, Rmult_le_pos; [generalize cg3_ge u_pos; lra | ].
+  unfold size3; apply rnd_nonneg; apply Rplus_le_le_0_compat; apply rnd_nonneg; [ | pos].
+  apply Rplus_le_le_0_compat; apply rnd_nonneg; pos.
+Qed.
+
+Theorem apex_margin3_sound :
+  F s -> F v -> F d -> F ed -> F ea ->
+  F a00 -> F a01 -> F a02 -> F a10 -> F a11 -> F a12 -> F a20 -> F a21 -> F a22 ->
+  F t0 -> F t1 -> F t2 -> F t3 -> 0 <= ed -> 0 <= ea ->
+  Rabs (d - det) <= ed ->
+  Rabs (a00 - adj00) <= ea -> Rabs (a01 - adj01) <= ea -> Rabs (a02 - adj02) <= ea ->
+  Rabs (a10 - adj10) <= ea -> Rabs (a11 - adj11) <= ea -> Rabs (a12 - adj12) <= ea ->
+  Rabs (a20 - adj20) <= ea -> Rabs (a21 - adj21) <= ea -> Rabs (a22 - adj22) <= ea ->
+  no_underflow3 ->
+  Rabs (margin3 - exact_margin3) <= bound3.
+Proof.
+  intros Fs Fv Fd Fed Fea F00 F01 F02 F10 F11 F12 F20 F21 F22 Ft0 Ft1 Ft2 Ft3 Hed Hea Hdet
+    H00 H01 H02 H10 H11 H12 H20 H21 H22
+    [N00 [N01 [N02 [N10 [N11 [N12 [N20 [N21 [N22 [Nr [Nc0 [Nc1 [Nc2 [Nw0 [Nw1 [Nw2
+      [Ns0 [Ns1 [Ns2 [Ng Nc]]]]]]]]]]]]]]]]]]]].
+  assert (Hu := u_pos).
+  assert (Fr0 : F d3_r0) by apply rnd_F. assert (Fr1 : F d3_r1) by apply rnd_F.
+  assert (Fr2 : F d3_r2) by apply rnd_F.
+  assert (Hr0 := rise_error t0 t1 Ft0 Ft1); fold d3_r0 in Hr0.
+  assert (Hr1 := rise_error t0 t2 Ft0 Ft2); fold d3_r1 in Hr1.
+  assert (Hr2 := rise_error t0 t3 Ft0 Ft3); fold d3_r2 in Hr2.
+  assert (Ers : rsum3 d3_r0 d3_r1 d3_r2 = rnd (rnd (Rabs d3_r0 + Rabs d3_r1) + Rabs d3_r2)).
+  { unfold rsum3; rewrite Rplus_0_l, (rnd_exact (Rabs d3_r0)) by (apply generic_format_abs; exact Fr0).
+    reflexivity. }
+  destruct (sum3_lower (Rabs d3_r0) (Rabs d3_r1) (Rabs d3_r2)) as [Hrs [_ Hst0]];
+    try (apply generic_format_abs; assumption); try apply Rabs_pos.
+  rewrite <- Ers in Hrs.
+  assert (Hrs0 : 0 <= rsum3 d3_r0 d3_r1 d3_r2).
+  { rewrite Ers; apply rnd_nonneg; apply Rplus_le_le_0_compat; [exact Hst0 | apply Rabs_pos]. }
+  destruct (rerr_covers3 ea (rsum3 d3_r0 d3_r1 d3_r2) (Rabs d3_r0 + Rabs d3_r1 + Rabs d3_r2)
+              Fea Hea ltac:(pos) Hrs Hrs0 (rel_normal0 _ Nr)) as [Hre Hre0].
+  change (rnd (adjerr ea * rsum3 d3_r0 d3_r1 d3_r2)) with d3_re in Hre, Hre0.
+  assert (Fre : F d3_re) by apply rnd_F.
+  assert (W0 := row3 a00 a01 a02 d3_r0 d3_r1 d3_r2 (t1 - t0) (t2 - t0) (t3 - t0) adj00 adj01 adj02 ea d3_re
+                  F00 F01 F02 Fr0 Fr1 Fr2 Fre Hea Hre0 H00 H01 H02 Hr0 Hr1 Hr2 Hre
+                  (rel_normal0 _ N00) (rel_normal0 _ N01) (rel_normal0 _ N02) (rel_normal0 _ Nc0)).
+  assert (W1 := row3 a10 a11 a12 d3_r0 d3_r1 d3_r2 (t1 - t0) (t2 - t0) (t3 - t0) adj10 adj11 adj12 ea d3_re
+                  F10 F11 F12 Fr0 Fr1 Fr2 Fre Hea Hre0 H10 H11 H12 Hr0 Hr1 Hr2 Hre
+                  (rel_normal0 _ N10) (rel_normal0 _ N11) (rel_normal0 _ N12) (rel_normal0 _ Nc1)).
+  assert (W2 := row3 a20 a21 a22 d3_r0 d3_r1 d3_r2 (t1 - t0) (t2 - t0) (t3 - t0) adj20 adj21 adj22 ea d3_re
+                  F20 F21 F22 Fr0 Fr1 Fr2 Fre Hea Hre0 H20 H21 H22 Hr0 Hr1 Hr2 Hre
+                  (rel_normal0 _ N20) (rel_normal0 _ N21) (rel_normal0 _ N22) (rel_normal0 _ Nc2)).
+  fold d3_w0 d3_e0 exact_w30 in W0. fold d3_w1 d3_e1 exact_w31 in W1. fold d3_w2 d3_e2 exact_w32 in W2.
+  assert (He0 : 0 <= d3_e0) by (apply e3_nonneg; exact Hre0).
+  assert (He1 : 0 <= d3_e1) by (apply e3_nonneg; exact Hre0).
+  assert (He2 : 0 <= d3_e2) by (apply e3_nonneg; exact Hre0).
+  destruct (q3_sound d3_w0 d3_w1 d3_w2 exact_w30 exact_w31 exact_w32 d3_e0 d3_e1 d3_e2
+              (rnd_F _) (rnd_F _) (rnd_F _) (rnd_F _) (rnd_F _) (rnd_F _) He0 He1 He2 W0 W1 W2
+              (rel_normal0 _ Nw0) (rel_normal0 _ Nw1) (rel_normal0 _ Nw2)
+              (rel_normal0 _ Ns0) (rel_normal0 _ Ns1) (rel_normal0 _ Ns2) (rel_normal0 _ Ng))
+    as [HQ [Hq Hqe]].
+  fold d3_q d3_qe in HQ, Hq, Hqe.
+  exact (cone_sound s d ed v d3_q d3_qe det
+           (exact_w30 * exact_w30 + exact_w31 * exact_w31 + exact_w32 * exact_w32)
+           Fs Fd Fed Fv (rnd_F _) (rnd_F _) Hed Hq Hqe Hdet HQ Nc).
+Qed.
+
+Theorem apex_margin3_sign :
+  F s -> F v -> F d -> F ed -> F ea ->
+  F a00 -> F a01 -> F a02 -> F a10 -> F a11 -> F a12 -> F a20 -> F a21 -> F a22 ->
+  F t0 -> F t1 -> F t2 -> F t3 -> 0 <= ed -> 0 <= ea ->
+  Rabs (d - det) <= ed ->
+  Rabs (a00 - adj00) <= ea -> Rabs (a01 - adj01) <= ea -> Rabs (a02 - adj02) <= ea ->
+  Rabs (a10 - adj10) <= ea -> Rabs (a11 - adj11) <= ea -> Rabs (a12 - adj12) <= ea ->
+  Rabs (a20 - adj20) <= ea -> Rabs (a21 - adj21) <= ea -> Rabs (a22 - adj22) <= ea ->
+  no_underflow3 ->
+  (margin3 > bound3 -> exact_margin3 > 0) /\ (- margin3 > bound3 -> exact_margin3 < 0).
+Proof.
+  intros. assert (Hs : Rabs (margin3 - exact_margin3) <= bound3) by (apply apex_margin3_sound; assumption).
+  apply Rabs_le_inv in Hs; split; intros; lra.
+Qed.
+
+End Dim3.
