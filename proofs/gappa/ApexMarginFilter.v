@@ -17,18 +17,22 @@
      (return false on -m > bound, and m > bound for every cone before returning true) are
      the exact signs;
    under the named hypotheses no_underflow1, no_underflow2, no_underflow3 (each with
-   no_underflow_cone): the exact value of every rounded product of the
-   computation (prepare()'s and decide()'s, the bound's included) is 0 or at least 2^-1022 in
-   magnitude. The bounds 2^+-64 on s, v and the rises are not used (nor is any positivity):
-   they serve only the underflow argument of the header, which is not proved here, and
-   kBoundFloor is only added (any non-negative double would do for these theorems).
+   no_underflow_cone): the exact value of every rounded product of the computation but the
+   bound's last four is 0 or at least 2^-1022 in magnitude. Those four are covered without
+   a hypothesis: u * big_r, c.v2 * gradient_side and u * |m| may underflow (each loses at
+   most 2^-1075, which kBoundFloor, inside beta0, absorbs), and the final product by
+   kBetaInflate cannot (its factor is at least beta0 >= kBoundFloor). The bounds 2^+-64 on
+   s, v and the rises are not used (nor is any positivity): they serve the header's
+   argument for the other underflows, which is not proved here; of kBoundFloor the proof
+   uses only that it is a double of at least 3 2^-1075.
 
    The proof is a running error analysis on the computed values (Higham, 3.1), with every
    rounding of an exact x either |fl(x) - x| <= u |fl(x)| (rel: sums of doubles always,
    rnd_sum_error; products under the hypothesis) or, for the bound's own terms, x <= (1 + u)
    fl(x) (a non-negative term computed with k roundings is at least its exact value over
    (1 + u)^k). The constants reached, with U = 1 + u:
-     |L - s^2 det^2| <= U^5 beta0            (beta0_covers: 3.0 u L + U S2 ed (2|d| + ed)
+     |L - s^2 det^2| <= U^5 beta0c           (beta0_covers; beta0c is beta0 before the
+                                              + kBoundFloor: 3.0 u L + U S2 ed (2|d| + ed)
                                               against kDetFactor u = 4u and (1 + 2u));
      |w_i - (adj rho)_i| <= U^5 e_i          (row2: about 3 u size + U ea sum |r| against
                                               (g + u)(1 + g) size = 4u size; row1, row3
@@ -38,7 +42,10 @@
      |m - M*| <= U^21 fl-sum of the bound    (cone_sound), and U^22 <= kBetaInflate
                                               (inflate_covers), the last product's rounding.
    The slack is large: the chain is 22 factors of (1 + u) deep where 1 + 2^-40 allows
-   about 2^13.
+   about 2^13. The factors (1 + u) of adj_error_ and gradient_side are used only as
+   fl(1 + u) >= 1: in binary64 1 + 2^-53 is a tie and rounds to 1, so the C++ computes
+   adj_error_ = ea and gradient_side = fl(eq + fl(u q)) (harmless, but not what the header
+   writes).
 
    Overflow is outside the model (Flocq's FLT has no upper exponent); the C++ gives up on
    non-finite c.l and c.beta0, and an infinite or NaN m or bound fails both comparisons. *)
@@ -54,9 +61,10 @@ Definition kDetFactor : R := 4.
 Definition kGamma1 : R := 2 * kUnitRoundoff.
 Definition kGamma2 : R := 3 * kUnitRoundoff.
 Definition kGamma3 : R := 4 * kUnitRoundoff.
-(* Transcribed for the C++ expression of beta0; its value is not used by the proof (any
-   non-negative double would do) and its purpose, the underflows, is not proved here. *)
-Definition floor600 : R := bpow radix2 (-600).
+(* kBoundFloor: the proof uses only that it is a double of at least 3 2^-1075 (it absorbs the
+   underflows of the bound's last three products, cone_sound); that it covers every other
+   underflow is the header's argument, replaced here by the hypotheses no_underflow*. *)
+Definition kBoundFloor : R := bpow radix2 (-600).
 
 Local Notation u := kUnitRoundoff.
 Local Notation U := (1 + kUnitRoundoff).
@@ -214,8 +222,9 @@ Definition z1 (s : R) : R := rnd (sq s * rnd (1 + rnd (2 * u))).
 Definition z2 (s ed : R) : R := rnd (z1 s * ed).
 Definition z3 (d ed : R) : R := rnd (rnd (2 * Rabs d) + ed).
 (* c.beta0 = (kDetFactor * u * c.l + s2 * (1 + 2 * u) * ed * (2 * std::fabs(d) + ed)) + kBoundFloor *)
-Definition beta0 (s d ed : R) : R :=
-  rnd (rnd (rnd (rnd (kDetFactor * u) * lval s d) + rnd (z2 s ed * z3 d ed)) + floor600).
+Definition beta0c (s d ed : R) : R :=
+  rnd (rnd (rnd (kDetFactor * u) * lval s d) + rnd (z2 s ed * z3 d ed)).
+Definition beta0 (s d ed : R) : R := rnd (beta0c s d ed + kBoundFloor).
 (* gradient_side = (1 + u) * qe + u * q *)
 Definition gside (q qe : R) : R := rnd (rnd (rnd (1 + u) * qe) + rnd (u * q)).
 (* big_r = c.v2 * q; m = c.l - big_r *)
@@ -231,9 +240,7 @@ Definition bound (s d ed v q qe : R) : R := rnd (bsum s d ed v q qe * kBetaInfla
 Definition no_underflow_cone (s d ed v q qe : R) : Prop :=
   normal0 (s * s) /\ normal0 (d * d) /\ normal0 (sq s * rnd (d * d)) /\ normal0 (v * v) /\
   normal0 (rnd (kDetFactor * u) * lval s d) /\ normal0 (z1 s * ed) /\
-  normal0 (z2 s ed * z3 d ed) /\ normal0 (u * q) /\ normal0 (sq v * q) /\
-  normal0 (u * bigR v q) /\ normal0 (sq v * gside q qe) /\
-  normal0 (u * Rabs (mval s d v q)) /\ normal0 (bsum s d ed v q qe * kBetaInflate).
+  normal0 (z2 s ed * z3 d ed) /\ normal0 (u * q) /\ normal0 (sq v * q).
 
 Lemma F_4u : F (4 * u).
 Proof.
@@ -249,7 +256,7 @@ Lemma beta0_covers (s d ed det : R) :
   normal0 (s * s) -> normal0 (d * d) -> normal0 (sq s * rnd (d * d)) ->
   normal0 (rnd (kDetFactor * u) * lval s d) -> normal0 (z1 s * ed) ->
   normal0 (z2 s ed * z3 d ed) ->
-  Rabs (s * s * (det * det) - lval s d) <= U ^ 5 * beta0 s d ed.
+  Rabs (s * s * (det * det) - lval s d) <= U ^ 5 * beta0c s d ed.
 Proof.
   intros Fs Fd Fed Hed Hdet N1 N2 N3 N4 N5 N6.
   assert (Hu := u_pos).
@@ -299,7 +306,7 @@ Proof.
     eapply Rle_trans; [apply Rplus_le_compat_r; apply Rplus_le_compat_r; apply Rabs_triang | ].
     lra. }
   (* the computed beta0 *)
-  unfold beta0; change (lval s d) with L in N4 |- *.
+  unfold beta0c; change (lval s d) with L in N4 |- *.
   assert (E4 : rnd (kDetFactor * u) = 4 * u) by (unfold kDetFactor; apply rnd_exact; exact F_4u).
   rewrite E4 in N4 |- *.
   set (X := rnd (4 * u * L)).
@@ -326,8 +333,6 @@ Proof.
   assert (HY0 : 0 <= Y) by (apply rnd_nonneg; nra).
   set (B1 := rnd (X + Y)).
   assert (HB1 : X + Y <= U * B1) by (apply rnd_sum_lower; [apply rnd_F | apply rnd_F | lra]).
-  assert (Hfl : 0 <= floor600) by apply bpow_ge_0.
-  assert (HB : B1 <= rnd (B1 + floor600)) by (apply rnd_ge_F; [apply rnd_F | lra]).
   (* chain *)
   assert (C1 : S2 * (ed * (2 * Rabs d + ed)) <= U * U * U * Y).
   { assert (A : S2 * (ed * (2 * Rabs d + ed)) <= Z1 * ed * (2 * Rabs d + ed)).
@@ -344,9 +349,8 @@ Proof.
   { assert (A : U * U * U * (4 * u * L) <= U * U * U * (U * X)) by (apply mul_le; [nra | exact HX]).
     nra. }
   assert (C4 : U * U * U * U * (X + Y) <= U * U * U * U * (U * B1)) by (apply mul_le; [nra | exact HB1]).
-  assert (C5 : U ^ 5 * B1 <= U ^ 5 * rnd (B1 + floor600)) by (apply mul_le; [nra | exact HB]).
   assert (C6 : U * (S2 * (ed * (2 * Rabs d + ed))) <= U * (U * U * U * Y)) by (apply mul_le; [lra | exact C1]).
-  simpl pow in C5 |- *.
+  simpl pow.
   eapply Rle_trans; [exact Herr | ].
   lra.
 Qed.
@@ -360,14 +364,13 @@ Lemma cone_sound (s d ed v q qe det Q : R) :
   Rabs (mval s d v q - (s * s * (det * det) - v * v * Q)) <= bound s d ed v q qe.
 Proof.
   intros Fs Fd Fed Fv Fq Feq Hed Hq Heq Hdet HQ
-    [N1 [N2 [N3 [N4 [N5 [N6 [N7 [N8 [N9 [N10 [N11 [N12 N13]]]]]]]]]]]].
+    [N1 [N2 [N3 [N4 [N5 [N6 [N7 [N8 N9]]]]]]]].
   assert (Hu := u_pos).
   assert (HB0 := beta0_covers s d ed det Fs Fd Fed Hed Hdet N1 N2 N3 N5 N6 N7).
   assert (H15 := Upow_ge_1 15).
-  set (b0 := beta0 s d ed) in *.
-  assert (Hb0 : 0 <= b0).
-  { unfold b0, beta0. apply rnd_nonneg. assert (0 <= floor600) by apply bpow_ge_0.
-    assert (0 <= rnd (rnd (rnd (kDetFactor * u) * lval s d) + rnd (z2 s ed * z3 d ed))); [ | lra].
+  set (B1 := beta0c s d ed) in *.
+  assert (HB10 : 0 <= B1).
+  { unfold B1, beta0c.
     apply rnd_nonneg. unfold lval, z2, z3, z1, sq, kDetFactor.
     assert (0 <= rnd (4 * u)) by (apply rnd_nonneg; lra).
     assert (0 <= rnd (s * s)) by (apply rnd_nonneg; pos).
@@ -383,6 +386,13 @@ Proof.
     assert (0 <= rnd (rnd (rnd (rnd (s * s) * rnd (1 + rnd (2 * u))) * ed) * rnd (rnd (2 * Rabs d) + ed)))
       by (apply rnd_nonneg; pos).
     lra. }
+  assert (Hfl : 0 <= kBoundFloor) by apply bpow_ge_0.
+  assert (Ffl : F kBoundFloor) by (unfold kBoundFloor; fmt_bpow).
+  set (b0 := beta0 s d ed) in *.
+  assert (Hb0s : B1 + kBoundFloor <= U * b0)
+    by (unfold b0, beta0; fold B1; apply rnd_sum_lower; [apply rnd_F | exact Ffl | lra]).
+  assert (Hb0f : kBoundFloor <= b0) by (unfold b0, beta0; fold B1; apply rnd_ge_F; [exact Ffl | lra]).
+  assert (Hb0 : 0 <= b0) by lra.
   unfold mval, bound, bsum in *. fold b0.
   set (L := lval s d) in *.
   set (V2 := sq v) in *.
@@ -391,7 +401,7 @@ Proof.
   rewrite (Rabs_pos_eq V2) in EV by exact HV0.
   assert (Hvv : v * v <= U * V2) by (apply Rabs_le_inv in EV; lra).
   assert (Hvv0 : 0 <= v * v) by apply sq_nonneg.
-  unfold bigR in *; fold V2 in N9, N10 |- *.
+  unfold bigR in *; fold V2 in N9 |- *.
   set (bR := rnd (V2 * q)) in *.
   assert (HR0 : 0 <= bR) by (apply rnd_nonneg; pos).
   assert (ER := rel_normal0 _ N9); unfold rel in ER; fold bR in ER.
@@ -434,7 +444,7 @@ Proof.
   assert (EM := rel_diff L bR FL FR); unfold rel in EM.
   set (m := rnd (L - bR)) in *.
   assert (HM : Rabs (m - (s * s * (det * det) - v * v * Q))
-               <= u * Rabs m + U ^ 5 * b0 + K * U * U * (V2 * gs) + u * bR).
+               <= u * Rabs m + U ^ 5 * B1 + K * U * U * (V2 * gs) + u * bR).
   { replace (m - (s * s * (det * det) - v * v * Q))
       with ((m - (L - bR)) + (L - s * s * (det * det)) + (v * v * Q - bR)) by ring.
     eapply Rle_trans; [apply Rabs_triang | ].
@@ -442,9 +452,9 @@ Proof.
     rewrite (Rabs_minus_sym L). lra. }
   (* the bound, evaluated *)
   assert (Hm0 := Rabs_pos m).
-  assert (P1 : u * bR <= U * rnd (u * bR)) by (apply rel_up; [pos | apply rel_normal0; exact N10]).
+  assert (P1 : u * bR <= U * rnd (u * bR) + kUnderflow / 2) by (apply rnd_lower; pos).
   set (p1 := rnd (u * bR)) in *.
-  assert (P2 : V2 * gs <= U * rnd (V2 * gs)) by (apply rel_up; [pos | apply rel_normal0; exact N11]).
+  assert (P2 : V2 * gs <= U * rnd (V2 * gs) + kUnderflow / 2) by (apply rnd_lower; pos).
   set (p2 := rnd (V2 * gs)) in *.
   assert (Hp10 : 0 <= p1) by (apply rnd_nonneg; pos).
   assert (Hp20 : 0 <= p2) by (apply rnd_nonneg; pos).
@@ -455,34 +465,49 @@ Proof.
   assert (P4 : b0 + p3 <= U * rnd (b0 + p3)) by (apply rnd_sum_lower; [exact Fb0 | apply rnd_F | lra]).
   set (p4 := rnd (b0 + p3)) in *.
   assert (Hp40 : 0 <= p4) by (apply rnd_nonneg; lra).
-  assert (P5 : u * Rabs m <= U * rnd (u * Rabs m)) by (apply rel_up; [pos | apply rel_normal0; exact N12]).
+  assert (P5 : u * Rabs m <= U * rnd (u * Rabs m) + kUnderflow / 2) by (apply rnd_lower; pos).
   set (p5 := rnd (u * Rabs m)) in *.
   assert (Hp50 : 0 <= p5) by (apply rnd_nonneg; pos).
   assert (P6 : p4 + p5 <= U * rnd (p4 + p5)) by (apply rnd_sum_lower; [apply rnd_F | apply rnd_F | lra]).
   set (p6 := rnd (p4 + p5)) in *.
   assert (Hp60 : 0 <= p6) by (apply rnd_nonneg; lra).
   assert (Hinf : 0 <= kBetaInflate) by (unfold kBetaInflate; generalize (bpow_ge_0 radix2 (-40)); lra).
+  (* the last product does not underflow: p6 >= p4 >= b0 >= kBoundFloor *)
+  assert (Hp4 : b0 <= p4) by (unfold p4; apply rnd_ge_F; [exact Fb0 | lra]).
+  assert (Hp6 : p4 <= p6) by (unfold p6; apply rnd_ge_F; [apply rnd_F | lra]).
+  assert (Hinf1 : 1 <= kBetaInflate) by (unfold kBetaInflate; generalize (bpow_ge_0 radix2 (-40)); lra).
+  assert (N13 : normal0 (p6 * kBetaInflate)).
+  { right; rewrite Rabs_pos_eq by pos.
+    assert (bpow radix2 (-1022) <= kBoundFloor) by (unfold kBoundFloor; apply bpow_le; lia).
+    assert (p6 * 1 <= p6 * kBetaInflate) by (apply mul_le; lra).
+    lra. }
   assert (P7 : p6 * kBetaInflate <= U * rnd (p6 * kBetaInflate))
     by (apply rel_up; [pos | apply rel_normal0; exact N13]).
+  assert (Heta : 3 * (kUnderflow / 2) <= kBoundFloor).
+  { unfold kUnderflow, kBoundFloor. replace (-600)%Z with (2 + -602)%Z by reflexivity.
+    rewrite bpow_plus. replace (bpow radix2 2) with 4 by reflexivity.
+    assert (bpow radix2 (-1074) <= bpow radix2 (-602)) by (apply bpow_le; lia).
+    assert (0 <= bpow radix2 (-1074)) by apply bpow_ge_0. lra. }
   set (bd := rnd (p6 * kBetaInflate)) in *.
   (* chain *)
   assert (H5 : U ^ 5 <= K * U * U) by (replace (K * U * U) with (U ^ 17) by (unfold K; ring); apply Upow_mono; lia).
   assert (HK0 : 1 <= K * U * U) by (replace (K * U * U) with (U ^ 17) by (unfold K; ring); apply Upow_ge_1).
   set (K2 := K * U * U) in *.
-  assert (C1 : u * Rabs m + U ^ 5 * b0 + K2 * (V2 * gs) + u * bR
-               <= K2 * (u * Rabs m + b0 + V2 * gs + u * bR)).
-  { assert (A : U ^ 5 * b0 <= K2 * b0) by (apply Rmult_le_compat_r; assumption).
+  assert (C1 : u * Rabs m + U ^ 5 * B1 + K2 * (V2 * gs) + u * bR
+               <= K2 * (u * Rabs m + B1 + V2 * gs + u * bR)).
+  { assert (A : U ^ 5 * B1 <= K2 * B1) by (apply Rmult_le_compat_r; assumption).
     assert (B : 1 * (u * Rabs m) <= K2 * (u * Rabs m)) by (apply Rmult_le_compat_r; [pos | exact HK0]).
     assert (C : 1 * (u * bR) <= K2 * (u * bR)) by (apply Rmult_le_compat_r; [pos | exact HK0]).
     lra. }
-  assert (C2 : u * Rabs m + b0 + V2 * gs + u * bR <= U * U * U * U * p6).
+  assert (C2 : u * Rabs m + B1 + V2 * gs + u * bR <= U * U * U * U * p6).
   { assert (A : U * (p1 + p2) <= U * (U * p3)) by (apply mul_le; lra).
     assert (B : U * U * (b0 + p3) <= U * U * (U * p4)) by (apply mul_le; [pos | lra]).
-    assert (B' : 1 * b0 <= U * U * b0) by (apply Rmult_le_compat_r; [pos | replace (U * U) with (U ^ 2) by ring; apply Upow_ge_1]).
+    assert (B' : 0 <= u * b0) by pos.
+    assert (B'' : 0 <= u * u * b0) by pos.
     assert (C : U * U * U * (p4 + p5) <= U * U * U * (U * p6)) by (apply mul_le; [pos | lra]).
     assert (C' : U * p5 <= U * U * U * p5) by (apply Rmult_le_compat_r; [pos | replace U with (U ^ 1) at 1 by ring; replace (U * U * U) with (U ^ 3) by ring; apply Upow_mono; lia]).
     lra. }
-  assert (C3 : K2 * (u * Rabs m + b0 + V2 * gs + u * bR) <= K2 * (U * U * U * U * p6))
+  assert (C3 : K2 * (u * Rabs m + B1 + V2 * gs + u * bR) <= K2 * (U * U * U * U * p6))
     by (apply mul_le; [lra | exact C2]).
   assert (C4 : U * (K2 * (U * U * U * U * p6)) <= kBetaInflate * p6).
   { replace (U * (K2 * (U * U * U * U * p6))) with (U ^ 22 * p6) by (unfold K2, K; ring).
