@@ -21,10 +21,11 @@
    bound's last four is 0 or at least 2^-1022 in magnitude. Those four are covered without
    a hypothesis: u * big_r, c.v2 * gradient_side and u * |m| may underflow (each loses at
    most 2^-1075, which kBoundFloor, inside beta0, absorbs), and the final product by
-   kBetaInflate cannot (its factor is at least beta0 >= kBoundFloor). The bounds 2^+-64 on
-   s, v and the rises are not used (nor is any positivity): they serve the header's
-   argument for the other underflows, which is not proved here; of kBoundFloor the proof
-   uses only that it is a double of at least 3 2^-1075.
+   kBetaInflate cannot (its factor is at least beta0 >= kBoundFloor); nor can s * s and
+   v * v, from prepare()'s check 2^-64 <= |s|, |v| (a premise of the theorems). The other
+   bounds (|s|, |v| <= 2^64, the rises <= kLargestRise = 2^64) and any positivity are not
+   used: they serve the header's argument for the other underflows, which is not proved
+   here; of kBoundFloor the proof uses only that it is a double of at least 3 2^-1075.
 
    The proof is a running error analysis on the computed values (Higham, 3.1), with every
    rounding of an exact x either |fl(x) - x| <= u |fl(x)| (rel: sums of doubles always,
@@ -238,9 +239,21 @@ Definition bound (s d ed v q qe : R) : R := rnd (bsum s d ed v q qe * kBetaInfla
 
 (* The named hypothesis: no product of the cone's part underflows. *)
 Definition no_underflow_cone (s d ed v q qe : R) : Prop :=
-  normal0 (s * s) /\ normal0 (d * d) /\ normal0 (sq s * rnd (d * d)) /\ normal0 (v * v) /\
+  normal0 (d * d) /\ normal0 (sq s * rnd (d * d)) /\
   normal0 (rnd (kDetFactor * u) * lval s d) /\ normal0 (z1 s * ed) /\
   normal0 (z2 s ed * z3 d ed) /\ normal0 (u * q) /\ normal0 (sq v * q).
+
+(* s * s and v * v do not underflow: prepare() checks 2^-64 <= |s|, |v| (moderate). *)
+Lemma normal_sq (x : R) : bpow radix2 (-64) <= Rabs x -> normal0 (x * x).
+Proof.
+  intros H; right; rewrite Rabs_mult.
+  assert (E : bpow radix2 (-1022) <= bpow radix2 (-64) * bpow radix2 (-64)).
+  { rewrite <- bpow_plus; apply bpow_le; lia. }
+  assert (0 <= bpow radix2 (-64)) by apply bpow_ge_0.
+  assert (bpow radix2 (-64) * bpow radix2 (-64) <= Rabs x * Rabs x)
+    by (apply Rmult_le_compat; assumption).
+  lra.
+Qed.
 
 Lemma F_4u : F (4 * u).
 Proof.
@@ -360,11 +373,12 @@ Qed.
 Lemma cone_sound (s d ed v q qe det Q : R) :
   F s -> F d -> F ed -> F v -> F q -> F qe -> 0 <= ed -> 0 <= q -> 0 <= qe ->
   Rabs (d - det) <= ed -> Rabs (q - Q) <= U ^ 15 * qe ->
+  bpow radix2 (-64) <= Rabs s -> bpow radix2 (-64) <= Rabs v ->
   no_underflow_cone s d ed v q qe ->
   Rabs (mval s d v q - (s * s * (det * det) - v * v * Q)) <= bound s d ed v q qe.
 Proof.
-  intros Fs Fd Fed Fv Fq Feq Hed Hq Heq Hdet HQ
-    [N1 [N2 [N3 [N4 [N5 [N6 [N7 [N8 N9]]]]]]]].
+  intros Fs Fd Fed Fv Fq Feq Hed Hq Heq Hdet HQ Hsm Hvm [N2 [N3 [N5 [N6 [N7 [N8 N9]]]]]].
+  assert (N1 := normal_sq s Hsm). assert (N4 := normal_sq v Hvm).
   assert (Hu := u_pos).
   assert (HB0 := beta0_covers s d ed det Fs Fd Fed Hed Hdet N1 N2 N3 N5 N6 N7).
   assert (H15 := Upow_ge_1 15).
@@ -811,10 +825,11 @@ Theorem apex_margin2_sound :
   Rabs (d - det) <= ed ->
   Rabs (a00 - adj00) <= ea -> Rabs (a01 - adj01) <= ea ->
   Rabs (a10 - adj10) <= ea -> Rabs (a11 - adj11) <= ea ->
+  bpow radix2 (-64) <= Rabs s -> bpow radix2 (-64) <= Rabs v ->
   no_underflow2 ->
   Rabs (margin2 - exact_margin2) <= bound2.
 Proof.
-  intros Fs Fv Fd Fed Fea F00 F01 F10 F11 Ft0 Ft1 Ft2 Hed Hea Hdet H00 H01 H10 H11
+  intros Fs Fv Fd Fed Fea F00 F01 F10 F11 Ft0 Ft1 Ft2 Hed Hea Hdet H00 H01 H10 H11 Hsm Hvm
     [N1 [N2 [N3 [N4 [N5 [N6 [N7 [N8 [N9 [N10 [N11 [N12 Nc]]]]]]]]]]]].
   assert (Hu := u_pos).
   assert (Fr0 : F d2_r0) by apply rnd_F. assert (Fr1 : F d2_r1) by apply rnd_F.
@@ -860,7 +875,7 @@ Proof.
   fold d2_q d2_qe in Hq, Hqe.
   (* the cone *)
   exact (cone_sound s d ed v d2_q d2_qe det (exact_w20 * exact_w20 + exact_w21 * exact_w21)
-           Fs Fd Fed Fv (rnd_F _) (rnd_F _) Hed Hq Hqe Hdet HQ Nc).
+           Fs Fd Fed Fv (rnd_F _) (rnd_F _) Hed Hq Hqe Hdet HQ Hsm Hvm Nc).
 Qed.
 
 Theorem apex_margin2_sign :
@@ -869,6 +884,7 @@ Theorem apex_margin2_sign :
   Rabs (d - det) <= ed ->
   Rabs (a00 - adj00) <= ea -> Rabs (a01 - adj01) <= ea ->
   Rabs (a10 - adj10) <= ea -> Rabs (a11 - adj11) <= ea ->
+  bpow radix2 (-64) <= Rabs s -> bpow radix2 (-64) <= Rabs v ->
   no_underflow2 ->
   (margin2 > bound2 -> exact_margin2 > 0) /\ (- margin2 > bound2 -> exact_margin2 < 0).
 Proof.
@@ -1015,10 +1031,11 @@ Definition exact_margin1 : R := s * s * (det * det) - v * v * (exact_w10 * exact
 Theorem apex_margin1_sound :
   F s -> F v -> F d -> F ed -> F ea -> F a00 -> F t0 -> F t1 -> 0 <= ed -> 0 <= ea ->
   Rabs (d - det) <= ed -> Rabs (a00 - adj00) <= ea ->
+  bpow radix2 (-64) <= Rabs s -> bpow radix2 (-64) <= Rabs v ->
   no_underflow1 ->
   Rabs (margin1 - exact_margin1) <= bound1.
 Proof.
-  intros Fs Fv Fd Fed Fea F00 Ft0 Ft1 Hed Hea Hdet H00 [N1 [N2 [N3 [N4 [N5 [N6 Nc]]]]]].
+  intros Fs Fv Fd Fed Fea F00 Ft0 Ft1 Hed Hea Hdet H00 Hsm Hvm [N1 [N2 [N3 [N4 [N5 [N6 Nc]]]]]].
   assert (Hu := u_pos).
   assert (Fr0 : F d1_r0) by apply rnd_F.
   assert (Hr0 := rise_error t0 t1 Ft0 Ft1); fold d1_r0 in Hr0.
@@ -1043,12 +1060,13 @@ Proof.
               (rel_normal0 _ N4) (rel_normal0 _ N5) (rel_normal0 _ N6)) as [HQ [Hq Hqe]].
   fold d1_q d1_qe in HQ, Hq, Hqe.
   exact (cone_sound s d ed v d1_q d1_qe det (exact_w10 * exact_w10)
-           Fs Fd Fed Fv (rnd_F _) (rnd_F _) Hed Hq Hqe Hdet HQ Nc).
+           Fs Fd Fed Fv (rnd_F _) (rnd_F _) Hed Hq Hqe Hdet HQ Hsm Hvm Nc).
 Qed.
 
 Theorem apex_margin1_sign :
   F s -> F v -> F d -> F ed -> F ea -> F a00 -> F t0 -> F t1 -> 0 <= ed -> 0 <= ea ->
   Rabs (d - det) <= ed -> Rabs (a00 - adj00) <= ea ->
+  bpow radix2 (-64) <= Rabs s -> bpow radix2 (-64) <= Rabs v ->
   no_underflow1 ->
   (margin1 > bound1 -> exact_margin1 > 0) /\ (- margin1 > bound1 -> exact_margin1 < 0).
 Proof.
@@ -1341,11 +1359,12 @@ Theorem apex_margin3_sound :
   Rabs (a00 - adj00) <= ea -> Rabs (a01 - adj01) <= ea -> Rabs (a02 - adj02) <= ea ->
   Rabs (a10 - adj10) <= ea -> Rabs (a11 - adj11) <= ea -> Rabs (a12 - adj12) <= ea ->
   Rabs (a20 - adj20) <= ea -> Rabs (a21 - adj21) <= ea -> Rabs (a22 - adj22) <= ea ->
+  bpow radix2 (-64) <= Rabs s -> bpow radix2 (-64) <= Rabs v ->
   no_underflow3 ->
   Rabs (margin3 - exact_margin3) <= bound3.
 Proof.
   intros Fs Fv Fd Fed Fea F00 F01 F02 F10 F11 F12 F20 F21 F22 Ft0 Ft1 Ft2 Ft3 Hed Hea Hdet
-    H00 H01 H02 H10 H11 H12 H20 H21 H22
+    H00 H01 H02 H10 H11 H12 H20 H21 H22 Hsm Hvm
     [N00 [N01 [N02 [N10 [N11 [N12 [N20 [N21 [N22 [Nr [Nc0 [Nc1 [Nc2 [Nw0 [Nw1 [Nw2
       [Ns0 [Ns1 [Ns2 [Ng Nc]]]]]]]]]]]]]]]]]]]].
   assert (Hu := u_pos).
@@ -1387,7 +1406,7 @@ Proof.
   fold d3_q d3_qe in HQ, Hq, Hqe.
   exact (cone_sound s d ed v d3_q d3_qe det
            (exact_w30 * exact_w30 + exact_w31 * exact_w31 + exact_w32 * exact_w32)
-           Fs Fd Fed Fv (rnd_F _) (rnd_F _) Hed Hq Hqe Hdet HQ Nc).
+           Fs Fd Fed Fv (rnd_F _) (rnd_F _) Hed Hq Hqe Hdet HQ Hsm Hvm Nc).
 Qed.
 
 Theorem apex_margin3_sign :
@@ -1398,6 +1417,7 @@ Theorem apex_margin3_sign :
   Rabs (a00 - adj00) <= ea -> Rabs (a01 - adj01) <= ea -> Rabs (a02 - adj02) <= ea ->
   Rabs (a10 - adj10) <= ea -> Rabs (a11 - adj11) <= ea -> Rabs (a12 - adj12) <= ea ->
   Rabs (a20 - adj20) <= ea -> Rabs (a21 - adj21) <= ea -> Rabs (a22 - adj22) <= ea ->
+  bpow radix2 (-64) <= Rabs s -> bpow radix2 (-64) <= Rabs v ->
   no_underflow3 ->
   (margin3 > bound3 -> exact_margin3 > 0) /\ (- margin3 > bound3 -> exact_margin3 < 0).
 Proof.
