@@ -17,15 +17,21 @@
      (return false on -m > bound, and m > bound for every cone before returning true) are
      the exact signs;
    under the named hypotheses no_underflow1, no_underflow2, no_underflow3 (each with
-   no_underflow_cone): the exact value of every rounded product of the computation but the
-   bound's last four is 0 or at least 2^-1022 in magnitude. Those four are covered without
-   a hypothesis: u * big_r, c.v2 * gradient_side and u * |m| may underflow (each loses at
-   most 2^-1075, which kBoundFloor, inside beta0, absorbs), and the final product by
-   kBetaInflate cannot (its factor is at least beta0 >= kBoundFloor); nor can s * s and
-   v * v, from prepare()'s check 2^-64 <= |s|, |v| (a premise of the theorems). The other
-   bounds (|s|, |v| <= 2^64, the rises <= kLargestRise = 2^64) and any positivity are not
-   used: they serve the header's argument for the other underflows, which is not proved
-   here; of kBoundFloor the proof uses only that it is a double of at least 3 2^-1075.
+   no_underflow_cone): the exact value of each of these rounded products is 0 or at least
+   2^-1022 in magnitude: adj_[i][j] * r[j], adj_error_ * rise_sum, ((g + u)(1 + g)) * size,
+   w * w, c.v2 * q (big_r), and prepare()'s d * d, s2 * d2, (kDetFactor u) * c.l,
+   (s2 (1 + 2u)) * ed, and its product by (2 |d| + ed).
+   The other products are covered without a hypothesis:
+   - s * s and v * v cannot underflow, from prepare()'s check 2^-64 <= |s|, |v| (normal_sq);
+   - g * q, e * (2 |w| + e) (spread_term), u * q, u * big_r, c.v2 * gradient_side and
+     u * |m| may underflow; each loses at most 2^-1075, carried to m by factors below
+     2^130 (c.v2 <= 2^128 from |v| <= 2^64), and kBoundFloor, added inside beta0, absorbs
+     the sum (floor_covers, cone_sound);
+   - the final product by kBetaInflate cannot underflow: its factor is at least beta0 >=
+     kBoundFloor.
+   Premises taken from the C++ checks: 2^-64 <= |s|, 2^-64 <= |v| <= 2^64. Not used: the
+   bound 2^64 on |s|, the rises' bound kLargestRise = 2^64, and any positivity; they serve
+   the header's argument for the remaining underflows, which is not proved here.
 
    The proof is a running error analysis on the computed values (Higham, 3.1), with every
    rounding of an exact x either |fl(x) - x| <= u |fl(x)| (rel: sums of doubles always,
@@ -185,6 +191,17 @@ Proof.
   simpl pow. lra.
 Qed.
 
+Lemma Upow_le_2 (n : nat) : (n <= 22)%nat -> U ^ n <= 2.
+Proof.
+  intros Hn.
+  eapply Rle_trans; [apply Upow_mono; exact Hn | ].
+  eapply Rle_trans; [apply inflate_covers | ].
+  unfold kBetaInflate.
+  assert (bpow radix2 (-40) <= bpow radix2 0) by (apply bpow_le; lia).
+  simpl (bpow radix2 0) in *; lra.
+Qed.
+
+
 (* |w^2 - W^2| <= E (2 |w| + E) when |w - W| <= E. *)
 Lemma sq_diff (w W E : R) : Rabs (w - W) <= E -> Rabs (w * w - W * W) <= E * (2 * Rabs w + E).
 Proof.
@@ -241,7 +258,7 @@ Definition bound (s d ed v q qe : R) : R := rnd (bsum s d ed v q qe * kBetaInfla
 Definition no_underflow_cone (s d ed v q qe : R) : Prop :=
   normal0 (d * d) /\ normal0 (sq s * rnd (d * d)) /\
   normal0 (rnd (kDetFactor * u) * lval s d) /\ normal0 (z1 s * ed) /\
-  normal0 (z2 s ed * z3 d ed) /\ normal0 (u * q) /\ normal0 (sq v * q).
+  normal0 (z2 s ed * z3 d ed) /\ normal0 (sq v * q).
 
 (* s * s and v * v do not underflow: prepare() checks 2^-64 <= |s|, |v| (moderate). *)
 Lemma normal_sq (x : R) : bpow radix2 (-64) <= Rabs x -> normal0 (x * x).
@@ -368,16 +385,41 @@ Proof.
   lra.
 Qed.
 
+(* The underflow terms the floor absorbs (V2 <= 2^128 from |v| <= 2^64). *)
+Lemma floor_covers (A B V2 : R) :
+  0 <= V2 -> V2 <= bpow radix2 128 -> 0 <= A -> A <= 2 -> 0 <= B -> B <= 2 ->
+  A * V2 * (4 * kUnderflow) + B * V2 * (kUnderflow / 2) <= kBoundFloor / 2.
+Proof.
+  intros HV0 HV HA0 HA HB0 HB.
+  assert (EP : bpow radix2 128 * kUnderflow = bpow radix2 (-946))
+    by (unfold kUnderflow; rewrite <- bpow_plus; f_equal).
+  assert (EF : 32 * bpow radix2 (-946) <= kBoundFloor).
+  { unfold kBoundFloor. replace (-600)%Z with (5 + -946 + 341)%Z by reflexivity.
+    rewrite !bpow_plus. replace (bpow radix2 5) with 32 by reflexivity.
+    assert (1 <= bpow radix2 341) by (replace 1 with (bpow radix2 0) by reflexivity; apply bpow_le; lia).
+    assert (0 <= bpow radix2 (-946)) by apply bpow_ge_0.
+    nra. }
+  assert (He := eta_pos).
+  assert (T1 : A * V2 <= 2 * bpow radix2 128) by (apply Rmult_le_compat; assumption).
+  assert (T2 : B * V2 <= 2 * bpow radix2 128) by (apply Rmult_le_compat; assumption).
+  assert (T3 : A * V2 * kUnderflow <= 2 * bpow radix2 128 * kUnderflow) by (apply Rmult_le_compat_r; lra).
+  assert (T4 : B * V2 * kUnderflow <= 2 * bpow radix2 128 * kUnderflow) by (apply Rmult_le_compat_r; lra).
+  assert (0 <= bpow radix2 (-946)) by apply bpow_ge_0.
+  replace (A * V2 * (4 * kUnderflow) + B * V2 * (kUnderflow / 2))
+    with (4 * (A * V2 * kUnderflow) + (B * V2 * kUnderflow) / 2) by field.
+  lra.
+Qed.
+
 (* decide(), one cone: with |q - Q| <= (1 + u)^15 qe, the computed m is within the computed
    bound of s^2 det^2 - v^2 Q. *)
 Lemma cone_sound (s d ed v q qe det Q : R) :
   F s -> F d -> F ed -> F v -> F q -> F qe -> 0 <= ed -> 0 <= q -> 0 <= qe ->
-  Rabs (d - det) <= ed -> Rabs (q - Q) <= U ^ 15 * qe ->
-  bpow radix2 (-64) <= Rabs s -> bpow radix2 (-64) <= Rabs v ->
+  Rabs (d - det) <= ed -> Rabs (q - Q) <= U ^ 15 * qe + 4 * kUnderflow ->
+  bpow radix2 (-64) <= Rabs s -> bpow radix2 (-64) <= Rabs v -> Rabs v <= bpow radix2 64 ->
   no_underflow_cone s d ed v q qe ->
   Rabs (mval s d v q - (s * s * (det * det) - v * v * Q)) <= bound s d ed v q qe.
 Proof.
-  intros Fs Fd Fed Fv Fq Feq Hed Hq Heq Hdet HQ Hsm Hvm [N2 [N3 [N5 [N6 [N7 [N8 N9]]]]]].
+  intros Fs Fd Fed Fv Fq Feq Hed Hq Heq Hdet HQ Hsm Hvm Hvb [N2 [N3 [N5 [N6 [N7 N9]]]]].
   assert (N1 := normal_sq s Hsm). assert (N4 := normal_sq v Hvm).
   assert (Hu := u_pos).
   assert (HB0 := beta0_covers s d ed det Fs Fd Fed Hed Hdet N1 N2 N3 N5 N6 N7).
@@ -425,40 +467,41 @@ Proof.
   assert (G1 : qe <= rnd (rnd (1 + u) * qe)).
   { apply rnd_mul_ge'; [exact Feq | exact Heq | apply rnd_ge_1; lra]. }
   set (g1 := rnd (rnd (1 + u) * qe)) in *.
-  assert (G2 : u * q <= U * rnd (u * q)) by (apply rel_up; [pos | apply rel_normal0; exact N8]).
+  assert (G2 : u * q <= U * rnd (u * q) + kUnderflow / 2) by (apply rnd_lower; pos).
   set (g2 := rnd (u * q)) in *.
   assert (Hg20 : 0 <= g2) by (apply rnd_nonneg; pos).
   assert (G3 : g1 + g2 <= U * rnd (g1 + g2)) by (apply rnd_sum_lower; [apply rnd_F | apply rnd_F | lra]).
   set (gs := rnd (g1 + g2)) in *.
   assert (Hgs0 : 0 <= gs) by (apply rnd_nonneg; lra).
-  assert (Hgs : U * qe + u * q <= U * U * gs).
+  assert (Hgs : U * qe + u * q <= U * U * gs + kUnderflow / 2).
   { assert (A : U * (g1 + g2) <= U * (U * gs)) by (apply mul_le; lra).
     assert (B : U * qe <= U * g1) by (apply mul_le; lra).
     lra. }
   set (K := U ^ 15) in *.
   (* |v^2 Q - bR| *)
-  assert (R1 : Rabs (v * v * (Q - q)) <= U * V2 * (K * qe)).
+  assert (R1 : Rabs (v * v * (Q - q)) <= U * V2 * (K * qe + 4 * kUnderflow)).
   { rewrite Rabs_mult, (Rabs_pos_eq (v * v)) by exact Hvv0. rewrite Rabs_minus_sym.
     apply Rmult_le_compat; [exact Hvv0 | apply Rabs_pos | exact Hvv | exact HQ]. }
   assert (R2 : Rabs ((v * v - V2) * q) <= u * V2 * q).
   { rewrite Rabs_mult, (Rabs_pos_eq q) by exact Hq. rewrite Rabs_minus_sym.
     apply Rmult_le_compat_r; [exact Hq | exact EV]. }
   assert (R3 : Rabs (V2 * q - bR) <= u * bR) by (rewrite Rabs_minus_sym; exact ER).
-  assert (HRv : Rabs (v * v * Q - bR) <= K * U * U * (V2 * gs) + u * bR).
+  set (E := U * V2 * (4 * kUnderflow) + K * V2 * (kUnderflow / 2)).
+  assert (HRv : Rabs (v * v * Q - bR) <= K * U * U * (V2 * gs) + u * bR + E).
   { replace (v * v * Q - bR) with (v * v * (Q - q) + (v * v - V2) * q + (V2 * q - bR)) by ring.
     eapply Rle_trans; [apply Rabs_triang | ].
     eapply Rle_trans; [apply Rplus_le_compat_r; apply Rabs_triang | ].
     assert (Hvuq : 0 <= V2 * (u * q)) by (apply Rmult_le_pos; [exact HV0 | apply Rmult_le_pos; assumption]).
     assert (A : 1 * (V2 * (u * q)) <= K * (V2 * (u * q))) by (apply Rmult_le_compat_r; [exact Hvuq | exact H15]).
-    assert (B : K * V2 * (U * qe + u * q) <= K * V2 * (U * U * gs)) by (apply mul_le; [pos | exact Hgs]).
-    lra. }
+    assert (B : K * V2 * (U * qe + u * q) <= K * V2 * (U * U * gs + kUnderflow / 2)) by (apply mul_le; [pos | exact Hgs]).
+    unfold E; lra. }
   (* m *)
   assert (FL : F L) by apply rnd_F.
   assert (FR : F bR) by apply rnd_F.
   assert (EM := rel_diff L bR FL FR); unfold rel in EM.
   set (m := rnd (L - bR)) in *.
   assert (HM : Rabs (m - (s * s * (det * det) - v * v * Q))
-               <= u * Rabs m + U ^ 5 * B1 + K * U * U * (V2 * gs) + u * bR).
+               <= u * Rabs m + U ^ 5 * B1 + K * U * U * (V2 * gs) + u * bR + E).
   { replace (m - (s * s * (det * det) - v * v * Q))
       with ((m - (L - bR)) + (L - s * s * (det * det)) + (v * v * Q - bR)) by ring.
     eapply Rle_trans; [apply Rabs_triang | ].
@@ -497,7 +540,7 @@ Proof.
     lra. }
   assert (P7 : p6 * kBetaInflate <= U * rnd (p6 * kBetaInflate))
     by (apply rel_up; [pos | apply rel_normal0; exact N13]).
-  assert (Heta : 3 * (kUnderflow / 2) <= kBoundFloor).
+  assert (Heta : 3 * kUnderflow <= kBoundFloor).
   { unfold kUnderflow, kBoundFloor. replace (-600)%Z with (2 + -602)%Z by reflexivity.
     rewrite bpow_plus. replace (bpow radix2 2) with 4 by reflexivity.
     assert (bpow radix2 (-1074) <= bpow radix2 (-602)) by (apply bpow_le; lia).
@@ -513,7 +556,17 @@ Proof.
     assert (B : 1 * (u * Rabs m) <= K2 * (u * Rabs m)) by (apply Rmult_le_compat_r; [pos | exact HK0]).
     assert (C : 1 * (u * bR) <= K2 * (u * bR)) by (apply Rmult_le_compat_r; [pos | exact HK0]).
     lra. }
-  assert (C2 : u * Rabs m + B1 + V2 * gs + u * bR <= U * U * U * U * p6).
+  assert (Hv2 : V2 <= bpow radix2 128).
+  { assert (A : v * v <= bpow radix2 64 * bpow radix2 64).
+    { replace (v * v) with (Rabs v * Rabs v) by (rewrite <- Rabs_mult; apply Rabs_pos_eq; apply sq_nonneg).
+      apply Rmult_le_compat; try apply Rabs_pos; exact Hvb. }
+    rewrite <- bpow_plus in A; unfold V2, sq.
+    rewrite <- (rnd_exact (bpow radix2 128)) by fmt_bpow. apply rnd_monotone; exact A. }
+  assert (HE : E <= kBoundFloor / 2).
+  { unfold E; apply floor_covers;
+      [exact HV0 | exact Hv2 | lra | replace U with (U ^ 1) by ring; apply Upow_le_2; lia
+      | unfold K; apply pow_le; lra | unfold K; apply Upow_le_2; lia]. }
+  assert (C2 : u * Rabs m + B1 + V2 * gs + u * bR + (kBoundFloor - 3 * (kUnderflow / 2)) <= U * U * U * U * p6).
   { assert (A : U * (p1 + p2) <= U * (U * p3)) by (apply mul_le; lra).
     assert (B : U * U * (b0 + p3) <= U * U * (U * p4)) by (apply mul_le; [pos | lra]).
     assert (B' : 0 <= u * b0) by pos.
@@ -521,8 +574,11 @@ Proof.
     assert (C : U * U * U * (p4 + p5) <= U * U * U * (U * p6)) by (apply mul_le; [pos | lra]).
     assert (C' : U * p5 <= U * U * U * p5) by (apply Rmult_le_compat_r; [pos | replace U with (U ^ 1) at 1 by ring; replace (U * U * U) with (U ^ 3) by ring; apply Upow_mono; lia]).
     lra. }
-  assert (C3 : K2 * (u * Rabs m + B1 + V2 * gs + u * bR) <= K2 * (U * U * U * U * p6))
-    by (apply mul_le; [lra | exact C2]).
+  assert (C3 : K2 * (u * Rabs m + B1 + V2 * gs + u * bR) + K2 * (kBoundFloor - 3 * (kUnderflow / 2))
+               <= K2 * (U * U * U * U * p6))
+    by (rewrite <- Rmult_plus_distr_l; apply mul_le; [lra | exact C2]).
+  assert (C6 : 1 * (kBoundFloor - 3 * (kUnderflow / 2)) <= K2 * (kBoundFloor - 3 * (kUnderflow / 2)))
+    by (apply Rmult_le_compat_r; [generalize eta_pos; lra | exact HK0]).
   assert (C4 : U * (K2 * (U * U * U * U * p6)) <= kBetaInflate * p6).
   { replace (U * (K2 * (U * U * U * U * p6))) with (U ^ 22 * p6) by (unfold K2, K; ring).
     apply Rmult_le_compat_r; [exact Hp60 | exact inflate_covers]. }
@@ -668,10 +724,12 @@ Lemma rnd_0_plus (x : R) : rnd (0 + rnd x) = rnd x.
 Proof. rewrite Rplus_0_l; apply rnd_exact, rnd_F. Qed.
 
 (* One term of spread: e (2 |w| + e) <= (1 + u)^2 fl(e fl(2 |w| + e)). *)
+(* One term of spread, which may underflow (losing at most 2^-1075). *)
 Lemma spread_term (w e : R) :
-  F w -> F e -> 0 <= e -> rel (e * h w e) -> e * (2 * Rabs w + e) <= U * U * rnd (e * h w e) /\ 0 <= rnd (e * h w e).
+  F w -> F e -> 0 <= e ->
+  e * (2 * Rabs w + e) <= U * U * rnd (e * h w e) + U * (kUnderflow / 2) /\ 0 <= rnd (e * h w e).
 Proof.
-  intros Fw Fe He Er.
+  intros Fw Fe He.
   assert (Hu := u_pos).
   unfold h in *; rewrite (F_two_abs w Fw) in *.
   assert (Hw := Rabs_pos w).
@@ -680,26 +738,25 @@ Proof.
     rewrite <- (F_two_abs w Fw); apply rnd_F. }
   set (hh := rnd (2 * Rabs w + e)) in *.
   assert (Hh0 : 0 <= hh) by (unfold hh; apply rnd_nonneg; lra).
-  assert (Hx : e * hh <= U * rnd (e * hh)) by (apply rel_up; [pos | exact Er]).
+  assert (Hx : e * hh <= U * rnd (e * hh) + kUnderflow / 2) by (apply rnd_lower; pos).
   assert (A : e * (2 * Rabs w + e) <= e * (U * hh)) by (apply mul_le; assumption).
-  assert (B : U * (e * hh) <= U * (U * rnd (e * hh))) by (apply mul_le; [lra | exact Hx]).
+  assert (B : U * (e * hh) <= U * (U * rnd (e * hh) + kUnderflow / 2)) by (apply mul_le; [lra | exact Hx]).
   split; [lra | apply rnd_nonneg; pos].
 Qed.
 
 Lemma q2_sound (w0 w1 W0 W1 e0 e1 : R) :
   F w0 -> F w1 -> F e0 -> F e1 -> 0 <= e0 -> 0 <= e1 ->
   Rabs (w0 - W0) <= U ^ 5 * e0 -> Rabs (w1 - W1) <= U ^ 5 * e1 ->
-  rel (w0 * w0) -> rel (w1 * w1) -> rel (e0 * h w0 e0) -> rel (e1 * h w1 e1) ->
-  rel (kGamma2 * q2 w0 w1) ->
-  Rabs (q2 w0 w1 - (W0 * W0 + W1 * W1)) <= U ^ 15 * eq2 w0 w1 e0 e1.
+  rel (w0 * w0) -> rel (w1 * w1) ->
+  Rabs (q2 w0 w1 - (W0 * W0 + W1 * W1)) <= U ^ 15 * eq2 w0 w1 e0 e1 + 4 * kUnderflow.
 Proof.
-  intros Fw0 Fw1 Fe0 Fe1 He0 He1 H0 H1 S0 S1 T0 T1 G.
+  intros Fw0 Fw1 Fe0 Fe1 He0 He1 H0 H1 S0 S1.
   assert (Hu := u_pos).
   assert (K1 : 1 <= U ^ 5) by apply Upow_ge_1.
   assert (D0 := sq_diff_K w0 W0 e0 (U ^ 5) K1 He0 H0).
   assert (D1 := sq_diff_K w1 W1 e1 (U ^ 5) K1 He1 H1).
-  destruct (spread_term w0 e0 Fw0 Fe0 He0 T0) as [X0 X00].
-  destruct (spread_term w1 e1 Fw1 Fe1 He1 T1) as [X1 X10].
+  destruct (spread_term w0 e0 Fw0 Fe0 He0) as [X0 X00].
+  destruct (spread_term w1 e1 Fw1 Fe1 He1) as [X1 X10].
   unfold eq2, spread2, q2 in *; rewrite !rnd_0_plus in *.
   set (x0 := rnd (e0 * h w0 e0)) in *. set (x1 := rnd (e1 * h w1 e1)) in *.
   assert (Esp : x0 + x1 <= U * rnd (x0 + x1)) by (apply rnd_sum_lower; [apply rnd_F | apply rnd_F | lra]).
@@ -727,19 +784,24 @@ Proof.
     eapply Rle_trans; [apply Rplus_le_compat_r; apply Rplus_le_compat_l; apply Rabs_triang | ].
     lra. }
   unfold kGamma2 in *.
-  assert (Eg : 3 * u * q <= U * rnd (3 * u * q)) by (apply rel_up; [pos | exact G]).
+  assert (Eg : 3 * u * q <= U * rnd (3 * u * q) + kUnderflow / 2) by (apply rnd_lower; pos).
   set (gq := rnd (3 * u * q)) in *.
   assert (Hgq0 : 0 <= gq) by (unfold gq; apply rnd_nonneg; pos).
   assert (Ee : gq + sp <= U * rnd (gq + sp)) by (apply rnd_sum_lower; [apply rnd_F | apply rnd_F | lra]).
   set (qe := rnd (gq + sp)) in *.
   assert (K10 : 0 <= U ^ 5 * U ^ 5) by (apply Rmult_le_pos; apply pow_le; lra).
-  assert (B1 : U ^ 5 * U ^ 5 * (e0 * (2 * Rabs w0 + e0)) <= U ^ 5 * U ^ 5 * (U * U * x0))
+  assert (B1 : U ^ 5 * U ^ 5 * (e0 * (2 * Rabs w0 + e0)) <= U ^ 5 * U ^ 5 * (U * U * x0 + U * (kUnderflow / 2)))
     by (apply mul_le; assumption).
-  assert (B2 : U ^ 5 * U ^ 5 * (e1 * (2 * Rabs w1 + e1)) <= U ^ 5 * U ^ 5 * (U * U * x1))
+  assert (B2 : U ^ 5 * U ^ 5 * (e1 * (2 * Rabs w1 + e1)) <= U ^ 5 * U ^ 5 * (U * U * x1 + U * (kUnderflow / 2)))
     by (apply mul_le; assumption).
   assert (B3 : U ^ 12 * (x0 + x1) <= U ^ 12 * (U * sp)) by (apply mul_le; [apply pow_le; lra | exact Esp]).
   assert (B4 : U ^ 14 * (gq + sp) <= U ^ 14 * (U * qe)) by (apply mul_le; [apply pow_le; lra | exact Ee]).
-  assert (B5 : U ^ 13 * (3 * u * q) <= U ^ 13 * (U * gq)) by (apply mul_le; [apply pow_le; lra | exact Eg]).
+  assert (B5 : U ^ 13 * (3 * u * q) <= U ^ 13 * (U * gq + kUnderflow / 2)) by (apply mul_le; [apply pow_le; lra | exact Eg]).
+  assert (Heta0 : 0 <= kUnderflow) by (generalize eta_pos; lra).
+  assert (Heta11 : U ^ 11 * kUnderflow <= 2 * kUnderflow)
+    by (apply Rmult_le_compat_r; [exact Heta0 | apply Upow_le_2; lia]).
+  assert (Heta13 : U ^ 13 * kUnderflow <= 2 * kUnderflow)
+    by (apply Rmult_le_compat_r; [exact Heta0 | apply Upow_le_2; lia]).
   assert (B6 : u * (s0 + s1) <= u * (U * q)) by (apply mul_le; [lra | exact Hq]).
   assert (Huq : 0 <= u * q) by pos.
   assert (B7 : (u * q) * 1 <= (u * q) * U ^ 13) by (apply mul_le; [exact Huq | apply Upow_ge_1]).
@@ -809,9 +871,7 @@ Definition no_underflow2 : Prop :=
   normal0 (a00 * d2_r0) /\ normal0 (a01 * d2_r1) /\ normal0 (a10 * d2_r0) /\ normal0 (a11 * d2_r1) /\
   normal0 (adjerr ea * rsum2 d2_r0 d2_r1) /\
   normal0 (cg2 * size2 a00 a01 d2_r0 d2_r1) /\ normal0 (cg2 * size2 a10 a11 d2_r0 d2_r1) /\
-  normal0 (d2_w0 * d2_w0) /\ normal0 (d2_w1 * d2_w1) /\
-  normal0 (d2_e0 * h d2_w0 d2_e0) /\ normal0 (d2_e1 * h d2_w1 d2_e1) /\
-  normal0 (kGamma2 * d2_q) /\ no_underflow_cone s d ed v d2_q d2_qe.
+  normal0 (d2_w0 * d2_w0) /\ normal0 (d2_w1 * d2_w1) /\ no_underflow_cone s d ed v d2_q d2_qe.
 
 (* The exact margin s^2 det^2 - v^2 |adj rho|^2, rho_j = t_(j+1) - t_0. *)
 Definition exact_w20 : R := adj00 * (t1 - t0) + adj01 * (t2 - t0).
@@ -825,12 +885,12 @@ Theorem apex_margin2_sound :
   Rabs (d - det) <= ed ->
   Rabs (a00 - adj00) <= ea -> Rabs (a01 - adj01) <= ea ->
   Rabs (a10 - adj10) <= ea -> Rabs (a11 - adj11) <= ea ->
-  bpow radix2 (-64) <= Rabs s -> bpow radix2 (-64) <= Rabs v ->
+  bpow radix2 (-64) <= Rabs s -> bpow radix2 (-64) <= Rabs v -> Rabs v <= bpow radix2 64 ->
   no_underflow2 ->
   Rabs (margin2 - exact_margin2) <= bound2.
 Proof.
-  intros Fs Fv Fd Fed Fea F00 F01 F10 F11 Ft0 Ft1 Ft2 Hed Hea Hdet H00 H01 H10 H11 Hsm Hvm
-    [N1 [N2 [N3 [N4 [N5 [N6 [N7 [N8 [N9 [N10 [N11 [N12 Nc]]]]]]]]]]]].
+  intros Fs Fv Fd Fed Fea F00 F01 F10 F11 Ft0 Ft1 Ft2 Hed Hea Hdet H00 H01 H10 H11 Hsm Hvm Hvb
+    [N1 [N2 [N3 [N4 [N5 [N6 [N7 [N8 [N9 Nc]]]]]]]]].
   assert (Hu := u_pos).
   assert (Fr0 : F d2_r0) by apply rnd_F. assert (Fr1 : F d2_r1) by apply rnd_F.
   assert (Hr0 := rise_error t0 t1 Ft0 Ft1); fold d2_r0 in Hr0.
@@ -868,14 +928,13 @@ Proof.
   assert (Fe0 : F d2_e0) by apply rnd_F. assert (Fe1 : F d2_e1) by apply rnd_F.
   (* q *)
   assert (HQ := q2_sound d2_w0 d2_w1 exact_w20 exact_w21 d2_e0 d2_e1 Fw0 Fw1 Fe0 Fe1 He0 He1 W0 W1
-                  (rel_normal0 _ N8) (rel_normal0 _ N9) (rel_normal0 _ N10) (rel_normal0 _ N11)
-                  (rel_normal0 _ N12)).
+                  (rel_normal0 _ N8) (rel_normal0 _ N9)).
   fold d2_q d2_qe in HQ.
   destruct (eq2_nonneg d2_w0 d2_w1 d2_e0 d2_e1 Fw0 Fw1 Fe0 Fe1 He0 He1) as [Hq Hqe].
   fold d2_q d2_qe in Hq, Hqe.
   (* the cone *)
   exact (cone_sound s d ed v d2_q d2_qe det (exact_w20 * exact_w20 + exact_w21 * exact_w21)
-           Fs Fd Fed Fv (rnd_F _) (rnd_F _) Hed Hq Hqe Hdet HQ Hsm Hvm Nc).
+           Fs Fd Fed Fv (rnd_F _) (rnd_F _) Hed Hq Hqe Hdet HQ Hsm Hvm Hvb Nc).
 Qed.
 
 Theorem apex_margin2_sign :
@@ -884,7 +943,7 @@ Theorem apex_margin2_sign :
   Rabs (d - det) <= ed ->
   Rabs (a00 - adj00) <= ea -> Rabs (a01 - adj01) <= ea ->
   Rabs (a10 - adj10) <= ea -> Rabs (a11 - adj11) <= ea ->
-  bpow radix2 (-64) <= Rabs s -> bpow radix2 (-64) <= Rabs v ->
+  bpow radix2 (-64) <= Rabs s -> bpow radix2 (-64) <= Rabs v -> Rabs v <= bpow radix2 64 ->
   no_underflow2 ->
   (margin2 > bound2 -> exact_margin2 > 0) /\ (- margin2 > bound2 -> exact_margin2 < 0).
 Proof.
@@ -969,14 +1028,14 @@ Qed.
 
 Lemma q1_sound (w W e : R) :
   F w -> F e -> 0 <= e -> Rabs (w - W) <= U ^ 5 * e ->
-  rel (w * w) -> rel (e * h w e) -> rel (kGamma1 * q1 w) ->
-  Rabs (q1 w - W * W) <= U ^ 15 * eq1 w e /\ 0 <= q1 w /\ 0 <= eq1 w e.
+  rel (w * w) ->
+  Rabs (q1 w - W * W) <= U ^ 15 * eq1 w e + 4 * kUnderflow /\ 0 <= q1 w /\ 0 <= eq1 w e.
 Proof.
-  intros Fw Fe He H0 S0 T0 G.
+  intros Fw Fe He H0 S0.
   assert (Hu := u_pos).
   assert (K1 : 1 <= U ^ 5) by apply Upow_ge_1.
   assert (D0 := sq_diff_K w W e (U ^ 5) K1 He H0).
-  destruct (spread_term w e Fw Fe He T0) as [X0 X00].
+  destruct (spread_term w e Fw Fe He) as [X0 X00].
   unfold eq1, spread1, q1 in *; rewrite !rnd_0_plus in *.
   set (x0 := rnd (e * h w e)) in *.
   assert (Hs0 : 0 <= rnd (w * w)) by (apply rnd_nonneg; pos).
@@ -987,7 +1046,7 @@ Proof.
   { replace (q - W * W) with ((q - w * w) + (w * w - W * W)) by ring.
     eapply Rle_trans; [apply Rabs_triang | ]. lra. }
   unfold kGamma1 in *.
-  assert (Eg : 2 * u * q <= U * rnd (2 * u * q)) by (apply rel_up; [pos | exact G]).
+  assert (Eg : 2 * u * q <= U * rnd (2 * u * q) + kUnderflow / 2) by (apply rnd_lower; pos).
   set (gq := rnd (2 * u * q)) in *.
   assert (Hgq0 : 0 <= gq) by (unfold gq; apply rnd_nonneg; pos).
   assert (Ee : gq + x0 <= U * rnd (gq + x0)) by (apply rnd_sum_lower; [apply rnd_F | apply rnd_F | lra]).
@@ -995,10 +1054,15 @@ Proof.
   assert (Hqe0 : 0 <= qe) by (unfold qe; apply rnd_nonneg; lra).
   split; [ | split; [exact Hs0 | exact Hqe0]].
   assert (K10 : 0 <= U ^ 5 * U ^ 5) by (apply Rmult_le_pos; apply pow_le; lra).
-  assert (B1 : U ^ 5 * U ^ 5 * (e * (2 * Rabs w + e)) <= U ^ 5 * U ^ 5 * (U * U * x0))
+  assert (B1 : U ^ 5 * U ^ 5 * (e * (2 * Rabs w + e)) <= U ^ 5 * U ^ 5 * (U * U * x0 + U * (kUnderflow / 2)))
     by (apply mul_le; assumption).
   assert (B4 : U ^ 14 * (gq + x0) <= U ^ 14 * (U * qe)) by (apply mul_le; [apply pow_le; lra | exact Ee]).
-  assert (B5 : U ^ 13 * (2 * u * q) <= U ^ 13 * (U * gq)) by (apply mul_le; [apply pow_le; lra | exact Eg]).
+  assert (B5 : U ^ 13 * (2 * u * q) <= U ^ 13 * (U * gq + kUnderflow / 2)) by (apply mul_le; [apply pow_le; lra | exact Eg]).
+  assert (Heta0 : 0 <= kUnderflow) by (generalize eta_pos; lra).
+  assert (Heta11 : U ^ 11 * kUnderflow <= 2 * kUnderflow)
+    by (apply Rmult_le_compat_r; [exact Heta0 | apply Upow_le_2; lia]).
+  assert (Heta13 : U ^ 13 * kUnderflow <= 2 * kUnderflow)
+    by (apply Rmult_le_compat_r; [exact Heta0 | apply Upow_le_2; lia]).
   assert (Huq : 0 <= u * q) by pos.
   assert (B7 : (u * q) * 1 <= (u * q) * U ^ 13) by (apply mul_le; [exact Huq | apply Upow_ge_1]).
   assert (B9 : x0 * U ^ 12 <= x0 * U ^ 14) by (apply mul_le; [exact X00 | apply Upow_mono; lia]).
@@ -1022,7 +1086,7 @@ Definition bound1 : R := bound s d ed v d1_q d1_qe.
 
 Definition no_underflow1 : Prop :=
   normal0 (a00 * d1_r0) /\ normal0 (adjerr ea * rsum1 d1_r0) /\ normal0 (cg1 * size1 a00 d1_r0) /\
-  normal0 (d1_w0 * d1_w0) /\ normal0 (d1_e0 * h d1_w0 d1_e0) /\ normal0 (kGamma1 * d1_q) /\
+  normal0 (d1_w0 * d1_w0) /\
   no_underflow_cone s d ed v d1_q d1_qe.
 
 Definition exact_w10 : R := adj00 * (t1 - t0).
@@ -1031,11 +1095,11 @@ Definition exact_margin1 : R := s * s * (det * det) - v * v * (exact_w10 * exact
 Theorem apex_margin1_sound :
   F s -> F v -> F d -> F ed -> F ea -> F a00 -> F t0 -> F t1 -> 0 <= ed -> 0 <= ea ->
   Rabs (d - det) <= ed -> Rabs (a00 - adj00) <= ea ->
-  bpow radix2 (-64) <= Rabs s -> bpow radix2 (-64) <= Rabs v ->
+  bpow radix2 (-64) <= Rabs s -> bpow radix2 (-64) <= Rabs v -> Rabs v <= bpow radix2 64 ->
   no_underflow1 ->
   Rabs (margin1 - exact_margin1) <= bound1.
 Proof.
-  intros Fs Fv Fd Fed Fea F00 Ft0 Ft1 Hed Hea Hdet H00 Hsm Hvm [N1 [N2 [N3 [N4 [N5 [N6 Nc]]]]]].
+  intros Fs Fv Fd Fed Fea F00 Ft0 Ft1 Hed Hea Hdet H00 Hsm Hvm Hvb [N1 [N2 [N3 [N4 Nc]]]].
   assert (Hu := u_pos).
   assert (Fr0 : F d1_r0) by apply rnd_F.
   assert (Hr0 := rise_error t0 t1 Ft0 Ft1); fold d1_r0 in Hr0.
@@ -1057,16 +1121,16 @@ Proof.
     unfold size1; apply rnd_nonneg; pos. }
   assert (Fw0 : F d1_w0) by apply rnd_F. assert (Fe0 : F d1_e0) by apply rnd_F.
   destruct (q1_sound d1_w0 exact_w10 d1_e0 Fw0 Fe0 He0 W0
-              (rel_normal0 _ N4) (rel_normal0 _ N5) (rel_normal0 _ N6)) as [HQ [Hq Hqe]].
+              (rel_normal0 _ N4)) as [HQ [Hq Hqe]].
   fold d1_q d1_qe in HQ, Hq, Hqe.
   exact (cone_sound s d ed v d1_q d1_qe det (exact_w10 * exact_w10)
-           Fs Fd Fed Fv (rnd_F _) (rnd_F _) Hed Hq Hqe Hdet HQ Hsm Hvm Nc).
+           Fs Fd Fed Fv (rnd_F _) (rnd_F _) Hed Hq Hqe Hdet HQ Hsm Hvm Hvb Nc).
 Qed.
 
 Theorem apex_margin1_sign :
   F s -> F v -> F d -> F ed -> F ea -> F a00 -> F t0 -> F t1 -> 0 <= ed -> 0 <= ea ->
   Rabs (d - det) <= ed -> Rabs (a00 - adj00) <= ea ->
-  bpow radix2 (-64) <= Rabs s -> bpow radix2 (-64) <= Rabs v ->
+  bpow radix2 (-64) <= Rabs s -> bpow radix2 (-64) <= Rabs v -> Rabs v <= bpow radix2 64 ->
   no_underflow1 ->
   (margin1 > bound1 -> exact_margin1 > 0) /\ (- margin1 > bound1 -> exact_margin1 < 0).
 Proof.
@@ -1211,20 +1275,18 @@ Lemma q3_sound (w0 w1 w2 W0 W1 W2 e0 e1 e2 : R) :
   F w0 -> F w1 -> F w2 -> F e0 -> F e1 -> F e2 -> 0 <= e0 -> 0 <= e1 -> 0 <= e2 ->
   Rabs (w0 - W0) <= U ^ 5 * e0 -> Rabs (w1 - W1) <= U ^ 5 * e1 -> Rabs (w2 - W2) <= U ^ 5 * e2 ->
   rel (w0 * w0) -> rel (w1 * w1) -> rel (w2 * w2) ->
-  rel (e0 * h w0 e0) -> rel (e1 * h w1 e1) -> rel (e2 * h w2 e2) ->
-  rel (kGamma3 * q3 w0 w1 w2) ->
-  Rabs (q3 w0 w1 w2 - (W0 * W0 + W1 * W1 + W2 * W2)) <= U ^ 15 * eq3 w0 w1 w2 e0 e1 e2 /\
+  Rabs (q3 w0 w1 w2 - (W0 * W0 + W1 * W1 + W2 * W2)) <= U ^ 15 * eq3 w0 w1 w2 e0 e1 e2 + 4 * kUnderflow /\
   0 <= q3 w0 w1 w2 /\ 0 <= eq3 w0 w1 w2 e0 e1 e2.
 Proof.
-  intros Fw0 Fw1 Fw2 Fe0 Fe1 Fe2 He0 He1 He2 H0 H1 H2 S0 S1 S2 T0 T1 T2 G.
+  intros Fw0 Fw1 Fw2 Fe0 Fe1 Fe2 He0 He1 He2 H0 H1 H2 S0 S1 S2.
   assert (Hu := u_pos).
   assert (K1 : 1 <= U ^ 5) by apply Upow_ge_1.
   assert (D0 := sq_diff_K w0 W0 e0 (U ^ 5) K1 He0 H0).
   assert (D1 := sq_diff_K w1 W1 e1 (U ^ 5) K1 He1 H1).
   assert (D2 := sq_diff_K w2 W2 e2 (U ^ 5) K1 He2 H2).
-  destruct (spread_term w0 e0 Fw0 Fe0 He0 T0) as [X0 X00].
-  destruct (spread_term w1 e1 Fw1 Fe1 He1 T1) as [X1 X10].
-  destruct (spread_term w2 e2 Fw2 Fe2 He2 T2) as [X2 X20].
+  destruct (spread_term w0 e0 Fw0 Fe0 He0) as [X0 X00].
+  destruct (spread_term w1 e1 Fw1 Fe1 He1) as [X1 X10].
+  destruct (spread_term w2 e2 Fw2 Fe2 He2) as [X2 X20].
   unfold eq3, spread3, q3 in *; rewrite !rnd_0_plus in *.
   set (x0 := rnd (e0 * h w0 e0)) in *. set (x1 := rnd (e1 * h w1 e1)) in *.
   set (x2 := rnd (e2 * h w2 e2)) in *.
@@ -1261,7 +1323,7 @@ Proof.
     assert (T4 := triang3 (w0 * w0 - W0 * W0) (w1 * w1 - W1 * W1) (w2 * w2 - W2 * W2)).
     lra. }
   unfold kGamma3 in *.
-  assert (Eg : 4 * u * q <= U * rnd (4 * u * q)) by (apply rel_up; [pos | exact G]).
+  assert (Eg : 4 * u * q <= U * rnd (4 * u * q) + kUnderflow / 2) by (apply rnd_lower; pos).
   set (gq := rnd (4 * u * q)) in *.
   assert (Hgq0 : 0 <= gq) by (unfold gq; apply rnd_nonneg; pos).
   assert (Ee : gq + sp <= U * rnd (gq + sp)) by (apply rnd_sum_lower; [apply rnd_F | apply rnd_F | lra]).
@@ -1269,15 +1331,20 @@ Proof.
   assert (Hqe0 : 0 <= qe) by (unfold qe; apply rnd_nonneg; lra).
   split; [ | split; [exact Hq0 | exact Hqe0]].
   assert (K10 : 0 <= U ^ 5 * U ^ 5) by (apply Rmult_le_pos; apply pow_le; lra).
-  assert (B0 : U ^ 5 * U ^ 5 * (e0 * (2 * Rabs w0 + e0)) <= U ^ 5 * U ^ 5 * (U * U * x0))
+  assert (B0 : U ^ 5 * U ^ 5 * (e0 * (2 * Rabs w0 + e0)) <= U ^ 5 * U ^ 5 * (U * U * x0 + U * (kUnderflow / 2)))
     by (apply mul_le; assumption).
-  assert (B1 : U ^ 5 * U ^ 5 * (e1 * (2 * Rabs w1 + e1)) <= U ^ 5 * U ^ 5 * (U * U * x1))
+  assert (B1 : U ^ 5 * U ^ 5 * (e1 * (2 * Rabs w1 + e1)) <= U ^ 5 * U ^ 5 * (U * U * x1 + U * (kUnderflow / 2)))
     by (apply mul_le; assumption).
-  assert (B2 : U ^ 5 * U ^ 5 * (e2 * (2 * Rabs w2 + e2)) <= U ^ 5 * U ^ 5 * (U * U * x2))
+  assert (B2 : U ^ 5 * U ^ 5 * (e2 * (2 * Rabs w2 + e2)) <= U ^ 5 * U ^ 5 * (U * U * x2 + U * (kUnderflow / 2)))
     by (apply mul_le; assumption).
   assert (B3 : U ^ 12 * (x0 + x1 + x2) <= U ^ 12 * (U * U * sp)) by (apply mul_le; [apply pow_le; lra | exact Esp]).
   assert (B4 : U ^ 14 * (gq + sp) <= U ^ 14 * (U * qe)) by (apply mul_le; [apply pow_le; lra | exact Ee]).
-  assert (B5 : U ^ 13 * (4 * u * q) <= U ^ 13 * (U * gq)) by (apply mul_le; [apply pow_le; lra | exact Eg]).
+  assert (B5 : U ^ 13 * (4 * u * q) <= U ^ 13 * (U * gq + kUnderflow / 2)) by (apply mul_le; [apply pow_le; lra | exact Eg]).
+  assert (Heta0 : 0 <= kUnderflow) by (generalize eta_pos; lra).
+  assert (Heta11 : U ^ 11 * kUnderflow <= 2 * kUnderflow)
+    by (apply Rmult_le_compat_r; [exact Heta0 | apply Upow_le_2; lia]).
+  assert (Heta13 : U ^ 13 * kUnderflow <= 2 * kUnderflow)
+    by (apply Rmult_le_compat_r; [exact Heta0 | apply Upow_le_2; lia]).
   assert (B6 : u * t <= u * (U * q)) by (apply mul_le; [lra | exact Htq]).
   assert (B6' : u * (s0 + s1 + s2) <= u * (U * U * q)) by (apply mul_le; [lra | exact Hq]).
   assert (Huq : 0 <= u * q) by pos.
@@ -1332,9 +1399,7 @@ Definition no_underflow3 : Prop :=
   normal0 (cg3 * size3 a10 a11 a12 d3_r0 d3_r1 d3_r2) /\
   normal0 (cg3 * size3 a20 a21 a22 d3_r0 d3_r1 d3_r2) /\
   normal0 (d3_w0 * d3_w0) /\ normal0 (d3_w1 * d3_w1) /\ normal0 (d3_w2 * d3_w2) /\
-  normal0 (d3_e0 * h d3_w0 d3_e0) /\ normal0 (d3_e1 * h d3_w1 d3_e1) /\
-  normal0 (d3_e2 * h d3_w2 d3_e2) /\
-  normal0 (kGamma3 * d3_q) /\ no_underflow_cone s d ed v d3_q d3_qe.
+  no_underflow_cone s d ed v d3_q d3_qe.
 
 Definition exact_w30 : R := adj00 * (t1 - t0) + adj01 * (t2 - t0) + adj02 * (t3 - t0).
 Definition exact_w31 : R := adj10 * (t1 - t0) + adj11 * (t2 - t0) + adj12 * (t3 - t0).
@@ -1359,14 +1424,13 @@ Theorem apex_margin3_sound :
   Rabs (a00 - adj00) <= ea -> Rabs (a01 - adj01) <= ea -> Rabs (a02 - adj02) <= ea ->
   Rabs (a10 - adj10) <= ea -> Rabs (a11 - adj11) <= ea -> Rabs (a12 - adj12) <= ea ->
   Rabs (a20 - adj20) <= ea -> Rabs (a21 - adj21) <= ea -> Rabs (a22 - adj22) <= ea ->
-  bpow radix2 (-64) <= Rabs s -> bpow radix2 (-64) <= Rabs v ->
+  bpow radix2 (-64) <= Rabs s -> bpow radix2 (-64) <= Rabs v -> Rabs v <= bpow radix2 64 ->
   no_underflow3 ->
   Rabs (margin3 - exact_margin3) <= bound3.
 Proof.
   intros Fs Fv Fd Fed Fea F00 F01 F02 F10 F11 F12 F20 F21 F22 Ft0 Ft1 Ft2 Ft3 Hed Hea Hdet
-    H00 H01 H02 H10 H11 H12 H20 H21 H22 Hsm Hvm
-    [N00 [N01 [N02 [N10 [N11 [N12 [N20 [N21 [N22 [Nr [Nc0 [Nc1 [Nc2 [Nw0 [Nw1 [Nw2
-      [Ns0 [Ns1 [Ns2 [Ng Nc]]]]]]]]]]]]]]]]]]]].
+    H00 H01 H02 H10 H11 H12 H20 H21 H22 Hsm Hvm Hvb
+    [N00 [N01 [N02 [N10 [N11 [N12 [N20 [N21 [N22 [Nr [Nc0 [Nc1 [Nc2 [Nw0 [Nw1 [Nw2 Nc]]]]]]]]]]]]]]]].
   assert (Hu := u_pos).
   assert (Fr0 : F d3_r0) by apply rnd_F. assert (Fr1 : F d3_r1) by apply rnd_F.
   assert (Fr2 : F d3_r2) by apply rnd_F.
@@ -1400,13 +1464,12 @@ Proof.
   assert (He2 : 0 <= d3_e2) by (apply e3_nonneg; exact Hre0).
   destruct (q3_sound d3_w0 d3_w1 d3_w2 exact_w30 exact_w31 exact_w32 d3_e0 d3_e1 d3_e2
               (rnd_F _) (rnd_F _) (rnd_F _) (rnd_F _) (rnd_F _) (rnd_F _) He0 He1 He2 W0 W1 W2
-              (rel_normal0 _ Nw0) (rel_normal0 _ Nw1) (rel_normal0 _ Nw2)
-              (rel_normal0 _ Ns0) (rel_normal0 _ Ns1) (rel_normal0 _ Ns2) (rel_normal0 _ Ng))
+              (rel_normal0 _ Nw0) (rel_normal0 _ Nw1) (rel_normal0 _ Nw2))
     as [HQ [Hq Hqe]].
   fold d3_q d3_qe in HQ, Hq, Hqe.
   exact (cone_sound s d ed v d3_q d3_qe det
            (exact_w30 * exact_w30 + exact_w31 * exact_w31 + exact_w32 * exact_w32)
-           Fs Fd Fed Fv (rnd_F _) (rnd_F _) Hed Hq Hqe Hdet HQ Hsm Hvm Nc).
+           Fs Fd Fed Fv (rnd_F _) (rnd_F _) Hed Hq Hqe Hdet HQ Hsm Hvm Hvb Nc).
 Qed.
 
 Theorem apex_margin3_sign :
@@ -1417,7 +1480,7 @@ Theorem apex_margin3_sign :
   Rabs (a00 - adj00) <= ea -> Rabs (a01 - adj01) <= ea -> Rabs (a02 - adj02) <= ea ->
   Rabs (a10 - adj10) <= ea -> Rabs (a11 - adj11) <= ea -> Rabs (a12 - adj12) <= ea ->
   Rabs (a20 - adj20) <= ea -> Rabs (a21 - adj21) <= ea -> Rabs (a22 - adj22) <= ea ->
-  bpow radix2 (-64) <= Rabs s -> bpow radix2 (-64) <= Rabs v ->
+  bpow radix2 (-64) <= Rabs s -> bpow radix2 (-64) <= Rabs v -> Rabs v <= bpow radix2 64 ->
   no_underflow3 ->
   (margin3 > bound3 -> exact_margin3 > 0) /\ (- margin3 > bound3 -> exact_margin3 < 0).
 Proof.
