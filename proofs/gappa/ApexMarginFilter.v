@@ -50,7 +50,8 @@
                                               (inflate_covers), the last product's rounding.
    The slack is large: the chain is 22 factors of (1 + u) deep where 1 + 2^-40 allows
    about 2^13. The factors (1 + u) of adj_error_ and gradient_side are used only as
-   fl(1 + u) >= 1: in binary64 1 + 2^-53 is a tie and rounds to 1, so the C++ computes
+   fl(1 + u) >= 1: in binary64 1 + 2^-53 is a tie and rounds to 1
+   (one_plus_u_rounds_to_one), so the C++ computes
    adj_error_ = ea and gradient_side = fl(eq + fl(u q)) (harmless, but not what the header
    writes).
 
@@ -59,6 +60,7 @@
 
 From Coq Require Import Reals Lra Psatz.
 From Flocq Require Import Core Mult_error.
+From Gappa Require Import Gappa_tactic.
 From TentsGappa Require Import Binary64.
 Open Scope R_scope.
 
@@ -158,6 +160,14 @@ Qed.
 
 Lemma rnd_mul_ge' (a k : R) : F a -> 0 <= a -> 1 <= k -> a <= rnd (k * a).
 Proof. intros Fa Ha Hk; rewrite Rmult_comm; apply rnd_mul_ge; assumption. Qed.
+
+(* In binary64 1 + 2^-53 is a tie between 1 and 1 + 2^-52 and rounds to 1 (even): the C++'s
+   (1 + u) factors (adj_error_, gradient_side) are 1. The proof only uses fl(1 + u) >= 1. *)
+Theorem one_plus_u_rounds_to_one : rnd (1 + kUnitRoundoff) = 1.
+Proof.
+  assert (H : 1 <= rnd (1 + bpow radix2 (-53)) <= 1) by gappa.
+  unfold kUnitRoundoff; lra.
+Qed.
 
 Lemma sq_nonneg (x : R) : 0 <= x * x.
 Proof. apply Rle_0_sqr. Qed.
