@@ -36,18 +36,20 @@
    The proof is a running error analysis on the computed values (Higham, 3.1), with every
    rounding of an exact x either |fl(x) - x| <= u |fl(x)| (rel: sums of doubles always,
    rnd_sum_error; products under the hypothesis) or, for the bound's own terms, x <= (1 + u)
-   fl(x) (a non-negative term computed with k roundings is at least its exact value over
-   (1 + u)^k). The constants reached, with U = 1 + u:
+   fl(x) (+ 2^-1075 where a product may underflow): a non-negative term computed with k
+   roundings is at least its exact value over (1 + u)^k. The constants reached, with U = 1 + u:
      |L - s^2 det^2| <= U^5 beta0c           (beta0_covers; beta0c is beta0 before the
                                               + kBoundFloor: 3.0 u L + U S2 ed (2|d| + ed)
                                               against kDetFactor u = 4u and (1 + 2u));
      |w_i - (adj rho)_i| <= U^5 e_i          (row2: about 3 u size + U ea sum |r| against
                                               (g + u)(1 + g) size = 4u size; row1, row3
                                               alike: 2 u and 4 u against 3 u and 5 u);
-     |q - |adj rho|^2| <= U^15 eq            (q2_sound: (2 + u) u q against g q = 3u q;
+     |q - |adj rho|^2| <= U^15 eq + 4 eta    (q2_sound, eta = 2^-1074: (2 + u) u q against g q = 3u q;
                                               q1_sound, q3_sound alike);
-     |m - M*| <= U^21 fl-sum of the bound    (cone_sound), and U^22 <= kBetaInflate
-                                              (inflate_covers), the last product's rounding.
+     |m - M*| <= U^21 fl-sum of the bound    (cone_sound; the underflow terms, below
+                                              2^-940, are paid by kBoundFloor), and
+                                              U^22 <= kBetaInflate (inflate_covers), the
+                                              last product's rounding.
    The slack is large: the chain is 22 factors of (1 + u) deep where 1 + 2^-40 allows
    about 2^13. The factors (1 + u) of adj_error_ and gradient_side are used only as
    fl(1 + u) >= 1: in binary64 1 + 2^-53 is a tie and rounds to 1
@@ -70,9 +72,9 @@ Definition kDetFactor : R := 4.
 Definition kGamma1 : R := 2 * kUnitRoundoff.
 Definition kGamma2 : R := 3 * kUnitRoundoff.
 Definition kGamma3 : R := 4 * kUnitRoundoff.
-(* kBoundFloor: the proof uses only that it is a double of at least 3 2^-1075 (it absorbs the
-   underflows of the bound's last three products, cone_sound); that it covers every other
-   underflow is the header's argument, replaced here by the hypotheses no_underflow*. *)
+(* kBoundFloor: the proof uses its value only as a double of at least 2^-941 (it absorbs the
+   underflows of the bound's own products, floor_covers and cone_sound); that it also covers
+   the underflows hypothesised away (no_underflow*) is the header's argument, not proved. *)
 Definition kBoundFloor : R := bpow radix2 (-600).
 
 Local Notation u := kUnitRoundoff.
