@@ -74,7 +74,7 @@ Definition kGamma2 : R := 3 * kUnitRoundoff.
 Definition kGamma3 : R := 4 * kUnitRoundoff.
 (* kBoundFloor: the proof uses its value only as a double of at least 2^-941 (it absorbs the
    underflows of the bound's own products, floor_covers and cone_sound); that it also covers
-   the underflows hypothesised away (no_underflow*) is the header's argument, not proved. *)
+   the underflows hypothesised away (no_underflow1..3) is the header's argument, not proved. *)
 Definition kBoundFloor : R := bpow radix2 (-600).
 
 Local Notation u := kUnitRoundoff.
