@@ -18,20 +18,21 @@
      the exact signs;
    under the named hypotheses no_underflow1, no_underflow2, no_underflow3 (each with
    no_underflow_cone): the exact value of each of these rounded products is 0 or at least
-   2^-1022 in magnitude: adj_[i][j] * r[j], adj_error_ * rise_sum, ((g + u)(1 + g)) * size,
-   w * w, c.v2 * q (big_r), and prepare()'s d * d, s2 * d2, (kDetFactor u) * c.l,
-   (s2 (1 + 2u)) * ed, and its product by (2 |d| + ed).
-   The other products are covered without a hypothesis:
+   2^-1022 in magnitude: adj_[i][j] * r[j], w * w, adj_error_ * rise_sum,
+   ((g + u)(1 + g)) * size, and prepare()'s (s2 (1 + 2u)) * ed.
+   Every other product is covered without a hypothesis:
    - s * s and v * v cannot underflow, from prepare()'s check 2^-64 <= |s|, |v| (normal_sq);
-   - g * q, e * (2 |w| + e) (spread_term), u * q, u * big_r, c.v2 * gradient_side and
-     u * |m| may underflow; each loses at most 2^-1075, carried to m by factors below
-     2^130 (c.v2 <= 2^128 from |v| <= 2^64), and kBoundFloor, added inside beta0, absorbs
-     the sum (floor_covers, cone_sound);
+   - d * d, s2 * d2, c.v2 * q (big_r), (kDetFactor u) * c.l, beta0's last product, g * q,
+     e * (2 |w| + e) (spread_term), u * q, u * big_r, c.v2 * gradient_side and u * |m| may
+     underflow: each loses at most 2^-1075, carried to m by factors below 2^130
+     (s2, c.v2 <= 2^128 from |s|, |v| <= 2^64), and kBoundFloor, added inside beta0,
+     absorbs the sum (beta0_covers, floor_covers, cone_sound);
    - the final product by kBetaInflate cannot underflow: its factor is at least beta0 >=
      kBoundFloor.
-   Premises taken from the C++ checks: 2^-64 <= |s|, 2^-64 <= |v| <= 2^64. Not used: the
-   bound 2^64 on |s|, the rises' bound kLargestRise = 2^64, and any positivity; they serve
-   the header's argument for the remaining underflows, which is not proved here.
+   Premises taken from prepare()'s checks: 2^-64 <= |s|, |v| <= 2^64. Not used: the rises'
+   bound kLargestRise = 2^64, and any positivity; with the face's bounds on the space
+   differences they serve the header's argument for the five remaining kinds of
+   underflow (whose losses are multiplied by |w|, e or 2 |d| + ed), not proved here.
 
    The proof is a running error analysis on the computed values (Higham, 3.1), with every
    rounding of an exact x either |fl(x) - x| <= u |fl(x)| (rel: sums of doubles always,
@@ -73,8 +74,9 @@ Definition kGamma1 : R := 2 * kUnitRoundoff.
 Definition kGamma2 : R := 3 * kUnitRoundoff.
 Definition kGamma3 : R := 4 * kUnitRoundoff.
 (* kBoundFloor: the proof uses its value only as a double of at least 2^-941 (it absorbs the
-   underflows of the bound's own products, floor_covers and cone_sound); that it also covers
-   the underflows hypothesised away (no_underflow1..3) is the header's argument, not proved. *)
+   underflows of the products listed in the header, floor_covers and cone_sound); that it
+   also covers those hypothesised away (no_underflow1..3) is the header's argument, not
+   proved. *)
 Definition kBoundFloor : R := bpow radix2 (-600).
 
 Local Notation u := kUnitRoundoff.
@@ -267,10 +269,7 @@ Definition bsum (s d ed v q qe : R) : R :=
 Definition bound (s d ed v q qe : R) : R := rnd (bsum s d ed v q qe * kBetaInflate).
 
 (* The named hypothesis: no product of the cone's part underflows. *)
-Definition no_underflow_cone (s d ed v q qe : R) : Prop :=
-  normal0 (d * d) /\ normal0 (sq s * rnd (d * d)) /\
-  normal0 (rnd (kDetFactor * u) * lval s d) /\ normal0 (z1 s * ed) /\
-  normal0 (z2 s ed * z3 d ed) /\ normal0 (sq v * q).
+Definition no_underflow_cone (s d ed v q qe : R) : Prop := normal0 (z1 s * ed).
 
 (* s * s and v * v do not underflow: prepare() checks 2^-64 <= |s|, |v| (moderate). *)
 Lemma normal_sq (x : R) : bpow radix2 (-64) <= Rabs x -> normal0 (x * x).
@@ -293,24 +292,35 @@ Proof.
 Qed.
 
 (* prepare(): beta0 covers |L - s^2 det^2|. *)
+Lemma triang3 (x y z : R) : Rabs (x + y + z) <= Rabs x + Rabs y + Rabs z.
+Proof.
+  eapply Rle_trans; [apply Rabs_triang | ].
+  assert (T := Rabs_triang x y); lra.
+Qed.
+
+Lemma triang4 (x y z t : R) : Rabs (x + y + z + t) <= Rabs x + Rabs y + Rabs z + Rabs t.
+Proof.
+  eapply Rle_trans; [apply Rabs_triang | ].
+  assert (T := triang3 x y z); lra.
+Qed.
+
 Lemma beta0_covers (s d ed det : R) :
   F s -> F d -> F ed -> 0 <= ed -> Rabs (d - det) <= ed ->
-  normal0 (s * s) -> normal0 (d * d) -> normal0 (sq s * rnd (d * d)) ->
-  normal0 (rnd (kDetFactor * u) * lval s d) -> normal0 (z1 s * ed) ->
-  normal0 (z2 s ed * z3 d ed) ->
-  Rabs (s * s * (det * det) - lval s d) <= U ^ 5 * beta0c s d ed.
+  normal0 (s * s) -> sq s <= bpow radix2 128 -> normal0 (z1 s * ed) ->
+  Rabs (s * s * (det * det) - lval s d) <= U ^ 5 * beta0c s d ed + bpow radix2 130 * kUnderflow.
 Proof.
-  intros Fs Fd Fed Hed Hdet N1 N2 N3 N4 N5 N6.
+  intros Fs Fd Fed Hed Hdet N1 HS2 N5.
   assert (Hu := u_pos).
+  assert (Heta := eta_pos).
   set (S2 := sq s) in *. set (d2 := rnd (d * d)) in *. unfold lval in *.
   set (L := rnd (S2 * d2)) in *.
-  assert (HS0 : 0 <= S2) by (unfold S2, sq; apply rnd_nonneg; nra).
-  assert (Hd0 : 0 <= d2) by (apply rnd_nonneg; nra).
-  assert (HL0 : 0 <= L) by (apply rnd_nonneg; nra).
+  assert (HS0 : 0 <= S2) by (unfold S2, sq; apply rnd_nonneg; apply sq_nonneg).
+  assert (Hd0 : 0 <= d2) by (apply rnd_nonneg; apply sq_nonneg).
+  assert (HL0 : 0 <= L) by (apply rnd_nonneg; pos).
   assert (FS2 : F S2) by apply rnd_F.
   assert (ES := rel_normal0 _ N1); unfold rel in ES; change (rnd (s * s)) with S2 in ES.
-  assert (Ed := rel_normal0 _ N2); unfold rel in Ed; change (rnd (d * d)) with d2 in Ed.
-  assert (EL := rel_normal0 _ N3); unfold rel in EL; change (rnd (S2 * d2)) with L in EL.
+  assert (Ed := rnd_error (d * d)); change (rnd (d * d)) with d2 in Ed.
+  assert (EL := rnd_error (S2 * d2)); change (rnd (S2 * d2)) with L in EL.
   rewrite (Rabs_pos_eq S2) in ES by exact HS0.
   rewrite (Rabs_pos_eq d2) in Ed by exact Hd0.
   rewrite (Rabs_pos_eq L) in EL by exact HL0.
@@ -318,49 +328,50 @@ Proof.
   assert (Hdd : Rabs (det * det - d * d) <= ed * (2 * Rabs d + ed)).
   { rewrite Rabs_minus_sym; apply sq_diff; exact Hdet. }
   assert (Hss : s * s <= U * S2) by (apply Rabs_le_inv in ES; lra).
-  assert (Hd2 : d * d <= U * d2) by (apply Rabs_le_inv in Ed; lra).
-  assert (HSd : S2 * d2 <= U * L) by (apply Rabs_le_inv in EL; lra).
-  assert (Hs0 : 0 <= s * s) by nra.
-  assert (Hdd0 : 0 <= d * d) by nra.
+  assert (Hd2 : d * d <= U * d2 + kUnderflow / 2) by (apply Rabs_le_inv in Ed; lra).
+  assert (HSd : S2 * d2 <= U * L + kUnderflow / 2) by (apply Rabs_le_inv in EL; lra).
+  assert (Hs0 : 0 <= s * s) by apply sq_nonneg.
+  assert (Hdd0 : 0 <= d * d) by apply sq_nonneg.
   assert (T1 : Rabs (s * s * (det * det - d * d)) <= U * S2 * (ed * (2 * Rabs d + ed))).
   { rewrite Rabs_mult, (Rabs_pos_eq (s * s)) by exact Hs0.
     apply Rmult_le_compat; [exact Hs0 | apply Rabs_pos | exact Hss | exact Hdd]. }
-  assert (T2 : Rabs ((s * s - S2) * (d * d)) <= u * U * U * L).
+  assert (T2 : Rabs ((s * s - S2) * (d * d))
+               <= u * U * U * L + u * U * (kUnderflow / 2) + u * S2 * (kUnderflow / 2)).
   { rewrite Rabs_mult, (Rabs_pos_eq (d * d)) by exact Hdd0.
     rewrite Rabs_minus_sym.
-    assert (A : Rabs (S2 - s * s) * (d * d) <= u * S2 * (U * d2))
+    assert (A : Rabs (S2 - s * s) * (d * d) <= u * S2 * (U * d2 + kUnderflow / 2))
       by (apply Rmult_le_compat; [apply Rabs_pos | exact Hdd0 | exact ES | exact Hd2]).
-    assert (B : u * U * (S2 * d2) <= u * U * (U * L)) by (apply mul_le; [nra | exact HSd]).
-    nra. }
-  assert (T3 : Rabs (S2 * (d * d - d2)) <= u * U * L).
+    assert (B : u * U * (S2 * d2) <= u * U * (U * L + kUnderflow / 2)) by (apply mul_le; [pos | exact HSd]).
+    lra. }
+  assert (T3 : Rabs (S2 * (d * d - d2)) <= u * U * L + u * (kUnderflow / 2) + S2 * (kUnderflow / 2)).
   { rewrite Rabs_mult, (Rabs_pos_eq S2) by exact HS0. rewrite Rabs_minus_sym.
-    assert (A : S2 * Rabs (d2 - d * d) <= S2 * (u * d2)) by (apply mul_le; [exact HS0 | exact Ed]).
-    assert (B : u * (S2 * d2) <= u * (U * L)) by (apply mul_le; [exact Hu | exact HSd]).
-    nra. }
-  assert (T4 : Rabs (S2 * d2 - L) <= u * L) by (rewrite Rabs_minus_sym; exact EL).
+    assert (A : S2 * Rabs (d2 - d * d) <= S2 * (u * d2 + kUnderflow / 2)) by (apply mul_le; [exact HS0 | exact Ed]).
+    assert (B : u * (S2 * d2) <= u * (U * L + kUnderflow / 2)) by (apply mul_le; [exact Hu | exact HSd]).
+    lra. }
+  assert (T4 : Rabs (S2 * d2 - L) <= u * L + kUnderflow / 2) by (rewrite Rabs_minus_sym; exact EL).
+  set (Eb := u * U * (kUnderflow / 2) + u * S2 * (kUnderflow / 2) + u * (kUnderflow / 2)
+             + S2 * (kUnderflow / 2) + kUnderflow / 2).
   assert (Herr : Rabs (s * s * (det * det) - L)
-                 <= U * S2 * (ed * (2 * Rabs d + ed)) + (u * U * U + u * U + u) * L).
+                 <= U * S2 * (ed * (2 * Rabs d + ed)) + (u * U * U + u * U + u) * L + Eb).
   { replace (s * s * (det * det) - L)
       with (s * s * (det * det - d * d) + (s * s - S2) * (d * d) + S2 * (d * d - d2) + (S2 * d2 - L))
       by ring.
-    eapply Rle_trans; [apply Rabs_triang | ].
-    eapply Rle_trans; [apply Rplus_le_compat_r; apply Rabs_triang | ].
-    eapply Rle_trans; [apply Rplus_le_compat_r; apply Rplus_le_compat_r; apply Rabs_triang | ].
-    lra. }
+    eapply Rle_trans; [apply triang4 | ].
+    unfold Eb; lra. }
   (* the computed beta0 *)
-  unfold beta0c; change (lval s d) with L in N4 |- *.
+  unfold beta0c; change (lval s d) with L.
   assert (E4 : rnd (kDetFactor * u) = 4 * u) by (unfold kDetFactor; apply rnd_exact; exact F_4u).
-  rewrite E4 in N4 |- *.
+  rewrite E4.
   set (X := rnd (4 * u * L)).
-  assert (HX : 4 * u * L <= U * X) by (apply rel_up; [nra | apply rel_normal0; exact N4]).
-  unfold z2, z1, z3 in *; fold S2 in N5, N6 |- *.
+  assert (HX : 4 * u * L <= U * X + kUnderflow / 2) by (apply rnd_lower; pos).
+  unfold z2, z1, z3 in *; fold S2 in N5 |- *.
   assert (Hk : 1 <= rnd (1 + rnd (2 * u))).
   { apply rnd_ge_1. assert (0 <= rnd (2 * u)) by (apply rnd_nonneg; lra). lra. }
   set (Z1 := rnd (S2 * rnd (1 + rnd (2 * u)))) in *.
   assert (HZ1 : S2 <= Z1) by (apply rnd_mul_ge; assumption).
   set (Z2 := rnd (Z1 * ed)) in *.
-  assert (HZ2 : Z1 * ed <= U * Z2) by (apply rel_up; [nra | apply rel_normal0; exact N5]).
-  rewrite (F_two_abs d Fd) in N6 |- *.
+  assert (HZ2 : Z1 * ed <= U * Z2) by (apply rel_up; [pos | apply rel_normal0; exact N5]).
+  rewrite (F_two_abs d Fd).
   set (Z3 := rnd (2 * Rabs d + ed)) in *.
   assert (Hda := Rabs_pos d).
   assert (HZ3 : 2 * Rabs d + ed <= U * Z3).
@@ -368,39 +379,67 @@ Proof.
     replace (2 * Rabs d) with (Rabs d * bpow radix2 1) by (rewrite bpow1; ring).
     apply mult_bpow_pos_exact_FLT; [apply generic_format_abs; exact Fd | lia]. }
   set (Y := rnd (Z2 * Z3)) in *.
-  assert (HZ20 : 0 <= Z2) by (apply rnd_nonneg; nra).
+  assert (HZ20 : 0 <= Z2) by (apply rnd_nonneg; pos).
   assert (HZ30 : 0 <= Z3) by (apply rnd_nonneg; lra).
-  assert (HY : Z2 * Z3 <= U * Y) by (apply rel_up; [nra | apply rel_normal0; exact N6]).
-  assert (HX0 : 0 <= X) by (apply rnd_nonneg; nra).
-  assert (HY0 : 0 <= Y) by (apply rnd_nonneg; nra).
+  assert (HY : Z2 * Z3 <= U * Y + kUnderflow / 2) by (apply rnd_lower; pos).
+  assert (HX0 : 0 <= X) by (apply rnd_nonneg; pos).
+  assert (HY0 : 0 <= Y) by (apply rnd_nonneg; pos).
   set (B1 := rnd (X + Y)).
   assert (HB1 : X + Y <= U * B1) by (apply rnd_sum_lower; [apply rnd_F | apply rnd_F | lra]).
   (* chain *)
-  assert (C1 : S2 * (ed * (2 * Rabs d + ed)) <= U * U * U * Y).
+  assert (C1 : S2 * (ed * (2 * Rabs d + ed)) <= U * U * U * Y + U * U * (kUnderflow / 2)).
   { assert (A : S2 * (ed * (2 * Rabs d + ed)) <= Z1 * ed * (2 * Rabs d + ed)).
     { replace (S2 * (ed * (2 * Rabs d + ed))) with (S2 * ed * (2 * Rabs d + ed)) by ring.
       apply Rmult_le_compat_r; [lra | ]. apply Rmult_le_compat_r; lra. }
     assert (B : Z1 * ed * (2 * Rabs d + ed) <= U * Z2 * (U * Z3))
-      by (apply Rmult_le_compat; [nra | lra | exact HZ2 | exact HZ3]).
-    assert (C : U * U * (Z2 * Z3) <= U * U * (U * Y)) by (apply mul_le; [nra | exact HY]).
-    nra. }
+      by (apply Rmult_le_compat; [pos | lra | exact HZ2 | exact HZ3]).
+    assert (C : U * U * (Z2 * Z3) <= U * U * (U * Y + kUnderflow / 2)) by (apply mul_le; [pos | exact HY]).
+    lra. }
   assert (C2 : (u * U * U + u * U + u) * L <= 4 * u * U * U * U * L).
-  { assert (0 <= u * L) by nra. assert (0 <= u * u * L) by nra. assert (0 <= u * u * u * L) by nra.
-    nra. }
-  assert (C3 : 4 * u * U * U * U * L <= U * U * U * U * X).
-  { assert (A : U * U * U * (4 * u * L) <= U * U * U * (U * X)) by (apply mul_le; [nra | exact HX]).
-    nra. }
-  assert (C4 : U * U * U * U * (X + Y) <= U * U * U * U * (U * B1)) by (apply mul_le; [nra | exact HB1]).
-  assert (C6 : U * (S2 * (ed * (2 * Rabs d + ed))) <= U * (U * U * U * Y)) by (apply mul_le; [lra | exact C1]).
-  simpl pow.
+  { assert (0 <= u * L) by pos. assert (0 <= u * u * L) by pos. assert (0 <= u * u * u * L) by pos.
+    assert (0 <= u * u * u * u * L) by pos.
+    lra. }
+  assert (C3 : 4 * u * U * U * U * L <= U * U * U * U * X + U * U * U * (kUnderflow / 2)).
+  { assert (A : U * U * U * (4 * u * L) <= U * U * U * (U * X + kUnderflow / 2)) by (apply mul_le; [pos | exact HX]).
+    lra. }
+  assert (C4 : U * U * U * U * (X + Y) <= U * U * U * U * (U * B1)) by (apply mul_le; [pos | exact HB1]).
+  assert (C6 : U * (S2 * (ed * (2 * Rabs d + ed))) <= U * (U * U * U * Y + U * U * (kUnderflow / 2)))
+    by (apply mul_le; [lra | exact C1]).
+  (* the underflow terms *)
+  assert (Hu1 : u <= 1) by (unfold kUnitRoundoff; replace 1 with (bpow radix2 0) by reflexivity; apply bpow_le; lia).
+  assert (F1 : U ^ 3 * kUnderflow <= 2 * kUnderflow) by (apply Rmult_le_compat_r; [lra | apply Upow_le_2; lia]).
+  assert (F2 : S2 * kUnderflow <= bpow radix2 128 * kUnderflow) by (apply Rmult_le_compat_r; lra).
+  assert (F3 : u * (S2 * kUnderflow) <= 1 * (S2 * kUnderflow)) by (apply Rmult_le_compat_r; [pos | exact Hu1]).
+  assert (F4 : u * (U * kUnderflow) <= 1 * (2 * kUnderflow)).
+  { apply Rmult_le_compat; [lra | pos | exact Hu1 | ].
+    apply Rmult_le_compat_r; [lra | replace U with (U ^ 1) by ring; apply Upow_le_2; lia]. }
+  assert (F5 : u * kUnderflow <= 1 * kUnderflow) by (apply Rmult_le_compat_r; lra).
+  assert (F6 : bpow radix2 130 * kUnderflow = 4 * (bpow radix2 128 * kUnderflow)).
+  { replace (130)%Z with (2 + 128)%Z by reflexivity. rewrite bpow_plus.
+    replace (bpow radix2 2) with 4 by reflexivity. ring. }
+  assert (F7 : 2 * kUnderflow <= bpow radix2 128 * kUnderflow).
+  { apply Rmult_le_compat_r; [lra | ].
+    replace 2 with (bpow radix2 1) by reflexivity; apply bpow_le; lia. }
   eapply Rle_trans; [exact Herr | ].
+  unfold Eb. simpl pow in *.
   lra.
+Qed.
+
+Lemma sq_le_128 (x : R) : Rabs x <= bpow radix2 64 -> sq x <= bpow radix2 128.
+Proof.
+  intros H.
+  assert (A : x * x <= bpow radix2 64 * bpow radix2 64).
+  { replace (x * x) with (Rabs x * Rabs x) by (rewrite <- Rabs_mult; apply Rabs_pos_eq; apply sq_nonneg).
+    apply Rmult_le_compat; try apply Rabs_pos; exact H. }
+  rewrite <- bpow_plus in A; unfold sq.
+  rewrite <- (rnd_exact (bpow radix2 128)) by fmt_bpow. apply rnd_monotone; exact A.
 Qed.
 
 (* The underflow terms the floor absorbs (V2 <= 2^128 from |v| <= 2^64). *)
 Lemma floor_covers (A B V2 : R) :
   0 <= V2 -> V2 <= bpow radix2 128 -> 0 <= A -> A <= 2 -> 0 <= B -> B <= 2 ->
-  A * V2 * (4 * kUnderflow) + B * V2 * (kUnderflow / 2) <= kBoundFloor / 2.
+  A * V2 * (4 * kUnderflow) + B * V2 * (kUnderflow / 2) + (kUnderflow / 2 + bpow radix2 130 * kUnderflow)
+  <= kBoundFloor / 2.
 Proof.
   intros HV0 HV HA0 HA HB0 HB.
   assert (EP : bpow radix2 128 * kUnderflow = bpow radix2 (-946))
@@ -417,6 +456,12 @@ Proof.
   assert (T3 : A * V2 * kUnderflow <= 2 * bpow radix2 128 * kUnderflow) by (apply Rmult_le_compat_r; lra).
   assert (T4 : B * V2 * kUnderflow <= 2 * bpow radix2 128 * kUnderflow) by (apply Rmult_le_compat_r; lra).
   assert (0 <= bpow radix2 (-946)) by apply bpow_ge_0.
+  assert (F6 : bpow radix2 130 * kUnderflow = 4 * (bpow radix2 128 * kUnderflow)).
+  { replace (130)%Z with (2 + 128)%Z by reflexivity. rewrite bpow_plus.
+    replace (bpow radix2 2) with 4 by reflexivity. ring. }
+  assert (F7 : 2 * kUnderflow <= bpow radix2 128 * kUnderflow).
+  { apply Rmult_le_compat_r; [lra | ].
+    replace 2 with (bpow radix2 1) by reflexivity; apply bpow_le; lia. }
   replace (A * V2 * (4 * kUnderflow) + B * V2 * (kUnderflow / 2))
     with (4 * (A * V2 * kUnderflow) + (B * V2 * kUnderflow) / 2) by field.
   lra.
@@ -428,13 +473,14 @@ Lemma cone_sound (s d ed v q qe det Q : R) :
   F s -> F d -> F ed -> F v -> F q -> F qe -> 0 <= ed -> 0 <= q -> 0 <= qe ->
   Rabs (d - det) <= ed -> Rabs (q - Q) <= U ^ 15 * qe + 4 * kUnderflow ->
   bpow radix2 (-64) <= Rabs s -> bpow radix2 (-64) <= Rabs v -> Rabs v <= bpow radix2 64 ->
-  no_underflow_cone s d ed v q qe ->
+  Rabs s <= bpow radix2 64 -> no_underflow_cone s d ed v q qe ->
   Rabs (mval s d v q - (s * s * (det * det) - v * v * Q)) <= bound s d ed v q qe.
 Proof.
-  intros Fs Fd Fed Fv Fq Feq Hed Hq Heq Hdet HQ Hsm Hvm Hvb [N2 [N3 [N5 [N6 [N7 N9]]]]].
+  intros Fs Fd Fed Fv Fq Feq Hed Hq Heq Hdet HQ Hsm Hvm Hvb Hsb N6.
   assert (N1 := normal_sq s Hsm). assert (N4 := normal_sq v Hvm).
   assert (Hu := u_pos).
-  assert (HB0 := beta0_covers s d ed det Fs Fd Fed Hed Hdet N1 N2 N3 N5 N6 N7).
+  assert (HS2 : sq s <= bpow radix2 128) by (apply sq_le_128; exact Hsb).
+  assert (HB0 := beta0_covers s d ed det Fs Fd Fed Hed Hdet N1 HS2 N6).
   assert (H15 := Upow_ge_1 15).
   set (B1 := beta0c s d ed) in *.
   assert (HB10 : 0 <= B1).
@@ -469,10 +515,10 @@ Proof.
   rewrite (Rabs_pos_eq V2) in EV by exact HV0.
   assert (Hvv : v * v <= U * V2) by (apply Rabs_le_inv in EV; lra).
   assert (Hvv0 : 0 <= v * v) by apply sq_nonneg.
-  unfold bigR in *; fold V2 in N9 |- *.
+  unfold bigR in *; fold V2.
   set (bR := rnd (V2 * q)) in *.
   assert (HR0 : 0 <= bR) by (apply rnd_nonneg; pos).
-  assert (ER := rel_normal0 _ N9); unfold rel in ER; fold bR in ER.
+  assert (ER := rnd_error (V2 * q)); fold bR in ER.
   rewrite (Rabs_pos_eq bR) in ER by exact HR0.
   (* gradient_side *)
   unfold gside in *.
@@ -497,16 +543,19 @@ Proof.
   assert (R2 : Rabs ((v * v - V2) * q) <= u * V2 * q).
   { rewrite Rabs_mult, (Rabs_pos_eq q) by exact Hq. rewrite Rabs_minus_sym.
     apply Rmult_le_compat_r; [exact Hq | exact EV]. }
-  assert (R3 : Rabs (V2 * q - bR) <= u * bR) by (rewrite Rabs_minus_sym; exact ER).
-  set (E := U * V2 * (4 * kUnderflow) + K * V2 * (kUnderflow / 2)).
-  assert (HRv : Rabs (v * v * Q - bR) <= K * U * U * (V2 * gs) + u * bR + E).
+  assert (R3 : Rabs (V2 * q - bR) <= u * bR + kUnderflow / 2) by (rewrite Rabs_minus_sym; exact ER).
+  set (E := U * V2 * (4 * kUnderflow) + K * V2 * (kUnderflow / 2)
+            + (kUnderflow / 2 + bpow radix2 130 * kUnderflow)).
+  assert (HRv : Rabs (v * v * Q - bR)
+                <= K * U * U * (V2 * gs) + u * bR
+                   + (U * V2 * (4 * kUnderflow) + K * V2 * (kUnderflow / 2) + kUnderflow / 2)).
   { replace (v * v * Q - bR) with (v * v * (Q - q) + (v * v - V2) * q + (V2 * q - bR)) by ring.
     eapply Rle_trans; [apply Rabs_triang | ].
     eapply Rle_trans; [apply Rplus_le_compat_r; apply Rabs_triang | ].
     assert (Hvuq : 0 <= V2 * (u * q)) by (apply Rmult_le_pos; [exact HV0 | apply Rmult_le_pos; assumption]).
     assert (A : 1 * (V2 * (u * q)) <= K * (V2 * (u * q))) by (apply Rmult_le_compat_r; [exact Hvuq | exact H15]).
     assert (B : K * V2 * (U * qe + u * q) <= K * V2 * (U * U * gs + kUnderflow / 2)) by (apply mul_le; [pos | exact Hgs]).
-    unfold E; lra. }
+    lra. }
   (* m *)
   assert (FL : F L) by apply rnd_F.
   assert (FR : F bR) by apply rnd_F.
@@ -518,7 +567,7 @@ Proof.
       with ((m - (L - bR)) + (L - s * s * (det * det)) + (v * v * Q - bR)) by ring.
     eapply Rle_trans; [apply Rabs_triang | ].
     eapply Rle_trans; [apply Rplus_le_compat_r; apply Rabs_triang | ].
-    rewrite (Rabs_minus_sym L). lra. }
+    rewrite (Rabs_minus_sym L). unfold E; lra. }
   (* the bound, evaluated *)
   assert (Hm0 := Rabs_pos m).
   assert (P1 : u * bR <= U * rnd (u * bR) + kUnderflow / 2) by (apply rnd_lower; pos).
@@ -897,11 +946,12 @@ Theorem apex_margin2_sound :
   Rabs (d - det) <= ed ->
   Rabs (a00 - adj00) <= ea -> Rabs (a01 - adj01) <= ea ->
   Rabs (a10 - adj10) <= ea -> Rabs (a11 - adj11) <= ea ->
-  bpow radix2 (-64) <= Rabs s -> bpow radix2 (-64) <= Rabs v -> Rabs v <= bpow radix2 64 ->
+  bpow radix2 (-64) <= Rabs s -> Rabs s <= bpow radix2 64 ->
+  bpow radix2 (-64) <= Rabs v -> Rabs v <= bpow radix2 64 ->
   no_underflow2 ->
   Rabs (margin2 - exact_margin2) <= bound2.
 Proof.
-  intros Fs Fv Fd Fed Fea F00 F01 F10 F11 Ft0 Ft1 Ft2 Hed Hea Hdet H00 H01 H10 H11 Hsm Hvm Hvb
+  intros Fs Fv Fd Fed Fea F00 F01 F10 F11 Ft0 Ft1 Ft2 Hed Hea Hdet H00 H01 H10 H11 Hsm Hsb Hvm Hvb
     [N1 [N2 [N3 [N4 [N5 [N6 [N7 [N8 [N9 Nc]]]]]]]]].
   assert (Hu := u_pos).
   assert (Fr0 : F d2_r0) by apply rnd_F. assert (Fr1 : F d2_r1) by apply rnd_F.
@@ -946,7 +996,7 @@ Proof.
   fold d2_q d2_qe in Hq, Hqe.
   (* the cone *)
   exact (cone_sound s d ed v d2_q d2_qe det (exact_w20 * exact_w20 + exact_w21 * exact_w21)
-           Fs Fd Fed Fv (rnd_F _) (rnd_F _) Hed Hq Hqe Hdet HQ Hsm Hvm Hvb Nc).
+           Fs Fd Fed Fv (rnd_F _) (rnd_F _) Hed Hq Hqe Hdet HQ Hsm Hvm Hvb Hsb Nc).
 Qed.
 
 Theorem apex_margin2_sign :
@@ -955,7 +1005,8 @@ Theorem apex_margin2_sign :
   Rabs (d - det) <= ed ->
   Rabs (a00 - adj00) <= ea -> Rabs (a01 - adj01) <= ea ->
   Rabs (a10 - adj10) <= ea -> Rabs (a11 - adj11) <= ea ->
-  bpow radix2 (-64) <= Rabs s -> bpow radix2 (-64) <= Rabs v -> Rabs v <= bpow radix2 64 ->
+  bpow radix2 (-64) <= Rabs s -> Rabs s <= bpow radix2 64 ->
+  bpow radix2 (-64) <= Rabs v -> Rabs v <= bpow radix2 64 ->
   no_underflow2 ->
   (margin2 > bound2 -> exact_margin2 > 0) /\ (- margin2 > bound2 -> exact_margin2 < 0).
 Proof.
@@ -1107,11 +1158,12 @@ Definition exact_margin1 : R := s * s * (det * det) - v * v * (exact_w10 * exact
 Theorem apex_margin1_sound :
   F s -> F v -> F d -> F ed -> F ea -> F a00 -> F t0 -> F t1 -> 0 <= ed -> 0 <= ea ->
   Rabs (d - det) <= ed -> Rabs (a00 - adj00) <= ea ->
-  bpow radix2 (-64) <= Rabs s -> bpow radix2 (-64) <= Rabs v -> Rabs v <= bpow radix2 64 ->
+  bpow radix2 (-64) <= Rabs s -> Rabs s <= bpow radix2 64 ->
+  bpow radix2 (-64) <= Rabs v -> Rabs v <= bpow radix2 64 ->
   no_underflow1 ->
   Rabs (margin1 - exact_margin1) <= bound1.
 Proof.
-  intros Fs Fv Fd Fed Fea F00 Ft0 Ft1 Hed Hea Hdet H00 Hsm Hvm Hvb [N1 [N2 [N3 [N4 Nc]]]].
+  intros Fs Fv Fd Fed Fea F00 Ft0 Ft1 Hed Hea Hdet H00 Hsm Hsb Hvm Hvb [N1 [N2 [N3 [N4 Nc]]]].
   assert (Hu := u_pos).
   assert (Fr0 : F d1_r0) by apply rnd_F.
   assert (Hr0 := rise_error t0 t1 Ft0 Ft1); fold d1_r0 in Hr0.
@@ -1136,13 +1188,14 @@ Proof.
               (rel_normal0 _ N4)) as [HQ [Hq Hqe]].
   fold d1_q d1_qe in HQ, Hq, Hqe.
   exact (cone_sound s d ed v d1_q d1_qe det (exact_w10 * exact_w10)
-           Fs Fd Fed Fv (rnd_F _) (rnd_F _) Hed Hq Hqe Hdet HQ Hsm Hvm Hvb Nc).
+           Fs Fd Fed Fv (rnd_F _) (rnd_F _) Hed Hq Hqe Hdet HQ Hsm Hvm Hvb Hsb Nc).
 Qed.
 
 Theorem apex_margin1_sign :
   F s -> F v -> F d -> F ed -> F ea -> F a00 -> F t0 -> F t1 -> 0 <= ed -> 0 <= ea ->
   Rabs (d - det) <= ed -> Rabs (a00 - adj00) <= ea ->
-  bpow radix2 (-64) <= Rabs s -> bpow radix2 (-64) <= Rabs v -> Rabs v <= bpow radix2 64 ->
+  bpow radix2 (-64) <= Rabs s -> Rabs s <= bpow radix2 64 ->
+  bpow radix2 (-64) <= Rabs v -> Rabs v <= bpow radix2 64 ->
   no_underflow1 ->
   (margin1 > bound1 -> exact_margin1 > 0) /\ (- margin1 > bound1 -> exact_margin1 < 0).
 Proof.
@@ -1195,18 +1248,6 @@ Proof.
   assert (C : U * (rnd (x0 + x1) + x2) <= U * (U * rnd (rnd (x0 + x1) + x2))) by (apply mul_le; [lra | exact B]).
   assert (D : 0 <= u * x2) by pos.
   split; [lra | split; [lra | exact Ht]].
-Qed.
-
-Lemma triang3 (x y z : R) : Rabs (x + y + z) <= Rabs x + Rabs y + Rabs z.
-Proof.
-  eapply Rle_trans; [apply Rabs_triang | ].
-  assert (T := Rabs_triang x y); lra.
-Qed.
-
-Lemma triang4 (x y z t : R) : Rabs (x + y + z + t) <= Rabs x + Rabs y + Rabs z + Rabs t.
-Proof.
-  eapply Rle_trans; [apply Rabs_triang | ].
-  assert (T := triang3 x y z); lra.
 Qed.
 
 Lemma row3 (a0 a1 a2 r0 r1 r2 P0 P1 P2 A0 A1 A2 ea re : R) :
@@ -1436,12 +1477,13 @@ Theorem apex_margin3_sound :
   Rabs (a00 - adj00) <= ea -> Rabs (a01 - adj01) <= ea -> Rabs (a02 - adj02) <= ea ->
   Rabs (a10 - adj10) <= ea -> Rabs (a11 - adj11) <= ea -> Rabs (a12 - adj12) <= ea ->
   Rabs (a20 - adj20) <= ea -> Rabs (a21 - adj21) <= ea -> Rabs (a22 - adj22) <= ea ->
-  bpow radix2 (-64) <= Rabs s -> bpow radix2 (-64) <= Rabs v -> Rabs v <= bpow radix2 64 ->
+  bpow radix2 (-64) <= Rabs s -> Rabs s <= bpow radix2 64 ->
+  bpow radix2 (-64) <= Rabs v -> Rabs v <= bpow radix2 64 ->
   no_underflow3 ->
   Rabs (margin3 - exact_margin3) <= bound3.
 Proof.
   intros Fs Fv Fd Fed Fea F00 F01 F02 F10 F11 F12 F20 F21 F22 Ft0 Ft1 Ft2 Ft3 Hed Hea Hdet
-    H00 H01 H02 H10 H11 H12 H20 H21 H22 Hsm Hvm Hvb
+    H00 H01 H02 H10 H11 H12 H20 H21 H22 Hsm Hsb Hvm Hvb
     [N00 [N01 [N02 [N10 [N11 [N12 [N20 [N21 [N22 [Nr [Nc0 [Nc1 [Nc2 [Nw0 [Nw1 [Nw2 Nc]]]]]]]]]]]]]]]].
   assert (Hu := u_pos).
   assert (Fr0 : F d3_r0) by apply rnd_F. assert (Fr1 : F d3_r1) by apply rnd_F.
@@ -1481,7 +1523,7 @@ Proof.
   fold d3_q d3_qe in HQ, Hq, Hqe.
   exact (cone_sound s d ed v d3_q d3_qe det
            (exact_w30 * exact_w30 + exact_w31 * exact_w31 + exact_w32 * exact_w32)
-           Fs Fd Fed Fv (rnd_F _) (rnd_F _) Hed Hq Hqe Hdet HQ Hsm Hvm Hvb Nc).
+           Fs Fd Fed Fv (rnd_F _) (rnd_F _) Hed Hq Hqe Hdet HQ Hsm Hvm Hvb Hsb Nc).
 Qed.
 
 Theorem apex_margin3_sign :
@@ -1492,7 +1534,8 @@ Theorem apex_margin3_sign :
   Rabs (a00 - adj00) <= ea -> Rabs (a01 - adj01) <= ea -> Rabs (a02 - adj02) <= ea ->
   Rabs (a10 - adj10) <= ea -> Rabs (a11 - adj11) <= ea -> Rabs (a12 - adj12) <= ea ->
   Rabs (a20 - adj20) <= ea -> Rabs (a21 - adj21) <= ea -> Rabs (a22 - adj22) <= ea ->
-  bpow radix2 (-64) <= Rabs s -> bpow radix2 (-64) <= Rabs v -> Rabs v <= bpow radix2 64 ->
+  bpow radix2 (-64) <= Rabs s -> Rabs s <= bpow radix2 64 ->
+  bpow radix2 (-64) <= Rabs v -> Rabs v <= bpow radix2 64 ->
   no_underflow3 ->
   (margin3 > bound3 -> exact_margin3 > 0) /\ (- margin3 > bound3 -> exact_margin3 < 0).
 Proof.
