@@ -18,11 +18,11 @@
      the exact signs;
    under the named hypotheses no_underflow1, no_underflow2, no_underflow3 (each with
    no_underflow_cone): the exact value of each of these rounded products is 0 or at least
-   2^-1022 in magnitude: adj_[i][j] * r[j], w * w, adj_error_ * rise_sum,
-   ((g + u)(1 + g)) * size, and prepare()'s (s2 (1 + 2u)) * ed.
+   2^-1022 in magnitude: adj_[i][j] * r[j], adj_error_ * rise_sum, ((g + u)(1 + g)) * size,
+   and prepare()'s (s2 (1 + 2u)) * ed.
    Every other product is covered without a hypothesis:
    - s * s and v * v cannot underflow, from prepare()'s check 2^-64 <= |s|, |v| (normal_sq);
-   - d * d, s2 * d2, c.v2 * q (big_r), (kDetFactor u) * c.l, beta0's last product, g * q,
+   - d * d, s2 * d2, w * w, c.v2 * q (big_r), (kDetFactor u) * c.l, beta0's last product, g * q,
      e * (2 |w| + e) (spread_term), u * q, u * big_r, c.v2 * gradient_side and u * |m| may
      underflow: each loses at most 2^-1075, carried to m by factors below 2^130
      (s2, c.v2 <= 2^128 from |s|, |v| <= 2^64), and kBoundFloor, added inside beta0,
@@ -31,7 +31,7 @@
      kBoundFloor.
    Premises taken from prepare()'s checks: 2^-64 <= |s|, |v| <= 2^64. Not used: the rises'
    bound kLargestRise = 2^64, and any positivity; with the face's bounds on the space
-   differences they serve the header's argument for the five remaining kinds of
+   differences they serve the header's argument for the four remaining kinds of
    underflow (whose losses are multiplied by |w|, e or 2 |d| + ed), not proved here.
 
    The proof is a running error analysis on the computed values (Higham, 3.1), with every
@@ -45,7 +45,7 @@
      |w_i - (adj rho)_i| <= U^5 e_i          (row2: about 3 u size + U ea sum |r| against
                                               (g + u)(1 + g) size = 4u size; row1, row3
                                               alike: 2 u and 4 u against 3 u and 5 u);
-     |q - |adj rho|^2| <= U^15 eq + 4 eta    (q2_sound, eta = 2^-1074: (2 + u) u q against g q = 3u q;
+     |q - |adj rho|^2| <= U^15 eq + 6 eta    (q2_sound, eta = 2^-1074: (2 + u) u q against g q = 3u q;
                                               q1_sound, q3_sound alike);
      |m - M*| <= U^21 fl-sum of the bound    (cone_sound; the underflow terms, below
                                               2^-940, are paid by kBoundFloor), and
@@ -438,16 +438,16 @@ Qed.
 (* The underflow terms the floor absorbs (V2 <= 2^128 from |v| <= 2^64). *)
 Lemma floor_covers (A B V2 : R) :
   0 <= V2 -> V2 <= bpow radix2 128 -> 0 <= A -> A <= 2 -> 0 <= B -> B <= 2 ->
-  A * V2 * (4 * kUnderflow) + B * V2 * (kUnderflow / 2) + (kUnderflow / 2 + bpow radix2 130 * kUnderflow)
+  A * V2 * (6 * kUnderflow) + B * V2 * (kUnderflow / 2) + (kUnderflow / 2 + bpow radix2 130 * kUnderflow)
   <= kBoundFloor / 2.
 Proof.
   intros HV0 HV HA0 HA HB0 HB.
   assert (EP : bpow radix2 128 * kUnderflow = bpow radix2 (-946))
     by (unfold kUnderflow; rewrite <- bpow_plus; f_equal).
-  assert (EF : 32 * bpow radix2 (-946) <= kBoundFloor).
-  { unfold kBoundFloor. replace (-600)%Z with (5 + -946 + 341)%Z by reflexivity.
-    rewrite !bpow_plus. replace (bpow radix2 5) with 32 by reflexivity.
-    assert (1 <= bpow radix2 341) by (replace 1 with (bpow radix2 0) by reflexivity; apply bpow_le; lia).
+  assert (EF : 64 * bpow radix2 (-946) <= kBoundFloor).
+  { unfold kBoundFloor. replace (-600)%Z with (6 + -946 + 340)%Z by reflexivity.
+    rewrite !bpow_plus. replace (bpow radix2 6) with 64 by reflexivity.
+    assert (1 <= bpow radix2 340) by (replace 1 with (bpow radix2 0) by reflexivity; apply bpow_le; lia).
     assert (0 <= bpow radix2 (-946)) by apply bpow_ge_0.
     nra. }
   assert (He := eta_pos).
@@ -462,8 +462,8 @@ Proof.
   assert (F7 : 2 * kUnderflow <= bpow radix2 128 * kUnderflow).
   { apply Rmult_le_compat_r; [lra | ].
     replace 2 with (bpow radix2 1) by reflexivity; apply bpow_le; lia. }
-  replace (A * V2 * (4 * kUnderflow) + B * V2 * (kUnderflow / 2))
-    with (4 * (A * V2 * kUnderflow) + (B * V2 * kUnderflow) / 2) by field.
+  replace (A * V2 * (6 * kUnderflow) + B * V2 * (kUnderflow / 2))
+    with (6 * (A * V2 * kUnderflow) + (B * V2 * kUnderflow) / 2) by field.
   lra.
 Qed.
 
@@ -471,7 +471,7 @@ Qed.
    bound of s^2 det^2 - v^2 Q. *)
 Lemma cone_sound (s d ed v q qe det Q : R) :
   F s -> F d -> F ed -> F v -> F q -> F qe -> 0 <= ed -> 0 <= q -> 0 <= qe ->
-  Rabs (d - det) <= ed -> Rabs (q - Q) <= U ^ 15 * qe + 4 * kUnderflow ->
+  Rabs (d - det) <= ed -> Rabs (q - Q) <= U ^ 15 * qe + 6 * kUnderflow ->
   bpow radix2 (-64) <= Rabs s -> bpow radix2 (-64) <= Rabs v -> Rabs v <= bpow radix2 64 ->
   Rabs s <= bpow radix2 64 -> no_underflow_cone s d ed v q qe ->
   Rabs (mval s d v q - (s * s * (det * det) - v * v * Q)) <= bound s d ed v q qe.
@@ -537,18 +537,18 @@ Proof.
     lra. }
   set (K := U ^ 15) in *.
   (* |v^2 Q - bR| *)
-  assert (R1 : Rabs (v * v * (Q - q)) <= U * V2 * (K * qe + 4 * kUnderflow)).
+  assert (R1 : Rabs (v * v * (Q - q)) <= U * V2 * (K * qe + 6 * kUnderflow)).
   { rewrite Rabs_mult, (Rabs_pos_eq (v * v)) by exact Hvv0. rewrite Rabs_minus_sym.
     apply Rmult_le_compat; [exact Hvv0 | apply Rabs_pos | exact Hvv | exact HQ]. }
   assert (R2 : Rabs ((v * v - V2) * q) <= u * V2 * q).
   { rewrite Rabs_mult, (Rabs_pos_eq q) by exact Hq. rewrite Rabs_minus_sym.
     apply Rmult_le_compat_r; [exact Hq | exact EV]. }
   assert (R3 : Rabs (V2 * q - bR) <= u * bR + kUnderflow / 2) by (rewrite Rabs_minus_sym; exact ER).
-  set (E := U * V2 * (4 * kUnderflow) + K * V2 * (kUnderflow / 2)
+  set (E := U * V2 * (6 * kUnderflow) + K * V2 * (kUnderflow / 2)
             + (kUnderflow / 2 + bpow radix2 130 * kUnderflow)).
   assert (HRv : Rabs (v * v * Q - bR)
                 <= K * U * U * (V2 * gs) + u * bR
-                   + (U * V2 * (4 * kUnderflow) + K * V2 * (kUnderflow / 2) + kUnderflow / 2)).
+                   + (U * V2 * (6 * kUnderflow) + K * V2 * (kUnderflow / 2) + kUnderflow / 2)).
   { replace (v * v * Q - bR) with (v * v * (Q - q) + (v * v - V2) * q + (V2 * q - bR)) by ring.
     eapply Rle_trans; [apply Rabs_triang | ].
     eapply Rle_trans; [apply Rplus_le_compat_r; apply Rabs_triang | ].
@@ -808,10 +808,10 @@ Qed.
 Lemma q2_sound (w0 w1 W0 W1 e0 e1 : R) :
   F w0 -> F w1 -> F e0 -> F e1 -> 0 <= e0 -> 0 <= e1 ->
   Rabs (w0 - W0) <= U ^ 5 * e0 -> Rabs (w1 - W1) <= U ^ 5 * e1 ->
-  rel (w0 * w0) -> rel (w1 * w1) ->
-  Rabs (q2 w0 w1 - (W0 * W0 + W1 * W1)) <= U ^ 15 * eq2 w0 w1 e0 e1 + 4 * kUnderflow.
+  Rabs (q2 w0 w1 - (W0 * W0 + W1 * W1)) <= U ^ 15 * eq2 w0 w1 e0 e1 + 6 * kUnderflow.
 Proof.
-  intros Fw0 Fw1 Fe0 Fe1 He0 He1 H0 H1 S0 S1.
+  intros Fw0 Fw1 Fe0 Fe1 He0 He1 H0 H1.
+  assert (S0 := rnd_error (w0 * w0)). assert (S1 := rnd_error (w1 * w1)).
   assert (Hu := u_pos).
   assert (K1 : 1 <= U ^ 5) by apply Upow_ge_1.
   assert (D0 := sq_diff_K w0 W0 e0 (U ^ 5) K1 He0 H0).
@@ -825,7 +825,6 @@ Proof.
   assert (Hsp0 : 0 <= sp) by (unfold sp; apply rnd_nonneg; lra).
   assert (Hs0 : 0 <= rnd (w0 * w0)) by (apply rnd_nonneg; pos).
   assert (Hs1 : 0 <= rnd (w1 * w1)) by (apply rnd_nonneg; pos).
-  unfold rel in S0, S1.
   rewrite (Rabs_pos_eq (rnd (w0 * w0))) in S0 by exact Hs0.
   rewrite (Rabs_pos_eq (rnd (w1 * w1))) in S1 by exact Hs1.
   set (s0 := rnd (w0 * w0)) in *. set (s1 := rnd (w1 * w1)) in *.
@@ -836,7 +835,7 @@ Proof.
   rewrite (Rabs_pos_eq q) in Eq by exact Hq0.
   assert (Herr : Rabs (q - (W0 * W0 + W1 * W1))
                  <= u * q + u * (s0 + s1) + U ^ 5 * U ^ 5 * (e0 * (2 * Rabs w0 + e0))
-                    + U ^ 5 * U ^ 5 * (e1 * (2 * Rabs w1 + e1))).
+                    + U ^ 5 * U ^ 5 * (e1 * (2 * Rabs w1 + e1)) + 2 * (kUnderflow / 2)).
   { replace (q - (W0 * W0 + W1 * W1))
       with ((q - (s0 + s1)) + ((s0 - w0 * w0) + (s1 - w1 * w1)) + ((w0 * w0 - W0 * W0) + (w1 * w1 - W1 * W1)))
       by ring.
@@ -932,7 +931,7 @@ Definition no_underflow2 : Prop :=
   normal0 (a00 * d2_r0) /\ normal0 (a01 * d2_r1) /\ normal0 (a10 * d2_r0) /\ normal0 (a11 * d2_r1) /\
   normal0 (adjerr ea * rsum2 d2_r0 d2_r1) /\
   normal0 (cg2 * size2 a00 a01 d2_r0 d2_r1) /\ normal0 (cg2 * size2 a10 a11 d2_r0 d2_r1) /\
-  normal0 (d2_w0 * d2_w0) /\ normal0 (d2_w1 * d2_w1) /\ no_underflow_cone s d ed v d2_q d2_qe.
+  no_underflow_cone s d ed v d2_q d2_qe.
 
 (* The exact margin s^2 det^2 - v^2 |adj rho|^2, rho_j = t_(j+1) - t_0. *)
 Definition exact_w20 : R := adj00 * (t1 - t0) + adj01 * (t2 - t0).
@@ -952,7 +951,7 @@ Theorem apex_margin2_sound :
   Rabs (margin2 - exact_margin2) <= bound2.
 Proof.
   intros Fs Fv Fd Fed Fea F00 F01 F10 F11 Ft0 Ft1 Ft2 Hed Hea Hdet H00 H01 H10 H11 Hsm Hsb Hvm Hvb
-    [N1 [N2 [N3 [N4 [N5 [N6 [N7 [N8 [N9 Nc]]]]]]]]].
+    [N1 [N2 [N3 [N4 [N5 [N6 [N7 Nc]]]]]]].
   assert (Hu := u_pos).
   assert (Fr0 : F d2_r0) by apply rnd_F. assert (Fr1 : F d2_r1) by apply rnd_F.
   assert (Hr0 := rise_error t0 t1 Ft0 Ft1); fold d2_r0 in Hr0.
@@ -990,7 +989,7 @@ Proof.
   assert (Fe0 : F d2_e0) by apply rnd_F. assert (Fe1 : F d2_e1) by apply rnd_F.
   (* q *)
   assert (HQ := q2_sound d2_w0 d2_w1 exact_w20 exact_w21 d2_e0 d2_e1 Fw0 Fw1 Fe0 Fe1 He0 He1 W0 W1
-                  (rel_normal0 _ N8) (rel_normal0 _ N9)).
+                  ).
   fold d2_q d2_qe in HQ.
   destruct (eq2_nonneg d2_w0 d2_w1 d2_e0 d2_e1 Fw0 Fw1 Fe0 Fe1 He0 He1) as [Hq Hqe].
   fold d2_q d2_qe in Hq, Hqe.
@@ -1091,10 +1090,10 @@ Qed.
 
 Lemma q1_sound (w W e : R) :
   F w -> F e -> 0 <= e -> Rabs (w - W) <= U ^ 5 * e ->
-  rel (w * w) ->
-  Rabs (q1 w - W * W) <= U ^ 15 * eq1 w e + 4 * kUnderflow /\ 0 <= q1 w /\ 0 <= eq1 w e.
+  Rabs (q1 w - W * W) <= U ^ 15 * eq1 w e + 6 * kUnderflow /\ 0 <= q1 w /\ 0 <= eq1 w e.
 Proof.
-  intros Fw Fe He H0 S0.
+  intros Fw Fe He H0.
+  assert (S0 := rnd_error (w * w)).
   assert (Hu := u_pos).
   assert (K1 : 1 <= U ^ 5) by apply Upow_ge_1.
   assert (D0 := sq_diff_K w W e (U ^ 5) K1 He H0).
@@ -1102,10 +1101,9 @@ Proof.
   unfold eq1, spread1, q1 in *; rewrite !rnd_0_plus in *.
   set (x0 := rnd (e * h w e)) in *.
   assert (Hs0 : 0 <= rnd (w * w)) by (apply rnd_nonneg; pos).
-  unfold rel in S0.
   rewrite (Rabs_pos_eq (rnd (w * w))) in S0 by exact Hs0.
   set (q := rnd (w * w)) in *.
-  assert (Herr : Rabs (q - W * W) <= u * q + U ^ 5 * U ^ 5 * (e * (2 * Rabs w + e))).
+  assert (Herr : Rabs (q - W * W) <= u * q + U ^ 5 * U ^ 5 * (e * (2 * Rabs w + e)) + kUnderflow / 2).
   { replace (q - W * W) with ((q - w * w) + (w * w - W * W)) by ring.
     eapply Rle_trans; [apply Rabs_triang | ]. lra. }
   unfold kGamma1 in *.
@@ -1149,7 +1147,6 @@ Definition bound1 : R := bound s d ed v d1_q d1_qe.
 
 Definition no_underflow1 : Prop :=
   normal0 (a00 * d1_r0) /\ normal0 (adjerr ea * rsum1 d1_r0) /\ normal0 (cg1 * size1 a00 d1_r0) /\
-  normal0 (d1_w0 * d1_w0) /\
   no_underflow_cone s d ed v d1_q d1_qe.
 
 Definition exact_w10 : R := adj00 * (t1 - t0).
@@ -1163,7 +1160,7 @@ Theorem apex_margin1_sound :
   no_underflow1 ->
   Rabs (margin1 - exact_margin1) <= bound1.
 Proof.
-  intros Fs Fv Fd Fed Fea F00 Ft0 Ft1 Hed Hea Hdet H00 Hsm Hsb Hvm Hvb [N1 [N2 [N3 [N4 Nc]]]].
+  intros Fs Fv Fd Fed Fea F00 Ft0 Ft1 Hed Hea Hdet H00 Hsm Hsb Hvm Hvb [N1 [N2 [N3 Nc]]].
   assert (Hu := u_pos).
   assert (Fr0 : F d1_r0) by apply rnd_F.
   assert (Hr0 := rise_error t0 t1 Ft0 Ft1); fold d1_r0 in Hr0.
@@ -1185,7 +1182,7 @@ Proof.
     unfold size1; apply rnd_nonneg; pos. }
   assert (Fw0 : F d1_w0) by apply rnd_F. assert (Fe0 : F d1_e0) by apply rnd_F.
   destruct (q1_sound d1_w0 exact_w10 d1_e0 Fw0 Fe0 He0 W0
-              (rel_normal0 _ N4)) as [HQ [Hq Hqe]].
+              ) as [HQ [Hq Hqe]].
   fold d1_q d1_qe in HQ, Hq, Hqe.
   exact (cone_sound s d ed v d1_q d1_qe det (exact_w10 * exact_w10)
            Fs Fd Fed Fv (rnd_F _) (rnd_F _) Hed Hq Hqe Hdet HQ Hsm Hvm Hvb Hsb Nc).
@@ -1327,11 +1324,11 @@ Qed.
 Lemma q3_sound (w0 w1 w2 W0 W1 W2 e0 e1 e2 : R) :
   F w0 -> F w1 -> F w2 -> F e0 -> F e1 -> F e2 -> 0 <= e0 -> 0 <= e1 -> 0 <= e2 ->
   Rabs (w0 - W0) <= U ^ 5 * e0 -> Rabs (w1 - W1) <= U ^ 5 * e1 -> Rabs (w2 - W2) <= U ^ 5 * e2 ->
-  rel (w0 * w0) -> rel (w1 * w1) -> rel (w2 * w2) ->
-  Rabs (q3 w0 w1 w2 - (W0 * W0 + W1 * W1 + W2 * W2)) <= U ^ 15 * eq3 w0 w1 w2 e0 e1 e2 + 4 * kUnderflow /\
+  Rabs (q3 w0 w1 w2 - (W0 * W0 + W1 * W1 + W2 * W2)) <= U ^ 15 * eq3 w0 w1 w2 e0 e1 e2 + 6 * kUnderflow /\
   0 <= q3 w0 w1 w2 /\ 0 <= eq3 w0 w1 w2 e0 e1 e2.
 Proof.
-  intros Fw0 Fw1 Fw2 Fe0 Fe1 Fe2 He0 He1 He2 H0 H1 H2 S0 S1 S2.
+  intros Fw0 Fw1 Fw2 Fe0 Fe1 Fe2 He0 He1 He2 H0 H1 H2.
+  assert (S0 := rnd_error (w0 * w0)). assert (S1 := rnd_error (w1 * w1)). assert (S2 := rnd_error (w2 * w2)).
   assert (Hu := u_pos).
   assert (K1 : 1 <= U ^ 5) by apply Upow_ge_1.
   assert (D0 := sq_diff_K w0 W0 e0 (U ^ 5) K1 He0 H0).
@@ -1349,7 +1346,6 @@ Proof.
   assert (Hs0 : 0 <= rnd (w0 * w0)) by (apply rnd_nonneg; pos).
   assert (Hs1 : 0 <= rnd (w1 * w1)) by (apply rnd_nonneg; pos).
   assert (Hs2 : 0 <= rnd (w2 * w2)) by (apply rnd_nonneg; pos).
-  unfold rel in S0, S1, S2.
   rewrite (Rabs_pos_eq (rnd (w0 * w0))) in S0 by exact Hs0.
   rewrite (Rabs_pos_eq (rnd (w1 * w1))) in S1 by exact Hs1.
   rewrite (Rabs_pos_eq (rnd (w2 * w2))) in S2 by exact Hs2.
@@ -1366,7 +1362,7 @@ Proof.
                  <= u * q + u * t + u * (s0 + s1 + s2)
                     + U ^ 5 * U ^ 5 * (e0 * (2 * Rabs w0 + e0))
                     + U ^ 5 * U ^ 5 * (e1 * (2 * Rabs w1 + e1))
-                    + U ^ 5 * U ^ 5 * (e2 * (2 * Rabs w2 + e2))).
+                    + U ^ 5 * U ^ 5 * (e2 * (2 * Rabs w2 + e2)) + 3 * (kUnderflow / 2)).
   { replace (q - (W0 * W0 + W1 * W1 + W2 * W2))
       with ((q - (t + s2)) + (t - (s0 + s1)) + ((s0 - w0 * w0) + (s1 - w1 * w1) + (s2 - w2 * w2))
             + ((w0 * w0 - W0 * W0) + (w1 * w1 - W1 * W1) + (w2 * w2 - W2 * W2)))
@@ -1451,7 +1447,6 @@ Definition no_underflow3 : Prop :=
   normal0 (cg3 * size3 a00 a01 a02 d3_r0 d3_r1 d3_r2) /\
   normal0 (cg3 * size3 a10 a11 a12 d3_r0 d3_r1 d3_r2) /\
   normal0 (cg3 * size3 a20 a21 a22 d3_r0 d3_r1 d3_r2) /\
-  normal0 (d3_w0 * d3_w0) /\ normal0 (d3_w1 * d3_w1) /\ normal0 (d3_w2 * d3_w2) /\
   no_underflow_cone s d ed v d3_q d3_qe.
 
 Definition exact_w30 : R := adj00 * (t1 - t0) + adj01 * (t2 - t0) + adj02 * (t3 - t0).
@@ -1484,7 +1479,7 @@ Theorem apex_margin3_sound :
 Proof.
   intros Fs Fv Fd Fed Fea F00 F01 F02 F10 F11 F12 F20 F21 F22 Ft0 Ft1 Ft2 Ft3 Hed Hea Hdet
     H00 H01 H02 H10 H11 H12 H20 H21 H22 Hsm Hsb Hvm Hvb
-    [N00 [N01 [N02 [N10 [N11 [N12 [N20 [N21 [N22 [Nr [Nc0 [Nc1 [Nc2 [Nw0 [Nw1 [Nw2 Nc]]]]]]]]]]]]]]]].
+    [N00 [N01 [N02 [N10 [N11 [N12 [N20 [N21 [N22 [Nr [Nc0 [Nc1 [Nc2 Nc]]]]]]]]]]]]].
   assert (Hu := u_pos).
   assert (Fr0 : F d3_r0) by apply rnd_F. assert (Fr1 : F d3_r1) by apply rnd_F.
   assert (Fr2 : F d3_r2) by apply rnd_F.
@@ -1518,7 +1513,7 @@ Proof.
   assert (He2 : 0 <= d3_e2) by (apply e3_nonneg; exact Hre0).
   destruct (q3_sound d3_w0 d3_w1 d3_w2 exact_w30 exact_w31 exact_w32 d3_e0 d3_e1 d3_e2
               (rnd_F _) (rnd_F _) (rnd_F _) (rnd_F _) (rnd_F _) (rnd_F _) He0 He1 He2 W0 W1 W2
-              (rel_normal0 _ Nw0) (rel_normal0 _ Nw1) (rel_normal0 _ Nw2))
+              )
     as [HQ [Hq Hqe]].
   fold d3_q d3_qe in HQ, Hq, Hqe.
   exact (cone_sound s d ed v d3_q d3_qe det
