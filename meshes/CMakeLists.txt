@@ -15,11 +15,13 @@ add_library(tents_meshes STATIC
   src/slope_file.cpp
   src/read_mesh.cpp
   src/temp_files.cpp
+  src/file_output.cpp
   src/temp_part.cpp
   src/spacetime_writer.cpp
   src/gmsh_writer.cpp
   src/base64.cpp
   src/vtu_writer.cpp
+  src/exact_text_cache.cpp
   src/native_writer.cpp
   src/space_writer.cpp
   src/a15_generator.cpp

@@ -7,7 +7,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <stdexcept>
 
 #include "streaming_writer.hpp"
@@ -131,11 +130,23 @@ void StreamingWriter::finish() {
   try {
     for (auto& part : parts_) part->close();
     {
-      std::ofstream out(assembly_path_, std::ios::binary | std::ios::trunc);
-      if (!out) throw InputError(path_, 0, "cannot create the temporary file " + assembly_path_);
-      write_file(out);
-      out.close();
-      if (out.fail()) throw InputError(path_, 0, "cannot write the output file");
+      FileOutput file(assembly_path_);
+      if (!file.is_open()) {
+        throw InputError(path_, 0, "cannot create the temporary file " + assembly_path_);
+      }
+      std::ostream out(&file);
+      assembly_ = &file;
+      assembly_stream_ = &out;
+      try {
+        write_file(out);
+      } catch (...) {
+        assembly_ = nullptr;
+        assembly_stream_ = nullptr;
+        throw;
+      }
+      assembly_ = nullptr;
+      assembly_stream_ = nullptr;
+      if (!file.close() || out.fail()) throw InputError(path_, 0, "cannot write the output file");
     }
     // rename() replaces the output atomically: readers see the old file or the complete
     // new one, never a partial one.
@@ -148,6 +159,19 @@ void StreamingWriter::finish() {
   }
   closed_ = true;
   for (auto& part : parts_) part->remove();
+}
+
+void StreamingWriter::append_part(std::size_t index, std::ostream& out) const {
+  if (&out != assembly_stream_) return parts_[index]->append_to(out);
+  const std::string& part = parts_[index]->path();
+  switch (assembly_->append_file(part)) {
+    case FileOutput::Appended::appended:
+      return;
+    case FileOutput::Appended::cannot_open:
+      throw InputError(path_, 0, "cannot reopen the temporary file " + part);
+    case FileOutput::Appended::failed:
+      throw InputError(path_, 0, "cannot write the output file");
+  }
 }
 
 void StreamingWriter::abort() {

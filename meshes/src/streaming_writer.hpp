@@ -58,10 +58,13 @@ class StreamingWriter : public SpaceTimeWriter {
   // Writes `text` to a part: lines are built in a reused string and written whole, which
   // costs far less than formatting number by number through the stream.
   void put(std::size_t index, const std::string& text) {
-    parts_[index]->out().write(text.data(), static_cast<std::streamsize>(text.size()));
+    parts_[index]->bytes().write(text.data(), text.size());
   }
+  // The part's buffer itself, for writers that format straight into it.
+  FileOutput& part_bytes(std::size_t index) { return parts_[index]->bytes(); }
   const std::string& part_path(std::size_t index) const { return parts_[index]->path(); }
-  void append_part(std::size_t index, std::ostream& out) const { parts_[index]->append_to(out); }
+  // Into the file being assembled, the kernel copies the part (file_output.hpp).
+  void append_part(std::size_t index, std::ostream& out) const;
 
   int space_dimension() const { return space_dimension_; }
   long vertex_count() const { return vertex_count_; }
@@ -74,6 +77,8 @@ class StreamingWriter : public SpaceTimeWriter {
   std::string target_;  // what the finished file replaces (output_target)
   std::string assembly_path_;
   TempFileRegistration assembly_registration_{assembly_path_};  // see temp_files.hpp
+  FileOutput* assembly_ = nullptr;                              // while finish() writes the file
+  std::ostream* assembly_stream_ = nullptr;
   int space_dimension_;
   std::vector<std::unique_ptr<TempPart>> parts_;
   long vertex_count_ = 0;

@@ -1,6 +1,7 @@
 #include "temp_part.hpp"
 
 #include <cstdio>
+#include <fstream>
 
 #include "tents/number/error.hpp"
 
@@ -8,8 +9,7 @@ namespace tents::detail {
 
 TempPart::TempPart(std::string path, std::string output)
     : path_(std::move(path)), output_(std::move(output)) {
-  stream_.open(path_, std::ios::binary | std::ios::trunc);
-  if (!stream_) {
+  if (!file_.is_open()) {
     throw InputError(output_, 0, "cannot create the temporary file " + path_ + " beside it");
   }
 }
@@ -19,8 +19,8 @@ TempPart::~TempPart() {
 }
 
 void TempPart::close() {
-  if (stream_.is_open()) stream_.close();
-  if (stream_.fail()) throw InputError(output_, 0, "cannot write the temporary file " + path_);
+  if (!file_.close() || stream_.fail())
+    throw InputError(output_, 0, "cannot write the temporary file " + path_);
 }
 
 void TempPart::append_to(std::ostream& target) const {
@@ -28,7 +28,7 @@ void TempPart::append_to(std::ostream& target) const {
 }
 
 void TempPart::remove() noexcept {
-  if (stream_.is_open()) stream_.close();
+  file_.discard();
   std::remove(path_.c_str());
 }
 

@@ -3,9 +3,10 @@
 // simplex lines, ...), so that memory stays bounded while a mesh streams out. The file is
 // removed when the part is destroyed, and by a fatal signal (temp_files.hpp).
 
-#include <fstream>
+#include <ostream>
 #include <string>
 
+#include "file_output.hpp"
 #include "tents/meshes/temp_files.hpp"
 
 namespace tents::detail {
@@ -18,7 +19,9 @@ class TempPart {
   TempPart(const TempPart&) = delete;
   TempPart& operator=(const TempPart&) = delete;
 
-  std::ofstream& out() { return stream_; }
+  std::ostream& out() { return stream_; }
+  // The same buffer as out(), for text a writer formats itself (file_output.hpp).
+  FileOutput& bytes() { return file_; }
   // Flushes and closes; throws InputError if anything could not be written.
   void close();
   // Appends the closed part's content to `target`.
@@ -31,7 +34,8 @@ class TempPart {
   std::string path_;
   std::string output_;
   TempFileRegistration registration_{path_};  // a fatal signal removes the file too
-  std::ofstream stream_;
+  FileOutput file_{path_};
+  std::ostream stream_{&file_};
 };
 
 // Copies a whole file into `target`; throws InputError naming `output` on failure.
