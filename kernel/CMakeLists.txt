@@ -28,6 +28,7 @@ target_link_libraries(tents_mesh_data INTERFACE tents_number)
 
 add_library(tents_mesh STATIC
   src/mesh/space_mesh.cpp
+  src/mesh/space_mesh_measure.cpp
   src/mesh/space_mesh_validation.cpp
 )
 target_link_libraries(tents_mesh PUBLIC tents_mesh_data tents_predicates tents_number)

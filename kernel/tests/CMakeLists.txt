@@ -5,6 +5,7 @@ add_executable(kernel_tests
   predicates_test.cpp
   space_mesh_test.cpp
   space_mesh_embedding_test.cpp
+  space_mesh_measure_test.cpp
   pitcher_test.cpp
   largest_true_double_test.cpp
   distinct_cones_test.cpp
@@ -19,7 +20,8 @@ add_executable(kernel_tests
 )
 # The pitch layer's internal headers (the apex search, the distinct cones of a face) are
 # tested on their own.
-target_include_directories(kernel_tests PRIVATE ${PROJECT_SOURCE_DIR}/kernel/src/pitch)
+target_include_directories(kernel_tests PRIVATE ${PROJECT_SOURCE_DIR}/kernel/src/pitch
+                                                ${PROJECT_SOURCE_DIR}/kernel/src/mesh)
 target_link_libraries(kernel_tests PRIVATE tents_kernel tents_support GTest::gtest_main)
 
 # ParseDouble.IndependentOfTheLocale needs a locale whose decimal point is a comma; most

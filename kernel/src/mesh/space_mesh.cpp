@@ -5,6 +5,7 @@
 #include <numeric>
 #include <sstream>
 
+#include "space_mesh_measure.hpp"
 #include "space_mesh_validation.hpp"
 #include "tents/mesh/dimension.hpp"
 #include "tents/number/error.hpp"
@@ -154,19 +155,17 @@ void SpaceMesh::mark_boundary(const std::vector<int>& across) {
 
 void SpaceMesh::compute_sizes() {
   const int dim = dimension_;
-  measure_ = 0;
   smallest_height_ = HUGE_VAL;
   largest_edge_ = 0.0;
   largest_star_ = 0;
   for (int v = 0; v < vertex_count(); ++v) {
     largest_star_ = std::max(largest_star_, static_cast<int>(star(v).size()));
   }
-  Rational factorial = dim == 1 ? 1 : dim == 2 ? 2 : 6;
+  measure_ = mesh_measure::exact_measure(*this);
   with_dimension(dim, [&](auto d) {
     constexpr int Dim = decltype(d)::value;
     for (int s = 0; s < simplex_count(); ++s) {
       const auto p = mesh_validation::simplex_points<Dim>(*this, s);
-      measure_ += orientation_determinant<Rational, Dim>(p) / factorial;
       const auto g = scaled_barycentric_gradients<double, Dim>(p);
       const double det = orientation_determinant<double, Dim>(p);
       for (int i = 0; i <= Dim; ++i) {
