@@ -1,11 +1,13 @@
-// Issue 14: the exact measure of a space mesh in 128-bit integers where its coordinates
-// allow (space_mesh_measure.hpp), the rational sum otherwise: always the same number.
+// Issue 14: the exact measure of a space mesh as an integer sum (space_mesh_measure.hpp):
+// in 128-bit integers where the coordinates allow, in GMP integers otherwise, always the
+// number the plain rational formula gives.
 
 #include "space_mesh_measure.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -18,6 +20,7 @@ namespace {
 using mesh_measure::exact_measure;
 using mesh_measure::measure_by_integers;
 using mesh_measure::measure_by_rationals;
+using mesh_measure::measure_by_small_integers;
 
 // A right-triangle grid of n x n squares of side h from `origin`, each cut along a diagonal.
 SpaceMeshData grid(int n, double h, double origin = 0.0) {
@@ -60,7 +63,7 @@ SpaceMesh build(const SpaceMeshData& data) {
 
 TEST(SpaceMeshMeasure, DyadicGridTakesTheIntegerPath) {
   const SpaceMesh mesh = build(grid(64, 1.0 / 64, -0.5));
-  const auto by_integers = measure_by_integers(mesh);
+  const auto by_integers = measure_by_small_integers(mesh);
   ASSERT_TRUE(by_integers.has_value());
   EXPECT_EQ(*by_integers, Rational(1));
   EXPECT_EQ(measure_by_rationals(mesh), Rational(1));
@@ -72,7 +75,7 @@ TEST(SpaceMeshMeasure, ThirtyOneBitsOfSpreadStillTakeTheIntegerPath) {
   const double lo = -2048.0 + std::ldexp(1.0, -20);
   const double hi = 2047.0 + 0.75;
   const SpaceMesh mesh = build(kuhn_cube(lo, hi));
-  const auto by_integers = measure_by_integers(mesh);
+  const auto by_integers = measure_by_small_integers(mesh);
   ASSERT_TRUE(by_integers.has_value());
   const Rational side = to_rational(hi) - to_rational(lo);
   EXPECT_EQ(*by_integers, side * side * side);
@@ -83,10 +86,38 @@ TEST(SpaceMeshMeasure, ThirtyOneBitsOfSpreadStillTakeTheIntegerPath) {
 TEST(SpaceMeshMeasure, WiderSpreadFallsBackToRationals) {
   const double lo = -2048.0 + std::ldexp(1.0, -21);  // 32 bits
   const SpaceMesh mesh = build(kuhn_cube(lo, 2047.5));
-  EXPECT_FALSE(measure_by_integers(mesh).has_value());
+  EXPECT_FALSE(measure_by_small_integers(mesh).has_value());
   const Rational side = to_rational(2047.5) - to_rational(lo);
   EXPECT_EQ(mesh.measure(), side * side * side);
+  EXPECT_EQ(measure_by_integers(mesh), measure_by_rationals(mesh));
   EXPECT_EQ(exact_measure(mesh), measure_by_rationals(mesh));
+}
+
+// Coordinates from 2^-1000 to 2^1000 (2000 bits of spread), negative ones, and subnormals:
+// the general integer sum is exact where 128 bits are far too few.
+TEST(SpaceMeshMeasure, ExtremeScalesAgreeWithRationals) {
+  const double tiny = std::ldexp(1.0, -1000);
+  const double huge = std::ldexp(1.0, 1000);
+  const SpaceMeshData meshes[] = {
+      support::mesh_data(2, {tiny, 0.0, huge, 0.0, 0.0, 1.0 / 3.0}, {0, 1, 2}),
+      support::mesh_data(2, {-huge, -tiny, 0.1, -tiny, -3.0, huge}, {0, 1, 2}),
+      support::mesh_data(1, {std::numeric_limits<double>::denorm_min(), 0.5, huge}, {0, 1, 1, 2}),
+      kuhn_cube(-huge / 3, tiny * 7)};
+  for (const SpaceMeshData& data : meshes) {
+    const SpaceMesh mesh = build(data);
+    EXPECT_FALSE(measure_by_small_integers(mesh).has_value());
+    EXPECT_EQ(measure_by_integers(mesh), measure_by_rationals(mesh));
+    EXPECT_EQ(mesh.measure(), measure_by_rationals(mesh));
+  }
+}
+
+// The equilateral lattice of the benchmarks: y = row * spacing * sqrt(3) / 2 rounded, 60
+// bits between its largest coordinate and its lowest bit.
+TEST(SpaceMeshMeasure, EquilateralLatticeAgrees) {
+  const SpaceMesh mesh = build(support::equilateral_patch(16, 16, 1.0 / 64));
+  EXPECT_FALSE(measure_by_small_integers(mesh).has_value());
+  EXPECT_EQ(measure_by_integers(mesh), measure_by_rationals(mesh));
+  EXPECT_EQ(mesh.measure(), measure_by_rationals(mesh));
 }
 
 TEST(SpaceMeshMeasure, EveryPathAgreesOnOneTwoAndThreeDimensions) {
@@ -101,7 +132,8 @@ TEST(SpaceMeshMeasure, EveryPathAgreesOnOneTwoAndThreeDimensions) {
     const SpaceMesh mesh = build(data);
     const Rational reference = measure_by_rationals(mesh);
     EXPECT_EQ(mesh.measure(), reference);
-    if (const auto by_integers = measure_by_integers(mesh)) {
+    EXPECT_EQ(measure_by_integers(mesh), reference);
+    if (const auto by_integers = measure_by_small_integers(mesh)) {
       EXPECT_EQ(*by_integers, reference);
       ++integer_paths;
     }
@@ -119,7 +151,7 @@ TEST(SpaceMeshMeasure, RandomDyadicGridsAgree) {
     const double origin =
         std::ldexp(static_cast<double>(static_cast<int>(random() % 2001) - 1000), -5);
     const SpaceMesh mesh = build(grid(n, h, origin));
-    const auto by_integers = measure_by_integers(mesh);
+    const auto by_integers = measure_by_small_integers(mesh);
     ASSERT_TRUE(by_integers.has_value()) << trial;
     EXPECT_EQ(*by_integers, measure_by_rationals(mesh)) << trial;
     EXPECT_EQ(*by_integers, to_rational(n * h) * to_rational(n * h)) << trial;
