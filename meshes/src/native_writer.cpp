@@ -3,9 +3,11 @@
 // Lines are formatted straight into the parts' buffers: a large slab writes millions of
 // them, and the file costs little next to the pitch only if a line costs a few copies.
 
+#include <array>
 #include <bit>
 #include <charconv>
 #include <cstdint>
+#include <cstring>
 #include <ostream>
 
 #include "exact_text_cache.hpp"
@@ -16,12 +18,34 @@ namespace {
 
 enum Part { kVertices, kSimplices, kSlopes, kMetrics, kTents };
 
-// Room for one id and the separator after it: 19 digits, a sign, a space.
-constexpr std::size_t kIdBytes = 21;
+// The decimal text of recently written ids: a tent's simplices share their apex and most of
+// their front vertices, and neighbouring tents share the rest, so most ids of a simplex
+// line were written a moment ago; the tent id is the same for all of a tent's simplices.
+class IdTexts {
+ public:
+  // Room a put needs at `at` (a fixed-size copy), more than the 20 characters of any long.
+  static constexpr std::size_t kRoom = 24;
 
-char* put_integer(char* at, long value) {
-  return std::to_chars(at, at + kIdBytes, value).ptr;
-}
+  char* put(char* at, long id) {
+    Entry& entry = entries_[static_cast<std::size_t>(id) & (kEntries - 1)];
+    if (entry.id != id) {
+      entry.size = static_cast<std::uint8_t>(
+          std::to_chars(entry.text, entry.text + sizeof entry.text, id).ptr - entry.text);
+      entry.id = id;
+    }
+    std::memcpy(at, entry.text, kRoom);
+    return at + entry.size;
+  }
+
+ private:
+  static constexpr std::size_t kEntries = 1024;
+  struct Entry {
+    long id = -1;  // no entry: ids are never negative
+    std::uint8_t size = 0;
+    char text[kRoom] = {};
+  };
+  std::array<Entry, kEntries> entries_{};
+};
 
 class NativeWriter final : public StreamingWriter {
  public:
@@ -79,17 +103,20 @@ class NativeWriter final : public StreamingWriter {
 
   void write_simplex(long, std::span<const long> vertex_ids, long tent, long) override {
     FileOutput& simplices = part_bytes(kSimplices);
-    char* at = simplices.reserve(vertex_ids.size() * kIdBytes);
+    char* at = simplices.reserve(vertex_ids.size() * (IdTexts::kRoom + 1));
     for (std::size_t i = 0; i < vertex_ids.size(); ++i) {
       if (i > 0) *at++ = ' ';
-      at = put_integer(at, vertex_ids[i]);
+      at = ids_.put(at, vertex_ids[i]);
     }
     *at++ = '\n';
     simplices.commit(at);
-    FileOutput& tents = part_bytes(kTents);
-    at = put_integer(tents.reserve(kIdBytes), tent);
-    *at++ = '\n';
-    tents.commit(at);
+    if (tent != last_tent_) {
+      tent_line_.clear();
+      append_integer(tent_line_, tent);
+      tent_line_ += '\n';
+      last_tent_ = tent;
+    }
+    put(kTents, tent_line_);
   }
 
   void write_file(std::ostream& out) override {
@@ -115,6 +142,9 @@ class NativeWriter final : public StreamingWriter {
   std::string slope_line_;  // the last vertex's, for (slope_bits_, speed_bits_)
   std::uint64_t slope_bits_ = 0;
   std::uint64_t speed_bits_ = 0;
+  IdTexts ids_;
+  long last_tent_ = -1;    // tent ids are never negative
+  std::string tent_line_;  // last_tent_'s
   bool any_metric_ = false;
 };
 
