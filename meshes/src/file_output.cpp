@@ -1,9 +1,11 @@
 #include "file_output.hpp"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdint>
 #include <cstring>
 
 namespace tents::detail {
@@ -75,15 +77,21 @@ FileOutput::Appended FileOutput::append_file(const std::string& path) {
     failed_ = true;
     return Appended::cannot_open;
   }
+  // The part's size, known before copying: some filesystems report a copy_file_range of
+  // nothing instead of an error, and the same bytes are then copied through user space.
+  struct stat status {};
+  if (::fstat(in, &status) != 0) failed_ = true;
+  const auto size = static_cast<std::uint64_t>(status.st_size);
+  std::uint64_t total = 0;
   bool in_kernel = true;
   while (!failed()) {
     ssize_t copied = 0;
     if (in_kernel) {
       copied = ::copy_file_range(in, nullptr, fd_, nullptr, std::size_t{1} << 30, 0);
-      // Filesystems or kernels without it: the same bytes through user space.
-      if (copied < 0 &&
-          (errno == EXDEV || errno == EINVAL || errno == ENOSYS || errno == EOPNOTSUPP)) {
-        in_kernel = false;
+      if ((copied < 0 &&
+           (errno == EXDEV || errno == EINVAL || errno == ENOSYS || errno == EOPNOTSUPP)) ||
+          (copied == 0 && total < size)) {
+        in_kernel = false;  // the input's offset is where the kernel stopped
         continue;
       }
     } else {
@@ -98,7 +106,10 @@ FileOutput::Appended FileOutput::append_file(const std::string& path) {
       failed_ = true;
       break;
     }
+    total += static_cast<std::uint64_t>(copied);
   }
+  // Nothing writes a part once it is closed: any other length is a lost or foreign byte.
+  if (total != size) failed_ = true;
   ::close(in);
   return failed() ? Appended::failed : Appended::appended;
 }

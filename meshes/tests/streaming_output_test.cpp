@@ -98,6 +98,20 @@ TEST(FileOutput, AFullDeviceFailsTheOutput) {
   EXPECT_TRUE(file.failed());
 }
 
+// copy_file_range refuses devices: the bytes then go through user space, and a failure
+// there (the full device) still fails the output.
+TEST(FileOutput, AppendingToADeviceGoesThroughUserSpace) {
+  if (!std::ifstream("/dev/null") || !std::ifstream("/dev/full")) GTEST_SKIP() << "no devices";
+  ScratchDir dir;
+  const std::string part_path = dir.write("part", std::string(3 * FileOutput::kBufferBytes, 'p'));
+  FileOutput sink("/dev/null");
+  EXPECT_EQ(sink.append_file(part_path), FileOutput::Appended::appended);
+  EXPECT_TRUE(sink.close());
+  FileOutput full("/dev/full");
+  EXPECT_EQ(full.append_file(part_path), FileOutput::Appended::failed);
+  EXPECT_FALSE(full.close());
+}
+
 TEST(FileOutput, AnUncreatableFileIsNotOpenAndFailed) {
   FileOutput file("/nonexistent-directory/out");
   EXPECT_FALSE(file.is_open());
