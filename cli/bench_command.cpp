@@ -417,7 +417,7 @@ long peak_bytes() {
 int run_bench_certify(const BenchCertifyArguments& args) {
   check_json_path(args.json);
   auto started = std::chrono::steady_clock::now();
-  const SpaceTimeMeshData data = read_spacetime_mesh(args.mesh);
+  const SpaceTimeMeshData data = read_spacetime_mesh(args.mesh, {.compact = true});  // as certify
   const double read_seconds = seconds_since(started);
   verify::CertifyOptions options;  // `tents certify FILE`'s defaults: the file's cones
   options.weld = true;

@@ -64,7 +64,8 @@ std::string with_lipschitz(const std::string& json, const std::optional<Rational
 }
 
 int run_certify(const CertifyArguments& args) {
-  const SpaceTimeMeshData data = read_spacetime_mesh(args.mesh);
+  // The compact form: doubles (with the exact exceptions aside), a fraction of the memory.
+  const SpaceTimeMeshData data = read_spacetime_mesh(args.mesh, {.compact = true});
   verify::CertifyOptions options;
   options.cones = certify_cones(args.field, data);
   if (!args.lipschitz.empty()) {

@@ -47,13 +47,17 @@ std::vector<BasicCone<Rational>> named_field_cones(const std::string& spec,
   if (field.kind == FieldSpec::Kind::aniso) return {exact_cone(field, {}, Rational(0), 0)};
   std::vector<BasicCone<Rational>> cones;
   cones.reserve(mesh.vertex_count());
+  std::vector<Rational> compact_point(n + 1);  // the compact form holds no Rationals
   for (std::size_t v = 0; v < mesh.vertex_count(); ++v) {
-    const std::span<const Rational> point(mesh.coordinates.data() + v * (n + 1), n + 1);
+    if (mesh.compact) {
+      for (std::size_t j = 0; j <= n; ++j) compact_point[j] = mesh.coordinate(v * (n + 1) + j);
+    }
+    const std::span<const Rational> point(
+        mesh.compact ? compact_point.data() : mesh.coordinates.data() + v * (n + 1), n + 1);
     try {
       cones.push_back(exact_cone(field, point.first(n), point[n], static_cast<long>(v)));
     } catch (const FieldError& e) {
-      throw InputError(mesh.file, v < mesh.vertex_lines.size() ? mesh.vertex_lines[v] : 0,
-                       e.what());
+      throw InputError(mesh.file, mesh.vertex_line(v), e.what());
     }
   }
   return cones;

@@ -5,6 +5,9 @@ add_library(tents_meshes STATIC
   src/numbers.cpp
   src/gmsh_reader.cpp
   src/native_reader.cpp
+  src/native_fast_reader.cpp
+  src/fast_numbers.cpp
+  src/compact_mesh.cpp
   src/vtk_cells.cpp
   src/vtk_legacy_reader.cpp
   src/xml_scanner.cpp
@@ -27,6 +30,13 @@ add_library(tents_meshes STATIC
 target_include_directories(tents_meshes PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                 $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(tents_meshes PUBLIC tents_kernel PRIVATE OpenMeshCore)
+# oneTBB (as verify/certify finds it) parses the lines of a .stm block in parallel for the
+# compact reader; without it the same code runs serially.
+find_package(TBB CONFIG QUIET)
+if(TBB_FOUND)
+  target_link_libraries(tents_meshes PRIVATE TBB::tbb)
+  target_compile_definitions(tents_meshes PRIVATE TENTS_MESHES_TBB)
+endif()
 set_target_properties(tents_meshes PROPERTIES EXPORT_NAME meshes)
 add_library(tents::meshes ALIAS tents_meshes)
 install(TARGETS tents_meshes EXPORT tentsTargets

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <filesystem>
 #include <fstream>
+#include <utility>
 
 #include "tents/meshes/readers.hpp"
 #include "tents/number/error.hpp"
@@ -59,16 +60,23 @@ SpaceMeshData read_space_mesh(const std::string& path) {
 }
 
 SpaceTimeMeshData read_spacetime_mesh(const std::string& path) {
+  return read_spacetime_mesh(path, SpaceTimeReadOptions{});
+}
+
+SpaceTimeMeshData read_spacetime_mesh(const std::string& path,
+                                      const SpaceTimeReadOptions& options) {
   const std::string extension = lowercase_extension(path);
   using Reader = SpaceTimeMeshData (*)(std::istream&, const std::string&);
   Reader reader = nullptr;
   if (extension == ".msh") reader = read_spacetime_gmsh;
   if (extension == ".vtk") reader = read_spacetime_vtk_legacy;
   if (extension == ".vtu") reader = read_spacetime_vtu;
-  if (extension == ".stm") reader = read_spacetime_native;
+  if (extension == ".stm")
+    reader = options.compact ? read_spacetime_native_compact : read_spacetime_native;
   if (reader == nullptr) unknown_format(path, extension, ".msh, .vtk, .vtu, .stm");
   std::ifstream in = open_input(path);
-  return checked(in, path, reader(in, path));
+  SpaceTimeMeshData mesh = checked(in, path, reader(in, path));
+  return options.compact ? make_compact(std::move(mesh)) : mesh;
 }
 
 }  // namespace tents

@@ -48,6 +48,7 @@ if(TENTS_BUILD_TESTS)
     tests/scale_test.cpp
     tests/volumes_test.cpp
     tests/fast_paths_test.cpp
+    tests/compact_input_test.cpp
     # certify --field is evaluated in the CLI; its tests are with the cones'.
     ${PROJECT_SOURCE_DIR}/cli/field_options.cpp
   )

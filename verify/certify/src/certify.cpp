@@ -71,13 +71,13 @@ void check_shape(const SpaceTimeMeshData& mesh) {
     throw InputError(mesh.file, 0, "space dimension " + std::to_string(n) + " is not 1, 2 or 3");
   }
   const std::size_t vertices = mesh.vertex_count(), simplices = mesh.simplex_count();
-  if (mesh.coordinates.size() != vertices * (n + 1) ||
+  if (mesh.coordinate_count() != vertices * (n + 1) ||
       mesh.simplices.size() != simplices * (n + 2)) {
     throw InputError(mesh.file, 0, "the coordinate or simplex arrays do not match the counts");
   }
   for (std::size_t i = 0; i < mesh.simplices.size(); ++i) {
     if (mesh.simplices[i] < 0 || static_cast<std::size_t>(mesh.simplices[i]) >= vertices) {
-      throw InputError(mesh.file, mesh.simplex_lines[i / (n + 2)],
+      throw InputError(mesh.file, mesh.simplex_line(i / (n + 2)),
                        "vertex id " + std::to_string(mesh.simplices[i]) + " out of range");
     }
   }

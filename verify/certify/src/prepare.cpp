@@ -93,6 +93,35 @@ int first_bad_minor(const ExactCone& c, int n, Rational* value) {
   return 0;
 }
 
+// The file's per-vertex slopes and metrics, in either form of the mesh (mesh_data.hpp).
+class FileCones {
+ public:
+  explicit FileCones(const SpaceTimeMeshData& mesh) : mesh_(mesh) {}
+  std::size_t slope_count() const {
+    return mesh_.compact ? mesh_.compact_slopes->size() : mesh_.slopes->size();
+  }
+  std::size_t metric_count() const {
+    return mesh_.compact ? mesh_.compact_metrics->size() : mesh_.metrics->size();
+  }
+  bool same_slope(std::size_t a, std::size_t b) const {
+    return mesh_.compact ? mesh_.compact_slopes->equal(a, b)
+                         : (*mesh_.slopes)[a] == (*mesh_.slopes)[b];
+  }
+  bool same_metric(std::size_t a, std::size_t b) const {
+    return mesh_.compact ? mesh_.compact_metrics->equal(a, b)
+                         : (*mesh_.metrics)[a] == (*mesh_.metrics)[b];
+  }
+  Rational slope(std::size_t v) const {
+    return mesh_.compact ? mesh_.compact_slopes->exact(v) : (*mesh_.slopes)[v];
+  }
+  Rational metric(std::size_t i) const {
+    return mesh_.compact ? mesh_.compact_metrics->exact(i) : (*mesh_.metrics)[i];
+  }
+
+ private:
+  const SpaceTimeMeshData& mesh_;
+};
+
 std::string metric_text(const ExactCone& c, int n) {
   std::string out;
   for (int k = 0; k < n * (n + 1) / 2; ++k) out += (k ? " " : "") + exact_text(c.metric[k]);
@@ -113,10 +142,11 @@ std::vector<ExactCone> resolve_cones(const SpaceTimeMeshData& mesh, const Certif
                            " entries for " + std::to_string(vertices) + " vertices");
     }
     cones = options.cones;
-  } else if (mesh.slopes) {
+  } else if (mesh.has_slopes()) {
     const std::size_t packed = static_cast<std::size_t>(n * (n + 1) / 2);
-    if (mesh.slopes->size() != vertices ||
-        (mesh.metrics && mesh.metrics->size() != packed * vertices)) {
+    const FileCones file(mesh);
+    if (file.slope_count() != vertices ||
+        (mesh.has_metrics() && file.metric_count() != packed * vertices)) {
       throw InputError(mesh.file, 0, "the per-vertex slopes or metrics do not match the vertices");
     }
     // The same cone at every vertex (a constant slope written per vertex) is kept once:
@@ -124,18 +154,17 @@ std::vector<ExactCone> resolve_cones(const SpaceTimeMeshData& mesh, const Certif
     // read work.cone(v), the same cone either way.
     bool uniform = vertices > 0;
     for (std::size_t v = 1; v < vertices && uniform; ++v) {
-      uniform = (*mesh.slopes)[v] == (*mesh.slopes)[0];
-      for (std::size_t i = 0; i < packed && uniform && mesh.metrics; ++i)
-        uniform = (*mesh.metrics)[v * packed + i] == (*mesh.metrics)[i];
+      uniform = file.same_slope(v, 0);
+      for (std::size_t i = 0; i < packed && uniform && mesh.has_metrics(); ++i)
+        uniform = file.same_metric(v * packed + i, i);
     }
     uniform_from_file = uniform && vertices > 1;
     cones.resize(uniform ? 1 : vertices);
     for (std::size_t v = 0; v < cones.size(); ++v) {
-      cones[v].slope = (*mesh.slopes)[v];
-      if (mesh.metrics) {
+      cones[v].slope = file.slope(v);
+      if (mesh.has_metrics()) {
         cones[v].isotropic = false;
-        for (std::size_t i = 0; i < packed; ++i)
-          cones[v].metric[i] = (*mesh.metrics)[v * packed + i];
+        for (std::size_t i = 0; i < packed; ++i) cones[v].metric[i] = file.metric(v * packed + i);
       }
     }
   } else {
@@ -146,7 +175,7 @@ std::vector<ExactCone> resolve_cones(const SpaceTimeMeshData& mesh, const Certif
   for (std::size_t v = 0; v < cones.size(); ++v) {
     // A uniform cone that fails fails first at vertex 0, as the per-vertex check would.
     const bool per_vertex = (cones.size() == vertices && vertices > 1) || uniform_from_file;
-    const long line = per_vertex && v < mesh.vertex_lines.size() ? mesh.vertex_lines[v] : 0;
+    const long line = per_vertex ? mesh.vertex_line(v) : 0;
     if (cones[v].slope.sign() <= 0 || cones[v].speed.sign() <= 0) {
       throw InputError(mesh.file, line,
                        "the cone at vertex " + std::to_string(v) + " has slope " +
@@ -175,6 +204,7 @@ std::vector<ExactCone> resolve_cones(const SpaceTimeMeshData& mesh, const Certif
 
 bool all_exact_doubles(const SpaceTimeMeshData& mesh, const std::vector<ExactCone>& cones) {
   double d = 0.0;
+  if (mesh.compact && !mesh.compact_coordinates.all_doubles()) return false;
   for (const Rational& x : mesh.coordinates) {
     if (!fast_exact_double(x, &d)) return false;
   }
@@ -190,8 +220,15 @@ Work<double> prepare_doubles(const SpaceTimeMeshData& mesh, const std::vector<Ex
   work.source = &mesh;
   work.lipschitz = std::exchange(pending_lipschitz, std::nullopt);
   work.input_simplices = &mesh.simplices;
-  work.coordinates.reserve(mesh.coordinates.size());
-  for (const Rational& x : mesh.coordinates) work.coordinates.push_back(to_double(x));
+  if (mesh.compact) {
+    // Exact doubles already; --numbers double rounds the side table's exceptions.
+    work.coordinates = mesh.compact_coordinates.values;
+    for (const auto& [i, x] : mesh.compact_coordinates.exceptions)
+      work.coordinates[i] = nearest_double(x);
+  } else {
+    work.coordinates.reserve(mesh.coordinates.size());
+    for (const Rational& x : mesh.coordinates) work.coordinates.push_back(to_double(x));
+  }
   work.cones.reserve(cones.size());
   for (const ExactCone& c : cones) work.cones.push_back(cone_to_double(c));
   // Only --numbers double can round a number out of range; no predicate can take infinity.
@@ -211,7 +248,13 @@ Work<Rational> prepare_exact(const SpaceTimeMeshData& mesh, const std::vector<Ex
   work.source = &mesh;
   work.lipschitz = std::exchange(pending_lipschitz, std::nullopt);
   work.input_simplices = &mesh.simplices;
-  work.coordinates = mesh.coordinates;
+  if (mesh.compact) {
+    work.coordinates.reserve(mesh.coordinate_count());
+    for (std::size_t i = 0; i < mesh.coordinate_count(); ++i)
+      work.coordinates.push_back(mesh.coordinate(i));
+  } else {
+    work.coordinates = mesh.coordinates;
+  }
   work.cones = cones;
   return work;
 }

@@ -57,9 +57,7 @@ void check_cones(const Work<Input>& work, int kept, int merged) {
   if (work.cones.size() <= 1 || same_cone(work.cone(kept), work.cone(merged), work.n)) return;
   const SpaceTimeMeshData* source = work.source;
   const auto line = [&](int v) {
-    return source && static_cast<std::size_t>(v) < source->vertex_lines.size()
-               ? source->vertex_lines[v]
-               : 0L;
+    return source ? source->vertex_line(static_cast<std::size_t>(v)) : 0L;
   };
   throw InputError(source ? source->file : std::string(), line(merged),
                    "vertices " + std::to_string(kept) + " (line " + std::to_string(line(kept)) +

@@ -21,6 +21,17 @@ SpaceMeshData read_space_mesh(const std::string& path);
 // ASCII unstructured grid), .vtu (VTK XML ASCII), .stm (native, any n).
 SpaceTimeMeshData read_spacetime_mesh(const std::string& path);
 
+struct SpaceTimeReadOptions {
+  // The compact form of SpaceTimeMeshData (doubles with a side table of exact exceptions,
+  // run-length line numbers, no tent ids): what the certifier needs, a fraction of the
+  // memory. A .stm file is then read by the fast reader (read_spacetime_native_compact).
+  bool compact = false;
+};
+SpaceTimeMeshData read_spacetime_mesh(const std::string& path, const SpaceTimeReadOptions& options);
+
+// The compact form of `mesh`: the same exact numbers and lines, the tent ids dropped.
+SpaceTimeMeshData make_compact(SpaceTimeMeshData mesh);
+
 // Individual readers, on a stream; `name` is used in error messages.
 SpaceMeshData read_space_gmsh(std::istream& in, const std::string& name);
 SpaceMeshData read_space_native(std::istream& in, const std::string& name);
@@ -34,6 +45,12 @@ SpaceTimeMeshData read_spacetime_gmsh(std::istream& in, const std::string& name)
 SpaceTimeMeshData read_spacetime_vtk_legacy(std::istream& in, const std::string& name);
 SpaceTimeMeshData read_spacetime_vtu(std::istream& in, const std::string& name);
 SpaceTimeMeshData read_spacetime_native(std::istream& in, const std::string& name);
+// The same file read straight into the compact form: numbers that are exactly doubles
+// (hex floats, short dyadic decimals) parsed to doubles without a Rational, the others read
+// exactly into the side table; in parallel with oneTBB. Any input the fast path does not
+// take (or rejects) is read again by read_spacetime_native, so that results and messages are
+// that reader's, byte for byte.
+SpaceTimeMeshData read_spacetime_native_compact(std::istream& in, const std::string& name);
 
 // A slope file: one number (decimal or p/q) per line, blank lines and lines starting with
 // '#' ignored; exactly `expected_count` values; each must be finite and > 0.
