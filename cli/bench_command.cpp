@@ -16,6 +16,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <utility>
 
 #include "exit_codes.hpp"
 #include "field_options.hpp"
@@ -417,7 +418,7 @@ long peak_bytes() {
 int run_bench_certify(const BenchCertifyArguments& args) {
   check_json_path(args.json);
   auto started = std::chrono::steady_clock::now();
-  const SpaceTimeMeshData data = read_spacetime_mesh(args.mesh, {.compact = true});  // as certify
+  SpaceTimeMeshData data = read_spacetime_mesh(args.mesh, {.compact = true});  // as certify
   const double read_seconds = seconds_since(started);
   verify::CertifyOptions options;  // `tents certify FILE`'s defaults: the file's cones
   options.weld = true;
@@ -425,7 +426,11 @@ int run_bench_certify(const BenchCertifyArguments& args) {
   BestTime certify_time;
   verify::Certificate certificate;
   for (int r = 0; r < args.repeat; ++r) {
-    certify_time.time([&] { certificate = verify::certify(data, options); });
+    // The last run takes the mesh, as tents certify does.
+    certify_time.time([&] {
+      certificate = r + 1 < args.repeat ? verify::certify(data, options)
+                                        : verify::certify(std::move(data), options);
+    });
   }
   const double best = certify_time.wall;
   nlohmann::ordered_json report;

@@ -7,6 +7,7 @@
 #include <optional>
 #include <sstream>
 #include <tuple>
+#include <utility>
 
 #include "exit_codes.hpp"
 #include "field_options.hpp"
@@ -65,7 +66,7 @@ std::string with_lipschitz(const std::string& json, const std::optional<Rational
 
 int run_certify(const CertifyArguments& args) {
   // The compact form: doubles (with the exact exceptions aside), a fraction of the memory.
-  const SpaceTimeMeshData data = read_spacetime_mesh(args.mesh, {.compact = true});
+  SpaceTimeMeshData data = read_spacetime_mesh(args.mesh, {.compact = true});
   verify::CertifyOptions options;
   options.cones = certify_cones(args.field, data);
   if (!args.lipschitz.empty()) {
@@ -104,7 +105,7 @@ int run_certify(const CertifyArguments& args) {
   } else {
     throw InputError("--weld", 0, "expected on or off, got '" + args.weld + "'");
   }
-  const verify::Certificate certificate = verify::certify(data, options);
+  const verify::Certificate certificate = verify::certify(std::move(data), options);
   if (!args.order.empty()) {
     TempOutput out(args.order);
     verify::write_order(certificate, *out.stream());

@@ -168,7 +168,12 @@ void run(Work<Input>& work, const CertifyOptions& options, Certificate& out, Sta
 
 }  // namespace
 
-Certificate certify(const SpaceTimeMeshData& mesh, const CertifyOptions& options) {
+namespace {
+
+// `owned`: the same mesh when the caller is done with it (certify(mesh&&)): the run moves
+// its compact doubles and drops its slopes once the cones are resolved.
+Certificate certify_mesh(const SpaceTimeMeshData& mesh, const CertifyOptions& options,
+                         SpaceTimeMeshData* owned) {
 #ifdef TENTS_CERTIFY_TBB
   std::optional<tbb::global_control> threads;
   if (options.threads > 0)
@@ -188,6 +193,10 @@ Certificate certify(const SpaceTimeMeshData& mesh, const CertifyOptions& options
     throw InputError("--t0", 0, "--t0 / --t1 describe the slab for --domain or --domain-volume");
   }
   const std::vector<ExactCone> cones = resolve_cones(mesh, options);
+  if (owned != nullptr) {
+    owned->compact_slopes.reset();
+    owned->compact_metrics.reset();
+  }
   out.vertices = static_cast<long>(mesh.vertex_count());
   out.simplices = static_cast<long>(mesh.simplex_count());
   out.max_group = options.max_group;
@@ -199,7 +208,8 @@ Certificate certify(const SpaceTimeMeshData& mesh, const CertifyOptions& options
   if (options.numbers_as_doubles ||
       (all_exact_doubles(mesh, cones) && domain_is_doubles(options))) {
     out.arithmetic = "filtered doubles";
-    Work<double> work = prepare_doubles(mesh, cones);
+    Work<double> work = prepare_doubles(
+        mesh, cones, owned && owned->compact ? &owned->compact_coordinates.values : nullptr);
     clock.mark("prepare");
     run(work, options, out, clock);
   } else {
@@ -233,6 +243,16 @@ Certificate certify(const SpaceTimeMeshData& mesh, const CertifyOptions& options
                   out.winding_faces == 0 && out.acyclic && out.k_ok.value_or(true) &&
                   out.coverage_ok.value_or(true);
   return out;
+}
+
+}  // namespace
+
+Certificate certify(const SpaceTimeMeshData& mesh, const CertifyOptions& options) {
+  return certify_mesh(mesh, options, nullptr);
+}
+
+Certificate certify(SpaceTimeMeshData&& mesh, const CertifyOptions& options) {
+  return certify_mesh(mesh, options, &mesh);
 }
 
 }  // namespace tents::verify

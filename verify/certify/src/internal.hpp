@@ -108,8 +108,11 @@ struct GroupEdge {
   int to = 0;
 };
 
-// Rounds every exact number to its nearest double (--numbers double), or keeps them.
-Work<double> prepare_doubles(const SpaceTimeMeshData& mesh, const std::vector<ExactCone>& cones);
+// Rounds every exact number to its nearest double (--numbers double), or keeps them. With
+// `take` (the compact mesh's own doubles, from certify(SpaceTimeMeshData&&)), the
+// coordinates are moved from it instead of copied.
+Work<double> prepare_doubles(const SpaceTimeMeshData& mesh, const std::vector<ExactCone>& cones,
+                             std::vector<double>* take = nullptr);
 Work<Rational> prepare_exact(const SpaceTimeMeshData& mesh, const std::vector<ExactCone>& cones);
 // True when every coordinate and every cone entry is exactly a double.
 bool all_exact_doubles(const SpaceTimeMeshData& mesh, const std::vector<ExactCone>& cones);

@@ -214,7 +214,8 @@ bool all_exact_doubles(const SpaceTimeMeshData& mesh, const std::vector<ExactCon
   return true;
 }
 
-Work<double> prepare_doubles(const SpaceTimeMeshData& mesh, const std::vector<ExactCone>& cones) {
+Work<double> prepare_doubles(const SpaceTimeMeshData& mesh, const std::vector<ExactCone>& cones,
+                             std::vector<double>* take) {
   Work<double> work;
   work.n = mesh.space_dimension;
   work.source = &mesh;
@@ -222,7 +223,11 @@ Work<double> prepare_doubles(const SpaceTimeMeshData& mesh, const std::vector<Ex
   work.input_simplices = &mesh.simplices;
   if (mesh.compact) {
     // Exact doubles already; --numbers double rounds the side table's exceptions.
-    work.coordinates = mesh.compact_coordinates.values;
+    if (take != nullptr) {
+      work.coordinates = std::move(*take);
+    } else {
+      work.coordinates = mesh.compact_coordinates.values;
+    }
     for (const auto& [i, x] : mesh.compact_coordinates.exceptions)
       work.coordinates[i] = nearest_double(x);
   } else {

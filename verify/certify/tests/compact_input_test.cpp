@@ -6,6 +6,7 @@
 
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include "tents/meshes/readers.hpp"
 #include "tents/number/error.hpp"
@@ -40,6 +41,26 @@ TEST(CompactInput, SameReportOnTheDoublePath) {
   CertifyOptions k1 = wave_speed_one();
   k1.max_group = 1;  // fails: the report lists the non-causal faces
   expect_same_report(two_tents(), k1);
+}
+
+// certify(mesh&&) moves the compact mesh's doubles into the run: the same report.
+TEST(CompactInput, TakingTheMeshGivesTheSameReport) {
+  SpaceTimeMeshData mesh = make_compact(capped_slab());
+  const std::string kept = report(mesh, wave_speed_one());
+  std::ostringstream taken;
+  write_json_report(certify(std::move(mesh), wave_speed_one()), taken);
+  EXPECT_EQ(taken.str(), kept);
+  SpaceTimeMeshData exact = capped_slab();  // not compact: nothing is taken
+  std::ostringstream from_exact;
+  write_json_report(certify(std::move(exact), wave_speed_one()), from_exact);
+  EXPECT_EQ(from_exact.str(), kept);
+  // The file's slopes are dropped only after the cones are resolved from them.
+  SpaceTimeMeshData sloped = read_spacetime_mesh(
+      std::string(TENTS_CERTIFY_DATA_DIR) + "/one-third.stm", {.compact = true});
+  const std::string sloped_kept = report(sloped, CertifyOptions{});
+  std::ostringstream sloped_taken;
+  write_json_report(certify(std::move(sloped), CertifyOptions{}), sloped_taken);
+  EXPECT_EQ(sloped_taken.str(), sloped_kept);
 }
 
 TEST(CompactInput, SameReportOnTheRationalPath) {

@@ -133,6 +133,10 @@ struct Certificate {
 
 // Throws tents::InputError when the cones do not fit the mesh (wrong count, non-positive).
 Certificate certify(const SpaceTimeMeshData& mesh, const CertifyOptions& options);
+// The same, for a mesh the caller is done with: a compact mesh's coordinates are moved into
+// the run instead of copied (8 bytes per number less at the peak) and its slopes and
+// metrics dropped once the cones are resolved; the mesh is left without them.
+Certificate certify(SpaceTimeMeshData&& mesh, const CertifyOptions& options);
 
 // The human summary (several lines) and the JSON report (one object).
 void write_summary(const Certificate& certificate, std::ostream& out);
