@@ -4,7 +4,6 @@
 #include <cctype>
 #include <filesystem>
 #include <fstream>
-#include <utility>
 
 #include "tents/meshes/readers.hpp"
 #include "tents/number/error.hpp"
@@ -75,8 +74,7 @@ SpaceTimeMeshData read_spacetime_mesh(const std::string& path,
     reader = options.compact ? read_spacetime_native_compact : read_spacetime_native;
   if (reader == nullptr) unknown_format(path, extension, ".msh, .vtk, .vtu, .stm");
   std::ifstream in = open_input(path);
-  SpaceTimeMeshData mesh = checked(in, path, reader(in, path));
-  return options.compact ? make_compact(std::move(mesh)) : mesh;
+  return checked(in, path, reader(in, path));
 }
 
 }  // namespace tents

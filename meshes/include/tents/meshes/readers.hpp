@@ -24,12 +24,15 @@ SpaceTimeMeshData read_spacetime_mesh(const std::string& path);
 struct SpaceTimeReadOptions {
   // The compact form of SpaceTimeMeshData (doubles with a side table of exact exceptions,
   // run-length line numbers, no tent ids): what the certifier needs, a fraction of the
-  // memory. A .stm file is then read by the fast reader (read_spacetime_native_compact).
+  // memory. A .stm file is then read by the fast reader (read_spacetime_native_compact);
+  // the other formats are read as without it (their Rationals are built while reading
+  // anyway, and their line numbers need not increase). The certifier takes either form.
   bool compact = false;
 };
 SpaceTimeMeshData read_spacetime_mesh(const std::string& path, const SpaceTimeReadOptions& options);
 
-// The compact form of `mesh`: the same exact numbers and lines, the tent ids dropped.
+// The compact form of `mesh`: the same exact numbers and lines, the tent ids dropped. Meant
+// for meshes whose vertex and simplex lines increase (each run of them costs 16 bytes).
 SpaceTimeMeshData make_compact(SpaceTimeMeshData mesh);
 
 // Individual readers, on a stream; `name` is used in error messages.
