@@ -106,10 +106,16 @@ void round_largest_ratios(const Work<Input>& work, const FaceTable& table,
   for (std::size_t f = 0; f < bounds.size(); ++f) {
     if (std::isfinite(bounds[f].lo) && bounds[f].hi >= threshold) candidates.push_back(f);
   }
-  std::sort(candidates.begin(), candidates.end(),
-            [&](std::size_t a, std::size_t b) { return bounds[a].hi > bounds[b].hi; });
+  // By decreasing hi (ties by increasing face index): a heap, popped only as far as the scan
+  // goes, which is usually a few faces of millions.
+  const auto lower = [&](std::size_t a, std::size_t b) {
+    return bounds[a].hi != bounds[b].hi ? bounds[a].hi < bounds[b].hi : a > b;
+  };
+  std::make_heap(candidates.begin(), candidates.end(), lower);
   double best = -1.0;  // none yet
-  for (const std::size_t f : candidates) {
+  for (auto end = candidates.end(); end != candidates.begin(); --end) {
+    std::pop_heap(candidates.begin(), end, lower);
+    const std::size_t f = *(end - 1);
     if (best >= bounds[f].hi) break;
     double ratio = estimate(bounds[f]);
     if (best >= 1.0 && decisions.face[f].causal) {  // a causal face's ratio is at most 1

@@ -398,11 +398,16 @@ struct Interval {
   double hi = kInf;
 };
 
-double down(double x) {
-  return std::nextafter(x, -kInf);
-}
+// std::nextafter(x, +-infinity) without the library call (it runs several times per face):
+// the next pattern away from or towards zero; NaN and the infinity in the direction stay.
 double up(double x) {
-  return std::nextafter(x, kInf);
+  if (std::isnan(x) || x == kInf) return x;
+  if (x == 0) return std::numeric_limits<double>::denorm_min();
+  const auto bits = std::bit_cast<std::uint64_t>(x);
+  return std::bit_cast<double>(x > 0 ? bits + 1 : bits - 1);
+}
+double down(double x) {
+  return -up(-x);
 }
 
 // NaN (0 x inf, inf - inf) widens to the whole line: the bounds stay rigorous.

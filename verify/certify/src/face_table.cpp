@@ -9,10 +9,13 @@
 // records in flight instead of (n + 2) per simplex.
 
 #include <algorithm>
+#include <atomic>
 #include <cstdint>
 #include <numeric>
+#include <string>
 
 #include "internal.hpp"
+#include "parallel.hpp"
 
 namespace tents::verify::detail {
 namespace {
@@ -61,25 +64,53 @@ bool sorted_corners(const int* ids, int width, std::array<std::pair<int, int>, 5
 VertexLists lowest_vertex_lists(const std::vector<int>& simplices, int n, long vertex_count,
                                 int depth, const std::vector<signed char>* orientation) {
   const int width = n + 2;
-  const long count = static_cast<long>(simplices.size()) / width;
+  const std::size_t count = simplices.size() / static_cast<std::size_t>(width);
   VertexLists lists;
   lists.begin.assign(static_cast<std::size_t>(vertex_count) + 1, 0);
-  std::array<std::pair<int, int>, 5> sorted{};
-  const auto listed = [&](long s) {
+  const auto listed = [&](std::size_t s, std::array<std::pair<int, int>, 5>& sorted) {
     return (!orientation || (*orientation)[s] != 0) &&
            sorted_corners(simplices.data() + s * width, width, sorted);
   };
-  for (long s = 0; s < count; ++s) {
-    if (!listed(s)) continue;
-    for (int i = 0; i < depth; ++i) ++lists.begin[static_cast<std::size_t>(sorted[i].first) + 1];
-  }
+  // Counted and filled in parallel (atomic slots: the order within a list is the
+  // schedule's), then each list sorted, which restores increasing simplex order.
+  parallel_chunks(
+      count,
+      [&](std::size_t first, std::size_t last) {
+        std::array<std::pair<int, int>, 5> sorted{};
+        for (std::size_t s = first; s < last; ++s) {
+          if (!listed(s, sorted)) continue;
+          for (int i = 0; i < depth; ++i) {
+            std::atomic_ref<long>(lists.begin[static_cast<std::size_t>(sorted[i].first) + 1])
+                .fetch_add(1, std::memory_order_relaxed);
+          }
+        }
+      },
+      1 << 14);
   std::partial_sum(lists.begin.begin(), lists.begin.end(), lists.begin.begin());
   lists.simplex.resize(static_cast<std::size_t>(lists.begin.back()));
   std::vector<long> fill(lists.begin.begin(), lists.begin.end() - 1);
-  for (long s = 0; s < count; ++s) {
-    if (!listed(s)) continue;
-    for (int i = 0; i < depth; ++i) lists.simplex[fill[sorted[i].first]++] = static_cast<int>(s);
-  }
+  parallel_chunks(
+      count,
+      [&](std::size_t first, std::size_t last) {
+        std::array<std::pair<int, int>, 5> sorted{};
+        for (std::size_t s = first; s < last; ++s) {
+          if (!listed(s, sorted)) continue;
+          for (int i = 0; i < depth; ++i) {
+            const long at = std::atomic_ref<long>(fill[sorted[i].first])
+                                .fetch_add(1, std::memory_order_relaxed);
+            lists.simplex[at] = static_cast<int>(s);
+          }
+        }
+      },
+      1 << 14);
+  parallel_chunks(
+      static_cast<std::size_t>(vertex_count),
+      [&](std::size_t first, std::size_t last) {
+        for (std::size_t v = first; v < last; ++v)
+          std::sort(lists.simplex.begin() + lists.begin[v],
+                    lists.simplex.begin() + lists.begin[v + 1]);
+      },
+      1 << 12);
   return lists;
 }
 
@@ -96,21 +127,26 @@ FaceKey FaceTable::key(std::size_t f) const {
   return key;
 }
 
-FaceTable build_face_table(const std::vector<int>& simplices, int n, long vertex_count,
-                           const CertifyOptions& options, Certificate& out) {
-  const int width = n + 2;
-  const long count = static_cast<long>(simplices.size()) / width;
-  // Each simplex under its smallest vertex (the faces that keep it) and its second smallest
-  // (the face without the smallest).
-  const VertexLists lists = lowest_vertex_lists(simplices, n, vertex_count, 2, nullptr);
-  std::array<std::pair<int, int>, 5> sorted{};
+namespace {
 
-  FaceTable table;
-  table.simplices = &simplices;
-  table.n = n;
-  table.interior.reserve(static_cast<std::size_t>(count) * width / 2);
-  std::vector<FaceRecord> records;
-  for (long v = 0; v < vertex_count; ++v) {
+// What one block of vertices contributes, joined in block order.
+struct FaceBlock {
+  std::vector<SharedFace> interior;
+  std::vector<BoundaryFace> boundary;
+  struct Crowded {  // a face in more than two simplices
+    FaceKey key;
+    int first, second;
+    std::size_t simplices;
+  };
+  std::vector<Crowded> crowded;
+};
+
+// The faces whose smallest vertex is in [first, last), in key order.
+void gather_faces(const std::vector<int>& simplices, int n, const VertexLists& lists, long first,
+                  long last, std::vector<FaceRecord>& records, FaceBlock& out) {
+  const int width = n + 2;
+  std::array<std::pair<int, int>, 5> sorted{};
+  for (long v = first; v < last; ++v) {
     records.clear();
     for (long i = lists.begin[v]; i < lists.begin[v + 1]; ++i) {
       const int s = lists.simplex[i];
@@ -131,25 +167,66 @@ FaceTable build_face_table(const std::vector<int>& simplices, int n, long vertex
       while (e < records.size() && records[e].same_face(records[b])) ++e;
       const FaceRecord& a = records[b];
       if (e - b == 1) {
-        ++table.boundary;
-        table.boundary_faces.push_back({a.key(), a.simplex, a.local});
+        out.boundary.push_back({a.key(), a.simplex, a.local});
       } else if (e - b == 2) {
         const FaceRecord& c = records[b + 1];
-        table.interior.push_back(
+        out.interior.push_back(
             {{a.simplex, c.simplex},
              {static_cast<unsigned char>(a.local), static_cast<unsigned char>(c.local)}});
       } else {
-        ++out.nonconforming_faces;
-        if (out.nonconforming_faces <= options.max_reported) {
-          const FaceKey key = a.key();
-          out.violations.push_back({"non-conforming", a.simplex, records[b + 1].simplex,
-                                    std::vector<long>(key.begin(), key.begin() + n + 1),
-                                    "face in " + std::to_string(e - b) + " simplices"});
-        }
+        out.crowded.push_back({a.key(), a.simplex, records[b + 1].simplex, e - b});
       }
       b = e;
     }
   }
+}
+
+}  // namespace
+
+FaceTable build_face_table(const std::vector<int>& simplices, int n, long vertex_count,
+                           const CertifyOptions& options, Certificate& out) {
+  const int width = n + 2;
+  const long count = static_cast<long>(simplices.size()) / width;
+  // Each simplex under its smallest vertex (the faces that keep it) and its second smallest
+  // (the face without the smallest).
+  const VertexLists lists = lowest_vertex_lists(simplices, n, vertex_count, 2, nullptr);
+
+  FaceTable table;
+  table.simplices = &simplices;
+  table.n = n;
+  // Reserved, not filled: only the pages written become resident.
+  table.interior.reserve(static_cast<std::size_t>(count) * width / 2);
+  // Blocks of vertices in parallel, a wave of them at a time, each wave's output appended in
+  // block order: the serial loop's sequence, with a wave's worth of copies in flight.
+  constexpr long kBlock = 2048;
+  constexpr std::size_t kWave = 16;
+  std::vector<FaceBlock> wave(kWave);
+  for (long start = 0; start < vertex_count; start += kBlock * static_cast<long>(kWave)) {
+    const long stop = std::min(vertex_count, start + kBlock * static_cast<long>(kWave));
+    parallel_blocks(static_cast<std::size_t>(stop - start), kBlock,
+                    [&](std::size_t b, std::size_t first, std::size_t last) {
+                      std::vector<FaceRecord> records;
+                      gather_faces(simplices, n, lists, start + static_cast<long>(first),
+                                   start + static_cast<long>(last), records, wave[b]);
+                    });
+    for (FaceBlock& block : wave) {
+      table.interior.insert(table.interior.end(), block.interior.begin(), block.interior.end());
+      table.boundary_faces.insert(table.boundary_faces.end(), block.boundary.begin(),
+                                  block.boundary.end());
+      for (const FaceBlock::Crowded& c : block.crowded) {
+        ++out.nonconforming_faces;
+        if (out.nonconforming_faces <= options.max_reported) {
+          out.violations.push_back({"non-conforming", c.first, c.second,
+                                    std::vector<long>(c.key.begin(), c.key.begin() + n + 1),
+                                    "face in " + std::to_string(c.simplices) + " simplices"});
+        }
+      }
+      block.interior.clear();
+      block.boundary.clear();
+      block.crowded.clear();
+    }
+  }
+  table.boundary = static_cast<long>(table.boundary_faces.size());
   out.boundary_faces = table.boundary;
   out.interior_faces = static_cast<long>(table.interior.size());
   return table;

@@ -6,9 +6,9 @@
 // until a group repeats, and the faces on that cycle are reported.
 
 #include <algorithm>
-#include <limits>
 
 #include "internal.hpp"
+#include "parallel.hpp"
 
 namespace tents::verify::detail {
 
@@ -43,15 +43,28 @@ void order_groups(std::vector<long> root, const FaceTable& table,
     to = group[table.interior[f].simplex[1 - d.below]];
     return from != to;
   };
-  std::size_t count = 0;
-  int from = 0, to = 0;
-  for (std::size_t f = 0; f < decisions.size(); ++f) count += crossing(f, from, to) ? 1 : 0;
-  std::vector<GroupEdge> edges;
-  edges.reserve(count);
-  for (std::size_t f = 0; f < decisions.size(); ++f) {
-    if (crossing(f, from, to)) edges.push_back({from, to});
-  }
-  std::sort(edges.begin(), edges.end(), [](const GroupEdge& a, const GroupEdge& b) {
+  // Counted per block of faces first, so that the edges take their exact size (the largest
+  // array here) and each block fills its own range; sorted, the order is the schedule's
+  // whatever it was.
+  constexpr std::size_t kBlock = 1 << 16;
+  std::vector<std::size_t> offset((decisions.size() + kBlock - 1) / kBlock + 1, 0);
+  parallel_blocks(decisions.size(), kBlock, [&](std::size_t b, std::size_t begin, std::size_t end) {
+    int from = 0, to = 0;
+    std::size_t n = 0;
+    for (std::size_t f = begin; f < end; ++f) n += crossing(f, from, to) ? 1 : 0;
+    offset[b + 1] = n;
+  });
+  for (std::size_t b = 1; b < offset.size(); ++b) offset[b] += offset[b - 1];
+  std::vector<GroupEdge> edges(offset.back());
+  parallel_blocks(decisions.size(), kBlock, [&](std::size_t b, std::size_t begin, std::size_t end) {
+    int from = 0, to = 0;
+    std::size_t at = offset[b];
+    for (std::size_t f = begin; f < end; ++f) {
+      if (crossing(f, from, to)) edges[at++] = {from, to};
+    }
+  });
+  offset = std::vector<std::size_t>();
+  parallel_sort(edges.begin(), edges.end(), [](const GroupEdge& a, const GroupEdge& b) {
     return a.from != b.from ? a.from < b.from : a.to < b.to;
   });
   edges.erase(std::unique(edges.begin(), edges.end(),
@@ -110,6 +123,7 @@ void order_groups(std::vector<long> root, const FaceTable& table,
       const GroupEdge& e = edges[*it];
       // The witness: the first face that crosses from e.from to e.to (rare: cycles only).
       std::size_t witness = 0;
+      int from = 0, to = 0;
       while (!crossing(witness, from, to) || from != e.from || to != e.to) ++witness;
       const SharedFace& face = table.interior[witness];
       const int below = decisions[witness].below == 1 ? 1 : 0;  // 0 or 1 on a cycle edge
@@ -131,20 +145,28 @@ void order_groups(std::vector<long> root, const FaceTable& table,
   first = std::vector<long>();
   indegree = std::vector<long>();
 
-  // Solve order: by level, then by smallest simplex; unordered groups (cycle) last.
-  constexpr long kUnordered = std::numeric_limits<long>::max();
-  std::vector<long> rank(groups);
-  for (long g = 0; g < groups; ++g) rank[g] = g;
-  const auto key = [&](long g) { return std::make_pair(done[g] ? level[g] : kUnordered, g); };
-  std::sort(rank.begin(), rank.end(), [&](long a, long b) { return key(a) < key(b); });
+  // Solve order: by level, then by smallest simplex; unordered groups (cycle) last. A
+  // counting sort by level: the groups of one level keep their increasing ids.
   std::vector<long> renamed(groups);
-  for (long i = 0; i < groups; ++i) renamed[rank[i]] = i;
+  {
+    long top = 0;
+    for (long g = 0; g < groups; ++g) {
+      if (done[g]) top = std::max(top, level[g] + 1);
+    }
+    std::vector<long> start(static_cast<std::size_t>(top) + 2, 0);  // slot top: unordered
+    const auto slot = [&](long g) { return done[g] ? level[g] : top; };
+    for (long g = 0; g < groups; ++g) ++start[slot(g) + 1];
+    for (std::size_t i = 1; i < start.size(); ++i) start[i] += start[i - 1];
+    for (long g = 0; g < groups; ++g) renamed[g] = start[slot(g)]++;
+  }
   out.group_of.resize(group.size());
   out.level_of.resize(group.size());
-  for (long s = 0; s < simplices; ++s) {
-    out.group_of[s] = static_cast<int>(renamed[group[s]]);
-    out.level_of[s] = done[group[s]] ? static_cast<int>(level[group[s]]) : -1;
-  }
+  parallel_chunks(group.size(), [&](std::size_t begin, std::size_t end) {
+    for (std::size_t s = begin; s < end; ++s) {
+      out.group_of[s] = static_cast<int>(renamed[group[s]]);
+      out.level_of[s] = done[group[s]] ? static_cast<int>(level[group[s]]) : -1;
+    }
+  });
   out.largest_group = -1;
   for (long g = 0; g < groups; ++g) {
     if (size[g] == out.k && (out.largest_group < 0 || renamed[g] < out.largest_group)) {

@@ -3,6 +3,7 @@
 // loop. Each item's decision depends on that item alone and its result goes to its own
 // slot, so the outcome is the same as the serial loop's whatever the schedule.
 
+#include <algorithm>
 #include <atomic>
 #include <cstddef>
 
@@ -11,6 +12,7 @@
 #ifdef TENTS_CERTIFY_TBB
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
 #endif
 
 namespace tents::verify::detail {
@@ -39,6 +41,33 @@ void parallel_chunks(std::size_t count, const Body& body, std::size_t grain = 10
 #else
   (void)grain;
   body(std::size_t{0}, count);
+#endif
+}
+
+// body(block, begin, end) over the blocks [block * size, min((block + 1) * size, count)):
+// the same blocks whatever the schedule, so that per-block results joined in block order are
+// the serial loop's.
+template <class Body>
+void parallel_blocks(std::size_t count, std::size_t size, const Body& body) {
+  const std::size_t blocks = (count + size - 1) / size;
+  parallel_chunks(
+      blocks,
+      [&](std::size_t first, std::size_t last) {
+        for (std::size_t b = first; b < last; ++b)
+          body(b, b * size, std::min(count, (b + 1) * size));
+      },
+      1);
+}
+
+// Sorts [first, last) by `less`, on every core with oneTBB. `less` must order the values
+// totally (equivalent values identical), so that the unstable sort's result is the one
+// sorted sequence whatever the schedule.
+template <class Iterator, class Less>
+void parallel_sort(Iterator first, Iterator last, const Less& less) {
+#ifdef TENTS_CERTIFY_TBB
+  tbb::parallel_sort(first, last, less);
+#else
+  std::sort(first, last, less);
 #endif
 }
 
