@@ -52,10 +52,30 @@ bool has_vertical_edge(const ConeFace<N, Input>& face) {
   return false;
 }
 
+// side(q) for q the vertex of simplex s opposite the face: the orientation of s itself with
+// its vertices permuted to (the face in key order, q), so orientation[s] (decision 1, exact)
+// times the permutation's sign. Moving q from local index `local` to the end is D - local
+// transpositions; sorting the others counts their inversions.
+template <int D>
+int side_from_orientation(const int* ids, int local, signed char orientation) {
+  int others[D];
+  for (int i = 0, k = 0; i <= D; ++i) {
+    if (i != local) others[k++] = ids[i];
+  }
+  int parity = D - local;
+  for (int a = 0; a < D; ++a) {
+    for (int b = a + 1; b < D; ++b) parity += others[a] > others[b] ? 1 : 0;
+  }
+  return parity % 2 == 0 ? orientation : -orientation;
+}
+
 // One face's decision and its ratio bounds (lo = hi = infinity for a vertical face).
+// `orientation` (decision 1's signs) gives the sides of the opposite vertices; without it
+// they are computed.
 template <int N, class Input>
 FaceDecision decide_face(const Work<Input>& work, const FaceTable& table, const Lipschitz* l,
-                         std::size_t f, RatioBounds& bounds) {
+                         const std::vector<signed char>* orientation, std::size_t f,
+                         RatioBounds& bounds) {
   constexpr int D = N + 1;
   constexpr double infinity = std::numeric_limits<double>::infinity();
   const SharedFace& face = table.interior[f];
@@ -66,8 +86,14 @@ FaceDecision decide_face(const Work<Input>& work, const FaceTable& table, const 
   for (int i = 0; i <= N; ++i) ids[i] = key[i];
   std::array<int, 2> side{};
   for (int k = 0; k < 2; ++k) {
-    ids[D] = work.simplices()[static_cast<std::size_t>(face.simplex[k]) * (N + 2) + face.local[k]];
-    side[k] = orientation_by_ids<D>(work, ids);
+    const int* corners =
+        work.simplices().data() + static_cast<std::size_t>(face.simplex[k]) * (N + 2);
+    if (orientation) {
+      side[k] = side_from_orientation<D>(corners, face.local[k], (*orientation)[face.simplex[k]]);
+    } else {
+      ids[D] = corners[face.local[k]];
+      side[k] = orientation_by_ids<D>(work, ids);
+    }
   }
   decision.conforming = side[0] * side[1] < 0;
   bounds = {infinity, infinity};
@@ -145,7 +171,8 @@ std::optional<Lipschitz> lipschitz_of(const std::optional<Rational>& constant) {
 }  // namespace
 
 template <int N, class Input>
-FaceDecisions decide_faces(const Work<Input>& work, const FaceTable& table) {
+FaceDecisions decide_faces(const Work<Input>& work, const FaceTable& table,
+                           const std::vector<signed char>& orientation) {
   const std::optional<Lipschitz> lipschitz = lipschitz_of(work.lipschitz);
   const Lipschitz* l = lipschitz ? &*lipschitz : nullptr;
   FaceDecisions decisions;
@@ -153,7 +180,7 @@ FaceDecisions decide_faces(const Work<Input>& work, const FaceTable& table) {
   std::vector<RatioBounds> bounds(table.interior.size());
   parallel_chunks(table.interior.size(), [&](std::size_t begin, std::size_t end) {
     for (std::size_t f = begin; f < end; ++f)
-      decisions.face[f] = decide_face<N>(work, table, l, f, bounds[f]);
+      decisions.face[f] = decide_face<N>(work, table, l, &orientation, f, bounds[f]);
   });
   round_largest_ratios<N>(work, table, l, bounds, decisions);
   return decisions;
@@ -170,13 +197,14 @@ double face_ratio(const Work<Input>& work, const FaceTable& table, const FaceDec
   const FilterStats counted = filter_stats();
   const std::optional<Lipschitz> lipschitz = lipschitz_of(work.lipschitz);
   RatioBounds bounds;
-  decide_face<N>(work, table, lipschitz ? &*lipschitz : nullptr, f, bounds);
+  decide_face<N>(work, table, lipschitz ? &*lipschitz : nullptr, nullptr, f, bounds);
   filter_stats() = counted;
   return estimate(bounds);
 }
 
 #define TENTS_INSTANTIATE(N, T)                                                            \
-  template FaceDecisions decide_faces<N, T>(const Work<T>&, const FaceTable&);             \
+  template FaceDecisions decide_faces<N, T>(const Work<T>&, const FaceTable&,              \
+                                            const std::vector<signed char>&);              \
   template double face_ratio<N, T>(const Work<T>&, const FaceTable&, const FaceDecisions&, \
                                    std::size_t);
 TENTS_FOR_EACH_DIMENSION_AND_INPUT(TENTS_INSTANTIATE)

@@ -113,7 +113,7 @@ void decide(const Work<Input>& work, const CertifyOptions& options, Certificate&
   check_coverage<N>(work, table, orientation, options, out);  // 6, cracks, winding
   clock.mark("coverage");
   out.nonconforming_faces += out.cracked_faces;
-  const FaceDecisions decided = decide_faces<N>(work, table);  // 2 and 3
+  const FaceDecisions decided = decide_faces<N>(work, table, orientation);  // 2 and 3
   clock.mark("faces");
   const std::vector<FaceDecision>& decisions = decided.face;
   for (std::size_t f = 0; f < decisions.size(); ++f) {

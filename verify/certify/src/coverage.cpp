@@ -26,35 +26,62 @@ Rational exact(const Input& x) {
   return Rational(x);
 }
 
-// Pairs of simplices whose bounding boxes overlap with positive measure, by a sweep along
-// the first coordinate; `visit(i, j)` for each. Boxes are exact (Input comparisons).
-template <int Dim, class Input, class Visit>
-void overlapping_boxes(const std::vector<SimplexPoints<Dim, Input>>& simplices,
-                       const Visit& visit) {
+// Pairs (i, j) of simplices whose bounding boxes overlap with positive measure and for which
+// `keep(i, j)` holds, by a sweep along the first coordinate. Boxes are exact (Input
+// comparisons). The sweep runs in parallel blocks; the pairs come in the serial sweep's order,
+// each block's after its first `cap` only counted (in `more`): at most `cap` of them can
+// be reported, and a hostile input's quadratic number of pairs is never stored.
+struct Overlaps {
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;
+  long more = 0;
+};
+template <int Dim, class Input, class Keep>
+Overlaps overlapping_boxes(const std::vector<SimplexPoints<Dim, Input>>& simplices,
+                           const Keep& keep, long cap) {
   const std::size_t count = simplices.size();
   std::vector<std::array<Input, Dim>> lo(count), hi(count);
-  for (std::size_t s = 0; s < count; ++s) {
-    lo[s] = hi[s] = simplices[s][0];
-    for (int i = 1; i <= Dim; ++i) {
-      for (int j = 0; j < Dim; ++j) {
-        if (simplices[s][i][j] < lo[s][j]) lo[s][j] = simplices[s][i][j];
-        if (hi[s][j] < simplices[s][i][j]) hi[s][j] = simplices[s][i][j];
+  parallel_chunks(count, [&](std::size_t first, std::size_t last) {
+    for (std::size_t s = first; s < last; ++s) {
+      lo[s] = hi[s] = simplices[s][0];
+      for (int i = 1; i <= Dim; ++i) {
+        for (int j = 0; j < Dim; ++j) {
+          if (simplices[s][i][j] < lo[s][j]) lo[s][j] = simplices[s][i][j];
+          if (hi[s][j] < simplices[s][i][j]) hi[s][j] = simplices[s][i][j];
+        }
       }
     }
-  }
+  });
   std::vector<std::size_t> order(count);
   std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(),
-            [&](std::size_t a, std::size_t b) { return lo[a][0] < lo[b][0]; });
-  for (std::size_t a = 0; a < count; ++a) {
-    const std::size_t i = order[a];
-    for (std::size_t b = a + 1; b < count && lo[order[b]][0] < hi[i][0]; ++b) {
-      const std::size_t j = order[b];
-      bool apart = false;
-      for (int k = 1; k < Dim && !apart; ++k) apart = !(lo[j][k] < hi[i][k] && lo[i][k] < hi[j][k]);
-      if (!apart) visit(i, j);
+  parallel_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return lo[a][0] < lo[b][0] || (!(lo[b][0] < lo[a][0]) && a < b);
+  });
+  constexpr std::size_t kBlock = 256;
+  std::vector<Overlaps> found((count + kBlock - 1) / kBlock);
+  parallel_blocks(count, kBlock, [&](std::size_t block, std::size_t first, std::size_t last) {
+    Overlaps& mine = found[block];
+    for (std::size_t a = first; a < last; ++a) {
+      const std::size_t i = order[a];
+      for (std::size_t b = a + 1; b < count && lo[order[b]][0] < hi[i][0]; ++b) {
+        const std::size_t j = order[b];
+        bool apart = false;
+        for (int k = 1; k < Dim && !apart; ++k)
+          apart = !(lo[j][k] < hi[i][k] && lo[i][k] < hi[j][k]);
+        if (apart || !keep(i, j)) continue;
+        if (static_cast<long>(mine.pairs.size()) < cap) {
+          mine.pairs.emplace_back(i, j);
+        } else {
+          ++mine.more;
+        }
+      }
     }
+  });
+  Overlaps all;
+  for (const Overlaps& block : found) {
+    all.pairs.insert(all.pairs.end(), block.pairs.begin(), block.pairs.end());
+    all.more += block.more;
   }
+  return all;
 }
 
 bool all_doubles(const SpaceMeshData& mesh) {
@@ -268,13 +295,18 @@ Domain<Input> build_domain(const SpaceMeshData& mesh, const Input& flat_bottom, 
 
   // Embedded: no two simplices with overlapping interiors (pairs with overlapping boxes are
   // decided exactly; a shared facet or vertex separates neighbours at the first try).
-  overlapping_boxes<N, Input>(points, [&](std::size_t i, std::size_t j) {
-    if (simplex_interiors_overlap<N, Input>(points[i], points[j])) {
-      throw InputError(file, line(static_cast<int>(j)),
-                       "domain simplices " + std::to_string(i) + " and " + std::to_string(j) +
-                           " overlap: the domain mesh is not embedded");
-    }
-  });
+  const auto overlapping = overlapping_boxes<N, Input>(
+      points,
+      [&](std::size_t i, std::size_t j) {
+        return simplex_interiors_overlap<N, Input>(points[i], points[j]);
+      },
+      1);
+  if (!overlapping.pairs.empty()) {
+    const auto [i, j] = overlapping.pairs.front();
+    throw InputError(file, line(static_cast<int>(j)),
+                     "domain simplices " + std::to_string(i) + " and " + std::to_string(j) +
+                         " overlap: the domain mesh is not embedded");
+  }
 
   d.component.resize(simplices);
   std::vector<int> number(simplices, -1);
@@ -354,70 +386,149 @@ class CoverageCheck {
   // without this check the interior face between them would never be judged.
   void find_cracks() {
     constexpr int D = N + 1;
+    const std::size_t count = table_.boundary_faces.size();
+    // A face whose vertices share coordinate k lies in the plane x_k = c: its normal is e_k
+    // (every other cofactor has the zero column k) when the face is not degenerate, i.e.
+    // when its projection without coordinate k is not. The flat bottom and top and the
+    // sides of a box are such faces: no rational arithmetic, and they sort by (k, c).
+    // axis[f]: k, or -1 (another plane), or -2 (degenerate in a plane x_k = c).
+    std::vector<signed char> axis(count, -1);
+    const FilterStats counted = filter_stats();  // the plane tests are not decisions
+    parallel_chunks(count, [&](std::size_t first, std::size_t last) {
+      for (std::size_t f = first; f < last; ++f) {
+        const FaceKey& key = table_.boundary_faces[f].key;
+        for (int k = 0; k < D; ++k) {
+          bool shared = true;
+          for (int i = 1; i <= N && shared; ++i)
+            shared = work_.coordinate(key[i], k) == work_.coordinate(key[0], k);
+          if (!shared) continue;
+          SimplexPoints<N, Input> projected;
+          for (int i = 0; i <= N; ++i) {
+            for (int j = 0, c = 0; j < D; ++j) {
+              if (j != k) projected[i][c++] = work_.coordinate(key[i], j);
+            }
+          }
+          axis[f] = static_cast<signed char>(orientation_sign<N>(projected) != 0 ? k : -2);
+          break;
+        }
+      }
+    });
+    filter_stats() = counted;
+    struct Flat {
+      int axis;
+      int face;
+    };
     struct Entry {
       std::array<Rational, D + 1> plane;  // normal (first non-zero entry 1) and offset
       int face;
     };
+    std::vector<Flat> flats;
     std::vector<Entry> entries;
-    entries.reserve(table_.boundary_faces.size());
-    for (std::size_t f = 0; f < table_.boundary_faces.size(); ++f) {
-      const FaceKey& key = table_.boundary_faces[f].key;
-      Matrix<Rational, D> rows{};
-      std::array<Rational, D> origin;
-      for (int j = 0; j < D; ++j) origin[j] = exact(work_.coordinate(key[0], j));
-      Entry e;
-      e.face = static_cast<int>(f);
-      // Normal component k: the cofactor of column k in the matrix of edge vectors.
-      for (int k = 0; k < D; ++k) {
-        Matrix<Rational, D - 1> minor;
-        for (int i = 1; i <= N; ++i) {
-          for (int j = 0, c = 0; j < D; ++j) {
-            if (j != k) minor[i - 1][c++] = exact(work_.coordinate(key[i], j)) - origin[j];
-          }
-        }
-        e.plane[k] = (k % 2 == 0 ? 1 : -1) * determinant<Rational, D - 1>(minor);
-      }
-      int lead = 0;
-      while (lead < D && e.plane[lead].is_zero()) ++lead;
-      if (lead == D) continue;  // degenerate face: its simplex has zero volume, reported
-      const Rational scale = e.plane[lead];
-      e.plane[D] = 0;
-      for (int k = 0; k < D; ++k) {
-        e.plane[k] /= scale;
-        e.plane[D] += e.plane[k] * origin[k];
-      }
-      entries.push_back(std::move(e));
+    for (std::size_t f = 0; f < count; ++f) {
+      if (axis[f] >= 0) flats.push_back({axis[f], static_cast<int>(f)});
+      if (axis[f] == -1) entries.push_back({{}, static_cast<int>(f)});
     }
-    std::sort(entries.begin(), entries.end(),
-              [](const Entry& a, const Entry& b) { return a.plane < b.plane; });
-    for (std::size_t b = 0; b < entries.size();) {
-      std::size_t e = b + 1;
-      while (e < entries.size() && entries[e].plane == entries[b].plane) ++e;
-      if (e - b > 1) crack_group(entries, b, e);
-      b = e;
+    const auto offset = [&](const Flat& a) -> const Input& {
+      return work_.coordinate(table_.boundary_faces[a.face].key[0], a.axis);
+    };
+    // The order of the planes (e_k, c) as rational tuples: larger k first (e_k has its 1
+    // where e_m, m > k, has 0), then c; ties by face.
+    parallel_sort(flats.begin(), flats.end(), [&](const Flat& a, const Flat& b) {
+      if (a.axis != b.axis) return a.axis > b.axis;
+      if (offset(a) < offset(b)) return true;
+      if (offset(b) < offset(a)) return false;
+      return a.face < b.face;
+    });
+    parallel_chunks(
+        entries.size(),
+        [&](std::size_t first, std::size_t last) {
+          for (std::size_t i = first; i < last; ++i) {
+            Entry& e = entries[i];
+            const FaceKey& key = table_.boundary_faces[e.face].key;
+            std::array<Rational, D> origin;
+            for (int j = 0; j < D; ++j) origin[j] = exact(work_.coordinate(key[0], j));
+            // Normal component k: the cofactor of column k in the matrix of edge vectors.
+            for (int k = 0; k < D; ++k) {
+              Matrix<Rational, D - 1> minor;
+              for (int r = 1; r <= N; ++r) {
+                for (int j = 0, c = 0; j < D; ++j) {
+                  if (j != k) minor[r - 1][c++] = exact(work_.coordinate(key[r], j)) - origin[j];
+                }
+              }
+              e.plane[k] = (k % 2 == 0 ? 1 : -1) * determinant<Rational, D - 1>(minor);
+            }
+            int lead = 0;
+            while (lead < D && e.plane[lead].is_zero()) ++lead;
+            if (lead == D) {  // degenerate face: its simplex has zero volume, reported
+              e.face = -1;
+              continue;
+            }
+            const Rational scale = e.plane[lead];
+            e.plane[D] = 0;
+            for (int k = 0; k < D; ++k) {
+              e.plane[k] /= scale;
+              e.plane[D] += e.plane[k] * origin[k];
+            }
+          }
+        },
+        64);
+    entries.erase(
+        std::remove_if(entries.begin(), entries.end(), [](const Entry& e) { return e.face < 0; }),
+        entries.end());
+    parallel_sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
+      return a.plane < b.plane || (a.plane == b.plane && a.face < b.face);
+    });
+    // The groups of both lists, merged in plane order.
+    const auto flat_plane = [&](const Flat& a) {
+      std::array<Rational, D + 1> plane;
+      for (int k = 0; k < D; ++k) plane[k] = Rational(k == a.axis ? 1 : 0);
+      plane[D] = exact(offset(a));
+      return plane;
+    };
+    std::size_t fb = 0, eb = 0;
+    std::vector<int> faces;
+    while (fb < flats.size() || eb < entries.size()) {
+      std::size_t fe = fb, ee = eb;
+      while (fe < flats.size() && flats[fe].axis == flats[fb].axis &&
+             !(offset(flats[fb]) < offset(flats[fe])))
+        ++fe;
+      while (ee < entries.size() && entries[ee].plane == entries[eb].plane) ++ee;
+      const bool flat_first =
+          eb == entries.size() || (fb < flats.size() && flat_plane(flats[fb]) < entries[eb].plane);
+      faces.clear();
+      int drop = 0;  // a coordinate the hyperplane is not parallel to: projection is injective
+      if (flat_first) {
+        for (std::size_t i = fb; i < fe; ++i) faces.push_back(flats[i].face);
+        drop = flats[fb].axis;
+        fb = fe;
+      } else {
+        for (std::size_t i = eb; i < ee; ++i) faces.push_back(entries[i].face);
+        while (entries[eb].plane[drop].is_zero()) ++drop;
+        eb = ee;
+      }
+      if (faces.size() > 1) crack_group(faces, drop);
     }
   }
 
-  template <class Entries>
-  void crack_group(const Entries& entries, std::size_t begin, std::size_t end) {
+  void crack_group(const std::vector<int>& faces, int drop) {
     constexpr int D = N + 1;
-    int drop = 0;  // a coordinate the hyperplane is not parallel to: projection is injective
-    while (entries[begin].plane[drop].is_zero()) ++drop;
-    std::vector<SimplexPoints<N, Input>> projected;
-    std::vector<int> faces;
-    for (std::size_t i = begin; i < end; ++i) {
-      const FaceKey& key = table_.boundary_faces[entries[i].face].key;
-      SimplexPoints<N, Input> p;
+    std::vector<SimplexPoints<N, Input>> projected(faces.size());
+    for (std::size_t i = 0; i < faces.size(); ++i) {
+      const FaceKey& key = table_.boundary_faces[faces[i]].key;
       for (int v = 0; v <= N; ++v) {
         for (int j = 0, c = 0; j < D; ++j) {
-          if (j != drop) p[v][c++] = work_.coordinate(key[v], j);
+          if (j != drop) projected[i][v][c++] = work_.coordinate(key[v], j);
         }
       }
-      projected.push_back(p);
-      faces.push_back(entries[i].face);
     }
-    overlapping_boxes<N, Input>(projected, [&](std::size_t i, std::size_t j) {
-      if (!simplex_interiors_overlap<N, Input>(projected[i], projected[j])) return;
+    const auto overlapping = overlapping_boxes<N, Input>(
+        projected,
+        [&](std::size_t i, std::size_t j) {
+          return simplex_interiors_overlap<N, Input>(projected[i], projected[j]);
+        },
+        options_.max_reported);
+    out_.cracked_faces += overlapping.more;  // beyond max_reported: counted, not reported
+    for (const auto& [i, j] : overlapping.pairs) {
       const BoundaryFace& a = table_.boundary_faces[faces[i]];
       const BoundaryFace& b = table_.boundary_faces[faces[j]];
       ++out_.cracked_faces;
@@ -425,7 +536,7 @@ class CoverageCheck {
              "boundary faces overlap: an interior face split by a hanging node or repeated "
              "point, or overlapping simplices (other face: vertices " +
                  ids_text(b.key) + ")");
-    });
+    }
   }
 
   std::string ids_text(const FaceKey& key) const {
@@ -445,8 +556,13 @@ class CoverageCheck {
       // The key packed into two words (as the face table's), so that sorting compares
       // integers: the same order as the key's (ids >= 0; unused entries -1, in every key).
       std::uint64_t high, low;
-      FaceKey key;
       int simplex, p, q;  // rays ordered so that orient(E, p, q) > 0
+      FaceKey key() const {
+        const auto id = [](std::uint64_t word) {
+          return static_cast<int>(static_cast<std::uint32_t>(word));
+        };
+        return {id(high >> 32), id(high), id(low >> 32), id(low)};
+      }
       bool operator<(const Record& o) const {
         return high != o.high ? high < o.high : low != o.low ? low < o.low : simplex < o.simplex;
       }
@@ -508,14 +624,14 @@ class CoverageCheck {
                   }
                   const int sign = orientation[s] * (inversions % 2 == 0 ? 1 : -1);
                   Record r;
-                  r.key = {-1, -1, -1, -1};
-                  for (int l = 0; l < k; ++l) r.key[l] = ids[perm[l]];
+                  FaceKey key{-1, -1, -1, -1};
+                  for (int l = 0; l < k; ++l) key[l] = ids[perm[l]];
                   const auto word = [](int first, int second) {
                     return (std::uint64_t{static_cast<std::uint32_t>(first)} << 32) |
                            static_cast<std::uint32_t>(second);
                   };
-                  r.high = word(r.key[0], r.key[1]);
-                  r.low = word(r.key[2], r.key[3]);
+                  r.high = word(key[0], key[1]);
+                  r.low = word(key[2], key[3]);
                   r.simplex = static_cast<int>(s);
                   r.p = sign > 0 ? ids[i] : ids[j];
                   r.q = sign > 0 ? ids[j] : ids[i];
@@ -541,7 +657,7 @@ class CoverageCheck {
               }
               if (interior) {
                 const long sheets = wind(records, b, e);
-                if (sheets != 1) found.push_back({records[b].key, records[b].simplex, sheets});
+                if (sheets != 1) found.push_back({records[b].key(), records[b].simplex, sheets});
               }
               b = e;
             }
@@ -564,7 +680,7 @@ class CoverageCheck {
   template <class Records>
   long wind(const Records& records, std::size_t begin, std::size_t end) const {
     constexpr int D = N + 1;
-    const FaceKey& key = records[begin].key;
+    const FaceKey key = records[begin].key();
     const int a = records[begin].p;
     std::array<int, D + 1> ids{};
     for (int i = 0; i < N; ++i) ids[i] = key[i];
@@ -582,16 +698,34 @@ class CoverageCheck {
       return orientation_by_ids<D>(work_, ids);
     };
     // Every ray of an interior E lies in two records: its sign against a is computed once.
-    std::array<std::pair<int, int>, 64> known;
+    // (Plain arrays, not initialised: clearing 64 pairs per face cost more than the look-ups.)
+    constexpr std::size_t kKnown = 64;
+    int known_ray[kKnown];
+    int known_sign[kKnown];
     std::size_t known_count = 0;
     const auto side = [&](int x) {
       for (std::size_t i = 0; i < known_count; ++i) {
-        if (known[i].first == x) return known[i].second;
+        if (known_ray[i] == x) return known_sign[i];
       }
       const int c = orient(x, a);
-      if (known_count < known.size()) known[known_count++] = {x, c};
+      if (known_count < kKnown) {
+        known_ray[known_count] = x;
+        known_sign[known_count++] = c;
+      }
       return c;
     };
+    // The wedges at a already know their other ray's side: orient(E, p, q) > 0 by the
+    // records' order (decision 1's exact signs), so side(q) = -1 when p = a and side(p) = +1
+    // when q = a.
+    for (std::size_t r = begin; r < end && known_count + 1 < kKnown; ++r) {
+      if (records[r].p == a && records[r].q != a) {
+        known_ray[known_count] = records[r].q;
+        known_sign[known_count++] = -1;
+      } else if (records[r].q == a && records[r].p != a) {
+        known_ray[known_count] = records[r].p;
+        known_sign[known_count++] = 1;
+      }
+    }
     long sheets = 0;
     for (std::size_t r = begin; r < end; ++r) {
       const int p = records[r].p, q = records[r].q;

@@ -92,7 +92,7 @@ int orientation_of(const std::vector<double>& coordinates, const std::vector<std
   }
   if (!fixed.empty()) {
     ++filter_stats().needed_exact;
-    return fixed_point_determinant<D>(fixed, ids).sign();
+    return fixed_point_sign<D>(fixed, ids);
   }
   SimplexPoints<D, double> points;
   for (int i = 0; i <= D; ++i) {

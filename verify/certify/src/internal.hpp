@@ -144,9 +144,10 @@ void check_coverage(const Work<Input>& work, const FaceTable& table,
 FaceTable build_face_table(const std::vector<int>& simplices, int n, long vertex_count,
                            const CertifyOptions& options, Certificate& out);
 
-// Conformity and causality of every interior face.
+// Conformity and causality of every interior face; `orientation` is decide_volumes'.
 template <int N, class Input>
-FaceDecisions decide_faces(const Work<Input>& work, const FaceTable& table);
+FaceDecisions decide_faces(const Work<Input>& work, const FaceTable& table,
+                           const std::vector<signed char>& orientation);
 // Face f's ratio as decide_faces rounded it (infinite for a vertical face).
 template <int N, class Input>
 double face_ratio(const Work<Input>& work, const FaceTable& table, const FaceDecisions& decisions,

@@ -35,7 +35,9 @@ TEST(TentMesh, TwoTentsCertifyWithKTwo) {
   EXPECT_EQ(c.group_of, (std::vector<int>{0, 0, 1}));
   EXPECT_EQ(c.level_of, (std::vector<int>{0, 0, 1}));
   EXPECT_EQ(c.largest_group, 0);
-  EXPECT_GT(c.filter_decisions, 0u);
+  // Conformity reads decision 1's exact signs and the pole needs no cone test, and around
+  // each interior vertex the wedges' own signs decide the winding: no filtered decision.
+  EXPECT_EQ(c.filter_decisions, 0u);
   // Face 0-3 has margin exactly 0: the filter cannot certify a zero that came out of
   // rounded operations, so that one decision falls back to rationals.
   EXPECT_EQ(c.exact_decisions, 1u);
