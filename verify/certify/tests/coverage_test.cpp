@@ -232,6 +232,46 @@ TEST(Cracks, HangingNode) {
 // shared front is one set of points, so the schedule has the levels of both slabs; apart, the
 // front would be two boundary faces per element and the second slab would not wait for the
 // first.
+// Hanging nodes on a slanted face (x + t = 2) and on a vertical one (x = 0) of one triangle:
+// the flat planes x_k = c are grouped without rational arithmetic, the others with it, and
+// both kinds are found, on the double and on the rational path (coordinates / 3).
+TEST(Cracks, FlatAndSlantedCracksInOneMeshOnBothPaths) {
+  for (const Rational& unit : {Rational(1), Rational(1, 3)}) {
+    const auto p = [&](int x, int t) { return std::vector<Rational>{unit * x, unit * t}; };
+    const SpaceTimeMeshData m =
+        make_mesh(1, {p(0, 0), p(2, 0), p(0, 2), p(1, 1), p(2, 2), p(-1, 1), p(0, 1)},
+                  {{0, 1, 2}, {1, 3, 4}, {3, 2, 4}, {0, 5, 6}, {6, 5, 2}});
+    const Certificate c = certify(m, wave_speed_one());
+    EXPECT_EQ(c.arithmetic, unit == 1 ? "filtered doubles" : "rationals");
+    EXPECT_FALSE(c.certified);
+    EXPECT_EQ(c.cracked_faces, 4);  // 0-2 overlaps 1-3 and 3-2, and 0-6 and 6-2 (x = 0)
+    EXPECT_EQ(of_kind(c, "crack").size(), 4u);
+    EXPECT_TRUE(names(of_kind(c, "crack"), 0, 1));
+    EXPECT_TRUE(names(of_kind(c, "crack"), 0, 2));
+    EXPECT_TRUE(names(of_kind(c, "crack"), 0, 3));
+    EXPECT_TRUE(names(of_kind(c, "crack"), 0, 4));
+  }
+}
+
+// More overlapping pairs than max_reported: all counted, max_reported listed.
+TEST(Cracks, EveryOverlapCountedBeyondTheReportedOnes) {
+  std::vector<std::vector<Rational>> points = {
+      {q("0"), q("0")}, {q("8"), q("0")}, {q("0"), q("-1")}};
+  std::vector<std::vector<int>> simplices = {{0, 1, 2}};  // bottom face 0-1 from below
+  for (int i = 0; i < 8; ++i) {                           // eight triangles above [i, i + 1]
+    points.push_back({Rational(i), q("0")});
+    points.push_back({Rational(i + 1), q("0")});
+    points.push_back({Rational(i), q("1")});
+    simplices.push_back({3 + 3 * i, 4 + 3 * i, 5 + 3 * i});
+  }
+  CertifyOptions o = wave_speed_one();
+  o.weld = false;
+  o.max_reported = 3;
+  const Certificate c = certify(make_mesh(1, points, simplices), o);
+  EXPECT_EQ(c.cracked_faces, 8);
+  EXPECT_EQ(of_kind(c, "crack").size(), 3u);
+}
+
 TEST(Cracks, ConcatenatedSlabsAreOneScheduleWhenWelded) {
   const SpaceTimeMeshData first = capped_slab();
   SpaceTimeMeshData both = first;

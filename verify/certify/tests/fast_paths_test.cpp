@@ -72,6 +72,48 @@ TEST(FastPaths, OrientationsAgreeWithTheKernelAtEveryScale) {
   }
 }
 
+// The 128-bit sign for D <= 3 against the 256-bit determinant, on random entries up to the
+// largest allowed (|x| < 2^61, so differences below 2^62), on exactly singular rows, and on
+// rows one unit away from singular.
+template <int D>
+void expect_same_fixed_signs(unsigned seed) {
+  std::mt19937_64 random(seed);
+  const std::int64_t top = (std::int64_t{1} << 61) - 1;
+  std::uniform_int_distribution<std::int64_t> any(-top, top), small(-3, 3);
+  int zero = 0, positive = 0, negative = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const int kind = trial % 4;
+    std::vector<std::int64_t> fixed;
+    for (int v = 0; v <= D; ++v) {
+      for (int j = 0; j < D; ++j) {
+        fixed.push_back(kind == 0   ? any(random)
+                        : kind == 1 ? (random() % 2 ? top : -top) - small(random)
+                                    : small(random) * (top / 16));
+      }
+    }
+    if (kind == 3) {  // the last point on the line p_0 p_1 (D = 1: p_1 = p_0), or one off it
+      for (int j = 0; j < D; ++j) {
+        fixed[D * D + j] = D == 1 ? fixed[j] : 2 * fixed[D + j] - fixed[j];
+      }
+      if (trial % 8 == 7) fixed[D * D] += 1;
+    }
+    std::array<int, D + 1> ids{};
+    for (int i = 0; i <= D; ++i) ids[i] = i;
+    const int expected = fixed_point_determinant<D>(fixed, ids.data()).sign();
+    EXPECT_EQ(fixed_point_sign<D>(fixed, ids.data()), expected) << trial;
+    ++(expected == 0 ? zero : expected > 0 ? positive : negative);
+  }
+  EXPECT_GT(zero, 100);
+  EXPECT_GT(positive, 100);
+  EXPECT_GT(negative, 100);
+}
+
+TEST(FastPaths, FixedPointSignsAgreeWithTheWideDeterminant) {
+  expect_same_fixed_signs<1>(11);
+  expect_same_fixed_signs<2>(12);
+  expect_same_fixed_signs<3>(13);
+}
+
 // A difference of one unit in the last place on a large coordinate: within the filter's
 // error bound, decided by the exact stage.
 TEST(FastPaths, OrientationOneUlpOffAPlane) {

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <sstream>
 
+#include "fast_orientation.hpp"
 #include "internal.hpp"
 #include "test_meshes.hpp"
 
@@ -108,6 +109,42 @@ TEST(Scale, InteriorFacesComeInKeyOrderWithTheirKeys) {
       EXPECT_LT(table.key(f - 1), key) << "face " << f;
     }
   }
+}
+
+// Conformity reads the sides of the opposite vertices off decision 1's orientations
+// (causality.cpp): the same signs as orientation tests on the points, with simplices listed
+// in both orientations and folded ones (an apex moved below its base).
+TEST(Scale, ConformitySidesFromOrientationsMatchTheOrientationTests) {
+  SpaceTimeMeshData mesh = broken_lattice();
+  for (std::size_t s = 0; s < mesh.simplex_count(); s += 3)
+    std::swap(mesh.simplices[4 * s], mesh.simplices[4 * s + 2]);
+  mesh.coordinates.at(2500 * 3 + 2) = Rational(-1, 8);
+  const std::vector<ExactCone> cones = {ExactCone::from_wave_speed(Rational(1))};
+  const detail::Work<double> work = detail::prepare_doubles(mesh, cones);
+  Certificate out;
+  const CertifyOptions options;
+  std::vector<signed char> orientation;
+  detail::decide_volumes<2>(work, options, out, orientation);
+  const detail::FaceTable table =
+      detail::build_face_table(work.simplices(), 2, work.vertex_count(), options, out);
+  const detail::FaceDecisions decided = detail::decide_faces<2>(work, table, orientation);
+  ASSERT_EQ(decided.face.size(), table.interior.size());
+  long nonconforming = 0, below = 0;
+  for (std::size_t f = 0; f < table.interior.size(); ++f) {
+    const detail::FaceKey key = table.key(f);
+    std::array<int, 4> ids = {key[0], key[1], key[2], 0};
+    std::array<int, 2> side{};
+    for (int k = 0; k < 2; ++k) {
+      ids[3] = work.simplices()[4 * table.interior[f].simplex[k] + table.interior[f].local[k]];
+      side[k] = detail::orientation_by_ids<3>(work, ids);
+    }
+    const detail::FaceDecision& d = decided.face[f];
+    EXPECT_EQ(d.conforming, side[0] * side[1] < 0) << "face " << f;
+    nonconforming += d.conforming ? 0 : 1;
+    below += d.below >= 0 ? 1 : 0;
+  }
+  EXPECT_GT(nonconforming, 0);
+  EXPECT_GT(below, 1000);
 }
 
 TEST(Scale, UniformPerVertexSlopesFailAtVertexZeroWithItsLine) {
