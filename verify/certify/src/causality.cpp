@@ -17,6 +17,7 @@
 
 #include "cone_test.hpp"
 #include "fast_orientation.hpp"
+#include "huge_pages.hpp"
 #include "instantiate.hpp"
 #include "internal.hpp"
 #include "parallel.hpp"
@@ -176,8 +177,9 @@ FaceDecisions decide_faces(const Work<Input>& work, const FaceTable& table,
   const std::optional<Lipschitz> lipschitz = lipschitz_of(work.lipschitz);
   const Lipschitz* l = lipschitz ? &*lipschitz : nullptr;
   FaceDecisions decisions;
-  decisions.face.resize(table.interior.size());
-  std::vector<RatioBounds> bounds(table.interior.size());
+  assign_huge(decisions.face, table.interior.size(), FaceDecision{});
+  std::vector<RatioBounds> bounds;
+  assign_huge(bounds, table.interior.size(), RatioBounds{});
   parallel_chunks(table.interior.size(), [&](std::size_t begin, std::size_t end) {
     for (std::size_t f = begin; f < end; ++f)
       decisions.face[f] = decide_face<N>(work, table, l, &orientation, f, bounds[f]);

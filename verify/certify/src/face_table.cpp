@@ -14,6 +14,7 @@
 #include <numeric>
 #include <string>
 
+#include "huge_pages.hpp"
 #include "internal.hpp"
 #include "parallel.hpp"
 
@@ -66,13 +67,13 @@ VertexLists lowest_vertex_lists(const std::vector<int>& simplices, int n, long v
   const int width = n + 2;
   const std::size_t count = simplices.size() / static_cast<std::size_t>(width);
   VertexLists lists;
-  lists.begin.assign(static_cast<std::size_t>(vertex_count) + 1, 0);
+  assign_huge(lists.begin, static_cast<std::size_t>(vertex_count) + 1, 0L);
   const auto listed = [&](std::size_t s, std::array<std::pair<int, int>, 5>& sorted) {
     return (!orientation || (*orientation)[s] != 0) &&
            sorted_corners(simplices.data() + s * width, width, sorted);
   };
-  // Counted and filled in parallel (atomic slots: the order within a list is the
-  // schedule's), then each list sorted, which restores increasing simplex order.
+  // Counted and filled in parallel: atomic slots, so the order within a list is the
+  // schedule's. Each user sorts what it makes of a list by (key, simplex), a total order.
   parallel_chunks(
       count,
       [&](std::size_t first, std::size_t last) {
@@ -87,7 +88,7 @@ VertexLists lowest_vertex_lists(const std::vector<int>& simplices, int n, long v
       },
       1 << 14);
   std::partial_sum(lists.begin.begin(), lists.begin.end(), lists.begin.begin());
-  lists.simplex.resize(static_cast<std::size_t>(lists.begin.back()));
+  assign_huge(lists.simplex, static_cast<std::size_t>(lists.begin.back()), 0);
   std::vector<long> fill(lists.begin.begin(), lists.begin.end() - 1);
   parallel_chunks(
       count,
@@ -103,14 +104,6 @@ VertexLists lowest_vertex_lists(const std::vector<int>& simplices, int n, long v
         }
       },
       1 << 14);
-  parallel_chunks(
-      static_cast<std::size_t>(vertex_count),
-      [&](std::size_t first, std::size_t last) {
-        for (std::size_t v = first; v < last; ++v)
-          std::sort(lists.simplex.begin() + lists.begin[v],
-                    lists.simplex.begin() + lists.begin[v + 1]);
-      },
-      1 << 12);
   return lists;
 }
 
@@ -195,7 +188,7 @@ FaceTable build_face_table(const std::vector<int>& simplices, int n, long vertex
   table.simplices = &simplices;
   table.n = n;
   // Reserved, not filled: only the pages written become resident.
-  table.interior.reserve(static_cast<std::size_t>(count) * width / 2);
+  reserve_huge(table.interior, static_cast<std::size_t>(count) * width / 2);
   // Blocks of vertices in parallel, a wave of them at a time, each wave's output appended in
   // block order: the serial loop's sequence, with a wave's worth of copies in flight.
   constexpr long kBlock = 2048;

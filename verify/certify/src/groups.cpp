@@ -5,14 +5,16 @@
 #include <algorithm>
 #include <numeric>
 
+#include "huge_pages.hpp"
 #include "internal.hpp"
 
 namespace tents::verify::detail {
 
 std::vector<long> group_simplices(long simplex_count, const FaceTable& table,
                                   const std::vector<FaceDecision>& decisions, Certificate& out) {
-  std::vector<long> parent(static_cast<std::size_t>(simplex_count));
-  std::vector<long> size(parent.size(), 1);
+  std::vector<long> parent, size;
+  assign_huge(parent, static_cast<std::size_t>(simplex_count), 0L);
+  assign_huge(size, parent.size(), 1L);
   std::iota(parent.begin(), parent.end(), 0L);
   const auto find = [&](long x) {
     while (parent[x] != x) x = parent[x] = parent[parent[x]];

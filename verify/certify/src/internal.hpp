@@ -49,7 +49,7 @@ struct Work {
 using FaceKey = std::array<int, 4>;
 
 // Simplices listed under some of their vertices (CSR: the list of v is
-// simplex[begin[v] .. begin[v + 1]), in increasing simplex order).
+// simplex[begin[v] .. begin[v + 1]), in no particular order: it is built in parallel).
 struct VertexLists {
   std::vector<long> begin;
   std::vector<int> simplex;

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 
+#include "huge_pages.hpp"
 #include "internal.hpp"
 #include "parallel.hpp"
 
@@ -18,10 +19,12 @@ void order_groups(std::vector<long> root, const FaceTable& table,
   const long simplices = static_cast<long>(root.size());
   // Dense group ids in order of their smallest simplex.
   // (ints: there are at most as many groups as simplices, whose ids are ints.)
-  std::vector<int> group(root.size());
+  std::vector<int> group;
+  assign_huge(group, root.size(), 0);
   std::vector<long> smallest, size;
   {
-    std::vector<int> dense(root.size(), -1);
+    std::vector<int> dense;
+    assign_huge(dense, root.size(), -1);
     for (long s = 0; s < simplices; ++s) {
       if (dense[root[s]] < 0) {
         dense[root[s]] = static_cast<int>(smallest.size());
@@ -55,7 +58,8 @@ void order_groups(std::vector<long> root, const FaceTable& table,
     offset[b + 1] = n;
   });
   for (std::size_t b = 1; b < offset.size(); ++b) offset[b] += offset[b - 1];
-  std::vector<GroupEdge> edges(offset.back());
+  std::vector<GroupEdge> edges;
+  assign_huge(edges, offset.back(), GroupEdge{});
   parallel_blocks(decisions.size(), kBlock, [&](std::size_t b, std::size_t begin, std::size_t end) {
     int from = 0, to = 0;
     std::size_t at = offset[b];
@@ -159,8 +163,8 @@ void order_groups(std::vector<long> root, const FaceTable& table,
     for (std::size_t i = 1; i < start.size(); ++i) start[i] += start[i - 1];
     for (long g = 0; g < groups; ++g) renamed[g] = start[slot(g)]++;
   }
-  out.group_of.resize(group.size());
-  out.level_of.resize(group.size());
+  assign_huge(out.group_of, group.size(), 0);
+  assign_huge(out.level_of, group.size(), 0);
   parallel_chunks(group.size(), [&](std::size_t begin, std::size_t end) {
     for (std::size_t s = begin; s < end; ++s) {
       out.group_of[s] = static_cast<int>(renamed[group[s]]);

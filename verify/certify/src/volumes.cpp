@@ -13,6 +13,7 @@
 #include <type_traits>
 
 #include "fixed_point.hpp"
+#include "huge_pages.hpp"
 #include "instantiate.hpp"
 #include "internal.hpp"
 #include "parallel.hpp"
@@ -116,7 +117,7 @@ bool fast_volumes(const Work<double>& work, Certificate& out,
   constexpr long chunk = 1 << 14;
   const long chunks = (simplices + chunk - 1) / chunk;
   std::vector<VolumePart> parts(static_cast<std::size_t>(chunks));
-  orientation.assign(static_cast<std::size_t>(simplices), 0);
+  assign_huge(orientation, static_cast<std::size_t>(simplices), static_cast<signed char>(0));
   const std::vector<int>& ids_of = work.simplices();
   parallel_chunks(
       static_cast<std::size_t>(chunks),
@@ -185,7 +186,7 @@ void decide_volumes(const Work<Input>& work, const CertifyOptions& options, Cert
   Input t_min = 0, t_max = 0;
   bool first = true;
   const long simplices = work.simplex_count();
-  orientation.assign(static_cast<std::size_t>(simplices), 0);
+  assign_huge(orientation, static_cast<std::size_t>(simplices), static_cast<signed char>(0));
   for (long s = 0; s < simplices; ++s) {
     const int* ids = work.simplices().data() + s * (N + 2);
     Exact det = determinants(ids);
