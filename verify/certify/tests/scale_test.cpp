@@ -198,5 +198,42 @@ TEST(Scale, SameReportOnOneAndTwoThreads) {
   EXPECT_EQ(one, two);
 }
 
+// Points repeated under fresh ids with welding off: every face through a copy is two
+// boundary faces, cracks in axis planes and in slanted ones (the lattice's diagonals), more
+// than are reported. The sweeps run in parallel blocks; the report is the serial one.
+TEST(Scale, SameCracksOnOneAndTwoThreads) {
+  SpaceTimeMeshData mesh = lattice_tents(30, 4);
+  const std::size_t points = mesh.vertex_count();
+  for (std::size_t s = 0; s < mesh.simplex_count(); s += 7) {
+    const int v = mesh.simplices[4 * s + 2];
+    mesh.coordinates.insert(mesh.coordinates.end(), mesh.coordinates.begin() + 3 * v,
+                            mesh.coordinates.begin() + 3 * v + 3);
+    mesh.vertex_lines.push_back(0);
+    mesh.simplices[4 * s + 2] = static_cast<int>(mesh.vertex_lines.size()) - 1;
+  }
+  ASSERT_GT(mesh.vertex_count(), points + 100);
+  CertifyOptions options = wave_speed_one();
+  options.weld = false;
+  options.max_reported = 5;
+  std::string one, two;
+  Certificate c;
+  {
+#ifdef TENTS_CERTIFY_TBB
+    const tbb::global_control threads(tbb::global_control::max_allowed_parallelism, 1);
+#endif
+    one = full_report(certify(mesh, options));
+  }
+  {
+#ifdef TENTS_CERTIFY_TBB
+    const tbb::global_control threads(tbb::global_control::max_allowed_parallelism, 2);
+#endif
+    c = certify(mesh, options);
+    two = full_report(c);
+  }
+  EXPECT_GT(c.cracked_faces, 100);
+  EXPECT_EQ(of_kind(c, "crack").size(), 5u);
+  EXPECT_EQ(one, two);
+}
+
 }  // namespace
 }  // namespace tents::verify
