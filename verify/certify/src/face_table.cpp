@@ -6,7 +6,8 @@
 // each simplex is listed under the two smallest of its vertices (the only ones that start
 // one of its faces), and the records of one vertex are sorted on their own. Visiting the
 // vertices in increasing order yields exactly the order of one global sort, with a few dozen
-// records in flight instead of (n + 2) per simplex.
+// records in flight per vertex instead of (n + 2) per simplex. Blocks of vertices run in
+// parallel and are joined in block order, so the table is the serial one on any schedule.
 
 #include <algorithm>
 #include <atomic>
