@@ -488,21 +488,23 @@ class CoverageCheck {
     std::size_t fb = 0, eb = 0;
     std::vector<int> faces;
     while (fb < flats.size() || eb < entries.size()) {
-      std::size_t fe = fb, ee = eb;
-      while (fe < flats.size() && flats[fe].axis == flats[fb].axis &&
-             !(offset(flats[fb]) < offset(flats[fe])))
-        ++fe;
-      while (ee < entries.size() && entries[ee].plane == entries[eb].plane) ++ee;
+      // (Each group's end is found only when it is taken: scanning the other list's group on
+      // every step would be quadratic in the number of groups.)
       const bool flat_first =
           eb == entries.size() || (fb < flats.size() && flat_plane(flats[fb]) < entries[eb].plane);
       faces.clear();
       int drop = 0;  // a coordinate the hyperplane is not parallel to: projection is injective
       if (flat_first) {
-        for (std::size_t i = fb; i < fe; ++i) faces.push_back(flats[i].face);
+        std::size_t fe = fb;
+        while (fe < flats.size() && flats[fe].axis == flats[fb].axis &&
+               !(offset(flats[fb]) < offset(flats[fe])))
+          faces.push_back(flats[fe++].face);
         drop = flats[fb].axis;
         fb = fe;
       } else {
-        for (std::size_t i = eb; i < ee; ++i) faces.push_back(entries[i].face);
+        std::size_t ee = eb;
+        while (ee < entries.size() && entries[ee].plane == entries[eb].plane)
+          faces.push_back(entries[ee++].face);
         while (entries[eb].plane[drop].is_zero()) ++drop;
         eb = ee;
       }
