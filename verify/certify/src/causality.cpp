@@ -17,6 +17,7 @@
 
 #include "cone_test.hpp"
 #include "fast_orientation.hpp"
+#include "huge_pages.hpp"
 #include "instantiate.hpp"
 #include "internal.hpp"
 #include "parallel.hpp"
@@ -52,10 +53,30 @@ bool has_vertical_edge(const ConeFace<N, Input>& face) {
   return false;
 }
 
+// side(q) for q the vertex of simplex s opposite the face: the orientation of s itself with
+// its vertices permuted to (the face in key order, q), so orientation[s] (decision 1, exact)
+// times the permutation's sign. Moving q from local index `local` to the end is D - local
+// transpositions; sorting the others counts their inversions.
+template <int D>
+int side_from_orientation(const int* ids, int local, signed char orientation) {
+  int others[D];
+  for (int i = 0, k = 0; i <= D; ++i) {
+    if (i != local) others[k++] = ids[i];
+  }
+  int parity = D - local;
+  for (int a = 0; a < D; ++a) {
+    for (int b = a + 1; b < D; ++b) parity += others[a] > others[b] ? 1 : 0;
+  }
+  return parity % 2 == 0 ? orientation : -orientation;
+}
+
 // One face's decision and its ratio bounds (lo = hi = infinity for a vertical face).
+// `orientation` (decision 1's signs) gives the sides of the opposite vertices; without it
+// they are computed.
 template <int N, class Input>
 FaceDecision decide_face(const Work<Input>& work, const FaceTable& table, const Lipschitz* l,
-                         std::size_t f, RatioBounds& bounds) {
+                         const std::vector<signed char>* orientation, std::size_t f,
+                         RatioBounds& bounds) {
   constexpr int D = N + 1;
   constexpr double infinity = std::numeric_limits<double>::infinity();
   const SharedFace& face = table.interior[f];
@@ -66,8 +87,14 @@ FaceDecision decide_face(const Work<Input>& work, const FaceTable& table, const 
   for (int i = 0; i <= N; ++i) ids[i] = key[i];
   std::array<int, 2> side{};
   for (int k = 0; k < 2; ++k) {
-    ids[D] = work.simplices()[static_cast<std::size_t>(face.simplex[k]) * (N + 2) + face.local[k]];
-    side[k] = orientation_by_ids<D>(work, ids);
+    const int* corners =
+        work.simplices().data() + static_cast<std::size_t>(face.simplex[k]) * (N + 2);
+    if (orientation) {
+      side[k] = side_from_orientation<D>(corners, face.local[k], (*orientation)[face.simplex[k]]);
+    } else {
+      ids[D] = corners[face.local[k]];
+      side[k] = orientation_by_ids<D>(work, ids);
+    }
   }
   decision.conforming = side[0] * side[1] < 0;
   bounds = {infinity, infinity};
@@ -106,10 +133,16 @@ void round_largest_ratios(const Work<Input>& work, const FaceTable& table,
   for (std::size_t f = 0; f < bounds.size(); ++f) {
     if (std::isfinite(bounds[f].lo) && bounds[f].hi >= threshold) candidates.push_back(f);
   }
-  std::sort(candidates.begin(), candidates.end(),
-            [&](std::size_t a, std::size_t b) { return bounds[a].hi > bounds[b].hi; });
+  // By decreasing hi (ties by increasing face index): a heap, popped only as far as the scan
+  // goes, which is usually a few faces of millions.
+  const auto lower = [&](std::size_t a, std::size_t b) {
+    return bounds[a].hi != bounds[b].hi ? bounds[a].hi < bounds[b].hi : a > b;
+  };
+  std::make_heap(candidates.begin(), candidates.end(), lower);
   double best = -1.0;  // none yet
-  for (const std::size_t f : candidates) {
+  for (auto end = candidates.end(); end != candidates.begin(); --end) {
+    std::pop_heap(candidates.begin(), end, lower);
+    const std::size_t f = *(end - 1);
     if (best >= bounds[f].hi) break;
     double ratio = estimate(bounds[f]);
     if (best >= 1.0 && decisions.face[f].causal) {  // a causal face's ratio is at most 1
@@ -139,15 +172,17 @@ std::optional<Lipschitz> lipschitz_of(const std::optional<Rational>& constant) {
 }  // namespace
 
 template <int N, class Input>
-FaceDecisions decide_faces(const Work<Input>& work, const FaceTable& table) {
+FaceDecisions decide_faces(const Work<Input>& work, const FaceTable& table,
+                           const std::vector<signed char>& orientation) {
   const std::optional<Lipschitz> lipschitz = lipschitz_of(work.lipschitz);
   const Lipschitz* l = lipschitz ? &*lipschitz : nullptr;
   FaceDecisions decisions;
-  decisions.face.resize(table.interior.size());
-  std::vector<RatioBounds> bounds(table.interior.size());
+  assign_huge(decisions.face, table.interior.size(), FaceDecision{});
+  std::vector<RatioBounds> bounds;
+  assign_huge(bounds, table.interior.size(), RatioBounds{});
   parallel_chunks(table.interior.size(), [&](std::size_t begin, std::size_t end) {
     for (std::size_t f = begin; f < end; ++f)
-      decisions.face[f] = decide_face<N>(work, table, l, f, bounds[f]);
+      decisions.face[f] = decide_face<N>(work, table, l, &orientation, f, bounds[f]);
   });
   round_largest_ratios<N>(work, table, l, bounds, decisions);
   return decisions;
@@ -164,13 +199,14 @@ double face_ratio(const Work<Input>& work, const FaceTable& table, const FaceDec
   const FilterStats counted = filter_stats();
   const std::optional<Lipschitz> lipschitz = lipschitz_of(work.lipschitz);
   RatioBounds bounds;
-  decide_face<N>(work, table, lipschitz ? &*lipschitz : nullptr, f, bounds);
+  decide_face<N>(work, table, lipschitz ? &*lipschitz : nullptr, nullptr, f, bounds);
   filter_stats() = counted;
   return estimate(bounds);
 }
 
 #define TENTS_INSTANTIATE(N, T)                                                            \
-  template FaceDecisions decide_faces<N, T>(const Work<T>&, const FaceTable&);             \
+  template FaceDecisions decide_faces<N, T>(const Work<T>&, const FaceTable&,              \
+                                            const std::vector<signed char>&);              \
   template double face_ratio<N, T>(const Work<T>&, const FaceTable&, const FaceDecisions&, \
                                    std::size_t);
 TENTS_FOR_EACH_DIMENSION_AND_INPUT(TENTS_INSTANTIATE)

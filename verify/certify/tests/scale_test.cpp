@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <sstream>
 
+#include "fast_orientation.hpp"
 #include "internal.hpp"
 #include "test_meshes.hpp"
 
@@ -110,6 +111,42 @@ TEST(Scale, InteriorFacesComeInKeyOrderWithTheirKeys) {
   }
 }
 
+// Conformity reads the sides of the opposite vertices off decision 1's orientations
+// (causality.cpp): the same signs as orientation tests on the points, with simplices listed
+// in both orientations and folded ones (an apex moved below its base).
+TEST(Scale, ConformitySidesFromOrientationsMatchTheOrientationTests) {
+  SpaceTimeMeshData mesh = broken_lattice();
+  for (std::size_t s = 0; s < mesh.simplex_count(); s += 3)
+    std::swap(mesh.simplices[4 * s], mesh.simplices[4 * s + 2]);
+  mesh.coordinates.at(2500 * 3 + 2) = Rational(-1, 8);
+  const std::vector<ExactCone> cones = {ExactCone::from_wave_speed(Rational(1))};
+  const detail::Work<double> work = detail::prepare_doubles(mesh, cones);
+  Certificate out;
+  const CertifyOptions options;
+  std::vector<signed char> orientation;
+  detail::decide_volumes<2>(work, options, out, orientation);
+  const detail::FaceTable table =
+      detail::build_face_table(work.simplices(), 2, work.vertex_count(), options, out);
+  const detail::FaceDecisions decided = detail::decide_faces<2>(work, table, orientation);
+  ASSERT_EQ(decided.face.size(), table.interior.size());
+  long nonconforming = 0, below = 0;
+  for (std::size_t f = 0; f < table.interior.size(); ++f) {
+    const detail::FaceKey key = table.key(f);
+    std::array<int, 4> ids = {key[0], key[1], key[2], 0};
+    std::array<int, 2> side{};
+    for (int k = 0; k < 2; ++k) {
+      ids[3] = work.simplices()[4 * table.interior[f].simplex[k] + table.interior[f].local[k]];
+      side[k] = detail::orientation_by_ids<3>(work, ids);
+    }
+    const detail::FaceDecision& d = decided.face[f];
+    EXPECT_EQ(d.conforming, side[0] * side[1] < 0) << "face " << f;
+    nonconforming += d.conforming ? 0 : 1;
+    below += d.below >= 0 ? 1 : 0;
+  }
+  EXPECT_GT(nonconforming, 0);
+  EXPECT_GT(below, 1000);
+}
+
 TEST(Scale, UniformPerVertexSlopesFailAtVertexZeroWithItsLine) {
   SpaceTimeMeshData mesh = lattice_tents(6, 2);
   mesh.slopes = std::vector<Rational>(mesh.vertex_count(), Rational(-1));
@@ -158,6 +195,43 @@ TEST(Scale, SameReportOnOneAndTwoThreads) {
   EXPECT_FALSE(of_kind(c, "non-conforming").empty());
   EXPECT_FALSE(of_kind(c, "open-boundary").empty());
   EXPECT_GT(c.filter_decisions, 10000u);
+  EXPECT_EQ(one, two);
+}
+
+// Points repeated under fresh ids with welding off: every face through a copy is two
+// boundary faces, cracks in axis planes and in slanted ones (the lattice's diagonals), more
+// than are reported. The sweeps run in parallel blocks; the report is the serial one.
+TEST(Scale, SameCracksOnOneAndTwoThreads) {
+  SpaceTimeMeshData mesh = lattice_tents(30, 4);
+  const std::size_t points = mesh.vertex_count();
+  for (std::size_t s = 0; s < mesh.simplex_count(); s += 7) {
+    const int v = mesh.simplices[4 * s + 2];
+    mesh.coordinates.insert(mesh.coordinates.end(), mesh.coordinates.begin() + 3 * v,
+                            mesh.coordinates.begin() + 3 * v + 3);
+    mesh.vertex_lines.push_back(0);
+    mesh.simplices[4 * s + 2] = static_cast<int>(mesh.vertex_lines.size()) - 1;
+  }
+  ASSERT_GT(mesh.vertex_count(), points + 100);
+  CertifyOptions options = wave_speed_one();
+  options.weld = false;
+  options.max_reported = 5;
+  std::string one, two;
+  Certificate c;
+  {
+#ifdef TENTS_CERTIFY_TBB
+    const tbb::global_control threads(tbb::global_control::max_allowed_parallelism, 1);
+#endif
+    one = full_report(certify(mesh, options));
+  }
+  {
+#ifdef TENTS_CERTIFY_TBB
+    const tbb::global_control threads(tbb::global_control::max_allowed_parallelism, 2);
+#endif
+    c = certify(mesh, options);
+    two = full_report(c);
+  }
+  EXPECT_GT(c.cracked_faces, 100);
+  EXPECT_EQ(of_kind(c, "crack").size(), 5u);
   EXPECT_EQ(one, two);
 }
 
