@@ -52,6 +52,7 @@ struct alignas(64) Outcome {
   Cone cone;
   bool proved = false;
   bool confirmed = false;  // satisfies(tent, cone), the check commit() makes
+  PlannedRecord record;    // plan_record's, when confirmed
   std::exception_ptr error;
 };
 
@@ -71,6 +72,7 @@ void pitch_base(RoundPitcher& pitcher, const SpaceMesh& mesh, const ConeField& f
     out.cone = found.cone;
     out.proved = found.proved;
     out.confirmed = pitcher.satisfies(out.tent, out.cone);
+    if (out.confirmed) pitcher.plan_record(out.tent, out.record);
     out.kind = Outcome::Kind::tent;
   } catch (...) {
     out.kind = Outcome::Kind::failed;
@@ -96,8 +98,8 @@ class Rounds {
     next_.reserve(nv);
     touched_.reserve(nv);
     dropped_.reserve(nv);
-    outcomes_.reserve(nv);
     log_.reserve(nv);
+    round_log_.reserve(nv);
     for (int c = 1; c < threads_; ++c) copies_.push_back(pitcher.worker_copy());
     synced_.assign(copies_.size(), 0);
     result_.rounds.threads = threads_;
@@ -123,12 +125,6 @@ class Rounds {
   }
 
  private:
-  struct Followed {
-    int base;
-    double apex;
-    Cone cone;
-  };
-
   // (t(a), a) < (t(b), b): the serial loop's order of candidates.
   bool below(int a, int b) const {
     const double ta = time_[static_cast<std::size_t>(a)];
@@ -159,7 +155,7 @@ class Rounds {
     if (lowest < 0) return false;
     ++result_.rounds.serial_steps;
     ready_.assign(1, lowest);
-    outcomes_.resize(1);
+    reserve_outcomes(1);
     pitch_base(pitcher_, mesh_, field_, lowest, outcomes_[0]);
     record(0);
     finish_round();
@@ -181,15 +177,14 @@ class Rounds {
 
   void sync(std::size_t copy) {
     std::size_t& at = synced_[copy];
-    for (; at < log_.size(); ++at)
-      copies_[copy]->follow(log_[at].base, log_[at].apex, log_[at].cone);
+    for (; at < log_.size(); ++at) copies_[copy]->follow(log_[at]);
   }
 
   void round() {
     const std::size_t m = ready_.size();
     const bool split = threads_ > 1 && m >= static_cast<std::size_t>(min_round_);
     compact_log();
-    outcomes_.resize(m);
+    reserve_outcomes(m);
     RoundStats& stats = result_.rounds;
     ++stats.round_count;
     stats.largest_round = std::max(stats.largest_round, static_cast<long>(m));
@@ -273,6 +268,11 @@ class Rounds {
   }
 #endif
 
+  // Grows only: each outcome keeps its plan's buffers from round to round.
+  void reserve_outcomes(std::size_t m) {
+    if (outcomes_.size() < m) outcomes_.resize(m);
+  }
+
   // What pitch_slab's loop does with the outcome of ready_[i], on the original.
   void record(std::size_t i) {
     Outcome& out = outcomes_[i];
@@ -294,7 +294,7 @@ class Rounds {
           throw std::logic_error("commit: the tent is stale or not causal at its apex cone");
         }
         if (!out.proved) ++result_.apexes_not_proved_largest;
-        pitcher_.commit_confirmed(out.tent, out.cone);
+        round_log_.push_back(pitcher_.commit_planned(out.tent, out.cone, out.record));
         touched_.push_back(base);
         break;
     }
@@ -303,11 +303,8 @@ class Rounds {
   // Once the whole round is recorded: the copies' log, and the next round's bases
   // (readiness reads the times and candidacies the round changed).
   void finish_round() {
-    for (const int p : touched_) {
-      const std::size_t i = static_cast<std::size_t>(
-          std::lower_bound(ready_.begin(), ready_.end(), p) - ready_.begin());
-      log_.push_back({p, outcomes_[i].tent.apex, outcomes_[i].cone});
-    }
+    log_.insert(log_.end(), round_log_.begin(), round_log_.end());
+    round_log_.clear();
     ++epoch_;
     next_.clear();
     for (const int p : touched_) touch(p);
@@ -358,7 +355,9 @@ class Rounds {
   std::vector<unsigned long> stamp_;
   unsigned long epoch_ = 0;
   std::vector<std::unique_ptr<RoundPitcher>> copies_;  // one per thread but the first
-  std::vector<Followed> log_;        // tents committed since the oldest copy's sync
+  std::vector<FollowedTent> log_;  // tents committed since the oldest copy's sync
+  // The round's tents, for log_ once the round is over (helpers read log_ during a round).
+  std::vector<FollowedTent> round_log_;
   std::vector<std::size_t> synced_;  // per copy: how much of log_ it has followed
 #ifdef TENTS_PITCH_TBB
   std::vector<FilterStats> helper_filter_;  // per copy: its last round's decisions

@@ -180,11 +180,14 @@ class PitcherImpl final : public RoundPitcher {
     return std::make_unique<PitcherImpl>(*this);
   }
 
-  void follow(int base, double apex, const Cone& cone) override {
+  void follow(const FollowedTent& tent) override {
     ++front_version_;
-    time_[base] = apex;
-    cone_[base] = cone;
-    guess_cone_[base] = guess_cone(cone);
+    time_[tent.base] = tent.apex;
+    cone_[tent.base] = tent.cone;
+    guess_cone_[tent.base] = guess_cone(tent.cone);
+    vertex_id_[tent.base] = tent.top_vertex;
+    last_tent_[tent.base] = tent.tent;
+    last_level_[tent.base] = tent.level;
   }
 
   // parallel_pitch.hpp: the serial loop takes the lowest candidate by (time, id), and a
@@ -249,9 +252,14 @@ class PitcherImpl final : public RoundPitcher {
     record(tent, apex_cone);
   }
 
-  void commit_confirmed(const TentProposal& tent, const Cone& apex_cone) override {
+  void plan_record(const TentProposal& tent, PlannedRecord& plan) const override {
+    plan_tent(tent, plan);
+  }
+
+  FollowedTent commit_planned(const TentProposal& tent, const Cone& apex_cone,
+                              PlannedRecord& plan) override {
     check_fresh(tent);
-    record(tent, apex_cone);
+    return record_planned(tent, apex_cone, plan);
   }
 
   void check_fresh(const TentProposal& tent) const {
@@ -263,14 +271,17 @@ class PitcherImpl final : public RoundPitcher {
   }
 
   void record(const TentProposal& tent, const Cone& apex_cone) {
-    const int p = tent.base;
-    if (rule_ && tent.apex < rule_ceiling(p)) ++stats_.below_rule_ceiling;
-    const auto star = mesh_.star(p);
-    const long top = sink_.add_vertex(mesh_.point(p), tent.apex, apex_cone);
-    const long bottom = vertex_id_[p];
+    plan_tent(tent, planned_);
+    record_planned(tent, apex_cone, planned_);
+  }
 
-    dependencies_.clear();
-    long level = 0;
+  // The part of recording that reads the tent's star alone (no numbering, no state change):
+  // the round schedule runs it on the thread that pitched the tent.
+  void plan_tent(const TentProposal& tent, PlannedRecord& plan) const {
+    const int p = tent.base;
+    const auto star = mesh_.star(p);
+    plan.dependencies.clear();
+    plan.level = 0;
     for (int element : star) {
       long below = -1;
       int below_vertex = -1;
@@ -281,47 +292,64 @@ class PitcherImpl final : public RoundPitcher {
         }
       }
       if (below >= 0) {
-        if (std::find(dependencies_.begin(), dependencies_.end(), below) == dependencies_.end()) {
-          dependencies_.push_back(below);
+        if (std::find(plan.dependencies.begin(), plan.dependencies.end(), below) ==
+            plan.dependencies.end()) {
+          plan.dependencies.push_back(below);
         }
-        level = std::max(level, last_level_[below_vertex] + 1);
+        plan.level = std::max(plan.level, last_level_[below_vertex] + 1);
       }
     }
-
-    simplices_.clear();
-    int groups = 1;
-    if (Dim == 1 && options_.split_1d && star.size() == 2 && try_split(p, tent.apex, top)) {
-      groups = 2;
-      ++stats_.split_tents;
+    plan.simplices.clear();
+    plan.groups = 1;
+    constexpr long top = PlannedRecord::kPlannedTop;
+    if (Dim == 1 && options_.split_1d && star.size() == 2 &&
+        try_split(p, tent.apex, top, plan.simplices)) {
+      plan.groups = 2;
     } else {
+      plan.simplices.clear();
+      const long bottom = vertex_id_[p];
       for (int element : star) {
-        for (int v : mesh_.simplex(element)) simplices_.push_back(v == p ? bottom : vertex_id_[v]);
-        simplices_.push_back(top);
+        for (int v : mesh_.simplex(element)) {
+          plan.simplices.push_back(v == p ? bottom : vertex_id_[v]);
+        }
+        plan.simplices.push_back(top);
       }
     }
+  }
+
+  // Numbers the planned tent, hands it to the sink and updates the front (serial).
+  FollowedTent record_planned(const TentProposal& tent, const Cone& apex_cone,
+                              PlannedRecord& plan) {
+    const int p = tent.base;
+    if (rule_ && tent.apex < rule_ceiling(p)) ++stats_.below_rule_ceiling;
+    const long top = sink_.add_vertex(mesh_.point(p), tent.apex, apex_cone);
+    for (long& v : plan.simplices) {
+      if (v == PlannedRecord::kPlannedTop) v = top;
+    }
+    if (plan.groups == 2) ++stats_.split_tents;
 
     TentView view;
     view.id = stats_.tents;
     view.base = p;
     view.bottom = tent.bottom;
     view.top = tent.apex;
-    view.level = level;
-    view.elements = star;
-    view.dependencies = dependencies_;
-    view.bottom_vertex = bottom;
+    view.level = plan.level;
+    view.elements = mesh_.star(p);
+    view.dependencies = plan.dependencies;
+    view.bottom_vertex = vertex_id_[p];
     view.top_vertex = top;
     view.simplex_size = Dim + 2;
-    view.simplices = simplices_;
-    view.groups = groups;
+    view.simplices = plan.simplices;
+    view.groups = plan.groups;
     sink_.add_tent(view);
 
     const double height = tent.apex - tent.bottom;
-    const long count = static_cast<long>(simplices_.size()) / (Dim + 2);
+    const long count = static_cast<long>(plan.simplices.size()) / (Dim + 2);
     ++stats_.tents;
     stats_.simplices += count;
     stats_.largest_group =
-        std::max<int>(stats_.largest_group, groups == 1 ? static_cast<int>(count) : 1);
-    stats_.levels = std::max(stats_.levels, level + 1);
+        std::max<int>(stats_.largest_group, plan.groups == 1 ? static_cast<int>(count) : 1);
+    stats_.levels = std::max(stats_.levels, plan.level + 1);
     stats_.adjustments += tent.adjustments;
     stats_.capped += tent.capped ? 1 : 0;
     stats_.min_height = std::min(stats_.min_height, height);
@@ -333,9 +361,10 @@ class PitcherImpl final : public RoundPitcher {
     guess_cone_[p] = guess_cone(apex_cone);
     vertex_id_[p] = top;
     last_tent_[p] = view.id;
-    last_level_[p] = level;
+    last_level_[p] = plan.level;
     refresh(p);
     for (int q : mesh_.neighbours(p)) refresh(q);
+    return FollowedTent{p, tent.apex, apex_cone, top, view.id, plan.level};
   }
 
   bool finished() const override {
@@ -720,10 +749,10 @@ class PitcherImpl final : public RoundPitcher {
   }
 
   // 1D: triangles (q1, q2, p) below and (q1, q2, p') above, when both are positive and the
-  // diagonal q1 q2 is causal at both its vertices (exact). Fills simplices_.
-  bool try_split(int p, double apex, long top) {
+  // diagonal q1 q2 is causal at both its vertices (exact). Fills `simplices`.
+  bool try_split(int p, double apex, long top, std::vector<long>& simplices) const {
     if constexpr (Dim != 1) {
-      (void)p, (void)apex, (void)top;
+      (void)p, (void)apex, (void)top, (void)simplices;
       return false;
     } else {
       const auto nb = mesh_.neighbours(p);
@@ -746,9 +775,9 @@ class PitcherImpl final : public RoundPitcher {
       if (below == 0 || above == 0 || below == above) return false;
       auto emit = [&](long third, int sign) {
         const long a = vertex_id_[q1], b = vertex_id_[q2];
-        simplices_.push_back(sign > 0 ? a : b);
-        simplices_.push_back(sign > 0 ? b : a);
-        simplices_.push_back(third);
+        simplices.push_back(sign > 0 ? a : b);
+        simplices.push_back(sign > 0 ? b : a);
+        simplices.push_back(third);
       };
       emit(vertex_id_[p], below);
       emit(top, above);
@@ -775,8 +804,7 @@ class PitcherImpl final : public RoundPitcher {
   std::shared_ptr<const ProgressRule> rule_;
   std::optional<double> tent_bound_;
   PitchStats stats_;
-  std::vector<long> dependencies_;
-  std::vector<long> simplices_;
+  PlannedRecord planned_;                    // record()'s scratch
   mutable std::vector<PreparedFace> faces_;  // prepare_faces' buffers, one per star element
 };
 
