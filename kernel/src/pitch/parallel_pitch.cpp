@@ -1,9 +1,11 @@
 #include "tents/pitch/parallel_pitch.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <exception>
 #include <memory>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include "apex_for_own_cone.hpp"
@@ -15,7 +17,6 @@
 #include <tbb/task_arena.h>
 #include <tbb/task_group.h>
 
-#include <atomic>
 #include <thread>
 #endif
 
@@ -85,7 +86,7 @@ class Rounds {
   Rounds(RoundPitcher& pitcher, const SpaceMesh& mesh, const ConeField& field, int threads,
          int min_parallel_round, SlabResult& result)
       : pitcher_(pitcher),
-        heap_(pitcher.candidates()),
+        in_heap_(),
         time_(pitcher.front_times()),
         mesh_(mesh),
         field_(field),
@@ -101,11 +102,14 @@ class Rounds {
     log_.reserve(nv);
     round_log_.reserve(nv);
     for (int c = 1; c < threads_; ++c) copies_.push_back(pitcher.worker_copy());
+    in_heap_ = pitcher.defer_ordering();  // after the copies: they never order candidates
     synced_.assign(copies_.size(), 0);
+    found_.resize(copies_.size());
     result_.rounds.threads = threads_;
     result_.rounds.rounds = true;
 #ifdef TENTS_PITCH_TBB
     helper_filter_.assign(copies_.size(), FilterStats{});
+    helper_error_.assign(copies_.size(), nullptr);
     done_ = std::make_unique<Done[]>(nv);
     if (threads_ > 1) arena_ = std::make_unique<tbb::task_arena>(threads_);
 #endif
@@ -115,6 +119,33 @@ class Rounds {
     for (int v = 0; v < mesh_.vertex_count(); ++v) {
       if (ready(v)) ready_.push_back(v);
     }
+#ifdef TENTS_PITCH_TBB
+    if (!copies_.empty()) {
+      // The helpers stay in the arena for the whole slab, waiting for each job, so that no
+      // round waits for a thread to wake up and join.
+      std::exception_ptr error;
+      arena_->execute([&] {
+        tbb::task_group helpers;
+        for (std::size_t c = 0; c < copies_.size(); ++c) helpers.run([this, c] { serve(c); });
+        try {
+          loop();
+        } catch (...) {
+          error = std::current_exception();
+        }
+        quit_.store(true);
+        orders_.fetch_add(1);
+        orders_.notify_all();
+        helpers.wait();
+      });
+      if (error) std::rethrow_exception(error);
+      return;
+    }
+#endif
+    loop();
+  }
+
+ private:
+  void loop() {
     for (;;) {
       if (!ready_.empty()) {
         round();
@@ -124,7 +155,6 @@ class Rounds {
     }
   }
 
- private:
   // (t(a), a) < (t(b), b): the serial loop's order of candidates.
   bool below(int a, int b) const {
     const double ta = time_[static_cast<std::size_t>(a)];
@@ -137,10 +167,10 @@ class Rounds {
   // candidates (stuck or set aside) with all its other neighbours above v, so that nothing
   // can bring q back before v is pitched.
   bool ready(int v) const {
-    if (!heap_.contains(v)) return false;
+    if (!in_heap(v)) return false;
     for (const int q : mesh_.neighbours(v)) {
       if (!below(q, v)) continue;
-      if (heap_.contains(q)) return false;
+      if (in_heap(q)) return false;
       for (const int w : mesh_.neighbours(q)) {
         if (w != v && below(w, v)) return false;
       }
@@ -209,35 +239,28 @@ class Rounds {
   void pitch_and_record_concurrently() {
 #ifdef TENTS_PITCH_TBB
     const std::size_t m = ready_.size();
-    const unsigned long round = ++round_serial_;
-    std::atomic<std::size_t> next{0};
-    std::exception_ptr error;
-    arena_->execute([&] {
-      tbb::task_group helpers;
-      for (std::size_t c = 0; c < copies_.size(); ++c) {
-        helpers.run([this, c, m, round, &next] { help(c, m, round, next); });
-      }
-      try {
-        std::size_t recorded = 0;
-        while (recorded < m) {
-          if (done_[recorded].round.load(std::memory_order_acquire) == round) {
-            record(recorded++);
-            continue;
-          }
-          const std::size_t i = next.fetch_add(1);
-          if (i < m) {
-            pitch_base(pitcher_, mesh_, field_, ready_[i], outcomes_[i]);
-            done_[i].round.store(round, std::memory_order_release);
-          } else {
-            std::this_thread::yield();  // a helper is on the next outcome
-          }
+    open_job(Job::pitch, m);
+    try {
+      std::size_t recorded = 0;
+      while (recorded < m) {
+        if (done_[recorded].round.load(std::memory_order_acquire) == job_round_) {
+          record(recorded++);
+          continue;
         }
-      } catch (...) {
-        error = std::current_exception();
-        next.store(m);
+        const std::size_t i = job_next_.fetch_add(1);
+        if (i < m) {
+          pitch_base(pitcher_, mesh_, field_, ready_[i], outcomes_[i]);
+          done_[i].round.store(job_round_, std::memory_order_release);
+        } else {
+          std::this_thread::yield();  // a helper is on the next outcome
+        }
       }
-      helpers.wait();
-    });
+    } catch (...) {
+      job_next_.store(m);
+      close_job();
+      throw;
+    }
+    close_job();
     // The filter's counts are thread-local: the helpers' are moved to this thread's, so that
     // the report counts the serial run's decisions.
     FilterStats& mine = filter_stats();
@@ -247,24 +270,89 @@ class Rounds {
       mine.needed_rational += delta.needed_rational;
       delta = FilterStats{};
     }
-    if (error) std::rethrow_exception(error);
 #endif
   }
 
 #ifdef TENTS_PITCH_TBB
-  void help(std::size_t c, std::size_t m, unsigned long round, std::atomic<std::size_t>& next) {
+  enum class Job { pitch, check };
+  static constexpr std::size_t kCheckChunk = 64;
+
+  // A job for the helpers: its data is written while no helper is in a job (close_job), and
+  // read by a helper only once it is counted in active_ and has seen the job open.
+  void open_job(Job job, std::size_t size) {
+    job_ = job;
+    job_size_ = size;
+    ++job_round_;
+    job_next_.store(0, std::memory_order_relaxed);
+    for (std::vector<int>& found : found_) found.clear();
+    open_.store(true);
+    orders_.fetch_add(1, std::memory_order_release);
+    orders_.notify_all();
+  }
+  // Once this thread is done with the job: helpers still in it finish their item (the items
+  // are all taken), and none joins it any more. Rethrows what a helper's check threw.
+  void close_job() {
+    open_.store(false);
+    while (active_.load() != 0) std::this_thread::yield();
+    for (std::exception_ptr& error : helper_error_) {
+      if (error) std::rethrow_exception(std::exchange(error, nullptr));
+    }
+  }
+
+  // A helper: waits for each job (yielding a little first, then asleep) until quit_.
+  void serve(std::size_t c) {
+    constexpr int kSpins = 64;
+    unsigned long seen = 0;
+    for (;;) {
+      unsigned long now = orders_.load(std::memory_order_acquire);
+      for (int spin = 0; now == seen && spin < kSpins; ++spin) {
+        std::this_thread::yield();
+        now = orders_.load(std::memory_order_acquire);
+      }
+      if (now == seen) {
+        orders_.wait(seen, std::memory_order_acquire);
+        continue;
+      }
+      seen = now;
+      if (quit_.load()) return;
+      active_.fetch_add(1);
+      if (open_.load()) {
+        try {
+          if (job_ == Job::pitch) {
+            help(c);
+          } else {
+            check_items(found_[c]);
+          }
+        } catch (...) {
+          helper_error_[c] = std::current_exception();
+        }
+      }
+      active_.fetch_sub(1);
+    }
+  }
+
+  void help(std::size_t c) {
     FilterStats& stats = filter_stats();
     const FilterStats before = stats;
     sync(c);
-    for (std::size_t i = next.fetch_add(1); i < m; i = next.fetch_add(1)) {
+    const std::size_t m = job_size_;
+    for (std::size_t i = job_next_.fetch_add(1); i < m; i = job_next_.fetch_add(1)) {
       pitch_base(*copies_[c], mesh_, field_, ready_[i], outcomes_[i]);
-      done_[i].round.store(round, std::memory_order_release);
+      done_[i].round.store(job_round_, std::memory_order_release);
     }
     FilterStats& delta = helper_filter_[c];
-    delta.decided_by_filter = stats.decided_by_filter - before.decided_by_filter;
-    delta.needed_exact = stats.needed_exact - before.needed_exact;
-    delta.needed_rational = stats.needed_rational - before.needed_rational;
+    delta.decided_by_filter += stats.decided_by_filter - before.decided_by_filter;
+    delta.needed_exact += stats.needed_exact - before.needed_exact;
+    delta.needed_rational += stats.needed_rational - before.needed_rational;
     stats = before;
+  }
+
+  void check_items(std::vector<int>& into) {
+    const std::size_t work = job_size_;
+    for (std::size_t at = job_next_.fetch_add(kCheckChunk); at < work;
+         at = job_next_.fetch_add(kCheckChunk)) {
+      check(at, std::min(work, at + kCheckChunk), into);
+    }
   }
 #endif
 
@@ -302,17 +390,54 @@ class Rounds {
 
   // Once the whole round is recorded: the copies' log, and the next round's bases
   // (readiness reads the times and candidacies the round changed).
+  // On several threads when the round was: readiness only reads the front, and each
+  // thread lists what it finds (a vertex two threads both check is listed twice).
   void finish_round() {
     log_.insert(log_.end(), round_log_.begin(), round_log_.end());
     round_log_.clear();
     ++epoch_;
     next_.clear();
-    for (const int p : touched_) touch(p);
-    for (const int p : dropped_) dropped(p);
+    const std::size_t work = touched_.size() + dropped_.size();
+    if (threads_ > 1 && work >= static_cast<std::size_t>(min_round_)) {
+      check_concurrently();
+    } else {
+      check(0, work, next_);
+    }
     touched_.clear();
     dropped_.clear();
     std::sort(next_.begin(), next_.end());
+    next_.erase(std::unique(next_.begin(), next_.end()), next_.end());
     ready_.swap(next_);
+  }
+
+  // The readiness checks for touched_[i] (i below its size) and dropped_[i - its size].
+  void check(std::size_t from, std::size_t to, std::vector<int>& into) {
+    const std::size_t touched = touched_.size();
+    for (std::size_t i = from; i < to; ++i) {
+      if (i < touched) {
+        touch(touched_[i], into);
+      } else {
+        dropped(dropped_[i - touched], into);
+      }
+    }
+  }
+
+  void check_concurrently() {
+#ifdef TENTS_PITCH_TBB
+    open_job(Job::check, touched_.size() + dropped_.size());
+    try {
+      check_items(next_);
+    } catch (...) {
+      close_job();
+      throw;
+    }
+    close_job();
+    for (const std::vector<int>& found : found_) {
+      next_.insert(next_.end(), found.begin(), found.end());
+    }
+#else
+    check(0, touched_.size() + dropped_.size(), next_);
+#endif
   }
 
   // Readiness reads a vertex's candidacy and its neighbours' times and candidacy, and for a
@@ -321,27 +446,33 @@ class Rounds {
   // neighbours of those neighbours of p that are now out (a candidate below a vertex keeps
   // it from being ready whatever else changed). A base dropped from the candidates (stuck or
   // set aside) changes its own candidacy only.
-  void consider(int u) {
-    if (stamp_[static_cast<std::size_t>(u)] == epoch_) return;
-    stamp_[static_cast<std::size_t>(u)] = epoch_;
-    if (ready(u)) next_.push_back(u);
+  // The stamps are atomic (relaxed: plain loads and stores) because threads may check the
+  // same vertex: each then lists it, and finish_round keeps one.
+  void consider(int u, std::vector<int>& into) {
+    std::atomic_ref<unsigned long> stamp(stamp_[static_cast<std::size_t>(u)]);
+    if (stamp.load(std::memory_order_relaxed) == epoch_) return;
+    stamp.store(epoch_, std::memory_order_relaxed);
+    if (ready(u)) into.push_back(u);
   }
-  void touch(int p) {
-    consider(p);
+  void touch(int p, std::vector<int>& into) {
+    consider(p, into);
     for (const int q : mesh_.neighbours(p)) {
-      consider(q);
-      if (heap_.contains(q)) continue;
-      for (const int w : mesh_.neighbours(q)) consider(w);
+      consider(q, into);
+      if (in_heap(q)) continue;
+      for (const int w : mesh_.neighbours(q)) consider(w, into);
     }
   }
-  void dropped(int p) {
-    consider(p);
-    for (const int q : mesh_.neighbours(p)) consider(q);
+  void dropped(int p, std::vector<int>& into) {
+    consider(p, into);
+    for (const int q : mesh_.neighbours(p)) consider(q, into);
   }
 
   RoundPitcher& pitcher_;
-  const IndexedHeap& heap_;       // the original's candidates
-  std::span<const double> time_;  // the original's front
+  bool in_heap(int v) const {
+    return in_heap_[static_cast<std::size_t>(v)] == 1;
+  }
+  std::span<const unsigned char> in_heap_;  // the original's candidacy (defer_ordering)
+  std::span<const double> time_;            // the original's front
   const SpaceMesh& mesh_;
   const ConeField& field_;
   int threads_;
@@ -355,7 +486,8 @@ class Rounds {
   std::vector<unsigned long> stamp_;
   unsigned long epoch_ = 0;
   std::vector<std::unique_ptr<RoundPitcher>> copies_;  // one per thread but the first
-  std::vector<FollowedTent> log_;  // tents committed since the oldest copy's sync
+  std::vector<std::vector<int>> found_;  // per copy's thread: the bases it found ready
+  std::vector<FollowedTent> log_;        // tents committed since the oldest copy's sync
   // The round's tents, for log_ once the round is over (helpers read log_ during a round).
   std::vector<FollowedTent> round_log_;
   std::vector<std::size_t> synced_;  // per copy: how much of log_ it has followed
@@ -366,8 +498,17 @@ class Rounds {
     std::atomic<unsigned long> round{0};
   };
   std::unique_ptr<Done[]> done_;
-  unsigned long round_serial_ = 0;
   std::unique_ptr<tbb::task_arena> arena_;
+  // The helpers' current job (open_job, close_job, serve).
+  Job job_ = Job::pitch;
+  std::size_t job_size_ = 0;
+  unsigned long job_round_ = 0;  // the pitch jobs' done_ mark
+  std::atomic<std::size_t> job_next_{0};
+  std::atomic<unsigned long> orders_{0};  // bumped for each job and to quit
+  std::atomic<bool> open_{false};
+  std::atomic<int> active_{0};  // helpers in a job
+  std::atomic<bool> quit_{false};
+  std::vector<std::exception_ptr> helper_error_;
 #endif
 };
 

@@ -8,7 +8,6 @@
 #include <span>
 #include <vector>
 
-#include "indexed_heap.hpp"
 #include "tents/mesh/space_mesh.hpp"
 #include "tents/pitch/pitcher.hpp"
 #include "tents/predicates/cone.hpp"
@@ -43,13 +42,15 @@ class RoundPitcher : public Pitcher {
   // v waits in the candidates' heap: a legal base that was neither found stuck nor set aside
   // since its neighbourhood last changed. propose() always takes the lowest candidate.
   virtual bool candidate(int v) const = 0;
-  // The candidates' heap (rounds_match_serial(): there is no other) and the front's times,
-  // for the round driver's readiness checks without a call per vertex; both live as long
-  // as the pitcher and change only in commit and set_aside.
-  virtual const IndexedHeap& candidates() const = 0;
+  // From now on the candidates' order is worked out only when lowest_candidate() or
+  // propose() asks for it (the heap's updates coalesced). Returns, per vertex, 1 when it is
+  // a candidate in the candidates' heap (rounds_match_serial(): there is no other), for the
+  // round driver's readiness checks without a call per vertex; it and front_times() live
+  // as long as the pitcher and change only in commit_planned, commit and set_aside.
+  virtual std::span<const unsigned char> defer_ordering() = 0;
   virtual std::span<const double> front_times() const = 0;
   // The candidate propose() looks at first, or -1 when there is none.
-  virtual int lowest_candidate() const = 0;
+  virtual int lowest_candidate() = 0;
   // What propose() makes of `base` when it is the heap's top, without touching the heap:
   // nullopt when the base is not legal or no apex above it is causal (propose() then drops
   // it from the candidates, as set_aside does).

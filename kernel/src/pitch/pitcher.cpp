@@ -145,6 +145,7 @@ class PitcherImpl final : public RoundPitcher {
   }
 
   std::optional<TentProposal> propose() override {
+    order_candidates();
     // Ready bases first; one that waits (ngstents' readiness) only when none is ready.
     while (!heap_.empty() || !waiting_.empty()) {
       IndexedHeap& from = heap_.empty() ? waiting_ : heap_;
@@ -168,12 +169,30 @@ class PitcherImpl final : public RoundPitcher {
     return tent;
   }
 
-  bool candidate(int v) const override { return heap_.contains(v) || waiting_.contains(v); }
-  const IndexedHeap& candidates() const override { return heap_; }
+  bool candidate(int v) const override {
+    if (deferred_) return place_[v] != kOut;
+    return heap_.contains(v) || waiting_.contains(v);
+  }
   std::span<const double> front_times() const override { return time_; }
-  int lowest_candidate() const override {
+  int lowest_candidate() override {
+    order_candidates();
     if (!heap_.empty()) return heap_.top();
     return waiting_.empty() ? -1 : waiting_.top();
+  }
+
+  std::span<const unsigned char> defer_ordering() override {
+    if (!deferred_) {
+      const auto nv = static_cast<std::size_t>(mesh_.vertex_count());
+      place_.assign(nv, kOut);
+      placed_key_.assign(nv, 0.0);
+      listed_.assign(nv, 0);
+      unordered_.reserve(nv);
+      for (int v = 0; v < mesh_.vertex_count(); ++v) {
+        place_[v] = heap_.contains(v) ? kReady : waiting_.contains(v) ? kWaiting : kOut;
+      }
+      deferred_ = true;
+    }
+    return place_;
   }
 
   std::unique_ptr<RoundPitcher> worker_copy() const override {
@@ -228,10 +247,7 @@ class PitcherImpl final : public RoundPitcher {
     return apex;
   }
 
-  void set_aside(int base) override {
-    heap_.remove(base);
-    waiting_.remove(base);
-  }
+  void set_aside(int base) override { place(base, kOut, 0.0); }
 
   bool adjust(TentProposal& tent, const Cone& apex_cone) override {
     const Cone extra[1] = {apex_cone};
@@ -634,10 +650,17 @@ class PitcherImpl final : public RoundPitcher {
 
   // Re-keys vertex v after a change in its neighbourhood. Keys are heuristics, so they come
   // from the apex construction alone; the exact apex is worked out when v is chosen.
+  // lowest-node under a rule that never makes a base wait (ProgressRule::ready's default:
+  // all but ngstents') keys by time alone, and needs no guess.
   void refresh(int v) {
     if (!legal(v)) {
-      heap_.remove(v);
-      waiting_.remove(v);
+      place(v, kOut, 0.0);
+      return;
+    }
+    const bool may_wait = rule_ && (options_.mode == ProgressMode::ngstents_edge ||
+                                    options_.mode == ProgressMode::ngstents_vol);
+    if (options_.heuristic == Heuristic::lowest_node && !may_wait) {
+      place(v, kReady, time_[v]);
       return;
     }
     const double ceiling = rule_ceiling(v);
@@ -648,9 +671,46 @@ class PitcherImpl final : public RoundPitcher {
       apex = std::min(apex, ceiling);
     }
     const bool ready = !rule_ || rule_->ready(v, apex, front());
-    IndexedHeap& into = ready ? heap_ : waiting_;
-    (ready ? waiting_ : heap_).remove(v);
-    into.set(v, options_.heuristic == Heuristic::lowest_node ? time_[v] : key(v, apex));
+    place(v, ready ? kReady : kWaiting,
+          options_.heuristic == Heuristic::lowest_node ? time_[v] : key(v, apex));
+  }
+
+  // Where a vertex is among the candidates: out, in heap_ (ready) or in waiting_.
+  static constexpr unsigned char kOut = 0;
+  static constexpr unsigned char kReady = 1;
+  static constexpr unsigned char kWaiting = 2;
+
+  // Puts v where refresh or set_aside says, at once, or after defer_ordering in place_ only,
+  // listing v for order_candidates: the heaps' last word on each vertex is the same.
+  void place(int v, unsigned char where, double key) {
+    if (!deferred_) {
+      put(v, where, key);
+      return;
+    }
+    place_[v] = where;
+    placed_key_[v] = key;
+    if (!listed_[v]) {
+      listed_[v] = 1;
+      unordered_.push_back(v);
+    }
+  }
+  void put(int v, unsigned char where, double key) {
+    if (where == kOut) {
+      heap_.remove(v);
+      waiting_.remove(v);
+      return;
+    }
+    IndexedHeap& into = where == kReady ? heap_ : waiting_;
+    (where == kReady ? waiting_ : heap_).remove(v);
+    into.set(v, key);
+  }
+  // Brings the heaps up to date with place_ (after defer_ordering), for the next lowest.
+  void order_candidates() {
+    for (const int v : unordered_) {
+      put(v, place_[v], placed_key_[v]);
+      listed_[v] = 0;
+    }
+    unordered_.clear();
   }
 
   FrontView front() const { return FrontView{mesh_, time_, cone_, options_.end_time}; }
@@ -800,6 +860,13 @@ class PitcherImpl final : public RoundPitcher {
   int volume_exponent_ = 0;
   IndexedHeap heap_;
   IndexedHeap waiting_;  // legal bases the rule says are not ready yet
+  // After defer_ordering (the round schedule reads candidacy, and asks for the lowest
+  // candidate only now and then): each vertex's place and key, the heaps updated lazily.
+  bool deferred_ = false;
+  std::vector<unsigned char> place_;
+  std::vector<double> placed_key_;
+  std::vector<unsigned char> listed_;  // in unordered_
+  std::vector<int> unordered_;         // placed since the heaps were last brought up to date
   // Shared by worker copies (worker_copy): a rule is read-only once made.
   std::shared_ptr<const ProgressRule> rule_;
   std::optional<double> tent_bound_;
