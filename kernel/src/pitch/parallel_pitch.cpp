@@ -93,7 +93,8 @@ class Rounds {
         threads_(std::max(1, threads)),
         min_round_(std::max(2, min_parallel_round)),
         result_(result),
-        stamp_(static_cast<std::size_t>(mesh.vertex_count()), 0) {
+        stamp_(static_cast<std::size_t>(mesh.vertex_count()), 0),
+        refreshed_(static_cast<std::size_t>(mesh.vertex_count()), 0) {
     const auto nv = static_cast<std::size_t>(mesh.vertex_count());
     ready_.reserve(nv);
     next_.reserve(nv);
@@ -103,6 +104,7 @@ class Rounds {
     round_log_.reserve(nv);
     for (int c = 1; c < threads_; ++c) copies_.push_back(pitcher.worker_copy());
     in_heap_ = pitcher.defer_ordering();  // after the copies: they never order candidates
+    pitcher.defer_refresh();
     synced_.assign(copies_.size(), 0);
     found_.resize(copies_.size());
     result_.rounds.threads = threads_;
@@ -274,7 +276,7 @@ class Rounds {
   }
 
 #ifdef TENTS_PITCH_TBB
-  enum class Job { pitch, check };
+  enum class Job { pitch, refresh, check };
   static constexpr std::size_t kCheckChunk = 64;
 
   // A job for the helpers: its data is written while no helper is in a job (close_job), and
@@ -320,6 +322,8 @@ class Rounds {
         try {
           if (job_ == Job::pitch) {
             help(c);
+          } else if (job_ == Job::refresh) {
+            refresh_items(found_[c]);
           } else {
             check_items(found_[c]);
           }
@@ -345,6 +349,14 @@ class Rounds {
     delta.needed_exact += stats.needed_exact - before.needed_exact;
     delta.needed_rational += stats.needed_rational - before.needed_rational;
     stats = before;
+  }
+
+  void refresh_items(std::vector<int>& listed) {
+    const std::size_t work = job_size_;
+    for (std::size_t at = job_next_.fetch_add(kCheckChunk); at < work;
+         at = job_next_.fetch_add(kCheckChunk)) {
+      refresh_stars(at, std::min(work, at + kCheckChunk), listed);
+    }
   }
 
   void check_items(std::vector<int>& into) {
@@ -397,6 +409,14 @@ class Rounds {
     round_log_.clear();
     ++epoch_;
     next_.clear();
+    const bool split = threads_ > 1 && touched_.size() >= static_cast<std::size_t>(min_round_);
+    relisted_.clear();
+    if (split) {
+      refresh_concurrently();
+    } else {
+      refresh_stars(0, touched_.size(), relisted_);
+      pitcher_.adopt_listed(relisted_);
+    }
     const std::size_t work = touched_.size() + dropped_.size();
     if (threads_ > 1 && work >= static_cast<std::size_t>(min_round_)) {
       check_concurrently();
@@ -408,6 +428,41 @@ class Rounds {
     std::sort(next_.begin(), next_.end());
     next_.erase(std::unique(next_.begin(), next_.end()), next_.end());
     ready_.swap(next_);
+  }
+
+  // Re-keys the stars of touched_[from, to) (what commit does at once in the serial loop):
+  // each vertex once, by the thread that claims it.
+  void refresh_stars(std::size_t from, std::size_t to, std::vector<int>& listed) {
+    auto claim = [this](int v) {
+      std::atomic_ref<unsigned long> stamp(refreshed_[static_cast<std::size_t>(v)]);
+      return stamp.load(std::memory_order_relaxed) != epoch_ &&
+             stamp.exchange(epoch_, std::memory_order_relaxed) != epoch_;
+    };
+    for (std::size_t i = from; i < to; ++i) {
+      const int p = touched_[i];
+      if (claim(p)) pitcher_.refresh_vertex(p, listed);
+      for (const int q : mesh_.neighbours(p)) {
+        if (claim(q)) pitcher_.refresh_vertex(q, listed);
+      }
+    }
+  }
+
+  void refresh_concurrently() {
+#ifdef TENTS_PITCH_TBB
+    open_job(Job::refresh, touched_.size());
+    try {
+      refresh_items(relisted_);
+    } catch (...) {
+      close_job();
+      throw;
+    }
+    close_job();
+    pitcher_.adopt_listed(relisted_);
+    for (const std::vector<int>& found : found_) pitcher_.adopt_listed(found);
+#else
+    refresh_stars(0, touched_.size(), relisted_);
+    pitcher_.adopt_listed(relisted_);
+#endif
   }
 
   // The readiness checks for touched_[i] (i below its size) and dropped_[i - its size].
@@ -484,6 +539,8 @@ class Rounds {
   std::vector<int> dropped_;  // the round's bases found stuck or set aside
   std::vector<Outcome> outcomes_;
   std::vector<unsigned long> stamp_;
+  std::vector<unsigned long> refreshed_;  // per vertex: the epoch it was last re-keyed in
+  std::vector<int> relisted_;             // this thread's refresh_vertex lists
   unsigned long epoch_ = 0;
   std::vector<std::unique_ptr<RoundPitcher>> copies_;  // one per thread but the first
   std::vector<std::vector<int>> found_;  // per copy's thread: the bases it found ready

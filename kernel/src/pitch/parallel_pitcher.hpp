@@ -49,6 +49,14 @@ class RoundPitcher : public Pitcher {
   // as long as the pitcher and change only in commit_planned, commit and set_aside.
   virtual std::span<const unsigned char> defer_ordering() = 0;
   virtual std::span<const double> front_times() const = 0;
+  // After defer_ordering: from now on commit_planned leaves re-keying the tent's base and
+  // its neighbours to the caller, who calls refresh_vertex for each of them before reading
+  // candidacy again, possibly on several threads at once (each vertex on one of them, while
+  // nothing else changes the pitcher), and then adopt_listed, on this pitcher's thread,
+  // with what each call listed.
+  virtual void defer_refresh() = 0;
+  virtual void refresh_vertex(int v, std::vector<int>& listed) = 0;
+  virtual void adopt_listed(std::span<const int> listed) = 0;
   // The candidate propose() looks at first, or -1 when there is none.
   virtual int lowest_candidate() = 0;
   // What propose() makes of `base` when it is the heap's top, without touching the heap:

@@ -195,6 +195,15 @@ class PitcherImpl final : public RoundPitcher {
     return place_;
   }
 
+  void defer_refresh() override {
+    defer_ordering();
+    defer_refresh_ = true;
+  }
+  void refresh_vertex(int v, std::vector<int>& listed) override { refresh_into(v, listed); }
+  void adopt_listed(std::span<const int> listed) override {
+    unordered_.insert(unordered_.end(), listed.begin(), listed.end());
+  }
+
   std::unique_ptr<RoundPitcher> worker_copy() const override {
     return std::make_unique<PitcherImpl>(*this);
   }
@@ -378,8 +387,10 @@ class PitcherImpl final : public RoundPitcher {
     vertex_id_[p] = top;
     last_tent_[p] = view.id;
     last_level_[p] = plan.level;
-    refresh(p);
-    for (int q : mesh_.neighbours(p)) refresh(q);
+    if (!defer_refresh_) {
+      refresh(p);
+      for (int q : mesh_.neighbours(p)) refresh(q);
+    }
     return FollowedTent{p, tent.apex, apex_cone, top, view.id, plan.level};
   }
 
@@ -652,15 +663,16 @@ class PitcherImpl final : public RoundPitcher {
   // from the apex construction alone; the exact apex is worked out when v is chosen.
   // lowest-node under a rule that never makes a base wait (ProgressRule::ready's default:
   // all but ngstents') keys by time alone, and needs no guess.
-  void refresh(int v) {
+  void refresh(int v) { refresh_into(v, unordered_); }
+  void refresh_into(int v, std::vector<int>& listed) {
     if (!legal(v)) {
-      place(v, kOut, 0.0);
+      place(v, kOut, 0.0, listed);
       return;
     }
     const bool may_wait = rule_ && (options_.mode == ProgressMode::ngstents_edge ||
                                     options_.mode == ProgressMode::ngstents_vol);
     if (options_.heuristic == Heuristic::lowest_node && !may_wait) {
-      place(v, kReady, time_[v]);
+      place(v, kReady, time_[v], listed);
       return;
     }
     const double ceiling = rule_ceiling(v);
@@ -672,7 +684,7 @@ class PitcherImpl final : public RoundPitcher {
     }
     const bool ready = !rule_ || rule_->ready(v, apex, front());
     place(v, ready ? kReady : kWaiting,
-          options_.heuristic == Heuristic::lowest_node ? time_[v] : key(v, apex));
+          options_.heuristic == Heuristic::lowest_node ? time_[v] : key(v, apex), listed);
   }
 
   // Where a vertex is among the candidates: out, in heap_ (ready) or in waiting_.
@@ -682,7 +694,9 @@ class PitcherImpl final : public RoundPitcher {
 
   // Puts v where refresh or set_aside says, at once, or after defer_ordering in place_ only,
   // listing v for order_candidates: the heaps' last word on each vertex is the same.
-  void place(int v, unsigned char where, double key) {
+  // Vertices newly listed go to `listed`, for unordered_ (refresh_vertex: another thread's).
+  void place(int v, unsigned char where, double key) { place(v, where, key, unordered_); }
+  void place(int v, unsigned char where, double key, std::vector<int>& listed) {
     if (!deferred_) {
       put(v, where, key);
       return;
@@ -691,7 +705,7 @@ class PitcherImpl final : public RoundPitcher {
     placed_key_[v] = key;
     if (!listed_[v]) {
       listed_[v] = 1;
-      unordered_.push_back(v);
+      listed.push_back(v);
     }
   }
   void put(int v, unsigned char where, double key) {
@@ -863,6 +877,7 @@ class PitcherImpl final : public RoundPitcher {
   // After defer_ordering (the round schedule reads candidacy, and asks for the lowest
   // candidate only now and then): each vertex's place and key, the heaps updated lazily.
   bool deferred_ = false;
+  bool defer_refresh_ = false;  // defer_refresh: commit_planned leaves the star's re-keying
   std::vector<unsigned char> place_;
   std::vector<double> placed_key_;
   std::vector<unsigned char> listed_;  // in unordered_
