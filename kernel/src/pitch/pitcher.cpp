@@ -284,7 +284,7 @@ class PitcherImpl final : public RoundPitcher {
   FollowedTent commit_planned(const TentProposal& tent, const Cone& apex_cone,
                               PlannedRecord& plan) override {
     check_fresh(tent);
-    return record_planned(tent, apex_cone, plan);
+    return record_planned(tent, apex_cone, plan, !defer_refresh_);
   }
 
   void check_fresh(const TentProposal& tent) const {
@@ -297,7 +297,7 @@ class PitcherImpl final : public RoundPitcher {
 
   void record(const TentProposal& tent, const Cone& apex_cone) {
     plan_tent(tent, planned_);
-    record_planned(tent, apex_cone, planned_);
+    record_planned(tent, apex_cone, planned_, true);
   }
 
   // The part of recording that reads the tent's star alone (no numbering, no state change):
@@ -342,9 +342,10 @@ class PitcherImpl final : public RoundPitcher {
     }
   }
 
-  // Numbers the planned tent, hands it to the sink and updates the front (serial).
-  FollowedTent record_planned(const TentProposal& tent, const Cone& apex_cone,
-                              PlannedRecord& plan) {
+  // Numbers the planned tent, hands it to the sink and updates the front (serial); re-keys
+  // its star unless the caller does (refresh_star false: defer_refresh).
+  FollowedTent record_planned(const TentProposal& tent, const Cone& apex_cone, PlannedRecord& plan,
+                              bool refresh_star) {
     const int p = tent.base;
     if (rule_ && tent.apex < rule_ceiling(p)) ++stats_.below_rule_ceiling;
     const long top = sink_.add_vertex(mesh_.point(p), tent.apex, apex_cone);
@@ -387,7 +388,7 @@ class PitcherImpl final : public RoundPitcher {
     vertex_id_[p] = top;
     last_tent_[p] = view.id;
     last_level_[p] = plan.level;
-    if (!defer_refresh_) {
+    if (refresh_star) {
       refresh(p);
       for (int q : mesh_.neighbours(p)) refresh(q);
     }
@@ -877,7 +878,7 @@ class PitcherImpl final : public RoundPitcher {
   // After defer_ordering (the round schedule reads candidacy, and asks for the lowest
   // candidate only now and then): each vertex's place and key, the heaps updated lazily.
   bool deferred_ = false;
-  bool defer_refresh_ = false;  // defer_refresh: commit_planned leaves the star's re-keying
+  bool defer_refresh_ = false;  // defer_refresh: commit_planned (not commit) leaves re-keying
   std::vector<unsigned char> place_;
   std::vector<double> placed_key_;
   std::vector<unsigned char> listed_;  // in unordered_
