@@ -11,26 +11,13 @@
 #include <random>
 #include <vector>
 
-#include "tents/number/rational.hpp"
+#include "exact_face.hpp"
 
 namespace tents {
 namespace {
 
-template <int Dim>
-bool exactly_causal(const FaceCoordinates<Dim, double>& face, std::span<const Cone> cones) {
-  const FaceGradient<Rational, Dim> g = face_gradient<Rational, Dim>(face);
-  if (g.det.is_zero()) return false;
-  for (const Cone& cone : cones) {
-    if (exact_sign(cone_margin(g, cone)) < 0) return false;
-  }
-  return true;
-}
-
-Cone cone_of(double slope, double speed) {
-  Cone c = Cone::from_slope(slope);
-  c.speed = speed;
-  return c;
-}
+using test::cone_of;
+using test::exactly_causal;
 
 // Probes t, then the doubles around it in the order the search takes them (up, down, up by
 // more), each checked against the exact answer. Returns the number of probes.
@@ -104,6 +91,36 @@ TEST(ApexFace, AMarginExactlyZeroAtTheFirstExactProbe) {
   EXPECT_FALSE(below.causal(std::nextafter(1.0, 2.0)));
   EXPECT_TRUE(below.causal(std::nextafter(1.0, 0.0)));
   EXPECT_FALSE(below.causal(-1.5));  // |grad t| = 1.5 there
+}
+
+}  // namespace
+}  // namespace tents
+
+namespace tents {
+namespace {
+
+// Regression (properties.BoxProgress.GradedIntervalsReachTWithinBound, a 1D graded interval
+// at 2^60 pitched to T = 2^64): a face whose space differences exceed 2^64 is decided by the
+// exact ladder alone, and an expansion built for the face prepared before it in the same
+// object must not decide its probes. It did (P kept as exactly zero from the other face).
+TEST(ApexFace, AnExpansionDoesNotOutliveItsFace) {
+  const Cone cones[1] = {cone_of(1.0, 1.0)};
+  ApexFace<1> apex;
+  // Exactly on the cone at t0 = 0x1.6p+63 (rise 2^62 over 2^62): P = 0, and an expansion
+  // around t0 from which the probes below are exact differences.
+  FaceCoordinates<1, double> near{};
+  near.space = {{{0.0}, {0x1p+62}}};
+  near.time = {0x1.cp+62, 0x1.6p+63};
+  apex.prepare(near, 1, cones);
+  walk<1>(apex, near, 1, cones, 0x1.6p+63);
+  FaceCoordinates<1, double> wide{};
+  wide.space = {{{0x1.d64p+62}, {0x1.7d5p+65}}};
+  wide.time = {0x1.0b2p+63, 0.0};
+  apex.prepare(wide, 1, cones);
+  for (double t : {0x1.6p+63, 0x1p+64, std::nextafter(0x1p+64, 0.0), 0x1.ffffffffffe01p+63}) {
+    wide.time[1] = t;
+    EXPECT_EQ(apex.causal(t), exactly_causal<1>(wide, cones)) << t;
+  }
 }
 
 }  // namespace

@@ -10,21 +10,14 @@
 #include <random>
 #include <vector>
 
-#include "tents/number/rational.hpp"
+#include "exact_face.hpp"
 #include "tents/predicates/causal_face.hpp"
 
 namespace tents {
 namespace {
 
-template <int Dim>
-bool exactly_causal(const FaceCoordinates<Dim, double>& face, std::span<const Cone> cones) {
-  const FaceGradient<Rational, Dim> g = face_gradient<Rational, Dim>(face);
-  if (g.det.is_zero()) return false;
-  for (const Cone& cone : cones) {
-    if (exact_sign(cone_margin(g, cone)) < 0) return false;
-  }
-  return true;
-}
+using test::cone_of;
+using test::exactly_causal;
 
 template <int Dim>
 std::optional<bool> filtered(const FaceCoordinates<Dim, double>& face,
@@ -40,12 +33,6 @@ std::optional<bool> filtered(const FaceCoordinates<Dim, double>& face,
     return std::nullopt;
   }
   return filter.decide(face.time);
-}
-
-Cone cone_of(double slope, double speed) {
-  Cone c = Cone::from_slope(slope);
-  c.speed = speed;
-  return c;
 }
 
 struct Counts {

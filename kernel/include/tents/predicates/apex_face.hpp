@@ -26,7 +26,13 @@ class ApexFace {
     face_ = face;
     slot_ = slot;
     cones_ = cones;
+    // Nothing of the previous face survives, whichever way this one is decided: an expansion
+    // kept from it would decide this face's probes wrongly.
     semi_static_ = false;
+    exact_ready_ = false;
+    expansion_ready_ = false;
+    expansion_pending_ = false;
+    exact_zero_ = {};
     Matrix<Filtered, Dim> rows{};
     double largest = 0.0;
     bool finite = true;
@@ -44,10 +50,6 @@ class ApexFace {
     if (!moderate_space_) return;
     det_ = determinant<Filtered, Dim>(rows);
     adj_ = adjugate<Filtered, Dim>(rows);
-    exact_ready_ = false;  // the double-word parts when a probe first needs them (profiled)
-    expansion_ready_ = false;
-    expansion_pending_ = false;
-    exact_zero_ = {};
     moderate_cones_ = moderate_cones(cones);
     if (moderate_cones_) semi_static_ = filter_.prepare(det_, adj_, cones);
   }
@@ -63,8 +65,8 @@ class ApexFace {
         return *quick;
       }
     }
-    if (expansion_pending_ && !expansion_ready_) expand();
-    if (expansion_ready_) {
+    if (semi_static_ && expansion_pending_ && !expansion_ready_) expand();
+    if (semi_static_ && expansion_ready_) {
       if (const std::optional<bool> near = decide_by_expansion(t)) {
         FilterStats& stats = filter_stats();
         ++stats.decided_by_filter;
@@ -159,16 +161,8 @@ class ApexFace {
       std::optional<int> det_sign, const std::array<std::optional<int>, kMaxCones>& signs) const {
     if (!det_sign) return std::nullopt;
     if (*det_sign == 0) return false;
-    bool unsure = false;
-    for (std::size_t k = 0; k < cones_.size(); ++k) {
-      if (!signs[k]) {
-        unsure = true;
-      } else if (*signs[k] < 0) {
-        return false;
-      }
-    }
-    if (unsure) return std::nullopt;
-    return true;
+    return causal_face_detail::all_non_negative(cones_.size(),
+                                                [&](std::size_t k) { return signs[k]; });
   }
 
   // The margins next to a root, where the probes of a search gather (the apex and the
@@ -230,18 +224,10 @@ class ApexFace {
     const double_word_detail::Pair tau = double_word_detail::two_sum(t, -expansion_t0_);
     if (!std::isfinite(tau.high) || tau.low != 0.0) return std::nullopt;
     const Filtered x(tau.high);
-    bool unsure = false;
-    for (std::size_t k = 0; k < cones_.size(); ++k) {
+    return causal_face_detail::all_non_negative(cones_.size(), [&](std::size_t k) {
       const Expansion& e = expansion_[k];
-      const std::optional<int> s = certain_sign(e.p - x * (e.q + x * e.r));
-      if (!s) {
-        unsure = true;
-      } else if (*s < 0) {
-        return false;
-      }
-    }
-    if (unsure) return std::nullopt;
-    return true;
+      return certain_sign(e.p - x * (e.q + x * e.r));
+    });
   }
 
   void prepare_double_word() {

@@ -78,6 +78,23 @@ Number cone_margin(const FaceGradient<Number, Dim>& gradient, const BasicCone<Sc
 
 namespace causal_face_detail {
 
+// The conjunction of count margins' signs, each certain or not (sign_of(k)): false at a
+// certain negative one, unknown when some sign is unsure and none is negative, else true.
+template <class SignOf>
+std::optional<bool> all_non_negative(std::size_t count, const SignOf& sign_of) {
+  bool unsure = false;
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::optional<int> s = sign_of(k);
+    if (!s) {
+      unsure = true;
+    } else if (*s < 0) {
+      return false;
+    }
+  }
+  if (unsure) return std::nullopt;
+  return true;
+}
+
 inline double approximate(const Filtered& x) {
   return x.value;
 }
@@ -200,17 +217,8 @@ std::optional<bool> face_causality_by_bound(const FaceCoordinates<Dim, double>& 
     const std::optional<int> det_sign = certain_sign(quick.det);
     if (!det_sign) return std::nullopt;
     if (*det_sign == 0) return false;
-    bool unsure = false;
-    for (const Cone& cone : cones) {
-      const std::optional<int> s = certain_sign(cone_margin(quick, cone));
-      if (!s) {
-        unsure = true;
-      } else if (*s < 0) {
-        return false;
-      }
-    }
-    if (unsure) return std::nullopt;
-    return true;
+    return causal_face_detail::all_non_negative(
+        cones.size(), [&](std::size_t k) { return certain_sign(cone_margin(quick, cones[k])); });
   }
   const double space_factor = power_of_two(-ks);
   const double time_factor = power_of_two(-kt);
@@ -230,18 +238,9 @@ std::optional<bool> face_causality_by_bound(const FaceCoordinates<Dim, double>& 
     for (int j = 1; j < Dim; ++j) w[i] += adj[i][j] * rise[j];
   }
 
-  bool uncertain = false;
-  for (const Cone& cone : cones) {
-    const std::optional<int> s =
-        causal_face_detail::scaled_margin_sign<Number, Dim>(det, w, ks - kt, cone);
-    if (!s) {
-      uncertain = true;
-    } else if (*s < 0) {
-      return false;
-    }
-  }
-  if (uncertain) return std::nullopt;
-  return true;
+  return causal_face_detail::all_non_negative(cones.size(), [&](std::size_t k) {
+    return causal_face_detail::scaled_margin_sign<Number, Dim>(det, w, ks - kt, cones[k]);
+  });
 }
 
 template <int Dim>
@@ -270,17 +269,8 @@ std::optional<bool> causality_from_gradient(const FaceGradient<Number, Dim>& gra
   const std::optional<int> det_sign = certain_sign(gradient.det);
   if (!det_sign) return std::nullopt;
   if (*det_sign == 0) return false;
-  bool unsure = false;
-  for (const auto& cone : cones) {
-    const std::optional<int> s = certain_sign(cone_margin(gradient, cone));
-    if (!s) {
-      unsure = true;
-    } else if (*s < 0) {
-      return false;
-    }
-  }
-  if (unsure) return std::nullopt;
-  return true;
+  return all_non_negative(
+      cones.size(), [&](std::size_t k) { return certain_sign(cone_margin(gradient, cones[k])); });
 }
 
 }  // namespace causal_face_detail
