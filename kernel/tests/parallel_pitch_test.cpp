@@ -314,21 +314,6 @@ TEST(ParallelPitch, DeterministicOnRepeatAndAnySplit) {
   }
 }
 
-// Rounds of hundreds of bases: the re-keying of their stars and the readiness checks after
-// each round are handed out in chunks of 64 to both threads (a chunk boundary falls inside
-// a round, and two threads may reach the same vertex); the tents are still the serial
-// run's, and the output the same as when every round runs on the calling thread.
-TEST(ParallelPitch, WideRoundsShareRefreshAndReadinessChecks) {
-  const SpaceMesh mesh = SpaceMesh::build(support::equilateral_patch(48, 48, 1.0 / 48), {});
-  expect_same_as_serial(mesh, *constant_slope_field(1.0), lowest_node(0.15));
-  const auto split = pitch(mesh, *constant_slope_field(1.0), lowest_node(0.15), 2);
-  const auto inline_rounds = pitch(mesh, *constant_slope_field(1.0), lowest_node(0.15), 2, 1 << 30);
-  EXPECT_GT(split->result.rounds.largest_round, 2 * 64);
-  EXPECT_EQ(split->sink.vertices, inline_rounds->sink.vertices);
-  EXPECT_EQ(split->sink.simplices, inline_rounds->sink.simplices);
-  EXPECT_EQ(split->sink.tent_dependencies, inline_rounds->sink.tent_dependencies);
-}
-
 // Heuristics whose keys are not local, and ngstents' readiness, keep the serial loop: the
 // output is the serial run's, in its order, and the result says why.
 TEST(ParallelPitch, OtherHeuristicsAndNgstentsRunSerially) {

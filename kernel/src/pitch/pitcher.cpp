@@ -147,7 +147,6 @@ class PitcherImpl final : public RoundPitcher {
   }
 
   std::optional<TentProposal> propose() override {
-    order_candidates();
     // Ready bases first; one that waits (ngstents' readiness) only when none is ready.
     while (!heap_.empty() || !waiting_.empty()) {
       IndexedHeap& from = heap_.empty() ? waiting_ : heap_;
@@ -171,53 +170,23 @@ class PitcherImpl final : public RoundPitcher {
     return tent;
   }
 
-  bool candidate(int v) const override {
-    if (deferred_) return place_[v] != kOut;
-    return heap_.contains(v) || waiting_.contains(v);
-  }
+  bool candidate(int v) const override { return heap_.contains(v) || waiting_.contains(v); }
+  const IndexedHeap& candidates() const override { return heap_; }
   std::span<const double> front_times() const override { return time_; }
-  int lowest_candidate() override {
-    order_candidates();
+  int lowest_candidate() const override {
     if (!heap_.empty()) return heap_.top();
     return waiting_.empty() ? -1 : waiting_.top();
-  }
-
-  std::span<const unsigned char> defer_ordering() override {
-    if (!deferred_) {
-      const auto nv = static_cast<std::size_t>(mesh_.vertex_count());
-      place_.assign(nv, kOut);
-      placed_key_.assign(nv, 0.0);
-      listed_.assign(nv, 0);
-      unordered_.reserve(nv);
-      for (int v = 0; v < mesh_.vertex_count(); ++v) {
-        place_[v] = heap_.contains(v) ? kReady : waiting_.contains(v) ? kWaiting : kOut;
-      }
-      deferred_ = true;
-    }
-    return place_;
-  }
-
-  void defer_refresh() override {
-    defer_ordering();
-    defer_refresh_ = true;
-  }
-  void refresh_vertex(int v, std::vector<int>& listed) override { refresh_into(v, listed); }
-  void adopt_listed(std::span<const int> listed) override {
-    unordered_.insert(unordered_.end(), listed.begin(), listed.end());
   }
 
   std::unique_ptr<RoundPitcher> worker_copy() const override {
     return std::make_unique<PitcherImpl>(*this);
   }
 
-  void follow(const FollowedTent& tent) override {
+  void follow(int base, double apex, const Cone& cone) override {
     ++front_version_;
-    time_[tent.base] = tent.apex;
-    cone_[tent.base] = tent.cone;
-    guess_cone_[tent.base] = guess_cone(tent.cone);
-    vertex_id_[tent.base] = tent.top_vertex;
-    last_tent_[tent.base] = tent.tent;
-    last_level_[tent.base] = tent.level;
+    time_[base] = apex;
+    cone_[base] = cone;
+    guess_cone_[base] = guess_cone(cone);
   }
 
   // parallel_pitch.hpp: the serial loop takes the lowest candidate by (time, id), and a
@@ -258,7 +227,10 @@ class PitcherImpl final : public RoundPitcher {
     return apex;
   }
 
-  void set_aside(int base) override { place(base, kOut, 0.0); }
+  void set_aside(int base) override {
+    heap_.remove(base);
+    waiting_.remove(base);
+  }
 
   bool adjust(TentProposal& tent, const Cone& apex_cone) override {
     const Cone extra[1] = {apex_cone};
@@ -279,14 +251,9 @@ class PitcherImpl final : public RoundPitcher {
     record(tent, apex_cone);
   }
 
-  void plan_record(const TentProposal& tent, PlannedRecord& plan) const override {
-    plan_tent(tent, plan);
-  }
-
-  FollowedTent commit_planned(const TentProposal& tent, const Cone& apex_cone,
-                              PlannedRecord& plan) override {
+  void commit_confirmed(const TentProposal& tent, const Cone& apex_cone) override {
     check_fresh(tent);
-    return record_planned(tent, apex_cone, plan, !defer_refresh_);
+    record(tent, apex_cone);
   }
 
   void check_fresh(const TentProposal& tent) const {
@@ -298,17 +265,14 @@ class PitcherImpl final : public RoundPitcher {
   }
 
   void record(const TentProposal& tent, const Cone& apex_cone) {
-    plan_tent(tent, planned_);
-    record_planned(tent, apex_cone, planned_, true);
-  }
-
-  // The part of recording that reads the tent's star alone (no numbering, no state change):
-  // the round schedule runs it on the thread that pitched the tent.
-  void plan_tent(const TentProposal& tent, PlannedRecord& plan) const {
     const int p = tent.base;
+    if (rule_ && tent.apex < rule_ceiling(p)) ++stats_.below_rule_ceiling;
     const auto star = mesh_.star(p);
-    plan.dependencies.clear();
-    plan.level = 0;
+    const long top = sink_.add_vertex(mesh_.point(p), tent.apex, apex_cone);
+    const long bottom = vertex_id_[p];
+
+    dependencies_.clear();
+    long level = 0;
     for (int element : star) {
       long below = -1;
       int below_vertex = -1;
@@ -319,65 +283,47 @@ class PitcherImpl final : public RoundPitcher {
         }
       }
       if (below >= 0) {
-        if (std::find(plan.dependencies.begin(), plan.dependencies.end(), below) ==
-            plan.dependencies.end()) {
-          plan.dependencies.push_back(below);
+        if (std::find(dependencies_.begin(), dependencies_.end(), below) == dependencies_.end()) {
+          dependencies_.push_back(below);
         }
-        plan.level = std::max(plan.level, last_level_[below_vertex] + 1);
+        level = std::max(level, last_level_[below_vertex] + 1);
       }
     }
-    plan.simplices.clear();
-    plan.groups = 1;
-    constexpr long top = PlannedRecord::kPlannedTop;
-    if (Dim == 1 && options_.split_1d && star.size() == 2 &&
-        try_split(p, tent.apex, top, plan.simplices)) {
-      plan.groups = 2;
-    } else {
-      plan.simplices.clear();
-      const long bottom = vertex_id_[p];
-      for (int element : star) {
-        for (int v : mesh_.simplex(element)) {
-          plan.simplices.push_back(v == p ? bottom : vertex_id_[v]);
-        }
-        plan.simplices.push_back(top);
-      }
-    }
-  }
 
-  // Numbers the planned tent, hands it to the sink and updates the front (serial); re-keys
-  // its star unless the caller does (refresh_star false: defer_refresh).
-  FollowedTent record_planned(const TentProposal& tent, const Cone& apex_cone, PlannedRecord& plan,
-                              bool refresh_star) {
-    const int p = tent.base;
-    if (rule_ && tent.apex < rule_ceiling(p)) ++stats_.below_rule_ceiling;
-    const long top = sink_.add_vertex(mesh_.point(p), tent.apex, apex_cone);
-    for (long& v : plan.simplices) {
-      if (v == PlannedRecord::kPlannedTop) v = top;
+    simplices_.clear();
+    int groups = 1;
+    if (Dim == 1 && options_.split_1d && star.size() == 2 && try_split(p, tent.apex, top)) {
+      groups = 2;
+      ++stats_.split_tents;
+    } else {
+      for (int element : star) {
+        for (int v : mesh_.simplex(element)) simplices_.push_back(v == p ? bottom : vertex_id_[v]);
+        simplices_.push_back(top);
+      }
     }
-    if (plan.groups == 2) ++stats_.split_tents;
 
     TentView view;
     view.id = stats_.tents;
     view.base = p;
     view.bottom = tent.bottom;
     view.top = tent.apex;
-    view.level = plan.level;
-    view.elements = mesh_.star(p);
-    view.dependencies = plan.dependencies;
-    view.bottom_vertex = vertex_id_[p];
+    view.level = level;
+    view.elements = star;
+    view.dependencies = dependencies_;
+    view.bottom_vertex = bottom;
     view.top_vertex = top;
     view.simplex_size = Dim + 2;
-    view.simplices = plan.simplices;
-    view.groups = plan.groups;
+    view.simplices = simplices_;
+    view.groups = groups;
     sink_.add_tent(view);
 
     const double height = tent.apex - tent.bottom;
-    const long count = static_cast<long>(plan.simplices.size()) / (Dim + 2);
+    const long count = static_cast<long>(simplices_.size()) / (Dim + 2);
     ++stats_.tents;
     stats_.simplices += count;
     stats_.largest_group =
-        std::max<int>(stats_.largest_group, plan.groups == 1 ? static_cast<int>(count) : 1);
-    stats_.levels = std::max(stats_.levels, plan.level + 1);
+        std::max<int>(stats_.largest_group, groups == 1 ? static_cast<int>(count) : 1);
+    stats_.levels = std::max(stats_.levels, level + 1);
     stats_.adjustments += tent.adjustments;
     stats_.capped += tent.capped ? 1 : 0;
     stats_.min_height = std::min(stats_.min_height, height);
@@ -389,12 +335,9 @@ class PitcherImpl final : public RoundPitcher {
     guess_cone_[p] = guess_cone(apex_cone);
     vertex_id_[p] = top;
     last_tent_[p] = view.id;
-    last_level_[p] = plan.level;
-    if (refresh_star) {
-      refresh(p);
-      for (int q : mesh_.neighbours(p)) refresh(q);
-    }
-    return FollowedTent{p, tent.apex, apex_cone, top, view.id, plan.level};
+    last_level_[p] = level;
+    refresh(p);
+    for (int q : mesh_.neighbours(p)) refresh(q);
   }
 
   bool finished() const override {
@@ -699,18 +642,10 @@ class PitcherImpl final : public RoundPitcher {
 
   // Re-keys vertex v after a change in its neighbourhood. Keys are heuristics, so they come
   // from the apex construction alone; the exact apex is worked out when v is chosen.
-  // lowest-node under a rule that never makes a base wait (ProgressRule::ready's default:
-  // all but ngstents') keys by time alone, and needs no guess.
-  void refresh(int v) { refresh_into(v, unordered_); }
-  void refresh_into(int v, std::vector<int>& listed) {
+  void refresh(int v) {
     if (!legal(v)) {
-      place(v, kOut, 0.0, listed);
-      return;
-    }
-    const bool may_wait = rule_ && (options_.mode == ProgressMode::ngstents_edge ||
-                                    options_.mode == ProgressMode::ngstents_vol);
-    if (options_.heuristic == Heuristic::lowest_node && !may_wait) {
-      place(v, kReady, time_[v], listed);
+      heap_.remove(v);
+      waiting_.remove(v);
       return;
     }
     const double ceiling = rule_ceiling(v);
@@ -721,48 +656,9 @@ class PitcherImpl final : public RoundPitcher {
       apex = std::min(apex, ceiling);
     }
     const bool ready = !rule_ || rule_->ready(v, apex, front());
-    place(v, ready ? kReady : kWaiting,
-          options_.heuristic == Heuristic::lowest_node ? time_[v] : key(v, apex), listed);
-  }
-
-  // Where a vertex is among the candidates: out, in heap_ (ready) or in waiting_.
-  static constexpr unsigned char kOut = 0;
-  static constexpr unsigned char kReady = 1;
-  static constexpr unsigned char kWaiting = 2;
-
-  // Puts v where refresh or set_aside says, at once, or after defer_ordering in place_ only,
-  // listing v for order_candidates: the heaps' last word on each vertex is the same.
-  // Vertices newly listed go to `listed`, for unordered_ (refresh_vertex: another thread's).
-  void place(int v, unsigned char where, double key) { place(v, where, key, unordered_); }
-  void place(int v, unsigned char where, double key, std::vector<int>& listed) {
-    if (!deferred_) {
-      put(v, where, key);
-      return;
-    }
-    place_[v] = where;
-    placed_key_[v] = key;
-    if (!listed_[v]) {
-      listed_[v] = 1;
-      listed.push_back(v);
-    }
-  }
-  void put(int v, unsigned char where, double key) {
-    if (where == kOut) {
-      heap_.remove(v);
-      waiting_.remove(v);
-      return;
-    }
-    IndexedHeap& into = where == kReady ? heap_ : waiting_;
-    (where == kReady ? waiting_ : heap_).remove(v);
-    into.set(v, key);
-  }
-  // Brings the heaps up to date with place_ (after defer_ordering), for the next lowest.
-  void order_candidates() {
-    for (const int v : unordered_) {
-      put(v, place_[v], placed_key_[v]);
-      listed_[v] = 0;
-    }
-    unordered_.clear();
+    IndexedHeap& into = ready ? heap_ : waiting_;
+    (ready ? waiting_ : heap_).remove(v);
+    into.set(v, options_.heuristic == Heuristic::lowest_node ? time_[v] : key(v, apex));
   }
 
   FrontView front() const { return FrontView{mesh_, time_, cone_, options_.end_time}; }
@@ -861,10 +757,10 @@ class PitcherImpl final : public RoundPitcher {
   }
 
   // 1D: triangles (q1, q2, p) below and (q1, q2, p') above, when both are positive and the
-  // diagonal q1 q2 is causal at both its vertices (exact). Fills `simplices`.
-  bool try_split(int p, double apex, long top, std::vector<long>& simplices) const {
+  // diagonal q1 q2 is causal at both its vertices (exact). Fills simplices_.
+  bool try_split(int p, double apex, long top) {
     if constexpr (Dim != 1) {
-      (void)p, (void)apex, (void)top, (void)simplices;
+      (void)p, (void)apex, (void)top;
       return false;
     } else {
       const auto nb = mesh_.neighbours(p);
@@ -887,9 +783,9 @@ class PitcherImpl final : public RoundPitcher {
       if (below == 0 || above == 0 || below == above) return false;
       auto emit = [&](long third, int sign) {
         const long a = vertex_id_[q1], b = vertex_id_[q2];
-        simplices.push_back(sign > 0 ? a : b);
-        simplices.push_back(sign > 0 ? b : a);
-        simplices.push_back(third);
+        simplices_.push_back(sign > 0 ? a : b);
+        simplices_.push_back(sign > 0 ? b : a);
+        simplices_.push_back(third);
       };
       emit(vertex_id_[p], below);
       emit(top, above);
@@ -912,19 +808,12 @@ class PitcherImpl final : public RoundPitcher {
   int volume_exponent_ = 0;
   IndexedHeap heap_;
   IndexedHeap waiting_;  // legal bases the rule says are not ready yet
-  // After defer_ordering (the round schedule reads candidacy, and asks for the lowest
-  // candidate only now and then): each vertex's place and key, the heaps updated lazily.
-  bool deferred_ = false;
-  bool defer_refresh_ = false;  // defer_refresh: commit_planned (not commit) leaves re-keying
-  std::vector<unsigned char> place_;
-  std::vector<double> placed_key_;
-  std::vector<unsigned char> listed_;  // in unordered_
-  std::vector<int> unordered_;         // placed since the heaps were last brought up to date
   // Shared by worker copies (worker_copy): a rule is read-only once made.
   std::shared_ptr<const ProgressRule> rule_;
   std::optional<double> tent_bound_;
   PitchStats stats_;
-  PlannedRecord planned_;                    // record()'s scratch
+  std::vector<long> dependencies_;
+  std::vector<long> simplices_;
   mutable std::vector<PreparedFace> faces_;  // prepare_faces' buffers, one per star element
 };
 

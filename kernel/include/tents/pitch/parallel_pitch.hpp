@@ -31,17 +31,12 @@
 // calling thread, which pitches on the pitcher itself, and to threads - 1 helpers, each on
 // its own copy of the front (times, cones, per-simplex constructions and the search's
 // scratch: threads - 1 copies of the pitcher's memory), brought up to date with the tents
-// committed since its last round. The thread that pitches a base also works out what
-// recording its tent reads from the star (the tents below it, its level, its simplices). The
-// calling thread records each outcome (numbers the tent and updates the front, or drops the
-// base as stuck or set aside, as pitch_slab's loop does) as soon as it and every outcome
-// before it are known, so recording overlaps pitching; a recorded tent changes no star of
-// another base of its round. Once the round is recorded, all threads re-key the stars of its
-// tents (the candidates' heap itself is brought up to date only when a serial step asks for
-// the lowest candidate), then check the bases whose readiness the round may have changed:
-// those of its tents and their neighbours, the neighbours of those neighbours now out of the
-// candidates, and the neighbours of the bases it dropped. The helpers stay in one oneTBB
-// arena for the whole slab and wait between these jobs. When no
+// committed since its last round. The calling thread records each outcome (commit, or drop
+// as stuck or set aside, as pitch_slab's loop does) as soon as it and every outcome before
+// it are known, so recording overlaps pitching; a recorded tent changes no star of another
+// base of its round. Once the round is recorded, the bases whose readiness it may have
+// changed are checked: those of its tents and their neighbours, the neighbours of those
+// neighbours now out of the candidates, and the neighbours of the bases it dropped. When no
 // candidate is ready (a lower neighbour was set aside or found stuck with a lower neighbour of its
 // own: time-dependent or anisotropic fields), one serial step takes the lowest candidate, exactly
 // as pitch_slab does. The sink is called from the calling thread only, in the order above.
