@@ -3,15 +3,21 @@
 // non-acute ones (box mode). Every mesh has unit spacing and every case the same T for its
 // family, so each pitches about the same number of tents per vertex at every size; the
 // counter ns_per_tent is the thread's CPU time per tent (the machine is shared: wall time
-// would count the other processes).
+// would count the other processes), in memory the process has used before: each case first
+// pitches once untimed (its CPU per tent is the counter first_ns_per_tent), and the
+// allocator keeps freed memory (M_MMAP_MAX 0, no trimming), so that every size pitches into
+// pages already faulted in, as the small sizes' many iterations always did. Without that the
+// cases above the allocator's mmap threshold paid the kernel's first touch of every page on
+// each pitch and the small ones did not: 1D, 10^5 vertices, about 70 of its ~1070 ns per
+// tent were page faults in the pitcher's constructor (perf, issue 14).
 //
 // Run: build/release/bench/bench_scaling --benchmark_counters_tabular=true
 // The benchmark argument is the target vertex count (the mesh has about that many):
 //   --benchmark_filter='/1D_interval/'   one family;  --benchmark_filter='/10000$'  one size.
-// The default run (10^3 to 10^5 vertices; 3D Kuhn to 10^4) takes about 30 s of CPU time.
-// The larger cases take 3 to 75 s of CPU each and up to 1.7 GB (A15 at 10^6), so they are
-// registered only when asked for, run once each: put "Large" in the filter (their names
-// start with ScalingLarge/, e.g. --benchmark_filter=ScalingLarge/2D) or set
+// The default run (10^3 to 10^5 vertices; 3D Kuhn to 10^4) takes about 45 s of CPU time.
+// The larger cases take 6 to 150 s of CPU each (the untimed pitch included) and up to
+// 1.7 GB (A15 at 10^6), so they are registered only when asked for, timed once each: put "Large" in
+// the filter (their names start with ScalingLarge/, e.g. --benchmark_filter=ScalingLarge/2D) or set
 // TENTS_BENCH_LARGE=1.
 
 #include <benchmark/benchmark.h>
@@ -196,6 +202,15 @@ void run(benchmark::State& state, const Family& family) {
   options.heuristic = Heuristic::lowest_node;
   long tents = 0;
   double cpu = 0.0;
+  double first_cpu = 0.0;
+  long first_tents = 0;
+  {
+    CountingSink sink;
+    const double start = thread_cpu_seconds();
+    const SlabResult r = pitch_slab(mesh, *field, {}, 0.0, options, sink);
+    first_cpu = thread_cpu_seconds() - start;
+    first_tents = r.stats.tents;
+  }
   for (auto _ : state) {
     CountingSink sink;
     const double start = thread_cpu_seconds();
@@ -207,6 +222,8 @@ void run(benchmark::State& state, const Family& family) {
   const double iterations = static_cast<double>(state.iterations());
   const double per_iteration = static_cast<double>(tents) / iterations;
   state.counters["ns_per_tent"] = 1e9 * cpu / static_cast<double>(std::max(tents, 1L));
+  state.counters["first_ns_per_tent"] =
+      1e9 * first_cpu / static_cast<double>(std::max(first_tents, 1L));
   state.counters["tents"] = per_iteration;
   state.counters["vertices"] = mesh.vertex_count();
   state.counters["simplices"] = mesh.simplex_count();
@@ -244,6 +261,10 @@ void register_cases(bool large) {
 }  // namespace
 
 int main(int argc, char** argv) {
+#ifdef __GLIBC__
+  mallopt(M_MMAP_MAX, 0);
+  mallopt(M_TRIM_THRESHOLD, -1);
+#endif
   register_cases(want_large(argc, argv));
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
