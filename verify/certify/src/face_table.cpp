@@ -75,36 +75,29 @@ VertexLists lowest_vertex_lists(const std::vector<int>& simplices, int n, long v
   };
   // Counted and filled in parallel: atomic slots, so the order within a list is the
   // schedule's. Each user sorts what it makes of a list by (key, simplex), a total order.
-  parallel_chunks(
-      count,
-      [&](std::size_t first, std::size_t last) {
-        std::array<std::pair<int, int>, 5> sorted{};
-        for (std::size_t s = first; s < last; ++s) {
-          if (!listed(s, sorted)) continue;
-          for (int i = 0; i < depth; ++i) {
-            std::atomic_ref<long>(lists.begin[static_cast<std::size_t>(sorted[i].first) + 1])
-                .fetch_add(1, std::memory_order_relaxed);
+  const auto each_listed_corner = [&](const auto& visit) {
+    parallel_chunks(
+        count,
+        [&](std::size_t first, std::size_t last) {
+          std::array<std::pair<int, int>, 5> sorted{};
+          for (std::size_t s = first; s < last; ++s) {
+            if (!listed(s, sorted)) continue;
+            for (int i = 0; i < depth; ++i) visit(s, sorted[i].first);
           }
-        }
-      },
-      1 << 14);
+        },
+        1 << 14);
+  };
+  each_listed_corner([&](std::size_t, int vertex) {
+    std::atomic_ref<long>(lists.begin[static_cast<std::size_t>(vertex) + 1])
+        .fetch_add(1, std::memory_order_relaxed);
+  });
   std::partial_sum(lists.begin.begin(), lists.begin.end(), lists.begin.begin());
   assign_huge(lists.simplex, static_cast<std::size_t>(lists.begin.back()), 0);
   std::vector<long> fill(lists.begin.begin(), lists.begin.end() - 1);
-  parallel_chunks(
-      count,
-      [&](std::size_t first, std::size_t last) {
-        std::array<std::pair<int, int>, 5> sorted{};
-        for (std::size_t s = first; s < last; ++s) {
-          if (!listed(s, sorted)) continue;
-          for (int i = 0; i < depth; ++i) {
-            const long at = std::atomic_ref<long>(fill[sorted[i].first])
-                                .fetch_add(1, std::memory_order_relaxed);
-            lists.simplex[at] = static_cast<int>(s);
-          }
-        }
-      },
-      1 << 14);
+  each_listed_corner([&](std::size_t s, int vertex) {
+    const long at = std::atomic_ref<long>(fill[vertex]).fetch_add(1, std::memory_order_relaxed);
+    lists.simplex[at] = static_cast<int>(s);
+  });
   return lists;
 }
 
