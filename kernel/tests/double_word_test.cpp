@@ -16,6 +16,7 @@
 #include "tents/predicates/causal_face.hpp"
 #include "tents/predicates/decide.hpp"
 #include "tents/predicates/orientation.hpp"
+#include "tie_difference.hpp"
 
 namespace tents {
 namespace {
@@ -46,14 +47,7 @@ double random_double(std::mt19937_64& rng, int lo, int hi) {
 // Regression (found by proofs/gappa/DoubleWord.v): (1 - 2^-53) 2^-1022 rounds by a tie onto
 // 2^-1022, and scaled() took that result for exact, so the difference below came out 0.
 TEST(DoubleWord, SignOfDifferenceAcrossTheSmallestNormalTie) {
-  const std::optional<int> s =
-      certain_sign_of_difference(DoubleWord(0x1p-1022), 0, DoubleWord(1.0 - 0x1p-53), -1022);
-  EXPECT_NE(s, std::optional<int>(0));
-  EXPECT_NE(s, std::optional<int>(-1));
-  const std::optional<int> t =
-      certain_sign_of_difference(DoubleWord(1.0 - 0x1p-53), -1022, DoubleWord(0x1p-1022), 0);
-  EXPECT_NE(t, std::optional<int>(0));
-  EXPECT_NE(t, std::optional<int>(1));
+  test::expect_sign_of_difference_across_the_smallest_normal_tie<DoubleWord>();
 }
 
 TEST(DoubleWord, BoundHoldsForSumsAndProductsAtEveryScale) {

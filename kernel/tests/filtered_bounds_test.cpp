@@ -4,6 +4,7 @@
 
 #include "tents/number/filtered.hpp"
 #include "tents/number/rational.hpp"
+#include "tie_difference.hpp"
 
 // Regressions found by the Coq proofs of proofs/gappa (FilteredScaled.v).
 namespace tents {
@@ -31,14 +32,7 @@ TEST(FilteredBounds, ScaledTieOntoTheSmallestNormalIsBounded) {
 // 2^-1022 - (1 - 2^-53) 2^-1022 = 2^-1075 > 0: the shrunk side rounded onto 2^-1022 with
 // bound 0 made the difference a certain 0.
 TEST(FilteredBounds, SignOfDifferenceAcrossTheSmallestNormalTie) {
-  const std::optional<int> s =
-      certain_sign_of_difference(Filtered(0x1p-1022), 0, Filtered(1.0 - 0x1p-53), -1022);
-  EXPECT_NE(s, std::optional<int>(0));
-  EXPECT_NE(s, std::optional<int>(-1));
-  const std::optional<int> t =
-      certain_sign_of_difference(Filtered(1.0 - 0x1p-53), -1022, Filtered(0x1p-1022), 0);
-  EXPECT_NE(t, std::optional<int>(0));
-  EXPECT_NE(t, std::optional<int>(1));
+  test::expect_sign_of_difference_across_the_smallest_normal_tie<Filtered>();
 }
 
 // The named constants are the values the proofs use (check_constants.py compares the

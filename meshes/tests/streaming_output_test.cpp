@@ -157,39 +157,35 @@ TEST(ExactTextCache, LongExactDecimalsAreGivenWhole) {
   EXPECT_EQ(cache.text(0.1), tenth);
 }
 
+// The text of a native slab of one simplex on `points` (space then time, slope 1, speed 1),
+// with the metric of each point that has one (empty: isotropic).
+std::string one_simplex_slab(int dimension, const std::vector<std::vector<double>>& points,
+                             const std::vector<std::vector<double>>& metrics) {
+  ScratchDir dir;
+  const std::string path = dir.file("slab.stm");
+  auto writer = make_spacetime_writer(path, dimension);
+  std::vector<long> ids;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    writer->add_vertex(points[i], 1.0, 1.0, metrics[i]);
+    ids.push_back(static_cast<long>(i));
+  }
+  writer->add_simplex(ids, 0, 0);
+  writer->finish();
+  return content(path);
+}
+
 // The metrics section appears only when some vertex is anisotropic; the isotropic vertices
 // written before the first anisotropic one get identity lines all the same.
 TEST(NativeWriter, MetricsFromTheFirstAnisotropicVertexOnBackfillIdentities) {
-  ScratchDir dir;
-  const std::string path = dir.file("slab.stm");
-  auto writer = make_spacetime_writer(path, 2);
-  const double a[] = {0, 0, 0}, b[] = {1, 0, 0}, c[] = {0, 1, 0}, d[] = {0, 0, 0.5};
-  writer->add_vertex(a, 1.0, 1.0, {});
-  writer->add_vertex(b, 1.0, 1.0, {});
-  writer->add_vertex(c, 1.0, 1.0, {});
-  const double metric[] = {2, 0.25, 3};
-  writer->add_vertex(d, 1.0, 1.0, metric);
-  const long ids[] = {0, 1, 2, 3};
-  writer->add_simplex(ids, 0, 0);
-  writer->finish();
-  EXPECT_EQ(content(path),
+  EXPECT_EQ(one_simplex_slab(2, {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 0.5}},
+                             {{}, {}, {}, {2, 0.25, 3}}),
             "tents-spacetime 1\ndimension 2\nvertices 4\n0 0 0\n1 0 0\n0 1 0\n0 0 0.5\n"
             "simplices 1\n0 1 2 3\nslopes 4\n1\n1\n1\n1\n"
             "metrics 4\n1 0 1\n1 0 1\n1 0 1\n2 0.25 3\ntents 1\n0\n");
 }
 
 TEST(NativeWriter, IsotropicMeshHasNoMetricsSection) {
-  ScratchDir dir;
-  const std::string path = dir.file("slab.stm");
-  auto writer = make_spacetime_writer(path, 1);
-  const double a[] = {0, 0}, b[] = {1, 0}, c[] = {0, 0.5};
-  writer->add_vertex(a, 1.0, 1.0, {});
-  writer->add_vertex(b, 1.0, 1.0, {});
-  writer->add_vertex(c, 1.0, 1.0, {});
-  const long ids[] = {0, 1, 2};
-  writer->add_simplex(ids, 0, 0);
-  writer->finish();
-  EXPECT_EQ(content(path),
+  EXPECT_EQ(one_simplex_slab(1, {{0, 0}, {1, 0}, {0, 0.5}}, {{}, {}, {}}),
             "tents-spacetime 1\ndimension 1\nvertices 3\n0 0\n1 0\n0 0.5\nsimplices 1\n0 1 2\n"
             "slopes 3\n1\n1\n1\ntents 1\n0\n");
 }

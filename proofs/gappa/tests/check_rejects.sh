@@ -32,6 +32,17 @@ fresh() {
 check() { /usr/bin/python3 "$work/root/proofs/gappa/check_constants.py" --root "$work/root" "$@" \
   >"$work/out" 2>&1; }
 hpp="$work/root/kernel/include/tents/number/filtered.hpp"
+fo="$work/root/verify/certify/src/fast_orientation.hpp"
+# On a fresh copy, `sed -i EDIT FILE` must change FILE (else the test itself is wrong), and
+# the checker must then fail and name NAME. Usage: rejects FILE EDIT NAME WHAT
+rejects() {
+  fresh
+  cp "$1" "$work/before"
+  sed -i "$2" "$1"
+  cmp -s "$1" "$work/before" && fail "the test's edit for $4 did not apply"
+  if check; then fail "accepted $4"; fi
+  grep -q -- "$3" "$work/out" || fail "did not name $3: $(cat "$work/out")"
+}
 
 fresh
 check || fail "rejected the unchanged sources: $(cat "$work/out")"
@@ -41,11 +52,8 @@ if grep -q ' UNPROVED' "$DIR/constants.txt"; then
 fi
 
 # The C++ constant changed alone (a larger inflation: 1 + 2^-48).
-fresh
-sed -i 's/kInflate = 1.0 + 0x1p-49;/kInflate = 1.0 + 0x1p-48;/' "$hpp"
-grep -q '0x1p-48' "$hpp" || fail "the test's edit of kInflate did not apply"
-if check; then fail "accepted kInflate = 1 + 2^-48 against the proved 1 + 2^-49"; fi
-grep -q "kInflate" "$work/out" || fail "did not name kInflate: $(cat "$work/out")"
+rejects "$hpp" 's/kInflate = 1.0 + 0x1p-49;/kInflate = 1.0 + 0x1p-48;/' kInflate \
+  "kInflate = 1 + 2^-48 against the proved 1 + 2^-49"
 
 # The same constant written differently but equal is fine (the values are compared).
 fresh
@@ -53,29 +61,21 @@ sed -i 's/kUnitRoundoff = 0x1p-53;/kUnitRoundoff = 1.1102230246251565e-16;/' "$h
 check || fail "rejected an equal decimal spelling of 2^-53: $(cat "$work/out")"
 
 # The proof changed alone.
-fresh
-sed -i 's/Definition kScaledUnderflow : R := bpow radix2 (-1072)./Definition kScaledUnderflow : R := bpow radix2 (-1073)./' \
-  "$work/root/proofs/gappa/FilteredScaled.v"
-if check; then fail "accepted a proof of 2^-1073 for kScaledUnderflow = 2^-1072"; fi
-grep -q "kScaledUnderflow" "$work/out" || fail "did not name kScaledUnderflow: $(cat "$work/out")"
+rejects "$work/root/proofs/gappa/FilteredScaled.v" \
+  's/Definition kScaledUnderflow : R := bpow radix2 (-1072)./Definition kScaledUnderflow : R := bpow radix2 (-1073)./' \
+  kScaledUnderflow "a proof of 2^-1073 for kScaledUnderflow = 2^-1072"
 
 # A derived constant whose C++ expression rounds is compared by the value C++ computes.
-fresh
-sed -i 's/kProductUnderflow = 8 \* kUnderflow;/kProductUnderflow = 8 * kUnderflow \/ 3;/' "$hpp"
-if check; then fail "accepted kProductUnderflow = 8 kUnderflow / 3"; fi
-grep -q "kProductUnderflow" "$work/out" || fail "did not name kProductUnderflow: $(cat "$work/out")"
+rejects "$hpp" 's/kProductUnderflow = 8 \* kUnderflow;/kProductUnderflow = 8 * kUnderflow \/ 3;/' \
+  kProductUnderflow "kProductUnderflow = 8 kUnderflow / 3"
 
 # A new constant of the filter with no proof.
-fresh
-sed -i 's/^inline constexpr double kUnderflow = 0x1p-1074;/&\ninline constexpr double kNewSlack = 0x1p-60;/' "$hpp"
-if check; then fail "accepted a constant without a proof"; fi
-grep -q "kNewSlack has no proof" "$work/out" || fail "did not name kNewSlack: $(cat "$work/out")"
+rejects "$hpp" 's/^inline constexpr double kUnderflow = 0x1p-1074;/&\ninline constexpr double kNewSlack = 0x1p-60;/' \
+  "kNewSlack has no proof" "a constant without a proof"
 
 # A listed proof that the tests do not run.
-fresh
-sed -i '/FilteredScaled.v/d' "$work/root/proofs/gappa/_CoqProject"
-if check; then fail "accepted a proof missing from _CoqProject"; fi
-grep -q "not run by the proof tests" "$work/out" || fail "did not say the proof is not run: $(cat "$work/out")"
+rejects "$work/root/proofs/gappa/_CoqProject" '/FilteredScaled.v/d' "not run by the proof tests" \
+  "a proof missing from _CoqProject"
 
 # A header the build requires (the semi-static constants) that is missing.
 fresh
@@ -100,16 +100,10 @@ if check; then fail "accepted kOrient2Scaled = 2^-47 against the proved 2^-48"; 
 
 # The certifier's orientation filter (verify/certify/src/fast_orientation.hpp, scanned
 # although outside the kernel's headers): a changed bound fails, and so does a new constant.
-fresh
-fo="$work/root/verify/certify/src/fast_orientation.hpp"
-sed -i 's/kOrientationFilterBound = 0x1p-49;/kOrientationFilterBound = 0x1p-48;/' "$fo"
-grep -q 'kOrientationFilterBound = 0x1p-48' "$fo" || fail "the test's edit of kOrientationFilterBound did not apply"
-if check; then fail "accepted kOrientationFilterBound = 2^-48 against the proved 2^-49"; fi
-grep -q "kOrientationFilterBound" "$work/out" || fail "did not name kOrientationFilterBound: $(cat "$work/out")"
-fresh
-sed -i 's/^inline constexpr double kOrientationFilterBound = 0x1p-49;/&\ninline constexpr double kOrientationSlack = 0x1p-60;/' "$fo"
-if check; then fail "accepted an unlisted constant in fast_orientation.hpp"; fi
-grep -q "kOrientationSlack has no proof" "$work/out" || fail "did not name kOrientationSlack: $(cat "$work/out")"
+rejects "$fo" 's/kOrientationFilterBound = 0x1p-49;/kOrientationFilterBound = 0x1p-48;/' \
+  kOrientationFilterBound "kOrientationFilterBound = 2^-48 against the proved 2^-49"
+rejects "$fo" 's/^inline constexpr double kOrientationFilterBound = 0x1p-49;/&\ninline constexpr double kOrientationSlack = 0x1p-60;/' \
+  "kOrientationSlack has no proof" "an unlisted constant in fast_orientation.hpp"
 
 [ "$failures" -eq 0 ] && echo "check_rejects: ok"
 exit "$failures"

@@ -169,24 +169,24 @@ TEST(Scale, UniformPerVertexSlopesDecideAsTheOption) {
   EXPECT_EQ(full_report(certify(mesh, options)), with_option);
 }
 
+// The certificate with oneTBB allowed `threads` threads (one thread when built without it).
+Certificate certify_on_threads(int threads, const SpaceTimeMeshData& mesh,
+                               const CertifyOptions& options) {
+#ifdef TENTS_CERTIFY_TBB
+  const tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
+                                  static_cast<std::size_t>(threads));
+#else
+  (void)threads;
+#endif
+  return certify(mesh, options);
+}
+
 TEST(Scale, SameReportOnOneAndTwoThreads) {
   const SpaceTimeMeshData mesh = broken_lattice();
   const CertifyOptions options = broken_options();
-  std::string one, two;
-  Certificate c;
-  {
-#ifdef TENTS_CERTIFY_TBB
-    const tbb::global_control threads(tbb::global_control::max_allowed_parallelism, 1);
-#endif
-    one = full_report(certify(mesh, options));
-  }
-  {
-#ifdef TENTS_CERTIFY_TBB
-    const tbb::global_control threads(tbb::global_control::max_allowed_parallelism, 2);
-#endif
-    c = certify(mesh, options);
-    two = full_report(c);
-  }
+  const std::string one = full_report(certify_on_threads(1, mesh, options));
+  const Certificate c = certify_on_threads(2, mesh, options);
+  const std::string two = full_report(c);
   // The mutations are all found, so the comparison covers every kind of message.
   EXPECT_FALSE(c.certified);
   EXPECT_GT(c.noncausal_faces, 0);
@@ -215,21 +215,9 @@ TEST(Scale, SameCracksOnOneAndTwoThreads) {
   CertifyOptions options = wave_speed_one();
   options.weld = false;
   options.max_reported = 5;
-  std::string one, two;
-  Certificate c;
-  {
-#ifdef TENTS_CERTIFY_TBB
-    const tbb::global_control threads(tbb::global_control::max_allowed_parallelism, 1);
-#endif
-    one = full_report(certify(mesh, options));
-  }
-  {
-#ifdef TENTS_CERTIFY_TBB
-    const tbb::global_control threads(tbb::global_control::max_allowed_parallelism, 2);
-#endif
-    c = certify(mesh, options);
-    two = full_report(c);
-  }
+  const std::string one = full_report(certify_on_threads(1, mesh, options));
+  const Certificate c = certify_on_threads(2, mesh, options);
+  const std::string two = full_report(c);
   EXPECT_GT(c.cracked_faces, 100);
   EXPECT_EQ(of_kind(c, "crack").size(), 5u);
   EXPECT_EQ(one, two);
